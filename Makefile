@@ -1,0 +1,24 @@
+# Two entry points on a fresh clone: `make serve` and `make test`. Each creates .venv when it is missing.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+.PHONY: serve test bench reproduce
+serve: $(STAMP)
+	$(BIN)/wmrlab reproduce
+
+test: $(STAMP)
+	$(BIN)/python -m pytest
+
+bench: $(STAMP)
+	$(BIN)/wmrlab bench
+
+reproduce: $(STAMP)
+	$(BIN)/wmrlab reproduce

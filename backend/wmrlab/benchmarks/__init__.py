@@ -1,0 +1,26 @@
+"""Benchmarks behind `wmrlab bench`: each figure is printed beside a baseline measured in the same run.
+
+Every module here exposes `figures(quick: bool) -> list[dict]`, each dict with `name`, `value`, `unit` and
+optionally `baseline`, `ratio`, `note`.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+MODULES = ("core", "tuning", "service")
+
+
+def run_benchmarks(quick: bool = False, only: tuple[str, ...] = ()) -> dict:
+    figures = []
+    for name in MODULES:
+        if only and name not in only:
+            continue
+        try:
+            module = importlib.import_module(f"wmrlab.benchmarks.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name != f"wmrlab.benchmarks.{name}":
+                raise
+            continue
+        figures.extend(module.figures(quick=quick))
+    return {"figures": figures}

@@ -1,0 +1,1 @@
+"""The `wmrlab` command line."""

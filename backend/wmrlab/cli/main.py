@@ -1,0 +1,29 @@
+"""Entry point of the `wmrlab` command: wires the sub-commands together and turns errors into one line."""
+
+from __future__ import annotations
+
+import sys
+
+import typer
+
+from wmrlab.cli import bench, reproduce, simulate
+from wmrlab.errors import WmrlabError
+
+app = typer.Typer(
+    name="wmrlab",
+    help="Simulate, GA-tune and compare trajectory-tracking controllers for two-wheeled mobile robots.",
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    add_completion=False,
+)
+app.command("simulate")(simulate.simulate_command)
+app.command("reproduce")(reproduce.reproduce_command)
+app.command("bench")(bench.bench_command)
+
+
+def main() -> None:
+    try:
+        app()
+    except WmrlabError as exc:
+        typer.echo(f"error: {exc}", err=True)
+        sys.exit(2)

@@ -1,0 +1,78 @@
+"""`wmrlab reproduce`: the thesis's RMS tables with its gains, beside the printed values."""
+
+from __future__ import annotations
+
+import math
+from enum import Enum
+
+import typer
+
+from wmrlab.cli.output import format_table, print_json
+from wmrlab.reproduction import Reproduction, reproduce
+
+
+class ReportFormat(str, Enum):
+    text = "text"
+    json = "json"
+    markdown = "markdown"
+
+
+def reproduce_command(
+    as_json: bool = typer.Option(False, "--json", help="Rows as JSON (same as --format json)."),
+    markdown: bool = typer.Option(False, "--markdown", help="Markdown tables (same as --format markdown)."),
+    fmt: ReportFormat = typer.Option(ReportFormat.text, "--format", help="Output format."),
+) -> None:
+    """Run every scenario of Tables 5.3–5.15 with the thesis's gains and compare with its values."""
+    if as_json:
+        fmt = ReportFormat.json
+    elif markdown:
+        fmt = ReportFormat.markdown
+    result = reproduce()
+    if fmt is ReportFormat.json:
+        print_json({"rows": [r.as_dict() for r in result.rows], "headlines": [h.as_dict() for h in result.headlines]})
+    elif fmt is ReportFormat.markdown:
+        typer.echo(_markdown(result))
+    else:
+        typer.echo(_text(result))
+
+
+def _pose(pose: list[float]) -> str:
+    def one(v: float) -> str:
+        for num, den, text in ((1, 2, "π/2"), (2, 3, "2π/3")):
+            if math.isclose(v, math.pi * num / den):
+                return text
+        return f"{v:g}"
+
+    return "[" + ", ".join(one(v) for v in pose) + "]"
+
+
+def _rows(result: Reproduction) -> list[list]:
+    out = []
+    for r in result.rows:
+        dev = r.deviation[3]
+        out.append([r.table, r.label, r.trajectory, _pose(r.initial_pose), r.rms_ex, r.rms_ey, r.rms_eth,
+                    r.rms_epose, r.thesis[3], f"{100 * dev:+.1f} %"])
+    return out
+
+
+_HEADERS = ["table", "controller", "trajectory", "initial pose", "e_x [m]", "e_y [m]", "e_θ [rad]",
+            "e_pose [m]", "thesis e_pose", "deviation"]
+
+
+def _text(result: Reproduction) -> str:
+    lines = [format_table(_HEADERS, _rows(result), align_left=4), "", "Headline improvements of RMS e_pose:"]
+    lines.append(format_table(["table", "comparison", "wmrlab", "thesis"],
+                              [[h.table, h.title, f"{h.ours:.2f} %", f"{h.thesis:.2f} %"] for h in result.headlines],
+                              align_left=2))
+    return "\n".join(lines)
+
+
+def _markdown(result: Reproduction) -> str:
+    def row(cells):
+        return "| " + " | ".join(f"{c:.4f}" if isinstance(c, float) else str(c) for c in cells) + " |"
+
+    lines = [row(_HEADERS), "|" + "---|" * len(_HEADERS)]
+    lines += [row(r) for r in _rows(result)]
+    lines += ["", row(["table", "comparison", "wmrlab", "thesis"]), "|---|---|---|---|"]
+    lines += [row([h.table, h.title, f"{h.ours:.2f} %", f"{h.thesis:.2f} %"]) for h in result.headlines]
+    return "\n".join(lines)

@@ -1,0 +1,235 @@
+"""The compiled RK4 loop: plant, controller and metrics, allocation-free inside the step.
+
+Everything is scalar arithmetic on float64 arrays prepared by `wmrlab.core.simulate`; the layouts of the
+parameter vector `P`, the gain vector `G`, the state and the outputs are given by the constants below.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+# Parameter vector P.
+P_CONTROLLER, P_DYNAMICS, P_DT, P_STEPS = 0, 1, 2, 3
+P_NOMINAL = 4  # m, I, r, L, d of the controller's model (indices 4..8)
+P_PLANT = 9  # m, I, r, L, d of the simulated robot (indices 9..13)
+P_TORQUE_LIMIT, P_DIST_AMP, P_DIST_FREQ, P_NPID_DELTA, P_FILTER_N, P_BOUND = 14, 15, 16, 17, 18, 19
+P_SETTLE_FRACTION, P_SETTLE_FLOOR = 20, 21
+P_SIZE = 22
+
+# State: pose, body velocities, integrator states z_k, derivative-filter states f_k.
+N_STATE = 9
+
+# Series channels, one row per sample.
+CHANNELS = ("t", "x", "y", "theta", "x_r", "y_r", "theta_r", "v", "omega", "v_c", "omega_c",
+            "e_x", "e_y", "e_theta", "e_v", "e_omega", "tau_r", "tau_l")
+N_CHANNELS = len(CHANNELS)
+
+# Metric vector.
+M_NAMES = ("rms_ex", "rms_ey", "rms_eth", "rms_epose", "itae", "iae", "ise", "peak_epose",
+           "peak_epose_time", "settling_time", "peak_torque", "control_energy", "diverged", "diverged_at",
+           "samples")
+N_METRICS = len(M_NAMES)
+
+_TWO_PI = 2.0 * math.pi
+
+
+@njit(cache=True, inline="always")
+def wrap_angle(a):
+    """Wrap into [−π, π)."""
+    return a - _TWO_PI * math.floor((a + math.pi) / _TWO_PI)
+
+
+@njit(cache=True, inline="always")
+def _control(s, ref, j, G, P):
+    """Controller at state s against reference row j: torques and the signals worth recording."""
+    x, y, th, v, w = s[0], s[1], s[2], s[3], s[4]
+    xr, yr, thr, vr, wr, vrd, wrd = ref[j, 0], ref[j, 1], ref[j, 2], ref[j, 3], ref[j, 4], ref[j, 5], ref[j, 6]
+    kx, ky, kth = G[0], G[1], G[2]
+    c, sn = math.cos(th), math.sin(th)
+    # eq. 4.24: pose error in the robot frame
+    ex = c * (xr - x) + sn * (yr - y)
+    ey = -sn * (xr - x) + c * (yr - y)
+    eth = wrap_angle(thr - th)
+    se, ce = math.sin(eth), math.cos(eth)
+    # eq. 4.36: kinematic backstepping law
+    vc = vr * ce + kx * ex
+    wc = wr + ky * vr * ey + kth * vr * se
+    e1 = vc - v
+    e2 = wc - w
+    controller = P[P_CONTROLLER]
+    m, inertia, r, half_track, d = P[P_NOMINAL], P[P_NOMINAL + 1], P[P_NOMINAL + 2], P[P_NOMINAL + 3], P[P_NOMINAL + 4]
+    dz1 = dz2 = df1 = df2 = 0.0
+    if controller == 0.0:
+        # eq. 4.32 with the actual v, ω and d
+        dex = w * ey - v + vr * ce
+        dey = -w * (d + ex) + vr * se
+        deth = wr - w
+        # eq. 4.49
+        vcd = vrd * ce - vr * deth * se + kx * dex
+        wcd = wrd + ky * vrd * ey + ky * vr * dey + kth * vrd * se + kth * vr * deth * ce
+        # eq. 4.46: u = ẇ_c + K_b (w_c − w)
+        u1 = vcd + G[3] * e1
+        u2 = wcd + G[4] * e2
+    else:
+        n_filter = P[P_FILTER_N]
+        # Filtered derivative as in Simulink's PID block: D = N (e − f), ḟ = D
+        d1 = n_filter * (e1 - s[7])
+        d2 = n_filter * (e2 - s[8])
+        if controller == 2.0:
+            # eqs. 4.67–4.68: the integrator sees exp(−e²/(2Δ²)) e
+            two_delta_sq = 2.0 * P[P_NPID_DELTA] * P[P_NPID_DELTA]
+            dz1 = math.exp(-e1 * e1 / two_delta_sq) * e1
+            dz2 = math.exp(-e2 * e2 / two_delta_sq) * e2
+        else:
+            dz1, dz2 = e1, e2
+        df1, df2 = d1, d2
+        # eq. 4.64 per loop
+        u1 = G[3] * e1 + G[4] * s[5] + G[5] * d1
+        u2 = G[6] * e2 + G[7] * s[6] + G[8] * d2
+    # eq. 4.42: τ = Ē⁻¹ (H̄ u + C̄ w) with the nominal model
+    if P[P_DYNAMICS] == 0.0:
+        f1 = m * u1
+        f2 = (inertia - m * d * d) * u2
+    else:
+        f1 = m * u1 - m * d * w * w
+        f2 = inertia * u2 + m * d * w * v
+    tau_r = 0.5 * r * (f1 + f2 / half_track)
+    tau_l = 0.5 * r * (f1 - f2 / half_track)
+    limit = P[P_TORQUE_LIMIT]
+    tau_r = min(max(tau_r, -limit), limit)
+    tau_l = min(max(tau_l, -limit), limit)
+    return tau_r, tau_l, vc, wc, ex, ey, eth, e1, e2, dz1, dz2, df1, df2
+
+
+@njit(cache=True, inline="always")
+def _derivative(s, ref, j, t, G, P, out):
+    """ṡ into `out`; returns the controller's outputs at s."""
+    tau_r, tau_l, vc, wc, ex, ey, eth, e1, e2, dz1, dz2, df1, df2 = _control(s, ref, j, G, P)
+    m, inertia, r, half_track, d = P[P_PLANT], P[P_PLANT + 1], P[P_PLANT + 2], P[P_PLANT + 3], P[P_PLANT + 4]
+    # Section 5.2.3: τ_d = A sin(f t) on both wheels, plant only
+    dist = P[P_DIST_AMP] * math.sin(P[P_DIST_FREQ] * t)
+    tr, tl = tau_r + dist, tau_l + dist
+    th, v, w = s[2], s[3], s[4]
+    # eq. 3.34: kinematics with the centre of mass offset d
+    out[0] = v * math.cos(th) - d * w * math.sin(th)
+    out[1] = v * math.sin(th) + d * w * math.cos(th)
+    out[2] = w
+    if P[P_DYNAMICS] == 0.0:
+        # Appendix A1: v̇ = (τ_r + τ_l)/(r m), ω̇ = L (τ_r − τ_l)/(r (I − m d²))
+        out[3] = (tr + tl) / (r * m)
+        out[4] = half_track * (tr - tl) / (r * (inertia - m * d * d))
+    else:
+        # eq. 3.88
+        out[3] = ((tr + tl) / r + m * d * w * w) / m
+        out[4] = (half_track * (tr - tl) / r - m * d * w * v) / inertia
+    out[5], out[6], out[7], out[8] = dz1, dz2, df1, df2
+    return tau_r, tau_l, vc, wc, ex, ey, eth, e1, e2
+
+
+@njit(cache=True)
+def run(s0, ref, G, P, series, record, epose, metrics):
+    """Integrate one simulation with classical RK4; fill `metrics` (and `series` rows when `record`).
+
+    `ref` holds the reference at the half-steps t = j·dt/2, j = 0..2n. `epose` (n+1) receives e_pose per
+    sample for the settling time. Stops at the first sample whose state is non-finite or whose position
+    error exceeds the divergence bound.
+    """
+    dt, n = P[P_DT], int(P[P_STEPS])
+    s = s0.copy()
+    stages = np.empty((5, N_STATE))
+    k1, k2, k3, k4, tmp = stages[0], stages[1], stages[2], stages[3], stages[4]
+    sum_ex2 = sum_ey2 = sum_eth2 = 0.0
+    itae = iae = ise = energy = 0.0
+    g_itae = g_iae = g_ise = g_energy = 0.0
+    peak, peak_t, peak_tau = 0.0, 0.0, 0.0
+    diverged, diverged_at, count = 0.0, -1.0, 0
+    bound = P[P_BOUND]
+    for k in range(n + 1):
+        t = k * dt
+        tau_r, tau_l, vc, wc, ex, ey, eth, ev, ew = _derivative(s, ref, 2 * k, t, G, P, k1)
+        ep = math.sqrt(ex * ex + ey * ey)
+        finite = True
+        for i in range(N_STATE):
+            if not math.isfinite(s[i]):
+                finite = False
+        if not finite or not math.isfinite(tau_r + tau_l + ev + ew) or not ep <= bound:
+            diverged, diverged_at = 1.0, t
+            break
+        if record:
+            row = series[k]
+            row[0], row[1], row[2], row[3] = t, s[0], s[1], s[2]
+            row[4], row[5], row[6] = ref[2 * k, 0], ref[2 * k, 1], ref[2 * k, 2]
+            row[7], row[8], row[9], row[10] = s[3], s[4], vc, wc
+            row[11], row[12], row[13], row[14], row[15] = ex, ey, eth, ev, ew
+            row[16], row[17] = tau_r, tau_l
+        # Metrics over the samples (interpretation 11); trapezoidal integrals as in Appendix B1
+        sum_ex2 += ex * ex
+        sum_ey2 += ey * ey
+        sum_eth2 += eth * eth
+        abs_sum = abs(ex) + abs(ey) + abs(eth) + abs(ev) + abs(ew)
+        sq_sum = ex * ex + ey * ey + eth * eth + ev * ev + ew * ew
+        tau_sq = tau_r * tau_r + tau_l * tau_l
+        if k > 0:
+            itae += 0.5 * dt * (g_itae + t * abs_sum)
+            iae += 0.5 * dt * (g_iae + abs_sum)
+            ise += 0.5 * dt * (g_ise + sq_sum)
+            energy += 0.5 * dt * (g_energy + tau_sq)
+        g_itae, g_iae, g_ise, g_energy = t * abs_sum, abs_sum, sq_sum, tau_sq
+        if ep > peak:
+            peak, peak_t = ep, t
+        peak_tau = max(peak_tau, abs(tau_r), abs(tau_l))
+        epose[k] = ep
+        count += 1
+        if k == n:
+            break
+        # Classical RK4, controller evaluated at every stage
+        half = 0.5 * dt
+        for i in range(N_STATE):
+            tmp[i] = s[i] + half * k1[i]
+        _derivative(tmp, ref, 2 * k + 1, t + half, G, P, k2)
+        for i in range(N_STATE):
+            tmp[i] = s[i] + half * k2[i]
+        _derivative(tmp, ref, 2 * k + 1, t + half, G, P, k3)
+        for i in range(N_STATE):
+            tmp[i] = s[i] + dt * k3[i]
+        _derivative(tmp, ref, 2 * k + 2, t + dt, G, P, k4)
+        for i in range(N_STATE):
+            s[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+    _finish_metrics(metrics, count, dt, sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, peak, peak_t,
+                    peak_tau, energy, diverged, diverged_at, epose, P)
+    return count
+
+
+@njit(cache=True)
+def _finish_metrics(M, count, dt, sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, peak, peak_t, peak_tau,
+                    energy, diverged, diverged_at, epose, P):
+    c = max(count, 1)
+    M[0] = math.sqrt(sum_ex2 / c)
+    M[1] = math.sqrt(sum_ey2 / c)
+    M[2] = math.sqrt(sum_eth2 / c)
+    M[3] = math.sqrt((sum_ex2 + sum_ey2) / c)
+    M[4], M[5], M[6] = itae, iae, ise
+    M[7], M[8] = peak, peak_t
+    # Settling: first sample time after which e_pose stays within max(fraction·peak, floor)
+    band = max(P[P_SETTLE_FRACTION] * peak, P[P_SETTLE_FLOOR])
+    last_out = -1
+    for i in range(count - 1, -1, -1):
+        if epose[i] > band:
+            last_out = i
+            break
+    M[9] = 0.0 if last_out < 0 else min(last_out + 1, count - 1) * dt
+    M[10], M[11] = peak_tau, energy
+    M[12], M[13], M[14] = diverged, diverged_at, count
+
+
+@njit(cache=True, parallel=True)
+def run_batch(s0, ref, G_rows, P, out):
+    """`run` for every gain row, in parallel over the population, keeping no series."""
+    n = int(P[P_STEPS])
+    empty = np.empty((0, N_CHANNELS))
+    for i in prange(G_rows.shape[0]):
+        epose = np.empty(n + 1)
+        run(s0, ref, G_rows[i], P, empty, False, epose, out[i])

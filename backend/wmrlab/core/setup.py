@@ -1,0 +1,67 @@
+"""The complete, validated description of one simulation, as the core consumes it."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+from wmrlab.core.gains import CONTROLLERS, Gains, thesis_gains
+from wmrlab.core.robot import DYNAMICS_VARIANTS, RobotParams
+from wmrlab.core.trajectories import Linear, Trajectory
+
+# Settling band of e_pose: max(SETTLING_FRACTION · peak e_pose, SETTLING_FLOOR).
+SETTLING_FRACTION = 0.02
+SETTLING_FLOOR = 1e-3  # m
+DIVERGENCE_BOUND = 1e3  # m of position error
+
+
+@dataclass(frozen=True)
+class Disturbance:
+    """τ_d = amplitude · sin(frequency · t) added to both wheel torques (section 5.2.3)."""
+
+    amplitude: float = 0.0  # N·m
+    frequency: float = 2.0  # rad/s
+
+
+@dataclass(frozen=True)
+class SimulationSetup:
+    """One scenario with one controller.
+
+    `robot` is the controller's nominal model and, unless `plant` is given, also the simulated robot.
+    The actuator limit is the plant's `torque_limit`.
+    """
+
+    controller: str
+    gains: Gains | None = None
+    trajectory: Trajectory = field(default_factory=Linear)
+    duration: float = 10.0  # s
+    dt: float = 0.001  # s
+    initial_pose: tuple[float, float, float] = (0.0, 0.0, 0.0)  # x [m], y [m], θ [rad]
+    initial_velocity: tuple[float, float] = (0.0, 0.0)  # v [m/s], ω [rad/s]
+    robot: RobotParams = field(default_factory=RobotParams)
+    plant: RobotParams | None = None
+    disturbance: Disturbance = field(default_factory=Disturbance)
+    npid_delta: float = 1.0  # Δ of eq. 4.68
+    derivative_filter: float = 100.0  # N [rad/s]
+    dynamics: str = "appendix"
+    divergence_bound: float = DIVERGENCE_BOUND
+
+    def __post_init__(self):
+        if self.controller not in CONTROLLERS:
+            raise ValueError(f"controller: got {self.controller!r}; allowed: {', '.join(CONTROLLERS)}")
+        if self.dynamics not in DYNAMICS_VARIANTS:
+            raise ValueError(f"dynamics: got {self.dynamics!r}; allowed: {', '.join(DYNAMICS_VARIANTS)}")
+        if self.gains is None:
+            object.__setattr__(self, "gains", thesis_gains(self.controller))
+        elif not isinstance(self.gains, CONTROLLERS[self.controller]):
+            raise ValueError(f"gains: {type(self.gains).__name__} does not belong to {self.controller!r}")
+
+    @property
+    def steps(self) -> int:
+        return int(round(self.duration / self.dt))
+
+    @property
+    def plant_params(self) -> RobotParams:
+        return self.plant if self.plant is not None else self.robot
+
+    def with_gains(self, gains: Gains) -> SimulationSetup:
+        return replace(self, gains=gains)

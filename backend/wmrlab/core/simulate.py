@@ -1,0 +1,115 @@
+"""Entry points of the core: one simulation with its full time series, or a batch of gain vectors."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from wmrlab.core import kernel
+from wmrlab.core.gains import CONTROLLER_CODES, gains_vector
+from wmrlab.core.metrics import Metrics
+from wmrlab.core.setup import SETTLING_FLOOR, SETTLING_FRACTION, SimulationSetup
+from wmrlab.core.trajectories import Trajectory, reference_profile
+
+CHANNELS = kernel.CHANNELS
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """Every channel at every sample (rows of `series`, columns named by CHANNELS) and the metrics."""
+
+    setup: SimulationSetup
+    series: np.ndarray
+    metrics: Metrics
+
+    def __getitem__(self, channel: str) -> np.ndarray:
+        return self.series[:, CHANNELS.index(channel)]
+
+    @property
+    def e_pose(self) -> np.ndarray:
+        return np.hypot(self["e_x"], self["e_y"])
+
+    def channels(self) -> dict[str, np.ndarray]:
+        return {name: self.series[:, i] for i, name in enumerate(CHANNELS)}
+
+
+@dataclass(frozen=True)
+class BatchMetrics:
+    """Metrics of a batch: one row per gain vector, columns named by `names`."""
+
+    values: np.ndarray
+    names: tuple[str, ...] = kernel.M_NAMES
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.values[:, self.names.index(name)]
+
+    def __len__(self) -> int:
+        return self.values.shape[0]
+
+    def to_list(self) -> list[Metrics]:
+        return [Metrics.from_vector(row) for row in self.values]
+
+
+@lru_cache(maxsize=8)
+def _reference(trajectory: Trajectory, dt: float, steps: int) -> np.ndarray:
+    """The reference at the half-steps t = j·dt/2, j = 0..2n, shared by every simulation of a scenario."""
+    t = np.arange(2 * steps + 1) * (0.5 * dt)
+    ref = np.ascontiguousarray(reference_profile(trajectory, t))
+    if not np.isfinite(ref).all():
+        bad = t[~np.isfinite(ref).all(axis=1)][0]
+        raise ValueError(f"trajectory: the reference is not finite at t = {bad:g} s")
+    ref.setflags(write=False)
+    return ref
+
+
+def _parameters(setup: SimulationSetup) -> np.ndarray:
+    P = np.zeros(kernel.P_SIZE)
+    nominal, plant = setup.robot, setup.plant_params
+    P[kernel.P_CONTROLLER] = CONTROLLER_CODES[setup.controller]
+    P[kernel.P_DYNAMICS] = 0.0 if setup.dynamics == "appendix" else 1.0
+    P[kernel.P_DT] = setup.dt
+    P[kernel.P_STEPS] = setup.steps
+    for base, p in ((kernel.P_NOMINAL, nominal), (kernel.P_PLANT, plant)):
+        P[base: base + 5] = (p.mass, p.inertia, p.wheel_radius, p.half_track, p.com_offset)
+    P[kernel.P_TORQUE_LIMIT] = math.inf if plant.torque_limit is None else plant.torque_limit
+    P[kernel.P_DIST_AMP] = setup.disturbance.amplitude
+    P[kernel.P_DIST_FREQ] = setup.disturbance.frequency
+    P[kernel.P_NPID_DELTA] = setup.npid_delta
+    P[kernel.P_FILTER_N] = setup.derivative_filter
+    P[kernel.P_BOUND] = setup.divergence_bound
+    P[kernel.P_SETTLE_FRACTION] = SETTLING_FRACTION
+    P[kernel.P_SETTLE_FLOOR] = SETTLING_FLOOR
+    return P
+
+
+def _initial_state(setup: SimulationSetup) -> np.ndarray:
+    s0 = np.zeros(kernel.N_STATE)
+    s0[:3] = setup.initial_pose
+    s0[3:5] = setup.initial_velocity
+    return s0
+
+
+def simulate(setup: SimulationSetup) -> SimulationResult:
+    """Run one scenario; the series holds every sample up to the end or to divergence."""
+    steps = setup.steps
+    ref = _reference(setup.trajectory, setup.dt, steps)
+    series = np.empty((steps + 1, kernel.N_CHANNELS))
+    epose = np.empty(steps + 1)
+    metrics = np.empty(kernel.N_METRICS)
+    count = kernel.run(_initial_state(setup), ref, gains_vector(setup.gains), _parameters(setup), series, True,
+                       epose, metrics)
+    return SimulationResult(setup=setup, series=series[:count], metrics=Metrics.from_vector(metrics))
+
+
+def simulate_batch(setup: SimulationSetup, gain_rows: np.ndarray) -> BatchMetrics:
+    """Metrics of `setup` for each row of `gain_rows` (kernel layout, see `gains.gains_matrix`), in parallel."""
+    gain_rows = np.ascontiguousarray(np.atleast_2d(gain_rows), dtype=float)
+    if gain_rows.shape[1] != 9:
+        raise ValueError(f"gain_rows: expected 9 columns in kernel layout, got {gain_rows.shape[1]}")
+    ref = _reference(setup.trajectory, setup.dt, setup.steps)
+    out = np.empty((gain_rows.shape[0], kernel.N_METRICS))
+    kernel.run_batch(_initial_state(setup), ref, gain_rows, _parameters(setup), out)
+    return BatchMetrics(values=out)

@@ -1,0 +1,35 @@
+"""Reading scenario and tuning documents from JSON or TOML files."""
+
+from __future__ import annotations
+
+import json
+import tomllib
+from pathlib import Path
+
+from wmrlab.errors import WmrlabError
+
+
+def load_document(path: str | Path) -> dict:
+    """A JSON (.json) or TOML (.toml) file as a dict; errors name the file and the position."""
+    path = Path(path)
+    if not path.is_file():
+        raise WmrlabError(f"{path}: no such file")
+    text = path.read_text(encoding="utf-8")
+    try:
+        if path.suffix.lower() == ".toml":
+            data = tomllib.loads(text)
+        elif path.suffix.lower() == ".json":
+            data = json.loads(text)
+        else:
+            raise WmrlabError(f"{path}: unknown file type {path.suffix!r}; allowed: .json, .toml")
+    except (json.JSONDecodeError, tomllib.TOMLDecodeError) as exc:
+        raise WmrlabError(f"{path}: not valid {path.suffix[1:].upper()}: {exc}") from None
+    if not isinstance(data, dict):
+        raise WmrlabError(f"{path}: expected an object at the top level, got {type(data).__name__}")
+    return data
+
+
+def load_scenario(path: str | Path):
+    from wmrlab.spec.scenario import ScenarioSpec
+
+    return ScenarioSpec.parse(load_document(path))

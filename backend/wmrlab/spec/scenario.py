@@ -1,0 +1,129 @@
+"""A scenario: one controller on one reference with one robot, as written in files and REST bodies."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from wmrlab import MODEL_VERSION
+from wmrlab.core.gains import CONTROLLERS, gain_names
+from wmrlab.core.setup import Disturbance, SimulationSetup
+from wmrlab.spec.errors import SpecValidationError, describe_errors, field_error
+from wmrlab.spec.robot import PlantSpec, RobotSpec
+from wmrlab.spec.trajectory import LinearSpec, TrajectorySpec
+
+MAX_STEPS = 2_000_000  # duration/dt: one scenario's work budget
+MAX_GAIN = 1e5
+
+ControllerName = Literal["bsc", "bsc_pid", "bsc_npid"]
+
+
+class DisturbanceSpec(BaseModel):
+    """τ_d = amplitude · sin(frequency · t) on both wheels [N·m, rad/s]."""
+
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+
+    amplitude: float = Field(0.0, ge=-1e4, le=1e4)
+    frequency: float = Field(2.0, ge=0, le=1e4)
+
+
+class ScenarioSpec(BaseModel):
+    """Every field but `controller` is optional; missing gains take the thesis's values."""
+
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+
+    controller: ControllerName
+    name: str | None = Field(None, max_length=200)
+    duration: float = Field(10.0, gt=0, le=3600)
+    dt: float = Field(0.001, ge=1e-5, le=0.1)
+    initial_pose: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    initial_velocity: tuple[float, float] = (0.0, 0.0)
+    npid_delta: float = Field(1.0, gt=0, le=1e4)
+    derivative_filter: float = Field(100.0, gt=0, le=1e5)
+    dynamics: Literal["appendix", "text"] = "appendix"
+    gains: dict[str, float] = Field(default_factory=dict)
+    trajectory: TrajectorySpec = Field(default_factory=LinearSpec)
+    disturbance: DisturbanceSpec = Field(default_factory=DisturbanceSpec)
+    robot: RobotSpec = Field(default_factory=RobotSpec)
+    plant: PlantSpec | None = None
+
+    @field_validator("initial_pose", "initial_velocity")
+    @classmethod
+    def _bounded(cls, value: tuple) -> tuple:
+        if any(abs(v) > 1e4 for v in value):
+            raise ValueError("every component must lie within ±10000")
+        return value
+
+    @model_validator(mode="after")
+    def _check(self):
+        allowed = gain_names(self.controller)
+        for name, value in self.gains.items():
+            if name not in allowed:
+                raise field_error(f"gains.{name}", value,
+                                  f"unknown gain for {self.controller}; allowed: {', '.join(allowed)}")
+            if not 0 <= value <= MAX_GAIN:
+                raise field_error(f"gains.{name}", value, f"allowed: 0 <= gain <= {MAX_GAIN:g}")
+        steps = round(self.duration / self.dt)
+        if steps > MAX_STEPS:
+            raise field_error("duration", self.duration,
+                              f"duration/dt = {steps} steps exceeds the budget of {MAX_STEPS} steps")
+        if self.plant is not None:
+            try:
+                self.plant.over(self.robot)
+            except ValidationError as exc:
+                first = describe_errors(exc)[0]
+                raise field_error(f"plant.{first['field']}", first.get("value"), first["message"]) from None
+        return self
+
+    @classmethod
+    def parse(cls, data: dict, prefix: str = "") -> ScenarioSpec:
+        """Validate a dict; raise SpecValidationError naming every bad field."""
+        try:
+            return cls.model_validate(data)
+        except ValidationError as exc:
+            raise SpecValidationError(describe_errors(exc, prefix)) from None
+
+    def full_gains(self) -> dict[str, float]:
+        thesis = CONTROLLERS[self.controller]()
+        return {name: float(self.gains.get(name, getattr(thesis, name))) for name in gain_names(self.controller)}
+
+    def normalised(self) -> dict:
+        """Every field explicit (gains complete, plant resolved), for storage and hashing."""
+        data = self.model_dump(mode="json")
+        data["gains"] = self.full_gains()
+        data["plant"] = self.plant.over(self.robot).model_dump(mode="json") if self.plant else None
+        return data
+
+    def content_hash(self) -> str:
+        """Hash of the normalised scenario and the model version (the name does not count)."""
+        data = self.normalised()
+        data.pop("name", None)
+        blob = json.dumps({"scenario": data, "model": MODEL_VERSION}, sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(blob.encode()).hexdigest()
+
+    def with_controller(self, controller: str, gains: dict[str, float] | None = None) -> ScenarioSpec:
+        data = self.model_dump()
+        data["controller"] = controller
+        data["gains"] = gains or {}
+        return ScenarioSpec.parse(data)
+
+    def to_setup(self) -> SimulationSetup:
+        gains_cls = CONTROLLERS[self.controller]
+        return SimulationSetup(
+            controller=self.controller,
+            gains=gains_cls(**self.full_gains()),
+            trajectory=self.trajectory.build(),
+            duration=self.duration,
+            dt=self.dt,
+            initial_pose=tuple(self.initial_pose),
+            initial_velocity=tuple(self.initial_velocity),
+            robot=self.robot.build(),
+            plant=self.plant.over(self.robot).build() if self.plant else None,
+            disturbance=Disturbance(self.disturbance.amplitude, self.disturbance.frequency),
+            npid_delta=self.npid_delta,
+            derivative_filter=self.derivative_filter,
+            dynamics=self.dynamics,
+        )
