@@ -1,0 +1,272 @@
+"""A tuning specification: which controller's gains to tune, on which scenarios, against which objective.
+
+Written as JSON or TOML (see `experiments/tuning/`):
+
+    controller = "bsc_npid"
+    objective = "itae"            # itae | iae | ise | rms_epose
+    population = 30               # Table 4.1
+    generations = 30              # Table 4.1
+    seed = 1
+    [scenario]                    # inline, or `scenario = "path/relative/to/this/file.toml"`
+    duration = 5.0
+    [bounds]                      # per gain [lo, hi]; missing gains take Table 4.1's bounds; lo == hi fixes
+    kx = [0, 100]                 # a gain at that value
+    [mutation]                    # see wmrlab.tuning.mutation
+    type = "gaussian"
+    sigma = 0.1
+    [stop]
+    target = 0.05                 # stop once the best objective is <= target
+    stall_generations = 10        # ... or has not improved for this many generations
+    time_budget = 60              # ... or after this many seconds
+
+Several scenarios make a robust objective, their weighted sum:
+
+    [[scenarios]]
+    scenario = "../thesis/linear-origin-bsc_npid.toml"
+    weight = 1.0
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from wmrlab import MODEL_VERSION
+from wmrlab.core.gains import CONTROLLERS, gain_names
+from wmrlab.errors import WmrlabError
+from wmrlab.spec.errors import SpecValidationError, describe_errors, field_error
+from wmrlab.spec.loading import load_document
+from wmrlab.spec.scenario import MAX_GAIN, ScenarioSpec
+from wmrlab.tuning.bounds import default_bounds
+
+# Simulated RK4 steps one tuning may cost: population × (generations + 1) × Σ steps of its scenarios.
+# About a quarter of an hour on two cores.
+MAX_WORK = 10_000_000_000
+MAX_SCENARIOS = 50
+
+Objective = Literal["itae", "iae", "ise", "rms_epose"]
+
+
+class MutationSpec(BaseModel):
+    """`gaussian` (default): bounded Gaussian steps scaled to each gene's range; `pygad_random`: pygad's own."""
+
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+
+    type: Literal["gaussian", "pygad_random"] = "gaussian"
+    sigma: float = Field(0.1, gt=0, le=1)
+    probability: float | None = Field(None, gt=0, le=1)
+    shrink: float = Field(0.0, ge=0, le=1)
+
+    @model_validator(mode="after")
+    def _only_gaussian_options(self):
+        if self.type == "pygad_random":
+            for name in ("sigma", "shrink"):
+                if name in self.model_fields_set:
+                    raise field_error(name, getattr(self, name), "applies to type = \"gaussian\" only")
+        return self
+
+
+class StopSpec(BaseModel):
+    """Stop criteria besides the generation count; the first one met ends the run."""
+
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+
+    generations: int | None = Field(None, ge=1, le=10_000)
+    target: float | None = Field(None, ge=0)
+    stall_generations: int | None = Field(None, ge=1, le=10_000)
+    time_budget: float | None = Field(None, gt=0, le=86_400)
+
+
+class _Settings(BaseModel):
+    """Everything of a tuning spec but its scenarios, which `TuningSpec.parse` resolves first."""
+
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+
+    controller: Literal["bsc", "bsc_pid", "bsc_npid"]
+    name: str | None = Field(None, max_length=200)
+    objective: Objective = "itae"
+    population: int = Field(30, ge=2, le=10_000)
+    generations: int = Field(30, ge=1, le=10_000)
+    parents_mating: int | None = Field(None, ge=2)
+    elitism: int = Field(2, ge=0)
+    selection: Literal["sss", "rws", "sus", "rank", "random", "tournament"] = "tournament"
+    crossover: Literal["uniform", "scattered", "single_point", "two_points"] = "uniform"
+    bounds: dict[str, tuple[float, float]] = Field(default_factory=dict)
+    mutation: MutationSpec = Field(default_factory=MutationSpec)
+    seed: int | None = Field(None, ge=0, le=2**32 - 1)
+    stop: StopSpec = Field(default_factory=StopSpec)
+
+    @model_validator(mode="after")
+    def _check(self):
+        allowed = gain_names(self.controller)
+        for name, (lo, hi) in self.bounds.items():
+            if name not in allowed:
+                raise field_error(f"bounds.{name}", [lo, hi],
+                                  f"unknown gain for {self.controller}; allowed: {', '.join(allowed)}")
+            if not 0 <= lo <= hi <= MAX_GAIN:
+                raise field_error(f"bounds.{name}", [lo, hi], f"allowed: 0 <= lo <= hi <= {MAX_GAIN:g}")
+        if self.parents_mating is not None and self.parents_mating > self.population:
+            raise field_error("parents_mating", self.parents_mating,
+                              f"allowed: 2 <= parents_mating <= population ({self.population})")
+        if self.elitism >= self.population:
+            raise field_error("elitism", self.elitism,
+                              f"allowed: 0 <= elitism < population ({self.population})")
+        stop_generations = self.stop.generations
+        if stop_generations is not None and "generations" in self.model_fields_set \
+                and stop_generations != self.generations:
+            raise field_error("stop.generations", stop_generations,
+                              f"contradicts generations = {self.generations}; give one of them")
+        return self
+
+
+class TuningSpec(_Settings):
+    """A validated tuning specification; build it with `TuningSpec.parse`.
+
+    `scenarios` holds every scenario with its weight, each with `controller` set to the tuned controller.
+    """
+
+    scenarios: list[tuple[ScenarioSpec, float]] = Field(min_length=1, max_length=MAX_SCENARIOS)
+
+    @model_validator(mode="after")
+    def _within_budget(self):
+        work = self.work()
+        if work > MAX_WORK:
+            raise field_error("generations", self.generations,
+                              f"population × (generations + 1) × steps of the scenarios = {work:,} simulated "
+                              f"steps exceeds the budget of {MAX_WORK:,}; use fewer generations, a smaller "
+                              "population, a shorter horizon or a larger dt")
+        return self
+
+    @classmethod
+    def parse(cls, data: dict, base_dir: Path | None = None) -> TuningSpec:
+        """Validate a tuning document; raise SpecValidationError naming every bad field.
+
+        A scenario given as a path is read relative to `base_dir` (the spec file's directory); without
+        `base_dir`, scenarios must be given inline.
+        """
+        if not isinstance(data, dict):
+            raise SpecValidationError([{"field": "body", "value": type(data).__name__,
+                                        "message": "expected an object"}])
+        settings = dict(data)
+        entries = _scenario_entries(settings.pop("scenario", None), settings.pop("scenarios", None))
+        controller = settings.get("controller")
+        errors: list[dict] = []
+        scenarios: list[tuple[ScenarioSpec, float]] = []
+        if isinstance(entries, list):
+            if controller in CONTROLLERS:
+                for field, raw, weight in entries:
+                    try:
+                        scenarios.append((_resolve_scenario(field, raw, controller, base_dir), weight))
+                    except SpecValidationError as exc:
+                        errors.extend(exc.errors)
+        else:
+            errors.append(entries)
+        try:
+            settings_model = _Settings.model_validate(settings)
+        except ValidationError as exc:
+            errors = describe_errors(exc) + errors
+        if errors:
+            raise SpecValidationError(errors)
+        try:
+            return cls.model_validate({**settings_model.model_dump(exclude_unset=True), "scenarios": scenarios})
+        except ValidationError as exc:
+            raise SpecValidationError(describe_errors(exc)) from None
+
+    @property
+    def gene_names(self) -> tuple[str, ...]:
+        return gain_names(self.controller)
+
+    @property
+    def total_generations(self) -> int:
+        """The generation limit: `stop.generations` if given, else `generations`."""
+        return self.stop.generations or self.generations
+
+    @property
+    def mating_parents(self) -> int:
+        return self.parents_mating or max(2, self.population // 2)
+
+    def full_bounds(self) -> dict[str, tuple[float, float]]:
+        """[lo, hi] of every gain, Table 4.1's where the spec gives none."""
+        bounds = default_bounds(self.controller)
+        bounds.update({name: (float(lo), float(hi)) for name, (lo, hi) in self.bounds.items()})
+        return bounds
+
+    def work(self) -> int:
+        """Upper bound of simulated RK4 steps: population × (generations + 1) × Σ scenario steps."""
+        steps = sum(round(s.duration / s.dt) + 1 for s, _ in self.scenarios)
+        return self.population * (self.total_generations + 1) * steps
+
+    def normalised(self) -> dict:
+        """Every field explicit and every scenario inline: `TuningSpec.parse` of it gives this spec again."""
+        data = self.model_dump(mode="json", exclude={"scenarios", "bounds"})
+        data["bounds"] = {name: list(b) for name, b in self.full_bounds().items()}
+        data["parents_mating"] = self.mating_parents
+        data["generations"] = self.total_generations
+        data["stop"] = {**data["stop"], "generations": None}
+        data["scenarios"] = [{"scenario": s.normalised(), "weight": w} for s, w in self.scenarios]
+        return data
+
+    def content_hash(self) -> str:
+        """Hash of the normalised spec and the model version (names do not count)."""
+        data = self.normalised()
+        data.pop("name", None)
+        for entry in data["scenarios"]:
+            entry["scenario"].pop("name", None)
+        blob = json.dumps({"tuning": data, "model": MODEL_VERSION}, sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(blob.encode()).hexdigest()
+
+
+def _scenario_entries(scenario, scenarios) -> list[tuple[str, object, float]] | dict:
+    """(field, raw scenario, weight) per scenario, or one error naming the field."""
+    if scenario is not None and scenarios is not None:
+        return {"field": "scenarios", "message": "give either `scenario` or `scenarios`, not both"}
+    if scenario is not None:
+        return [("scenario", scenario, 1.0)]
+    if scenarios is None:
+        return {"field": "scenario",
+                "message": "required: `scenario` (a table or a path) or `scenarios` (a list of {scenario, weight})"}
+    if not isinstance(scenarios, list) or not scenarios:
+        return {"field": "scenarios", "value": scenarios,
+                "message": "expected a non-empty list of {scenario, weight}"}
+    if len(scenarios) > MAX_SCENARIOS:
+        return {"field": "scenarios", "value": f"{len(scenarios)} entries",
+                "message": f"allowed: at most {MAX_SCENARIOS} scenarios"}
+    entries = []
+    for i, entry in enumerate(scenarios):
+        try:
+            checked = _WeightedScenario.model_validate(entry)
+        except ValidationError as exc:
+            return describe_errors(exc, prefix=f"scenarios.{i}")[0]
+        entries.append((f"scenarios.{i}.scenario", checked.scenario, checked.weight))
+    return entries
+
+
+class _WeightedScenario(BaseModel):
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+
+    scenario: dict | str
+    weight: float = Field(1.0, gt=0, le=1e6)
+
+
+def _resolve_scenario(field: str, raw: dict | str, controller: str, base_dir: Path | None) -> ScenarioSpec:
+    """The scenario as a ScenarioSpec of `controller`; a path is read relative to `base_dir`."""
+    if isinstance(raw, str):
+        if base_dir is None:
+            raise SpecValidationError([{"field": field, "value": raw,
+                                        "message": "scenario paths are not accepted here; give the scenario inline"}])
+        try:
+            raw = load_document(Path(base_dir) / raw)
+        except WmrlabError as exc:
+            raise SpecValidationError([{"field": field, "value": raw, "message": str(exc)}]) from None
+    elif not isinstance(raw, dict):
+        raise SpecValidationError([{"field": field, "value": raw, "message": "expected a table or a path"}])
+    data = dict(raw)
+    if data.get("controller", controller) != controller:
+        # The scenario describes the situation; its gains belong to another controller.
+        data.pop("gains", None)
+    data["controller"] = controller
+    return ScenarioSpec.parse(data, prefix=field)
