@@ -1,0 +1,102 @@
+"""Engines and sessions: short transactions, and on SQLite WAL, a busy timeout and `BEGIN IMMEDIATE` for writes.
+
+This module is the one place that knows SQLite's quirks; everything else speaks portable SQLAlchemy.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+from sqlalchemy import Engine, create_engine, event
+from sqlalchemy.engine import make_url
+from sqlalchemy.orm import Session, sessionmaker
+
+from wmrlab.errors import WmrlabError
+
+_BEGIN_OPTION = "wmrlab_begin"
+
+
+class Database:
+    """One database: `read()` for queries, `write()` for a transaction that takes the write lock up front.
+
+    On SQLite a deferred transaction that later writes can fail with "database is locked" without waiting
+    (its lock upgrade cannot be retried); `BEGIN IMMEDIATE` waits for the lock under the busy timeout instead.
+    """
+
+    def __init__(self, url: str, busy_timeout: float = 60.0):
+        self.url = url
+        self.engine = _make_engine(url, busy_timeout)
+        self.dialect = self.engine.dialect.name
+        writer = self.engine.execution_options(**{_BEGIN_OPTION: "IMMEDIATE"}) if self.is_sqlite else self.engine
+        self._reads = sessionmaker(self.engine, expire_on_commit=False)
+        self._writes = sessionmaker(writer, expire_on_commit=False)
+
+    @property
+    def is_sqlite(self) -> bool:
+        return self.dialect == "sqlite"
+
+    @contextmanager
+    def read(self) -> Iterator[Session]:
+        with self._reads() as session:
+            yield session
+
+    @contextmanager
+    def write(self) -> Iterator[Session]:
+        """A transaction committed at the end of the block, rolled back if it raises."""
+        with self._writes() as session, session.begin():
+            yield session
+
+    def dispose(self) -> None:
+        self.engine.dispose()
+
+    def describe(self) -> str:
+        """The URL without its password, for logs and /api/health."""
+        return make_url(self.url).render_as_string(hide_password=True)
+
+
+def _make_engine(url: str, busy_timeout: float) -> Engine:
+    parsed = make_url(url)
+    if parsed.get_backend_name() != "sqlite":
+        return create_engine(url, pool_pre_ping=True)
+    database = parsed.database or ""
+    if database and database != ":memory:" and not database.startswith("file:"):
+        Path(database).expanduser().parent.mkdir(parents=True, exist_ok=True)
+    engine = create_engine(url, connect_args={"timeout": busy_timeout, "check_same_thread": False})
+
+    @event.listens_for(engine, "connect")
+    def _on_connect(dbapi_connection, _record) -> None:
+        dbapi_connection.isolation_level = None  # SQLAlchemy emits BEGIN itself (below)
+        cursor = dbapi_connection.cursor()
+        cursor.execute("PRAGMA journal_mode=WAL")
+        cursor.execute(f"PRAGMA busy_timeout={int(busy_timeout * 1000)}")
+        cursor.execute("PRAGMA synchronous=NORMAL")
+        cursor.execute("PRAGMA foreign_keys=ON")
+        cursor.close()
+
+    @event.listens_for(engine, "begin")
+    def _on_begin(connection) -> None:
+        mode = connection.get_execution_options().get(_BEGIN_OPTION, "DEFERRED")
+        connection.exec_driver_sql(f"BEGIN {mode}")
+
+    return engine
+
+
+_open: dict[tuple[int, str], Database] = {}
+_open_lock = threading.Lock()
+
+
+def connect(url: str, busy_timeout: float = 60.0) -> Database:
+    """The process's Database for `url` (one engine and pool per process, created on first use)."""
+
+    key = (os.getpid(), url)
+    with _open_lock:
+        if key not in _open:
+            try:
+                _open[key] = Database(url, busy_timeout)
+            except Exception as exc:  # bad URL, missing driver
+                raise WmrlabError(f"database {url!r}: {exc}") from None
+        return _open[key]

@@ -1,0 +1,22 @@
+"""Errors of the storage layer that callers answer differently (404, 409)."""
+
+from __future__ import annotations
+
+from wmrlab.errors import WmrlabError
+
+
+class NotFoundError(WmrlabError, LookupError):
+    """No row with that id."""
+
+    def __init__(self, what: str, ident: object):
+        self.what = what
+        self.ident = ident
+        super().__init__(f"no {what} with id {ident!r}")
+
+
+class ConflictError(WmrlabError):
+    """A state change that the row's current state does not allow."""
+
+
+class SchemaError(WmrlabError):
+    """The database's schema is not the one this wmrlab needs."""

@@ -1,0 +1,9 @@
+"""The tables of wmrlab's database."""
+
+from wmrlab.db.models.base import Base, utcnow
+from wmrlab.db.models.job import Job, JobEvent
+from wmrlab.db.models.run import Run, RunSeries, RunTag, Scenario
+from wmrlab.db.models.tuning import Tuning, TuningGeneration
+
+__all__ = ["Base", "utcnow", "Job", "JobEvent", "Run", "RunSeries", "RunTag", "Scenario", "Tuning",
+           "TuningGeneration"]

@@ -1,0 +1,276 @@
+"""The job queue: submission, atomic claiming, leases, fenced completion, cancellation, events.
+
+Every method is one short transaction. Claiming selects `FOR UPDATE SKIP LOCKED` (rendered on PostgreSQL;
+on SQLite the write transaction already holds the database's single write lock). A lease is a fencing token:
+a write from an attempt whose lease was lost (expired and reclaimed, or the job was cancelled) changes nothing.
+"""
+
+from __future__ import annotations
+
+from datetime import timedelta
+from typing import Any
+
+from sqlalchemy import func, select
+from sqlalchemy.exc import IntegrityError
+from sqlalchemy.orm import Session
+
+from wmrlab.db.engine import Database
+from wmrlab.db.errors import ConflictError, NotFoundError
+from wmrlab.db.models import Job, JobEvent, utcnow
+from wmrlab.db.records import ClaimedJob, EventRecord, JobRecord, Lease
+from wmrlab.jobs.states import FINISHED, JobStatus
+
+
+def job_record(job: Job) -> JobRecord:
+    return JobRecord(
+        id=job.id, kind=job.kind, status=job.status, payload=job.payload, progress=job.progress,
+        attempts=job.attempts, max_attempts=job.max_attempts, cancel_requested=job.cancel_requested,
+        error=job.error, result=job.result, lease_owner=job.lease_owner, lease_expires_at=job.lease_expires_at,
+        idempotency_key=job.idempotency_key, created_at=job.created_at, started_at=job.started_at,
+        finished_at=job.finished_at, updated_at=job.updated_at,
+    )
+
+
+def status_event(job: Job) -> dict[str, Any]:
+    data = {"status": job.status, "progress": job.progress, "attempts": job.attempts}
+    if job.error:
+        data["error"] = job.error
+    if job.result:
+        data.update(job.result)
+    return data
+
+
+class IdempotencyConflict(ConflictError):
+    def __init__(self, key: str):
+        super().__init__(f"Idempotency-Key {key!r} was already used with a different request body")
+
+
+class JobStore:
+    def __init__(self, db: Database):
+        self.db = db
+
+    # -- submission ---------------------------------------------------------------------------------------
+    def submit(self, kind: str, payload: dict[str, Any], *, max_attempts: int = 3,
+               idempotency_key: str | None = None, request_hash: str | None = None,
+               finished_result: dict[str, Any] | None = None) -> tuple[JobRecord, bool]:
+        """A new queued job (or, with `finished_result`, one already succeeded); returns (job, created).
+
+        With an idempotency key that was seen before, the earlier job is returned and nothing is created.
+        """
+        if idempotency_key is not None:
+            existing = self._by_key(idempotency_key, request_hash)
+            if existing is not None:
+                return existing, False
+        try:
+            with self.db.write() as session:
+                now = utcnow()
+                job = Job(kind=kind, payload=payload, status=JobStatus.QUEUED.value, max_attempts=max_attempts,
+                          idempotency_key=idempotency_key, request_hash=request_hash, progress=0.0,
+                          attempts=0, cancel_requested=False, created_at=now, updated_at=now)
+                if finished_result is not None:
+                    job.status, job.progress, job.result = JobStatus.SUCCEEDED.value, 1.0, finished_result
+                    job.started_at = job.finished_at = now
+                session.add(job)
+                session.flush()
+                self._event(session, job, "status", status_event(job))
+                if finished_result is not None:
+                    self._event(session, job, "end", status_event(job))
+                return job_record(job), True
+        except IntegrityError:
+            if idempotency_key is None:
+                raise
+            existing = self._by_key(idempotency_key, request_hash)  # a concurrent request with the same key won
+            if existing is None:
+                raise
+            return existing, False
+
+    def _by_key(self, key: str, request_hash: str | None) -> JobRecord | None:
+        with self.db.read() as session:
+            job = session.scalars(select(Job).where(Job.idempotency_key == key)).one_or_none()
+            if job is None:
+                return None
+            if request_hash is not None and job.request_hash not in (None, request_hash):
+                raise IdempotencyConflict(key)
+            return job_record(job)
+
+    # -- queries ------------------------------------------------------------------------------------------
+    def get(self, job_id: int) -> JobRecord:
+        with self.db.read() as session:
+            job = session.get(Job, job_id)
+            if job is None:
+                raise NotFoundError("job", job_id)
+            return job_record(job)
+
+    def list(self, *, status: str | None = None, kind: str | None = None, limit: int = 50,
+             offset: int = 0) -> tuple[list[JobRecord], int]:
+        query = select(Job)
+        if status:
+            query = query.where(Job.status == status)
+        if kind:
+            query = query.where(Job.kind == kind)
+        with self.db.read() as session:
+            total = session.scalar(select(func.count()).select_from(query.subquery()))
+            rows = session.scalars(query.order_by(Job.id.desc()).limit(limit).offset(offset)).all()
+            return [job_record(j) for j in rows], int(total or 0)
+
+    def counts(self) -> dict[str, int]:
+        with self.db.read() as session:
+            rows = session.execute(select(Job.status, func.count()).group_by(Job.status)).all()
+        return {status: int(n) for status, n in rows}
+
+    def events_after(self, job_id: int, after_id: int = 0, limit: int = 200) -> list[EventRecord]:
+        with self.db.read() as session:
+            rows = session.scalars(select(JobEvent).where(JobEvent.job_id == job_id, JobEvent.id > after_id)
+                                   .order_by(JobEvent.id).limit(limit)).all()
+            return [EventRecord(e.id, e.job_id, e.event, e.data, e.created_at) for e in rows]
+
+    # -- the dispatcher's side ----------------------------------------------------------------------------
+    def claim(self, owner: str, limit: int, lease_seconds: float) -> list[ClaimedJob]:
+        """Atomically move up to `limit` queued jobs, oldest first, to running under `owner`'s lease."""
+        if limit <= 0:
+            return []
+        with self.db.write() as session:
+            jobs = session.scalars(select(Job).where(Job.status == JobStatus.QUEUED.value).order_by(Job.id)
+                                   .limit(limit).with_for_update(skip_locked=True)).all()
+            now = utcnow()
+            claimed = []
+            for job in jobs:
+                job.status = JobStatus.RUNNING.value
+                job.attempts += 1
+                job.lease_owner = owner
+                job.lease_expires_at = now + timedelta(seconds=lease_seconds)
+                job.started_at = job.started_at or now
+                job.error = None
+                job.updated_at = now
+                self._event(session, job, "status", status_event(job))
+                claimed.append(ClaimedJob(job_record(job), Lease(job.id, owner, job.attempts)))
+            return claimed
+
+    def renew(self, leases: list[Lease], lease_seconds: float) -> tuple[set[int], set[int]]:
+        """Extend the leases still held; returns (held job ids, held ids whose cancel was requested)."""
+        if not leases:
+            return set(), set()
+        held, cancel = set(), set()
+        with self.db.write() as session:
+            expires = utcnow() + timedelta(seconds=lease_seconds)
+            for lease in leases:
+                job = self.fenced(session, lease)
+                if job is None:
+                    continue
+                job.lease_expires_at = expires
+                held.add(job.id)
+                if job.cancel_requested:
+                    cancel.add(job.id)
+        return held, cancel
+
+    def reap(self, lease_grace: float = 0.0) -> tuple[list[int], list[int]]:
+        """Requeue running jobs whose lease expired; fail those out of attempts. Returns (requeued, failed)."""
+        requeued, failed = [], []
+        with self.db.write() as session:
+            cutoff = utcnow() - timedelta(seconds=lease_grace)
+            jobs = session.scalars(select(Job).where(Job.status == JobStatus.RUNNING.value,
+                                                     Job.lease_expires_at < cutoff)
+                                   .with_for_update(skip_locked=True)).all()
+            for job in jobs:
+                reason = f"lease of {job.lease_owner} expired (worker lost) on attempt {job.attempts}"
+                (failed if self._retry_or_fail(session, job, reason) else requeued).append(job.id)
+        return requeued, failed
+
+    def requeue(self, lease: Lease, reason: str) -> bool:
+        """Give a job back to the queue after its execution was lost (fenced); fails it when out of attempts."""
+        with self.db.write() as session:
+            job = self.fenced(session, lease)
+            if job is None:
+                return False
+            self._retry_or_fail(session, job, reason)
+            return True
+
+    def _retry_or_fail(self, session: Session, job: Job, reason: str) -> bool:
+        """True when the job failed for good."""
+        job.lease_owner = job.lease_expires_at = None
+        job.updated_at = utcnow()
+        if job.cancel_requested:
+            self._finalise(session, job, JobStatus.CANCELLED, None)
+            return False
+        if job.attempts >= job.max_attempts:
+            self._finalise(session, job, JobStatus.FAILED, f"{reason}; gave up after {job.attempts} attempts")
+            return True
+        job.status = JobStatus.QUEUED.value
+        job.error = reason
+        self._event(session, job, "status", status_event(job))
+        return False
+
+    def fenced(self, session: Session, lease: Lease) -> Job | None:
+        """The job row locked for writing if `lease` still holds it, else None (inside the caller's write)."""
+        return session.scalars(select(Job).where(
+            Job.id == lease.job_id, Job.lease_owner == lease.owner, Job.attempts == lease.attempt,
+            Job.status == JobStatus.RUNNING.value).with_for_update()).one_or_none()
+
+    def report(self, lease: Lease, progress: float, event: str | None = None,
+               data: dict[str, Any] | None = None) -> bool:
+        """Record progress (and an event) if the lease still holds; False tells the task it lost the job."""
+        with self.db.write() as session:
+            job = self.fenced(session, lease)
+            if job is None:
+                return False
+            job.progress = max(0.0, min(1.0, progress))
+            job.updated_at = utcnow()
+            if event:
+                self._event(session, job, event, data or {})
+            return True
+
+    def should_stop(self, lease: Lease) -> bool:
+        """True when the job's cancel was requested or the lease no longer holds."""
+        with self.db.read() as session:
+            row = session.execute(select(Job.cancel_requested).where(
+                Job.id == lease.job_id, Job.lease_owner == lease.owner, Job.attempts == lease.attempt,
+                Job.status == JobStatus.RUNNING.value)).one_or_none()
+        return row is None or bool(row[0])
+
+    def finish(self, lease: Lease, status: JobStatus, *, error: str | None = None,
+               result: dict[str, Any] | None = None, session: Session | None = None) -> bool:
+        """Move a running job to a final state if `lease` still holds it (in `session` when given)."""
+        if session is None:
+            with self.db.write() as own:
+                return self.finish(lease, status, error=error, result=result, session=own)
+        job = self.fenced(session, lease)
+        if job is None:
+            return False
+        if result is not None:
+            job.result = result
+        self._finalise(session, job, status, error)
+        return True
+
+    def _finalise(self, session: Session, job: Job, status: JobStatus, error: str | None) -> None:
+        now = utcnow()
+        job.status = status.value
+        job.error = error
+        job.lease_owner = job.lease_expires_at = None
+        job.finished_at = job.updated_at = now
+        if status is JobStatus.SUCCEEDED:
+            job.progress = 1.0
+        data = status_event(job)
+        self._event(session, job, "status", data)
+        self._event(session, job, "end", data)
+
+    # -- cancellation -------------------------------------------------------------------------------------
+    def request_cancel(self, job_id: int) -> JobRecord:
+        """Queued: cancelled at once. Running: flagged, stopped by its executor. Finished: ConflictError."""
+        with self.db.write() as session:
+            job = session.scalars(select(Job).where(Job.id == job_id).with_for_update()).one_or_none()
+            if job is None:
+                raise NotFoundError("job", job_id)
+            if job.status in FINISHED:
+                raise ConflictError(f"job {job_id} is {job.status}; only queued or running jobs can be cancelled")
+            if job.status == JobStatus.QUEUED.value:
+                job.cancel_requested = True
+                self._finalise(session, job, JobStatus.CANCELLED, None)
+            elif not job.cancel_requested:
+                job.cancel_requested = True
+                job.updated_at = utcnow()
+                self._event(session, job, "cancel_requested", status_event(job))
+            return job_record(job)
+
+    @staticmethod
+    def _event(session: Session, job: Job, event: str, data: dict[str, Any]) -> None:
+        session.add(JobEvent(job_id=job.id, event=event, data=data, created_at=utcnow()))

@@ -1,0 +1,189 @@
+"""Stored runs: written inside a job's fenced transaction, listed with filters and sorting by any metric."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from sqlalchemy import delete, func, select
+from sqlalchemy.exc import IntegrityError
+from sqlalchemy.orm import Session, defer
+
+from wmrlab.db import series as series_codec
+from wmrlab.db.engine import Database
+from wmrlab.db.errors import NotFoundError
+from wmrlab.db.models import Run, RunSeries, RunTag, Scenario, utcnow
+from wmrlab.db.records import RUN_METRICS, NewRun, RunRecord
+
+SORTABLE: tuple[str, ...] = RUN_METRICS + (
+    "id", "created_at", "name", "controller", "trajectory", "disturbance_amplitude", "duration", "job_id",
+)
+
+
+@dataclass(frozen=True)
+class RunFilter:
+    controller: str | None = None
+    trajectory: str | None = None
+    tag: str | None = None
+    job_id: int | None = None
+    tuning_id: int | None = None
+    scenario_hash: str | None = None
+    content_hash: str | None = None
+    ids: Sequence[int] | None = None
+
+
+def finite_or_none(value: Any) -> Any:
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def run_record(run: Run, full: bool = False) -> RunRecord:
+    return RunRecord(
+        id=run.id, job_id=run.job_id, tuning_id=run.tuning_id, scenario_id=run.scenario_id,
+        scenario_hash=run.scenario_hash, content_hash=run.content_hash, name=run.name, notes=run.notes,
+        tags=run.tags, controller=run.controller, trajectory=run.trajectory, initial_pose=run.initial_pose,
+        disturbance_amplitude=run.disturbance_amplitude, duration=run.duration, dt=run.dt, gains=run.gains,
+        metrics={m: getattr(run, m) for m in RUN_METRICS}, diverged=run.diverged, diverged_at=run.diverged_at,
+        samples=run.samples, created_at=run.created_at,
+        scenario=run.scenario if full else None, provenance=run.provenance if full else None,
+    )
+
+
+class RunStore:
+    def __init__(self, db: Database):
+        self.db = db
+
+    # -- writing ------------------------------------------------------------------------------------------
+    def add(self, session: Session, job_id: int | None, new: NewRun) -> int:
+        """Insert one run (inside the caller's write transaction); returns its id."""
+        scenario_id = self._scenario_id(session, new.scenario_hash, new.scenario_body)
+        metrics = {m: finite_or_none(new.metrics.get(m)) for m in RUN_METRICS}
+        run = Run(
+            job_id=job_id, job_slot=new.slot if job_id is not None else None, scenario_id=scenario_id,
+            tuning_id=new.tuning_id, content_hash=new.content_hash, scenario_hash=new.scenario_hash,
+            name=new.name, notes=new.notes, controller=new.controller,
+            trajectory=new.scenario["trajectory"]["type"], initial_pose=list(new.scenario["initial_pose"]),
+            disturbance_amplitude=new.scenario["disturbance"]["amplitude"], duration=new.scenario["duration"],
+            dt=new.scenario["dt"], gains=new.gains, scenario=new.scenario, provenance=new.provenance,
+            diverged=bool(new.metrics.get("diverged", False)),
+            diverged_at=finite_or_none(new.metrics.get("diverged_at")),
+            samples=int(new.metrics.get("samples", 0)), created_at=utcnow(), **metrics,
+        )
+        run.tag_rows = [RunTag(tag=t, position=i) for i, t in enumerate(dict.fromkeys(new.tags))]
+        session.add(run)
+        session.flush()
+        if new.series is not None:
+            samples, channels = new.series_shape
+            session.add(RunSeries(run_id=run.id, channels=list(new.series_channels), samples=samples,
+                                  encoding=new.series_encoding, data=new.series))
+        return run.id
+
+    @staticmethod
+    def _scenario_id(session: Session, scenario_hash: str, body: dict[str, Any]) -> int:
+        found = session.scalar(select(Scenario.id).where(Scenario.hash == scenario_hash))
+        if found is not None:
+            return found
+        try:
+            with session.begin_nested():
+                row = Scenario(hash=scenario_hash, trajectory=body["trajectory"]["type"], body=body,
+                               created_at=utcnow())
+                session.add(row)
+            return row.id
+        except IntegrityError:  # inserted concurrently (PostgreSQL; SQLite serialises writers)
+            return session.scalar(select(Scenario.id).where(Scenario.hash == scenario_hash))
+
+    def find_by_hash(self, content_hash: str, session: Session | None = None) -> int | None:
+        """The newest run with this dedupe hash, if any."""
+        query = select(Run.id).where(Run.content_hash == content_hash).order_by(Run.id.desc()).limit(1)
+        if session is not None:
+            return session.scalar(query)
+        with self.db.read() as own:
+            return own.scalar(query)
+
+    def update(self, run_id: int, *, name: str | None = None, notes: str | None = None,
+               tags: list[str] | None = None, fields: set[str] = frozenset()) -> RunRecord:
+        """Set the fields named in `fields` (so that None can clear name or notes)."""
+        with self.db.write() as session:
+            run = session.get(Run, run_id)
+            if run is None:
+                raise NotFoundError("run", run_id)
+            if "name" in fields:
+                run.name = name
+            if "notes" in fields:
+                run.notes = notes
+            if "tags" in fields:
+                run.tag_rows.clear()
+                session.flush()
+                run.tag_rows.extend(RunTag(tag=t, position=i) for i, t in enumerate(dict.fromkeys(tags or [])))
+            session.flush()
+            return run_record(run, full=True)
+
+    def delete(self, run_id: int) -> None:
+        with self.db.write() as session:
+            run = session.get(Run, run_id)
+            if run is None:
+                raise NotFoundError("run", run_id)
+            session.execute(delete(RunSeries).where(RunSeries.run_id == run_id))
+            session.delete(run)
+
+    # -- reading ------------------------------------------------------------------------------------------
+    def get(self, run_id: int) -> RunRecord:
+        with self.db.read() as session:
+            run = session.get(Run, run_id)
+            if run is None:
+                raise NotFoundError("run", run_id)
+            return run_record(run, full=True)
+
+    def get_many(self, run_ids: Sequence[int], full: bool = False) -> list[RunRecord]:
+        """The runs in the order asked; NotFoundError names the first missing id."""
+        with self.db.read() as session:
+            rows = {r.id: r for r in session.scalars(select(Run).where(Run.id.in_(list(run_ids))))}
+            for run_id in run_ids:
+                if run_id not in rows:
+                    raise NotFoundError("run", run_id)
+            return [run_record(rows[i], full=full) for i in run_ids]
+
+    def list(self, where: RunFilter = RunFilter(), *, sort: str = "-id", limit: int = 50,
+             offset: int = 0) -> tuple[list[RunRecord], int]:
+        """A page of runs and the total matching; `sort` is a SORTABLE column, "-" first for descending."""
+        descending = sort.startswith("-")
+        column_name = sort.lstrip("-+")
+        if column_name not in SORTABLE:
+            raise ValueError(f"sort: unknown column {column_name!r}")
+        column = getattr(Run, column_name)
+        query = self._filtered(select(Run), where)
+        order = column.desc() if descending else column.asc()
+        # NULLs (non-finite metrics) last either way, then id for a stable order
+        ordered = query.order_by(column.is_(None), order, Run.id.desc() if descending else Run.id.asc())
+        with self.db.read() as session:
+            total = session.scalar(self._filtered(select(func.count(Run.id)), where))
+            rows = session.scalars(ordered.options(defer(Run.scenario), defer(Run.provenance))
+                                   .limit(limit).offset(offset)).all()
+            return [run_record(r) for r in rows], int(total or 0)
+
+    @staticmethod
+    def _filtered(query, where: RunFilter):
+        for name in ("controller", "trajectory", "job_id", "tuning_id", "scenario_hash", "content_hash"):
+            value = getattr(where, name)
+            if value is not None:
+                query = query.where(getattr(Run, name) == value)
+        if where.tag is not None:
+            query = query.where(Run.id.in_(select(RunTag.run_id).where(RunTag.tag == where.tag)))
+        if where.ids is not None:
+            query = query.where(Run.id.in_(list(where.ids)))
+        return query
+
+    def series(self, run_id: int) -> tuple[list[str], np.ndarray]:
+        """(channel names, (samples, channels) array) of a run."""
+        with self.db.read() as session:
+            row = session.get(RunSeries, run_id)
+            if row is None:
+                if session.get(Run, run_id) is None:
+                    raise NotFoundError("run", run_id)
+                raise NotFoundError("time series of run", run_id)
+            data = series_codec.unpack(row.data, row.samples, len(row.channels), row.encoding)
+            return list(row.channels), data

@@ -1,0 +1,80 @@
+"""Stored tunings and their per-generation history, written by a tune job under its lease."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from sqlalchemy import delete, select
+from sqlalchemy.orm import Session
+
+from wmrlab.db.engine import Database
+from wmrlab.db.errors import NotFoundError
+from wmrlab.db.models import Tuning, TuningGeneration, utcnow
+from wmrlab.db.records import GenerationRecord, TuningRecord
+from wmrlab.db.repositories.runs import finite_or_none
+
+
+def generation_record(row: TuningGeneration) -> GenerationRecord:
+    return GenerationRecord(row.generation, row.best, row.mean, row.worst, row.best_gains, row.evaluations,
+                            row.elapsed, row.eta)
+
+
+class TuningStore:
+    def __init__(self, db: Database):
+        self.db = db
+
+    def start(self, session: Session, job_id: int, controller: str, spec: dict[str, Any],
+              seed: int | None) -> int:
+        """The job's tuning row, created on its first attempt and reset (history cleared) on a retry."""
+        tuning = session.scalars(select(Tuning).where(Tuning.job_id == job_id)).one_or_none()
+        if tuning is None:
+            tuning = Tuning(job_id=job_id, controller=controller, spec=spec, seed=seed, created_at=utcnow())
+            session.add(tuning)
+            session.flush()
+        else:
+            session.execute(delete(TuningGeneration).where(TuningGeneration.tuning_id == tuning.id))
+            tuning.best_gains = tuning.best_objective = tuning.stopped_by = tuning.result = None
+            tuning.finished_at = None
+        return tuning.id
+
+    def add_generation(self, session: Session, tuning_id: int, report: dict[str, Any]) -> None:
+        session.merge(TuningGeneration(
+            tuning_id=tuning_id, generation=int(report["generation"]), best=float(report["best"]),
+            mean=float(report["mean"]), worst=float(report["worst"]),
+            best_gains={k: float(v) for k, v in report["best_gains"].items()},
+            evaluations=int(report.get("evaluations", 0)), elapsed=float(report.get("elapsed", 0.0)),
+            eta=finite_or_none(report.get("eta")),
+        ))
+        tuning = session.get(Tuning, tuning_id)
+        tuning.best_objective = finite_or_none(float(report["best"]))
+        tuning.best_gains = {k: float(v) for k, v in report["best_gains"].items()}
+
+    def finish(self, session: Session, tuning_id: int, *, best_gains: dict[str, float] | None,
+               best_objective: float | None, stopped_by: str, result: dict[str, Any] | None) -> None:
+        tuning = session.get(Tuning, tuning_id)
+        if best_gains is not None:
+            tuning.best_gains = {k: float(v) for k, v in best_gains.items()}
+        if best_objective is not None:
+            tuning.best_objective = finite_or_none(float(best_objective))
+        tuning.stopped_by = stopped_by
+        tuning.result = result
+        tuning.finished_at = utcnow()
+
+    def get(self, tuning_id: int) -> TuningRecord:
+        with self.db.read() as session:
+            tuning = session.get(Tuning, tuning_id)
+            if tuning is None:
+                raise NotFoundError("tuning", tuning_id)
+            history = session.scalars(select(TuningGeneration).where(TuningGeneration.tuning_id == tuning_id)
+                                      .order_by(TuningGeneration.generation)).all()
+            return TuningRecord(
+                id=tuning.id, job_id=tuning.job_id, controller=tuning.controller, spec=tuning.spec,
+                seed=tuning.seed, best_gains=tuning.best_gains, best_objective=tuning.best_objective,
+                stopped_by=tuning.stopped_by, result=tuning.result, created_at=tuning.created_at,
+                finished_at=tuning.finished_at, history=[generation_record(g) for g in history],
+            )
+
+    def list(self, limit: int = 50, offset: int = 0) -> list[TuningRecord]:
+        with self.db.read() as session:
+            ids = session.scalars(select(Tuning.id).order_by(Tuning.id.desc()).limit(limit).offset(offset)).all()
+        return [self.get(i) for i in ids]

@@ -1,0 +1,58 @@
+"""The service's settings: one pydantic Settings object, read from `WMRLAB_*` variables and CLI flags."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from pydantic import Field, field_validator
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+from wmrlab.paths import repository_root
+
+
+def default_database_url() -> str:
+    """`sqlite:///db/wmrlab.sqlite` under the checkout when run from one, else under the working directory."""
+    root = repository_root()
+    base = root if (root / "pyproject.toml").is_file() and (root / "backend" / "wmrlab").is_dir() else Path.cwd()
+    return f"sqlite:///{base / 'db' / 'wmrlab.sqlite'}"
+
+
+class Settings(BaseSettings):
+    """Every knob of `wmrlab serve` and `wmrlab worker`; validated once at start-up."""
+
+    model_config = SettingsConfigDict(env_prefix="WMRLAB_", extra="ignore", frozen=True)
+
+    database_url: str = Field(default_factory=default_database_url)
+    host: str = "127.0.0.1"
+    port: int = Field(8000, ge=0, le=65535)
+    # Pool processes of the embedded dispatcher; 0 runs the API only (jobs wait for `wmrlab worker`).
+    workers: int = Field(default_factory=lambda: os.cpu_count() or 1, ge=0, le=256)
+    # "local" (process pool on this machine); further executors are named by URL.
+    executor: str = "local"
+    lease_seconds: float = Field(30.0, gt=1, le=3600)
+    heartbeat_seconds: float = Field(1.0, gt=0, le=600)
+    poll_seconds: float = Field(0.5, gt=0, le=60)
+    max_attempts: int = Field(3, ge=1, le=100)
+    max_body_bytes: int = Field(1_048_576, ge=1024)
+    # population × generations × steps of one tuning job
+    max_tuning_work: float = Field(2e10, gt=0)
+    sqlite_busy_timeout: float = Field(60.0, gt=0)
+    log_level: str = "info"
+
+    @field_validator("heartbeat_seconds")
+    @classmethod
+    def _heartbeat_below_lease(cls, value: float, info) -> float:
+        lease = info.data.get("lease_seconds", 30.0)
+        if value >= lease / 2:
+            raise ValueError(f"must be below half of lease_seconds ({lease / 2:g} s)")
+        return value
+
+    def numba_threads(self) -> int:
+        """Threads per pool process so that `workers` concurrent jobs do not oversubscribe the cores."""
+        return max(1, (os.cpu_count() or 1) // max(1, self.workers))
+
+    def with_overrides(self, **values) -> Settings:
+        """A copy with the CLI flags that were given (None means not given)."""
+        given = {k: v for k, v in values.items() if v is not None}
+        return Settings(**{**self.model_dump(), **given}) if given else self
