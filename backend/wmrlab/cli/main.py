@@ -6,7 +6,7 @@ import sys
 
 import typer
 
-from wmrlab.cli import bench, reproduce, simulate
+from wmrlab.cli import bench, reproduce, simulate, tune
 from wmrlab.errors import WmrlabError
 
 app = typer.Typer(
@@ -19,6 +19,7 @@ app = typer.Typer(
 app.command("simulate")(simulate.simulate_command)
 app.command("reproduce")(reproduce.reproduce_command)
 app.command("bench")(bench.bench_command)
+app.command("tune")(tune.tune_command)
 
 
 def main() -> None:

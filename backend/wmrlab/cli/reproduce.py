@@ -21,12 +21,19 @@ def reproduce_command(
     as_json: bool = typer.Option(False, "--json", help="Rows as JSON (same as --format json)."),
     markdown: bool = typer.Option(False, "--markdown", help="Markdown tables (same as --format markdown)."),
     fmt: ReportFormat = typer.Option(ReportFormat.text, "--format", help="Output format."),
+    tune: bool = typer.Option(False, "--tune", help="First tune all three controllers with the thesis's GA "
+                              "settings (experiments/tuning/) and show the tables for the tuned gains too."),
 ) -> None:
     """Run every scenario of Tables 5.3–5.15 with the thesis's gains and compare with its values."""
     if as_json:
         fmt = ReportFormat.json
     elif markdown:
         fmt = ReportFormat.markdown
+    if tune:
+        from wmrlab.cli.tune import reproduce_tuned_report
+
+        typer.echo(reproduce_tuned_report(fmt.value))
+        return
     result = reproduce()
     if fmt is ReportFormat.json:
         print_json({"rows": [r.as_dict() for r in result.rows], "headlines": [h.as_dict() for h in result.headlines]})

@@ -176,6 +176,11 @@ def run_tuning(spec: TuningSpec, on_generation: Callable[[GenerationReport], Non
     )
 
 
+def objective_of(spec: TuningSpec, gains: dict[str, float]) -> float:
+    """The spec's objective J (penalised if it diverges) of one gain set, e.g. the thesis's."""
+    return PopulationObjective(spec.controller, spec.scenarios, spec.objective).of(gains)
+
+
 def scenario_metrics(spec: TuningSpec, gains: dict[str, float]) -> list[dict]:
     """Each scenario simulated with `gains`: name, weight, content_hash, objective and all metrics."""
     out = []
