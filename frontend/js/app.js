@@ -1,0 +1,87 @@
+// The dashboard's shell: client-side navigation between views and the service status in the top bar.
+
+import { get } from "./api.js";
+import { h, notice, replace } from "./dom.js";
+import { match } from "./routes.js";
+
+const root = document.getElementById("view");
+let stopCurrent = null;
+let generation = 0;
+
+export function navigate(href, { replace: replaceEntry = false } = {}) {
+  const url = new URL(href, location.origin);
+  if (replaceEntry) history.replaceState(null, "", url);
+  else history.pushState(null, "", url);
+  show();
+}
+
+async function show() {
+  const current = ++generation;
+  if (typeof stopCurrent === "function") {
+    try {
+      stopCurrent();
+    } catch (err) {
+      console.error(err);
+    }
+  }
+  stopCurrent = null;
+  const found = match(location.pathname);
+  markSection(found ? found.route.section : null);
+  if (!found) {
+    document.title = "wmrlab · not found";
+    replace(root, notice("error", `No view at ${location.pathname}.`), h("p", {}, h("a", { href: "/runs", "data-nav": true }, "Go to the runs")));
+    return;
+  }
+  const view = h("div", { class: "view" });
+  replace(root, view);
+  try {
+    const module = await found.route.load();
+    if (current !== generation) return;
+    const query = new URLSearchParams(location.search);
+    const stop = await module.render(view, { params: found.params, query, navigate, isCurrent: () => current === generation });
+    if (current !== generation) {
+      if (typeof stop === "function") stop();
+      return;
+    }
+    stopCurrent = stop;
+  } catch (err) {
+    if (current !== generation) return;
+    console.error(err);
+    replace(view, notice("error", err.message || String(err)));
+  }
+}
+
+function markSection(section) {
+  for (const a of document.querySelectorAll(".mainnav a")) {
+    a.classList.toggle("active", a.dataset.section === section);
+  }
+}
+
+document.addEventListener("click", (event) => {
+  if (event.defaultPrevented || event.button !== 0 || event.metaKey || event.ctrlKey || event.shiftKey || event.altKey) return;
+  const a = event.target.closest("a[data-nav]");
+  if (!a || a.target === "_blank") return;
+  const url = new URL(a.href, location.origin);
+  if (url.origin !== location.origin) return;
+  event.preventDefault();
+  navigate(url.pathname + url.search + url.hash);
+});
+
+window.addEventListener("popstate", show);
+
+async function health() {
+  const box = document.getElementById("health");
+  try {
+    const status = await get("/health");
+    const text = status && status.status ? status.status : "ok";
+    replace(box, h("span", { class: "dot dot-ok" }), ` service ${text}`);
+    box.title = JSON.stringify(status);
+  } catch (err) {
+    replace(box, h("span", { class: "dot dot-bad" }), " service unreachable");
+    box.title = err.message;
+  }
+}
+
+if (location.pathname === "/") history.replaceState(null, "", "/runs" + location.search);
+show();
+health();

@@ -1,0 +1,73 @@
+// Numbers, units and names of metrics as the dashboard shows them.
+
+export const METRICS = [
+  { key: "rms_ex", label: "RMS e_x", unit: "m" },
+  { key: "rms_ey", label: "RMS e_y", unit: "m" },
+  { key: "rms_eth", label: "RMS e_θ", unit: "rad" },
+  { key: "rms_epose", label: "RMS e_pose", unit: "m" },
+  { key: "itae", label: "ITAE", unit: "" },
+  { key: "iae", label: "IAE", unit: "" },
+  { key: "ise", label: "ISE", unit: "" },
+  { key: "peak_epose", label: "peak e_pose", unit: "m" },
+  { key: "peak_epose_time", label: "t of peak", unit: "s" },
+  { key: "settling_time", label: "settling", unit: "s" },
+  { key: "peak_torque", label: "peak |τ|", unit: "N·m" },
+  { key: "control_energy", label: "∫τ² dt", unit: "N²m²s" },
+];
+
+export const METRIC_BY_KEY = Object.fromEntries(METRICS.map((m) => [m.key, m]));
+
+export function metricHeader(key) {
+  const m = METRIC_BY_KEY[key];
+  if (!m) return key;
+  return m.unit ? `${m.label} [${m.unit}]` : m.label;
+}
+
+/** Four significant digits, exponent form outside 1e-3…1e5; "—" for missing. */
+export function num(value, digits = 4) {
+  if (value === null || value === undefined || value === "") return "—";
+  if (typeof value === "boolean") return value ? "yes" : "no";
+  const x = Number(value);
+  if (!Number.isFinite(x)) return String(value);
+  if (x === 0) return "0";
+  const a = Math.abs(x);
+  if (a < 1e-3 || a >= 1e5) return x.toExponential(digits - 1);
+  return x.toPrecision(digits).replace(/(\.\d*?)0+$/, "$1").replace(/\.$/, "");
+}
+
+export function percent(value) {
+  if (value === null || value === undefined || !Number.isFinite(Number(value))) return "—";
+  return `${Number(value).toFixed(2)} %`;
+}
+
+export function pose(values) {
+  if (!Array.isArray(values)) return "—";
+  return `[${values.map((v) => num(v, 3)).join(", ")}]`;
+}
+
+/** "1 min 05 s" style duration from seconds. */
+export function duration(seconds) {
+  if (seconds === null || seconds === undefined || !Number.isFinite(Number(seconds))) return "—";
+  const s = Math.max(0, Number(seconds));
+  if (s < 60) return `${s.toFixed(s < 10 ? 1 : 0)} s`;
+  const m = Math.floor(s / 60);
+  const rest = Math.round(s - 60 * m);
+  return `${m} min ${String(rest).padStart(2, "0")} s`;
+}
+
+export function timestamp(value) {
+  if (!value) return "—";
+  const d = new Date(value);
+  if (Number.isNaN(d.getTime())) return String(value);
+  return d.toLocaleString(undefined, { dateStyle: "short", timeStyle: "medium" });
+}
+
+export function trajectoryLabel(trajectory) {
+  if (!trajectory) return "—";
+  return typeof trajectory === "string" ? trajectory : trajectory.type ?? "—";
+}
+
+export function disturbanceLabel(disturbance) {
+  if (!disturbance || !Number(disturbance.amplitude)) return "none";
+  return `${num(disturbance.amplitude, 3)}·sin(${num(disturbance.frequency, 3)} t)`;
+}

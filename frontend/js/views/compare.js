@@ -1,0 +1,90 @@
+// Compare two or more runs: /compare?runs=12,13,14 — tables as in Tables 5.10–5.15 and linked figures.
+
+import { get, query } from "../api.js";
+import { controllerLabel, runStyles } from "../controllers.js";
+import { h, link, notice, replace, section } from "../dom.js";
+import { CHANNELS, errorFigure, pathFigure, torqueFigure, velocityFigure } from "../compare_figures.js";
+import { disturbanceLabel, num, pose, trajectoryLabel } from "../format.js";
+import { plot, TimeAxisGroup, purge } from "../plots.js";
+import { disturbanceOf, initialPoseOf, runTitle, trajectoryOf } from "../runs_data.js";
+import { gainsTable, improvementTable, metricTable } from "./compare_tables.js";
+
+export const MAX_POINTS = 2000;
+
+export function parseRunIds(query) {
+  const raw = query.get("runs") || "";
+  const ids = raw.split(",").map((s) => s.trim()).filter(Boolean);
+  const bad = ids.filter((s) => !/^\d+$/.test(s));
+  return { ids: [...new Set(ids.filter((s) => /^\d+$/.test(s)).map(Number))], bad };
+}
+
+export async function render(root, { query: search }) {
+  const started = performance.now();
+  const { ids, bad } = parseRunIds(search);
+  document.title = `wmrlab · compare ${ids.join(", ")}`;
+  root.append(h("h1", {}, "Compare runs"));
+  if (bad.length) root.append(notice("error", `Not a run id: ${bad.join(", ")}. The address takes ?runs=12,13,14.`));
+  if (ids.length < 2) {
+    root.append(notice("info", "Pick two or more runs in the ", link("/runs", "runs table"), " and press Compare."));
+    return undefined;
+  }
+  const status = h("p", { class: "muted" }, `Loading runs ${ids.join(", ")}…`);
+  root.append(status);
+
+  const channels = CHANNELS.join(",");
+  const [compare, runs, series] = await Promise.all([
+    get(`/compare${query({ runs: ids })}`),
+    Promise.all(ids.map((id) => get(`/runs/${id}`))),
+    Promise.all(ids.map((id) => get(`/runs/${id}/timeseries${query({ channels, max_points: MAX_POINTS })}`))),
+  ]);
+  const styles = runStyles(runs);
+  const items = runs.map((run, i) => ({ run, series: series[i], style: styles[i] }));
+
+  status.remove();
+  root.append(runChips(items));
+  root.append(section("Metrics", metricTable(compare, items)));
+  const improvement = improvementTable(compare, items);
+  if (improvement) root.append(section("Improvement (as in Tables 5.10–5.15)", improvement));
+  root.append(section("Gains", gainsTable(items)));
+
+  const figures = h("div", { class: "figures" });
+  root.append(figures);
+  const group = new TimeAxisGroup();
+  const divs = [];
+  const specs = [
+    ["path", pathFigure, "fig-square"],
+    ["errors", errorFigure, "fig-tall"],
+    ["velocities", velocityFigure, "fig-medium"],
+    ["torques", torqueFigure, "fig-medium"],
+  ];
+  for (const [name, build, size] of specs) {
+    const div = h("div", { class: `figure ${size}`, "data-figure": name });
+    figures.append(div);
+    divs.push(div);
+    const { traces, layout } = build(items);
+    await plot(div, traces, layout);
+    if (name !== "path") group.add(div);
+  }
+  const elapsed = performance.now() - started;
+  root.dataset.ready = "true";
+  root.dataset.renderMs = String(Math.round(elapsed));
+  root.append(h("p", { class: "muted small" },
+    `${items.length} runs, ≤ ${MAX_POINTS} points per series, drawn in ${(elapsed / 1000).toFixed(2)} s. `,
+    "Zoom on any time axis to zoom all of them; double-click to reset."));
+  return () => {
+    group.purge();
+    for (const div of divs) purge(div);
+  };
+}
+
+function runChips(items) {
+  return h("div", { class: "chips" }, items.map(({ run, style }) => h("div", { class: "chip", "data-run": run.id },
+    h("span", { class: "swatch", style: { background: style.colour } }),
+    h("strong", {}, style.label), " ",
+    h("span", { class: "chip-name" }, runTitle(run)),
+    h("span", { class: "muted" },
+      ` · #${run.id} · ${trajectoryLabel(trajectoryOf(run))} · from ${pose(initialPoseOf(run))} · τ_d ${disturbanceLabel(disturbanceOf(run))}`),
+    run.scenario && run.scenario.duration ? h("span", { class: "muted" }, ` · ${num(run.scenario.duration, 4)} s`) : null,
+    h("span", { class: "sr-only" }, controllerLabel(run.controller)),
+  )));
+}

@@ -1,0 +1,47 @@
+// Validation messages (422 {detail: [{field, value, message}]}) shown next to the form field they name.
+// A field's container carries data-field="<dotted path>"; a message without a matching field goes to the
+// form's summary at the top.
+
+import { h } from "../dom.js";
+
+export function clearFieldErrors(form) {
+  for (const node of form.querySelectorAll(".field-error, .form-errors")) node.remove();
+  for (const node of form.querySelectorAll(".invalid")) node.classList.remove("invalid");
+}
+
+function findField(form, field, prefixes) {
+  const candidates = [];
+  for (const prefix of prefixes) {
+    const path = prefix && field.startsWith(prefix) ? field.slice(prefix.length) : field;
+    const parts = path.split(".");
+    // The most specific container that exists: "trajectory.ax", then "trajectory".
+    for (let n = parts.length; n > 0; n--) candidates.push(parts.slice(0, n).join("."));
+  }
+  for (const name of candidates) {
+    const node = [...form.querySelectorAll("[data-field]")].find((el) => el.dataset.field === name);
+    if (node) return node;
+  }
+  return null;
+}
+
+/** Show each error by its field; `prefixes` are stripped from the API's field paths ("scenario.", "spec."). */
+export function showFieldErrors(form, errors, prefixes = [""]) {
+  const unplaced = [];
+  for (const error of errors) {
+    const target = findField(form, error.field || "", prefixes);
+    const text = error.value !== undefined && error.value !== null
+      ? `${error.message} (got ${JSON.stringify(error.value)})`
+      : error.message;
+    if (!target) {
+      unplaced.push(`${error.field || "request"}: ${text}`);
+      continue;
+    }
+    target.classList.add("invalid");
+    target.append(h("div", { class: "field-error", role: "alert", "data-error-for": error.field }, text));
+  }
+  if (unplaced.length) {
+    form.prepend(h("div", { class: "form-errors notice notice-error", role: "alert" }, h("ul", {}, unplaced.map((t) => h("li", {}, t)))));
+  }
+  const first = form.querySelector(".invalid, .form-errors");
+  if (first) first.scrollIntoView({ block: "center", behavior: "smooth" });
+}

@@ -1,0 +1,217 @@
+// One job: /jobs/{id}[?group=12,13,14] — its state live; a simulation's runs; a tuning's convergence via SSE,
+// its best gains, time left, cancel, and when done one click to run and compare tuned vs thesis gains.
+
+import { ApiError, get, post, query } from "../api.js";
+import { controllerLabel } from "../controllers.js";
+import { h, link, notice, replace, section } from "../dom.js";
+import { num, timestamp } from "../format.js";
+import { etaText, isTerminal, jobLine, pollJob, progressBar, progressFraction, setProgress, statusBadge, streamJob } from "../jobs.js";
+import { ConvergencePlot, generationOf } from "./convergence.js";
+import { gainsVersusThesis, runTunedAndThesis } from "./gains_compare.js";
+
+export function runIdsOf(job) {
+  return job.run_ids || (job.result && job.result.run_ids) || [];
+}
+
+export function tuningIdOf(job) {
+  return job.tuning_id ?? (job.result && job.result.tuning_id) ?? null;
+}
+
+/** The tuned controller, its scenario and settings, from the job's request. */
+export function tuneRequestOf(job) {
+  const payload = job.payload || job.request || {};
+  const spec = payload.spec || job.spec || {};
+  const scenario = spec.scenario && typeof spec.scenario === "object" ? spec.scenario
+    : (Array.isArray(spec.scenarios) && spec.scenarios[0] && (spec.scenarios[0].scenario || spec.scenarios[0])) || {};
+  return { spec, controller: spec.controller || job.controller, scenario };
+}
+
+export async function render(root, { params, query: search, navigate }) {
+  const id = Number(params.id);
+  document.title = `wmrlab · job ${id}`;
+  let job;
+  try {
+    job = await get(`/jobs/${id}`);
+  } catch (err) {
+    root.append(h("h1", {}, `Job ${id}`), notice("error", err instanceof ApiError && err.status === 404 ? `There is no job ${id}.` : err.message));
+    return undefined;
+  }
+  const stops = [];
+  const head = jobHead(job, () => cancel(id, head));
+  root.append(head.node);
+  const group = (search.get("group") || "").split(",").filter((s) => /^\d+$/.test(s)).map(Number);
+  if (group.length > 1) {
+    const panel = groupPanel(group, navigate);
+    root.append(panel.node);
+    stops.push(panel.stop);
+  }
+  const body = job.kind === "tune" ? tuneBody(job, navigate) : simulateBody(job);
+  root.append(body.node);
+  if (body.stop) stops.push(body.stop);
+  stops.push(pollJob(id, (fresh) => {
+    head.update(fresh);
+    body.update(fresh);
+  }, { interval: job.kind === "tune" ? 1000 : 500 }));
+  return () => stops.forEach((stop) => stop());
+}
+
+function jobHead(job, onCancel) {
+  const badge = h("span", {});
+  const bar = progressBar(progressFraction(job));
+  const meta = h("p", { class: "muted small" });
+  const error = h("div", {});
+  const cancelButton = h("button", { type: "button", class: "danger", "data-action": "cancel", onclick: onCancel }, "Cancel job");
+  const node = h("div", { class: "job-head" },
+    h("div", { class: "view-head" }, h("h1", {}, `Job ${job.id} `, h("span", { class: "muted" }, job.kind), " ", badge), h("div", { class: "actions" }, cancelButton)),
+    bar, meta, error);
+  const update = (j) => {
+    replace(badge, statusBadge(j.status));
+    setProgress(bar, j.status === "succeeded" ? 1 : progressFraction(j));
+    meta.textContent = `created ${timestamp(j.created_at)} · started ${timestamp(j.started_at)} · finished ${timestamp(j.finished_at)}`
+      + (j.attempts ? ` · attempt ${j.attempts}` : "");
+    cancelButton.hidden = isTerminal(j);
+    replace(error, j.status === "failed" ? notice("error", `Failed: ${j.error || "no reason given"}`)
+      : j.status === "cancelled" ? notice("warn", "Cancelled.") : null);
+  };
+  update(job);
+  return { node, update };
+}
+
+async function cancel(id, head) {
+  try {
+    head.update(await post(`/jobs/${id}/cancel`, {}));
+  } catch (err) {
+    window.alert(err.message);
+  }
+}
+
+function groupPanel(ids, navigate) {
+  const lines = h("div", {});
+  const action = h("div", {});
+  const jobs = new Map();
+  const render = () => {
+    replace(lines, ids.map((i) => (jobs.has(i) ? jobLine(jobs.get(i)) : h("div", { class: "muted" }, `job ${i}…`))));
+    const all = ids.map((i) => jobs.get(i));
+    if (all.every((j) => j && j.status === "succeeded") && !action.childNodes.length) {
+      replace(action, all[0].kind === "tune"
+        ? compareButton(() => Promise.all(all.map((j) => get(`/jobs/${j.id}`))).then((full) => full.map(tunedItem)), navigate, "Run every tuned controller and its thesis gains, then compare")
+        : h("button", { type: "button", class: "primary", onclick: () => navigate(`/compare${query({ runs: all.flatMap(runIdsOf) })}`) }, "Compare all runs"));
+    }
+  };
+  const stops = ids.map((i) => pollJob(i, (j) => {
+    jobs.set(i, j);
+    render();
+  }, { interval: 1200 }));
+  render();
+  return { node: section("Jobs of this experiment", lines, action), stop: () => stops.forEach((s) => s()) };
+}
+
+function simulateBody(job) {
+  const runs = h("div", {}, h("p", { class: "muted" }, "The runs appear here when the job has finished."));
+  let shown = false;
+  const update = (j) => {
+    if (shown || j.status !== "succeeded") return;
+    shown = true;
+    const ids = runIdsOf(j);
+    replace(runs,
+      h("ul", { class: "run-links" }, ids.map((rid) => h("li", { "data-run": rid }, link(`/runs?job=${j.id}`, `run ${rid}`)))),
+      ids.length > 1 ? h("p", {}, link(`/compare${query({ runs: ids })}`, h("span", { class: "button primary" }, `Compare these ${ids.length} runs`))) : null,
+      ids.length === 1 ? h("p", { class: "muted" }, "One run: pick others in the ", link(`/runs`, "runs table"), " to compare it with.") : null);
+  };
+  update(job);
+  const payload = job.payload || {};
+  const controllers = payload.controllers || (payload.scenario && [payload.scenario.controller]) || [];
+  return {
+    node: section("Simulation",
+      controllers.length ? h("p", {}, `Controllers: ${controllers.map(controllerLabel).join(", ")}`) : null,
+      payload.scenario && payload.scenario.name ? h("p", { class: "muted" }, `Scenario: `, payload.scenario.name) : null, runs),
+    update,
+  };
+}
+
+function tunedItem(job) {
+  const { controller, scenario } = tuneRequestOf(job);
+  const result = job.result || {};
+  return { controller, scenario, gains: result.best_gains || job.best_gains };
+}
+
+function compareButton(items, navigate, label) {
+  const status = h("span", { class: "muted" });
+  const button = h("button", { type: "button", class: "primary", "data-action": "run-compare" }, label);
+  button.addEventListener("click", async () => {
+    button.disabled = true;
+    try {
+      const runs = await runTunedAndThesis(await items(), (text) => (status.textContent = ` ${text}`));
+      navigate(`/compare${query({ runs })}`);
+    } catch (err) {
+      status.textContent = ` ${err.message}`;
+      button.disabled = false;
+    }
+  });
+  return h("div", { class: "form-actions" }, button, status);
+}
+
+function tuneBody(job, navigate) {
+  const request = tuneRequestOf(job);
+  const objective = request.spec.objective || "itae";
+  const total = request.spec.generations || (request.spec.stop && request.spec.stop.generations) || null;
+  const figure = h("div", { class: "figure fig-medium", "data-figure": "convergence" });
+  const convergence = new ConvergencePlot(figure, objective.toUpperCase());
+  const line = h("p", { class: "tuning-line" }, "waiting for the first generation…");
+  const gainsBox = h("div", {}, h("p", { class: "muted" }, "The best gains appear with the first generation."));
+  const done = h("div", {});
+  const scale = h("button", { type: "button", class: "link", onclick: () => convergence.toggleScale() }, "log/linear");
+  let last = null;
+
+  const onGeneration = async (data) => {
+    const row = generationOf(data);
+    if (!row) return;
+    await convergence.add([row]);
+    if (last && last.generation > row.generation) return;
+    last = { ...data, ...row };
+    line.textContent = `generation ${row.generation}${total ? ` of ${total}` : ""} · best ${num(row.best)} · mean ${num(row.mean)} · ${etaText(data.elapsed, data.eta)}`;
+    if (data.best_gains) replace(gainsBox, await gainsVersusThesis(request.controller, data.best_gains));
+  };
+  convergence.draw([]);
+  const stream = streamJob(job.id, (type, data) => {
+    if (data && generationOf(data)) onGeneration(data);
+    if (type === "final" || type === "end" || type === "done") stream.close();
+  });
+
+  let finished = false;
+  const update = async (j) => {
+    if (finished || j.status !== "succeeded") {
+      if (isTerminal(j)) stream.close();
+      return;
+    }
+    finished = true;
+    stream.close();
+    const tuningId = tuningIdOf(j);
+    if (tuningId !== null) {
+      try {
+        const tuning = await get(`/tunings/${tuningId}`);
+        await convergence.add((tuning.history || []).map(generationOf).filter(Boolean));
+        j = { ...j, result: { ...(j.result || {}), best_gains: tuning.best_gains ?? j.result?.best_gains, best_objective: tuning.best_objective } };
+      } catch (err) {
+        console.error(err);
+      }
+    }
+    const item = tunedItem(j);
+    replace(done, section("Tuned gains",
+      h("p", {}, `Best ${objective.toUpperCase()} ${num(j.result && j.result.best_objective)}`,
+        tuningId !== null ? [" · ", link(`/tunings/${tuningId}`, `tuning ${tuningId}`)] : null),
+      await gainsVersusThesis(item.controller, item.gains),
+      compareButton(async () => [item], navigate, `Run ${controllerLabel(item.controller)} with tuned and thesis gains, then compare`)));
+  };
+  update(job);
+  return {
+    node: h("div", {},
+      section(`GA tuning of ${controllerLabel(request.controller)}`, line, figure, h("p", { class: "small" }, scale)),
+      section("Current best gains", gainsBox), done),
+    update,
+    stop: () => {
+      stream.close();
+      if (window.Plotly) window.Plotly.purge(figure);
+    },
+  };
+}

@@ -1,0 +1,122 @@
+// New experiment: /new — a preset or a hand-written scenario, one controller or all three, optionally
+// GA-tuned first. Validation messages from the API appear next to the field they name.
+
+import { get, query } from "../api.js";
+import { controllerCatalog, orderedControllers } from "../catalog.js";
+import { controllerColour, controllerLabel } from "../controllers.js";
+import { h, notice, replace, section } from "../dom.js";
+import { isTerminal, jobLine } from "../jobs.js";
+import { submitExperiment } from "./experiment_submit.js";
+import { clearFieldErrors } from "./field_errors.js";
+import { GainsForm } from "./gains_form.js";
+import { presetPicker } from "./presets.js";
+import { ScenarioForm } from "./scenario_form.js";
+import { TuningForm } from "./tuning_form.js";
+
+export async function render(root, { navigate, query: search }) {
+  document.title = "wmrlab · new experiment";
+  const catalog = await controllerCatalog();
+  const controllers = orderedControllers(catalog);
+  const scenario = new ScenarioForm();
+  const gains = new GainsForm(catalog);
+  const tuning = new TuningForm();
+
+  const boxes = Object.fromEntries(controllers.map((c) => [c, h("input", { type: "checkbox", name: "controllers", value: c, checked: true })]));
+  const tune = h("input", { type: "checkbox", name: "tune" });
+  const chosen = () => controllers.filter((c) => boxes[c].checked);
+  const refresh = () => {
+    gains.show(chosen(), tune.checked);
+    tuning.node.hidden = !tune.checked;
+    submit.textContent = tune.checked ? `Tune ${chosen().length} and run` : `Run ${chosen().length}`;
+    submit.disabled = chosen().length === 0;
+  };
+  const only = (list) => () => {
+    for (const c of controllers) boxes[c].checked = list.includes(c);
+    refresh();
+  };
+  for (const box of Object.values(boxes)) box.addEventListener("change", refresh);
+  tune.addEventListener("change", refresh);
+
+  const submit = h("button", { type: "submit", class: "primary", "data-action": "submit" }, "Run");
+  const status = h("div", { class: "submit-status" });
+  const form = h("form", { class: "experiment-form", novalidate: true },
+    h("div", { class: "field", "data-field": "controllers" },
+      h("span", { class: "label" }, "Controllers "),
+      controllers.map((c) => h("label", { class: "inline" }, boxes[c], " ",
+        h("span", { class: "swatch", style: { background: controllerColour(c) } }), " ", controllerLabel(c))),
+      " ", h("button", { type: "button", class: "link", onclick: only(controllers) }, "all three"),
+      controllers.map((c) => h("button", { type: "button", class: "link", onclick: only([c]) }, `only ${controllerLabel(c)}`))),
+    scenario.node,
+    h("fieldset", {}, h("legend", {}, "Gains"),
+      h("label", { class: "inline" }, tune, " Tune each controller by GA first, then run it with the tuned gains"),
+      tuning.node, gains.node,
+      h("div", { class: "hint" }, "Blank gains take the thesis's GA values (Tables 5.1, 5.2, 5.9); blank bounds take Table 4.1's.")),
+    h("div", { class: "form-actions" }, submit, status));
+
+  form.addEventListener("submit", async (event) => {
+    event.preventDefault();
+    clearFieldErrors(form);
+    submit.disabled = true;
+    replace(status, h("span", { class: "muted" }, "submitting…"));
+    try {
+      const { jobs, rejected } = await submitExperiment({ scenario, gains, tuning, controllers: chosen(), tune: tune.checked, form });
+      if (!rejected) {
+        const ids = jobs.map((j) => j.id);
+        navigate(`/jobs/${ids[0]}${ids.length > 1 ? query({ group: ids }) : ""}`);
+        return;
+      }
+      replace(status, notice("error", "The service rejected the experiment; see the messages by the fields.",
+        jobs.length ? h("div", {}, "Already submitted: ", jobs.map(jobLine)) : null));
+    } catch (err) {
+      replace(status, notice("error", err.message));
+    }
+    submit.disabled = false;
+  });
+
+  const load = (preset) => {
+    const doc = preset.document || {};
+    const isTuning = preset.kind === "tuning";
+    const sc = isTuning ? (doc.scenario && typeof doc.scenario === "object" ? doc.scenario : {}) : doc;
+    scenario.load(sc);
+    const controller = doc.controller;
+    if (controller && boxes[controller]) only([controller])();
+    if (controller && catalog[controller]) gains.load(controller, isTuning ? {} : (sc.gains || {}), isTuning ? (doc.bounds || {}) : {});
+    tune.checked = isTuning;
+    if (isTuning) tuning.load(doc);
+    refresh();
+    replace(status, h("span", { class: "muted" }, `loaded preset ${preset.name}`));
+  };
+
+  const recent = recentJobs();
+  root.append(
+    h("div", { class: "view-head" }, h("h1", {}, "New experiment")),
+    h("div", { class: "two-columns" },
+      h("aside", { class: "side" }, await presetPicker(load, search.get("preset")), recent.node),
+      h("div", { class: "main-column" }, section(null, form))));
+  refresh();
+  return recent.stop;
+}
+
+/** The latest jobs with their state, refreshed while any of them is still queued or running. */
+function recentJobs() {
+  const list = h("div", { class: "recent-jobs" }, h("p", { class: "muted" }, "Loading…"));
+  let timer = null;
+  let stopped = false;
+  const load = async () => {
+    try {
+      const data = await get(`/jobs${query({ limit: 10 })}`);
+      const jobs = Array.isArray(data) ? data : data.items ?? data.jobs ?? [];
+      if (stopped) return;
+      replace(list, jobs.length ? jobs.slice(0, 10).map(jobLine) : h("p", { class: "muted" }, "No jobs yet."));
+      if (jobs.some((j) => !isTerminal(j))) timer = setTimeout(load, 1500);
+    } catch (err) {
+      if (!stopped) replace(list, notice("error", err.message));
+    }
+  };
+  load();
+  const stop = () => {
+    stopped = true;
+    clearTimeout(timer);
+  };
+  return { node: section("Recent jobs", list), stop };
+}

@@ -1,0 +1,159 @@
+// The scenario form (the fields of wmrlab.spec.ScenarioSpec). Every field container carries
+// data-field="<the API's dotted field path>", so a 422 message lands next to its field. A blank field is
+// left out of the request and takes the service's default (shown as the placeholder).
+
+import { h } from "../dom.js";
+
+const TRAJECTORY_FIELDS = {
+  linear: [["vx", "v_x [m/s]", 1.0], ["vy", "v_y [m/s]", 2.0]],
+  eight: [["ax", "a_x [m]", 5.0], ["ay", "a_y [m]", 10.0], ["tx", "t_x [s]", 5.0], ["ty", "t_y [s]", 10.0]],
+  circle: [["radius", "radius [m]", 2.0], ["omega", "Ω [rad/s]", 0.5]],
+  formula: [["x", "x_r(t) [m]", "3*sin(t/4)"], ["y", "y_r(t) [m]", "2*sin(t/8)"]],
+};
+const TRAJECTORY_NOTES = {
+  linear: "x_r = v_x·t, y_r = v_y·t (eq. 5.1)",
+  eight: "x_r = −a_x·sin(t/t_x), y_r = a_y·sin(t/t_y) (eq. 5.2)",
+  circle: "x_r = R·sin(Ωt), y_r = R·(1 − cos Ωt)",
+  formula: "expressions in t: numbers, t, pi, + − * / **, sin cos tan exp log sqrt sinh cosh tanh atan abs",
+};
+const ROBOT_FIELDS = [
+  ["mass", "m_t [kg]", 120.0], ["inertia", "I [kg·m²]", 15.0656], ["wheel_radius", "r [m]", 0.135],
+  ["half_track", "L [m]", 0.33], ["com_offset", "d [m]", 0.1], ["torque_limit", "τ_max [N·m]", ""],
+];
+
+/** "1.5", "pi/2", "2π/3", "-pi" → number; anything else comes back unchanged for the API to reject. */
+export function parseNumber(text) {
+  const s = String(text).trim();
+  if (s === "") return undefined;
+  if (/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(s)) return Number(s);
+  const m = /^([-+]?)(\d*\.?\d*)\s*\*?\s*(?:pi|π)\s*(?:\/\s*(\d+\.?\d*))?$/i.exec(s);
+  if (m) {
+    const factor = m[2] === "" ? 1 : Number(m[2]);
+    const value = (m[1] === "-" ? -1 : 1) * factor * Math.PI / (m[3] ? Number(m[3]) : 1);
+    if (Number.isFinite(value)) return value;
+  }
+  return s;
+}
+
+function input(name, placeholder, value, extra = {}) {
+  return h("input", { type: "text", name, placeholder: placeholder === "" ? "off" : String(placeholder), value: value ?? "", autocomplete: "off", inputmode: "decimal", size: 9, ...extra });
+}
+
+function field(path, label, control, hint) {
+  return h("div", { class: "field", "data-field": path }, h("label", {}, h("span", { class: "label" }, label), control), hint ? h("div", { class: "hint" }, hint) : null);
+}
+
+export class ScenarioForm {
+  constructor() {
+    this.trajectoryType = h("select", { name: "trajectory.type" }, Object.keys(TRAJECTORY_FIELDS).map((t) => h("option", { value: t }, t)));
+    this.trajectoryBox = h("div", { class: "field-row" });
+    this.trajectoryNote = h("div", { class: "hint" });
+    this.trajectoryType.addEventListener("change", () => this.showTrajectory({}));
+    this.inputs = {};
+    const add = (path, label, placeholder, hint, extra) => {
+      this.inputs[path] = input(path, placeholder, "", extra);
+      return field(path, label, this.inputs[path], hint);
+    };
+    this.dynamics = h("select", { name: "dynamics" }, h("option", { value: "appendix" }, "appendix (A1, default)"), h("option", { value: "text" }, "text (eq. 3.88)"));
+    this.node = h("div", { class: "scenario-form" },
+      h("div", { class: "field-row" }, add("name", "Name", "optional", null, { size: 36, inputmode: "text", maxlength: 200 })),
+      h("fieldset", {}, h("legend", {}, "Reference trajectory"),
+        h("div", { class: "field-row" }, field("trajectory.type", "type", this.trajectoryType)), this.trajectoryBox, this.trajectoryNote),
+      h("fieldset", {}, h("legend", {}, "Horizon and start"),
+        h("div", { class: "field-row" },
+          add("duration", "duration [s]", 10, "20π ≈ 62.83 s is one eight"), add("dt", "dt [s]", 0.001, "fixed-step RK4")),
+        h("div", { class: "field-row", "data-field": "initial_pose" },
+          add("initial_pose.0", "x₀ [m]", 0), add("initial_pose.1", "y₀ [m]", 0), add("initial_pose.2", "θ₀ [rad]", 0, "accepts pi/2, 2pi/3")),
+        h("div", { class: "field-row", "data-field": "initial_velocity" },
+          add("initial_velocity.0", "v₀ [m/s]", 0), add("initial_velocity.1", "ω₀ [rad/s]", 0))),
+      h("fieldset", {}, h("legend", {}, "Disturbance τ_d = A·sin(f t) on both wheels"),
+        h("div", { class: "field-row" }, add("disturbance.amplitude", "A [N·m]", 0, "the thesis uses 4"), add("disturbance.frequency", "f [rad/s]", 2))),
+      h("details", {}, h("summary", {}, "Robot (nominal model, Table 3.1)"),
+        h("div", { class: "field-row" }, ROBOT_FIELDS.map(([k, label, p]) => add(`robot.${k}`, label, p, k === "torque_limit" ? "blank: no saturation; thesis lists 20.45" : null)))),
+      h("details", {}, h("summary", {}, "Plant (the simulated robot, where it differs: model uncertainty)"),
+        h("div", { class: "field-row" }, ROBOT_FIELDS.map(([k, label]) => add(`plant.${k}`, label, "= robot")))),
+      h("details", {}, h("summary", {}, "Controller internals"),
+        h("div", { class: "field-row" },
+          add("npid_delta", "Δ of NPID", 1, "eq. 4.68"), add("derivative_filter", "N [rad/s]", 100, "filtered derivative"),
+          field("dynamics", "dynamics", this.dynamics))),
+    );
+    this.showTrajectory({});
+  }
+
+  showTrajectory(values) {
+    const type = this.trajectoryType.value;
+    this.trajectoryBox.replaceChildren();
+    for (const key of Object.keys(this.inputs)) if (key.startsWith("trajectory.") && key !== "trajectory.type") delete this.inputs[key];
+    for (const [key, label, placeholder] of TRAJECTORY_FIELDS[type]) {
+      const path = `trajectory.${key}`;
+      const isFormula = type === "formula";
+      this.inputs[path] = input(path, placeholder, values[key] ?? "", isFormula ? { size: 28, inputmode: "text" } : {});
+      this.trajectoryBox.append(field(path, label, this.inputs[path]));
+    }
+    this.trajectoryNote.textContent = TRAJECTORY_NOTES[type];
+  }
+
+  /** Fill the form from a scenario document (a preset or a stored run's scenario). */
+  load(scenario) {
+    for (const el of Object.values(this.inputs)) el.value = "";
+    const t = scenario.trajectory || {};
+    this.trajectoryType.value = t.type || "linear";
+    this.showTrajectory(t);
+    const put = (path, value) => {
+      if (this.inputs[path] && value !== undefined && value !== null) this.inputs[path].value = String(value);
+    };
+    for (const key of ["name", "duration", "dt", "npid_delta", "derivative_filter"]) put(key, scenario[key]);
+    (scenario.initial_pose || []).forEach((v, i) => put(`initial_pose.${i}`, v));
+    (scenario.initial_velocity || []).forEach((v, i) => put(`initial_velocity.${i}`, v));
+    for (const [k, v] of Object.entries(scenario.disturbance || {})) put(`disturbance.${k}`, v);
+    for (const [k, v] of Object.entries(scenario.robot || {})) put(`robot.${k}`, v);
+    for (const [k, v] of Object.entries(scenario.plant || {})) put(`plant.${k}`, v);
+    this.dynamics.value = scenario.dynamics || "appendix";
+  }
+
+  /** The scenario as a request body: only the fields that were filled in (no controller, no gains). */
+  value() {
+    const out = {};
+    const read = (path) => {
+      const el = this.inputs[path];
+      return el ? (path === "name" || path.startsWith("trajectory.") && this.trajectoryType.value === "formula"
+        ? (el.value.trim() || undefined) : parseNumber(el.value)) : undefined;
+    };
+    const name = read("name");
+    if (name !== undefined) out.name = name;
+    for (const key of ["duration", "dt", "npid_delta", "derivative_filter"]) {
+      const v = read(key);
+      if (v !== undefined) out[key] = v;
+    }
+    const vector = (base, n) => {
+      const values = Array.from({ length: n }, (_, i) => read(`${base}.${i}`));
+      if (values.every((v) => v === undefined)) return undefined;
+      return values.map((v) => (v === undefined ? 0 : v));
+    };
+    const pose = vector("initial_pose", 3);
+    if (pose) out.initial_pose = pose;
+    const velocity = vector("initial_velocity", 2);
+    if (velocity) out.initial_velocity = velocity;
+    out.trajectory = { type: this.trajectoryType.value };
+    for (const [key] of TRAJECTORY_FIELDS[this.trajectoryType.value]) {
+      const v = read(`trajectory.${key}`);
+      if (v !== undefined) out.trajectory[key] = v;
+    }
+    const table = (prefix, keys) => {
+      const t = {};
+      for (const key of keys) {
+        const v = read(`${prefix}.${key}`);
+        if (v !== undefined) t[key] = v;
+      }
+      return Object.keys(t).length ? t : undefined;
+    };
+    const disturbance = table("disturbance", ["amplitude", "frequency"]);
+    if (disturbance) out.disturbance = disturbance;
+    const robot = table("robot", ROBOT_FIELDS.map(([k]) => k));
+    if (robot) out.robot = robot;
+    const plant = table("plant", ROBOT_FIELDS.map(([k]) => k));
+    if (plant) out.plant = plant;
+    if (this.dynamics.value !== "appendix") out.dynamics = this.dynamics.value;
+    return out;
+  }
+}

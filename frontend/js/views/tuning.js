@@ -1,0 +1,56 @@
+// A stored tuning: /tunings/{id} — its spec, per-generation history and best gains beside the thesis's.
+
+import { ApiError, get, query } from "../api.js";
+import { controllerLabel } from "../controllers.js";
+import { h, link, notice, section } from "../dom.js";
+import { num, timestamp } from "../format.js";
+import { ConvergencePlot, generationOf } from "./convergence.js";
+import { gainsVersusThesis, runTunedAndThesis } from "./gains_compare.js";
+
+function scenarioOfSpec(spec) {
+  if (spec.scenario && typeof spec.scenario === "object") return spec.scenario;
+  const first = Array.isArray(spec.scenarios) ? spec.scenarios[0] : null;
+  return (first && (first.scenario || first)) || {};
+}
+
+export async function render(root, { params, navigate }) {
+  const id = Number(params.id);
+  document.title = `wmrlab · tuning ${id}`;
+  let tuning;
+  try {
+    tuning = await get(`/tunings/${id}`);
+  } catch (err) {
+    root.append(h("h1", {}, `Tuning ${id}`), notice("error", err instanceof ApiError && err.status === 404 ? `There is no tuning ${id}.` : err.message));
+    return undefined;
+  }
+  const spec = tuning.spec || {};
+  const controller = tuning.controller || spec.controller;
+  const history = (tuning.history || []).map(generationOf).filter(Boolean);
+  const figure = h("div", { class: "figure fig-medium", "data-figure": "convergence" });
+  const status = h("span", { class: "muted" });
+  const button = h("button", { type: "button", class: "primary", "data-action": "run-compare", disabled: !tuning.best_gains },
+    `Run ${controllerLabel(controller)} with tuned and thesis gains, then compare`);
+  button.addEventListener("click", async () => {
+    button.disabled = true;
+    try {
+      const runs = await runTunedAndThesis([{ controller, scenario: scenarioOfSpec(spec), gains: tuning.best_gains }], (t) => (status.textContent = ` ${t}`));
+      navigate(`/compare${query({ runs })}`);
+    } catch (err) {
+      status.textContent = ` ${err.message}`;
+      button.disabled = false;
+    }
+  });
+  root.append(
+    h("div", { class: "view-head" }, h("h1", {}, `Tuning ${id} `, h("span", { class: "muted" }, controllerLabel(controller)))),
+    h("p", { class: "muted small" },
+      `objective ${(spec.objective || "itae").toUpperCase()} · population ${spec.population ?? "—"} · generations ${history.length}${spec.generations ? ` of ${spec.generations}` : ""}`
+      + ` · seed ${spec.seed ?? tuning.seed ?? "—"} · stopped by ${tuning.stopped_by ?? "—"} · finished ${timestamp(tuning.finished_at)}`,
+      tuning.job_id ? [" · ", link(`/jobs/${tuning.job_id}`, `job ${tuning.job_id}`)] : null),
+    section("Convergence", figure),
+    section(`Best gains (${(spec.objective || "itae").toUpperCase()} ${num(tuning.best_objective)})`, await gainsVersusThesis(controller, tuning.best_gains),
+      h("div", { class: "form-actions" }, button, status)),
+  );
+  const plot = new ConvergencePlot(figure, (spec.objective || "itae").toUpperCase());
+  await plot.draw(history);
+  return () => window.Plotly.purge(figure);
+}
