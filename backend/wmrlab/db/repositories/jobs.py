@@ -72,9 +72,9 @@ class JobStore:
                     job.started_at = job.finished_at = now
                 session.add(job)
                 session.flush()
-                self._event(session, job, "status", status_event(job))
+                self.add_event(session, job, "status", status_event(job))
                 if finished_result is not None:
-                    self._event(session, job, "end", status_event(job))
+                    self.add_event(session, job, "end", status_event(job))
                 return job_record(job), True
         except IntegrityError:
             if idempotency_key is None:
@@ -118,6 +118,11 @@ class JobStore:
             rows = session.execute(select(Job.status, func.count()).group_by(Job.status)).all()
         return {status: int(n) for status, n in rows}
 
+    def running_under(self, owner: str) -> int:
+        with self.db.read() as session:
+            return int(session.scalar(select(func.count(Job.id)).where(
+                Job.status == JobStatus.RUNNING.value, Job.lease_owner == owner)) or 0)
+
     def events_after(self, job_id: int, after_id: int = 0, limit: int = 200) -> list[EventRecord]:
         with self.db.read() as session:
             rows = session.scalars(select(JobEvent).where(JobEvent.job_id == job_id, JobEvent.id > after_id)
@@ -142,7 +147,7 @@ class JobStore:
                 job.started_at = job.started_at or now
                 job.error = None
                 job.updated_at = now
-                self._event(session, job, "status", status_event(job))
+                self.add_event(session, job, "status", status_event(job))
                 claimed.append(ClaimedJob(job_record(job), Lease(job.id, owner, job.attempts)))
             return claimed
 
@@ -185,6 +190,16 @@ class JobStore:
             self._retry_or_fail(session, job, reason)
             return True
 
+    def release(self, lease: Lease) -> bool:
+        """Hand a job back untouched (a worker shutting down): queued again, the attempt not counted."""
+        with self.db.write() as session:
+            job = self.fenced(session, lease)
+            if job is None:
+                return False
+            job.attempts -= 1
+            self._retry_or_fail(session, job, "released by a stopping worker")
+            return True
+
     def _retry_or_fail(self, session: Session, job: Job, reason: str) -> bool:
         """True when the job failed for good."""
         job.lease_owner = job.lease_expires_at = None
@@ -197,7 +212,7 @@ class JobStore:
             return True
         job.status = JobStatus.QUEUED.value
         job.error = reason
-        self._event(session, job, "status", status_event(job))
+        self.add_event(session, job, "status", status_event(job))
         return False
 
     def fenced(self, session: Session, lease: Lease) -> Job | None:
@@ -216,7 +231,7 @@ class JobStore:
             job.progress = max(0.0, min(1.0, progress))
             job.updated_at = utcnow()
             if event:
-                self._event(session, job, event, data or {})
+                self.add_event(session, job, event, data or {})
             return True
 
     def should_stop(self, lease: Lease) -> bool:
@@ -250,8 +265,8 @@ class JobStore:
         if status is JobStatus.SUCCEEDED:
             job.progress = 1.0
         data = status_event(job)
-        self._event(session, job, "status", data)
-        self._event(session, job, "end", data)
+        self.add_event(session, job, "status", data)
+        self.add_event(session, job, "end", data)
 
     # -- cancellation -------------------------------------------------------------------------------------
     def request_cancel(self, job_id: int) -> JobRecord:
@@ -268,9 +283,9 @@ class JobStore:
             elif not job.cancel_requested:
                 job.cancel_requested = True
                 job.updated_at = utcnow()
-                self._event(session, job, "cancel_requested", status_event(job))
+                self.add_event(session, job, "cancel_requested", status_event(job))
             return job_record(job)
 
     @staticmethod
-    def _event(session: Session, job: Job, event: str, data: dict[str, Any]) -> None:
+    def add_event(session: Session, job: Job, event: str, data: dict[str, Any]) -> None:
         session.add(JobEvent(job_id=job.id, event=event, data=data, created_at=utcnow()))

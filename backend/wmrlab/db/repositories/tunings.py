@@ -50,8 +50,11 @@ class TuningStore:
         tuning.best_gains = {k: float(v) for k, v in report["best_gains"].items()}
 
     def finish(self, session: Session, tuning_id: int, *, best_gains: dict[str, float] | None,
-               best_objective: float | None, stopped_by: str, result: dict[str, Any] | None) -> None:
+               best_objective: float | None, stopped_by: str, result: dict[str, Any] | None,
+               seed: int | None = None) -> None:
         tuning = session.get(Tuning, tuning_id)
+        if seed is not None:
+            tuning.seed = seed
         if best_gains is not None:
             tuning.best_gains = {k: float(v) for k, v in best_gains.items()}
         if best_objective is not None:

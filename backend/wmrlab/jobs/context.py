@@ -1,0 +1,72 @@
+"""What a running task may do: report progress, ask whether to stop, and store its results under its lease."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Any
+
+from sqlalchemy.orm import Session
+
+from wmrlab.db.engine import Database
+from wmrlab.db.records import Lease, NewRun
+from wmrlab.db.repositories import JobStore, RunStore, TuningStore
+from wmrlab.jobs.states import JobStatus
+
+
+class LeaseLost(Exception):
+    """The job is no longer this attempt's (lease expired and reclaimed, or cancelled): stop, store nothing."""
+
+
+class TaskContext:
+    def __init__(self, db: Database, lease: Lease):
+        self.db = db
+        self.lease = lease
+        self.jobs = JobStore(db)
+        self.runs = RunStore(db)
+        self.tunings = TuningStore(db)
+
+    @property
+    def job_id(self) -> int:
+        return self.lease.job_id
+
+    def should_stop(self) -> bool:
+        """True once a cancel was requested or the lease is lost."""
+        return self.jobs.should_stop(self.lease)
+
+    def report(self, progress: float, event: str | None = None, data: dict[str, Any] | None = None) -> None:
+        if not self.jobs.report(self.lease, progress, event, data):
+            raise LeaseLost
+
+    def write(self, action: Callable[[Session], Any]) -> Any:
+        """Run `action(session)` in one write transaction, only while the lease holds (else LeaseLost)."""
+        with self.db.write() as session:
+            if self.jobs.fenced(session, self.lease) is None:
+                raise LeaseLost
+            return action(session)
+
+    def complete(self, new_runs: Sequence[NewRun], reused: dict[int, int], extra: dict[str, Any] | None = None,
+                 status: JobStatus = JobStatus.SUCCEEDED,
+                 before: Callable[[Session], None] | None = None) -> list[int]:
+        """Store the runs and finish the job in one fenced transaction; returns the run ids by slot.
+
+        `reused` maps slots to runs stored earlier with the same hash; `before` writes more in the same
+        transaction (a tuning's final state).
+        """
+        def store(session: Session) -> list[int]:
+            if before is not None:
+                before(session)
+            by_slot = dict(reused)
+            for new in new_runs:
+                by_slot[new.slot] = self.runs.add(session, self.job_id, new)
+            run_ids = [by_slot[slot] for slot in sorted(by_slot)]
+            result = {"run_ids": run_ids, "reused_run_ids": [reused[s] for s in sorted(reused)], **(extra or {})}
+            self.jobs.finish(self.lease, status, result=result, session=session)
+            return run_ids
+
+        return self.write(store)
+
+    def fail(self, error: str) -> bool:
+        return self.jobs.finish(self.lease, JobStatus.FAILED, error=error)
+
+    def cancelled(self, extra: dict[str, Any] | None = None) -> bool:
+        return self.jobs.finish(self.lease, JobStatus.CANCELLED, result=extra)

@@ -1,0 +1,174 @@
+"""The dispatcher: claims queued jobs atomically and runs them on an executor, keeping their leases alive.
+
+Three duties, two threads: the claim loop fills the executor's free slots (woken at once by a submission in
+the same process, else polling), and the heartbeat renews the leases of running jobs, ends cancelled
+non-cooperative jobs and reaps the expired leases of dispatchers that died. Execution is at least once;
+every result write is fenced by the lease, so a second execution never stores a second result.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import socket
+import threading
+import time
+import uuid
+from concurrent.futures import Future
+from dataclasses import dataclass
+
+from wmrlab.db.engine import Database
+from wmrlab.db.records import Lease
+from wmrlab.db.repositories import JobStore
+from wmrlab.jobs.execution import Invocation
+from wmrlab.jobs.executor import Executor
+from wmrlab.jobs.states import JobStatus
+from wmrlab.jobs.tasks import TASKS
+from wmrlab.settings import Settings
+
+log = logging.getLogger("wmrlab.jobs")
+
+
+def owner_name() -> str:
+    return f"{socket.gethostname()}:{os.getpid()}:{uuid.uuid4().hex[:8]}"
+
+
+@dataclass
+class _Running:
+    lease: Lease
+    kind: str
+    future: Future | None = None
+
+
+class Dispatcher:
+    def __init__(self, db: Database, executor: Executor, settings: Settings, owner: str | None = None):
+        self.db = db
+        self.jobs = JobStore(db)
+        self.executor = executor
+        self.settings = settings
+        self.owner = owner or owner_name()
+        self._running: dict[int, _Running] = {}
+        self._lock = threading.Lock()
+        self._wake = threading.Event()
+        self._stop = threading.Event()
+        self._threads: list[threading.Thread] = []
+        self.executed = 0
+
+    # -- life cycle ---------------------------------------------------------------------------------------
+    def start(self) -> Dispatcher:
+        for target, name in ((self._claim_loop, "claim"), (self._heartbeat_loop, "heartbeat")):
+            thread = threading.Thread(target=target, name=f"wmrlab-dispatcher-{name}", daemon=True)
+            thread.start()
+            self._threads.append(thread)
+        return self
+
+    def wake(self) -> None:
+        """A job was queued: claim now instead of at the next poll."""
+        self._wake.set()
+
+    def stop(self, grace: float = 5.0) -> None:
+        """Stop claiming, let running jobs finish for `grace` seconds, hand the rest back to the queue."""
+        self._stop.set()
+        self._wake.set()
+        deadline = time.monotonic() + grace
+        while self.busy and time.monotonic() < deadline:
+            time.sleep(0.05)
+        for thread in self._threads:
+            thread.join(timeout=max(1.0, 2 * self.settings.heartbeat_seconds))
+        with self._lock:
+            left = list(self._running.values())
+            self._running.clear()
+        for entry in left:
+            self.jobs.release(entry.lease)
+        self.executor.shutdown(wait=False)
+
+    @property
+    def busy(self) -> int:
+        with self._lock:
+            return len(self._running)
+
+    def idle(self) -> bool:
+        """Nothing running here and nothing queued (burst mode ends then)."""
+        return (self.busy == 0 and self.jobs.counts().get(JobStatus.QUEUED.value, 0) == 0
+                and self.jobs.running_under(self.owner) == 0)
+
+    # -- claiming -----------------------------------------------------------------------------------------
+    def _claim_loop(self) -> None:
+        while not self._stop.is_set():
+            try:
+                claimed = self._fill()
+            except Exception:  # the database may be briefly unavailable; never let the loop die
+                log.exception("claiming jobs failed")
+                claimed = 0
+            if claimed == 0:
+                self._wake.wait(self.settings.poll_seconds)
+                self._wake.clear()
+
+    def _fill(self) -> int:
+        free = self.executor.slots - self.busy
+        if free <= 0:
+            return 0
+        claimed = self.jobs.claim(self.owner, free, self.settings.lease_seconds)
+        for item in claimed:
+            self._launch(item.job.kind, item.job.payload, item.lease)
+        return len(claimed)
+
+    def _launch(self, kind: str, payload: dict, lease: Lease) -> None:
+        if kind not in TASKS:
+            self.jobs.finish(lease, JobStatus.FAILED, error=f"kind: unknown task {kind!r}")
+            return
+        entry = _Running(lease, kind)
+        with self._lock:
+            self._running[lease.job_id] = entry
+        invocation = Invocation(kind, lease, payload, self.db.url, self.settings.sqlite_busy_timeout)
+        try:
+            entry.future = self.executor.submit(invocation)
+        except Exception as exc:
+            log.exception("could not start job %s", lease.job_id)
+            self._forget(lease.job_id)
+            self.jobs.requeue(lease, f"executor refused the job: {exc}")
+            return
+        entry.future.add_done_callback(lambda future, job_id=lease.job_id: self._finished(job_id, future))
+
+    def _finished(self, job_id: int, future: Future) -> None:
+        entry = self._forget(job_id)
+        if entry is None:
+            return
+        self.executed += 1
+        exc = future.exception() if not future.cancelled() else None
+        try:
+            if future.cancelled() or (exc is not None and self.executor.is_lost(exc)):
+                reason = "execution lost" + (f" ({type(exc).__name__})" if exc is not None else "")
+                if self.jobs.requeue(entry.lease, reason):
+                    log.warning("job %s: %s; requeued", job_id, reason)
+                self.executor.recover()
+            elif exc is not None:
+                self.jobs.finish(entry.lease, JobStatus.FAILED, error=f"{type(exc).__name__}: {exc}")
+        except Exception:
+            log.exception("recording the end of job %s failed; its lease will expire", job_id)
+        self._wake.set()
+
+    def _forget(self, job_id: int) -> _Running | None:
+        with self._lock:
+            return self._running.pop(job_id, None)
+
+    # -- heartbeat, cancellation, reaping -----------------------------------------------------------------
+    def _heartbeat_loop(self) -> None:
+        while not self._stop.wait(self.settings.heartbeat_seconds):
+            try:
+                self.beat()
+            except Exception:
+                log.exception("heartbeat failed")
+
+    def beat(self) -> None:
+        with self._lock:
+            entries = list(self._running.values())
+        held, cancel = self.jobs.renew([e.lease for e in entries], self.settings.lease_seconds)
+        for entry in entries:
+            if entry.lease.job_id in cancel and not TASKS[entry.kind].cooperative_cancel:
+                # the computation cannot be interrupted; ending the job fences out its result
+                self.jobs.finish(entry.lease, JobStatus.CANCELLED)
+        requeued, failed = self.jobs.reap()
+        if requeued or failed:
+            log.warning("expired leases: requeued %s, failed %s", requeued, failed)
+            self._wake.set()

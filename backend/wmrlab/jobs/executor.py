@@ -1,0 +1,47 @@
+"""The executor behind the dispatcher: where claimed jobs run. The local process pool is the first one.
+
+An executor only runs `execute(invocation)` somewhere and reports through a future; the database stays the
+record of jobs and leases, so an executor need not be durable.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from concurrent.futures import Future
+
+from wmrlab.errors import WmrlabError
+from wmrlab.jobs.execution import Invocation
+
+
+class Executor(ABC):
+    @property
+    @abstractmethod
+    def slots(self) -> int:
+        """How many jobs it runs at once (the dispatcher claims no more than that)."""
+
+    @abstractmethod
+    def submit(self, invocation: Invocation) -> Future:
+        """Start `execute(invocation)`; the future's result is its return value."""
+
+    @abstractmethod
+    def is_lost(self, exc: BaseException) -> bool:
+        """Whether a future's exception means the execution was lost (requeue) rather than the task failing."""
+
+    def recover(self) -> None:
+        """Called after a lost execution (rebuild a broken pool)."""
+
+    @abstractmethod
+    def shutdown(self, wait: bool = True) -> None:
+        ...
+
+    def describe(self) -> str:
+        return type(self).__name__
+
+
+def make_executor(name: str, workers: int, numba_threads: int) -> Executor:
+    """The executor named by the `executor` setting."""
+    if name == "local":
+        from wmrlab.jobs.local_pool import LocalPoolExecutor
+
+        return LocalPoolExecutor(workers, numba_threads)
+    raise WmrlabError(f"executor: got {name!r}; allowed: 'local'")

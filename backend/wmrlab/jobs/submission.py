@@ -1,0 +1,115 @@
+"""Turning a request (a scenario with its controllers, or a tuning spec) into a validated job payload.
+
+Payloads hold normalised documents only, so that a worker re-validates exactly what was accepted.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass, field
+from typing import Any
+
+from wmrlab.db.records import JobRecord
+from wmrlab.db.repositories import JobStore, RunStore
+from wmrlab.jobs.states import JobKind
+from wmrlab.spec import ScenarioSpec, SpecValidationError
+
+
+@dataclass(frozen=True)
+class Labels:
+    """What the user calls the runs a job stores."""
+
+    name: str | None = None
+    tags: list[str] = field(default_factory=list)
+    notes: str | None = None
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"name": self.name, "tags": list(self.tags), "notes": self.notes}
+
+
+def request_hash(body: Any) -> str:
+    return hashlib.sha256(json.dumps(body, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
+def simulation_specs(scenario: Any, controllers: list[str] | None = None,
+                     gains: dict[str, dict[str, float]] | None = None) -> list[ScenarioSpec]:
+    """One ScenarioSpec per controller; errors name `scenario.…` or `gains.<controller>.…`."""
+    if not isinstance(scenario, dict):
+        raise SpecValidationError([{"field": "scenario", "value": scenario, "message": "expected an object"}])
+    gains = gains or {}
+    if controllers is None:
+        if gains:
+            own = scenario.get("controller")
+            unknown = [c for c in gains if c != own]
+            if unknown:
+                raise SpecValidationError([{"field": f"gains.{unknown[0]}", "value": gains[unknown[0]],
+                                            "message": "gains for a controller that is not simulated; "
+                                                       "list it in `controllers`"}])
+            scenario = {**scenario, "gains": gains[own]}
+        return [ScenarioSpec.parse(scenario, prefix="scenario")]
+    errors: list[dict] = []
+    for name in gains:
+        if name not in controllers:
+            errors.append({"field": f"gains.{name}", "value": gains[name],
+                           "message": f"not among the controllers simulated: {', '.join(controllers)}"})
+    specs = []
+    for name in controllers:
+        data = {**scenario, "controller": name}
+        if name in gains:
+            data["gains"] = gains[name]
+        elif scenario.get("controller") != name:
+            data.pop("gains", None)  # a scenario's own gains belong to its own controller
+        try:
+            specs.append(ScenarioSpec.parse(data, prefix="scenario"))
+        except SpecValidationError as exc:
+            for error in exc.errors:
+                if name in gains and error["field"].startswith("scenario.gains"):
+                    error = {**error, "field": error["field"].replace("scenario.gains", f"gains.{name}", 1)}
+                if error not in errors:
+                    errors.append(error)
+    if errors:
+        raise SpecValidationError(errors)
+    return specs
+
+
+def simulate_payload(specs: list[ScenarioSpec], labels: Labels, force: bool = False) -> dict[str, Any]:
+    return {
+        "runs": [{"scenario": s.normalised(), "content_hash": s.content_hash()} for s in specs],
+        "force": force,
+        **labels.as_dict(),
+    }
+
+
+def tuning_spec(data: Any, max_work: float):
+    """A TuningSpec from a request body's `spec`; errors name `spec.…`, including the service's work budget."""
+    from wmrlab.tuning import TuningSpec
+
+    try:
+        spec = TuningSpec.parse(data)
+    except SpecValidationError as exc:
+        raise SpecValidationError([{**e, "field": f"spec.{e['field']}"} for e in exc.errors]) from None
+    if spec.work() > max_work:
+        raise SpecValidationError([{
+            "field": "spec.generations", "value": spec.generations,
+            "message": f"population × (generations + 1) × steps = {spec.work():,} simulated steps exceeds this "
+                       f"service's budget of {int(max_work):,}; use fewer generations, a smaller population, a "
+                       "shorter horizon or a larger dt"}])
+    return spec
+
+
+def tune_payload(spec, labels: Labels) -> dict[str, Any]:
+    return {"spec": spec.normalised(), "content_hash": spec.content_hash(), **labels.as_dict()}
+
+
+def submit(jobs: JobStore, runs: RunStore, kind: JobKind, payload: dict[str, Any], *, max_attempts: int,
+           idempotency_key: str | None = None, body_hash: str | None = None) -> tuple[JobRecord, bool]:
+    """Queue a job. A simulation whose every run is stored already (same hash, no `force`) is answered at once:
+    the job is created succeeded with those runs, nothing is recomputed."""
+    finished = None
+    if kind is JobKind.SIMULATE and not payload.get("force"):
+        existing = [runs.find_by_hash(r["content_hash"]) for r in payload["runs"]]
+        if all(run_id is not None for run_id in existing):
+            finished = {"run_ids": existing, "reused_run_ids": existing}
+    return jobs.submit(kind.value, payload, max_attempts=max_attempts, idempotency_key=idempotency_key,
+                       request_hash=body_hash, finished_result=finished)

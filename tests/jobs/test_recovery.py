@@ -1,0 +1,98 @@
+"""Lost executions, cancellation and fencing, with real pool processes."""
+
+from __future__ import annotations
+
+import os
+import signal
+from concurrent.futures import Future
+
+from wmrlab.db.records import Lease
+from wmrlab.jobs.dispatcher import Dispatcher
+from wmrlab.jobs.execution import Invocation, execute
+from wmrlab.jobs.executor import Executor
+from wmrlab.jobs.local_pool import LocalPoolExecutor
+from tests.jobs.helpers import small_tuning, submit_simulation, submit_tuning, wait_for
+
+
+def generations_seen(stores, job_id: int) -> int:
+    return sum(e.event == "generation" for e in stores.jobs.events_after(job_id))
+
+
+def test_a_killed_pool_process_is_replaced_and_its_job_completes_once(stores, settings):
+    executor = LocalPoolExecutor(1, 1)
+    dispatcher = Dispatcher(stores.db, executor, settings).start()
+    try:
+        job = submit_tuning(stores, small_tuning(generations=40, duration=1.0, population=10))
+        wait_for(stores, job.id, until=lambda j: generations_seen(stores, j.id) >= 2)
+        (pid,) = executor.pids()
+        os.kill(pid, signal.SIGKILL)
+        done = wait_for(stores, job.id, timeout=120)
+        assert done.status == "succeeded" and done.attempts == 2, done.error
+        assert len(done.run_ids) == 1
+        assert stores.runs.list()[1] == 1
+        tuning = stores.tunings.get(done.tuning_id)
+        assert [g.generation for g in tuning.history] == list(range(41))  # the retry's history, complete
+        assert pid not in executor.pids()
+        # the rebuilt pool keeps working
+        assert wait_for(stores, submit_simulation(stores, {"controller": "bsc"}).id).status == "succeeded"
+    finally:
+        dispatcher.stop(grace=0)
+
+
+def test_a_running_tuning_stops_at_its_next_generation_when_cancelled(stores, settings):
+    dispatcher = Dispatcher(stores.db, LocalPoolExecutor(1, 1), settings).start()
+    try:
+        job = submit_tuning(stores, small_tuning(generations=200, duration=1.0, population=10))
+        wait_for(stores, job.id, until=lambda j: generations_seen(stores, j.id) >= 2)
+        stores.jobs.request_cancel(job.id)
+        done = wait_for(stores, job.id, timeout=30)
+        assert done.status == "cancelled"
+        tuning = stores.tunings.get(done.tuning_id)
+        assert tuning.stopped_by == "cancelled" and 2 <= len(tuning.history) < 200
+        assert tuning.best_gains is not None and stores.runs.list()[1] == 0
+    finally:
+        dispatcher.stop(grace=0)
+
+
+class _Never(Executor):
+    """An executor whose executions never report back (a computation that cannot be interrupted)."""
+
+    slots = 1
+
+    def __init__(self):
+        self.submitted: list[Invocation] = []
+
+    def submit(self, invocation):
+        self.submitted.append(invocation)
+        return Future()
+
+    def is_lost(self, exc):
+        return False
+
+    def shutdown(self, wait=True):
+        pass
+
+
+def test_a_cancelled_simulation_ends_at_the_heartbeat_and_its_late_result_is_fenced_out(stores, settings):
+    executor = _Never()
+    dispatcher = Dispatcher(stores.db, executor, settings)
+    job = submit_simulation(stores, {"controller": "bsc", "duration": 1.0})
+    dispatcher._fill()
+    stores.jobs.request_cancel(job.id)
+    dispatcher.beat()
+    assert stores.jobs.get(job.id).status == "cancelled"
+    (invocation,) = executor.submitted
+    assert execute(invocation) == "fenced"  # the computation finishing late stores nothing
+    assert stores.runs.list()[1] == 0 and stores.jobs.get(job.id).status == "cancelled"
+
+
+def test_an_attempt_whose_lease_was_reclaimed_stores_nothing(stores, settings):
+    job = submit_simulation(stores, {"controller": "bsc", "duration": 1.0})
+    (first,) = stores.jobs.claim("old", 1, lease_seconds=5)
+    stores.jobs.requeue(first.lease, "lost")
+    (second,) = stores.jobs.claim("new", 1, lease_seconds=5)
+    payload = stores.jobs.get(job.id).payload
+    assert execute(Invocation("simulate", first.lease, payload, stores.db.url)) == "fenced"
+    assert execute(Invocation("simulate", second.lease, payload, stores.db.url)) == "succeeded"
+    assert execute(Invocation("simulate", Lease(job.id, "new", 2), payload, stores.db.url)) == "fenced"
+    assert stores.runs.list()[1] == 1
