@@ -8,6 +8,9 @@ from enum import Enum
 import typer
 
 from wmrlab.cli.output import format_table, print_json
+from wmrlab.errors import SpecError
+from wmrlab.reports import render
+from wmrlab.reports.reproduction import reproduction_tables
 from wmrlab.reproduction import Reproduction, reproduce
 
 
@@ -15,12 +18,14 @@ class ReportFormat(str, Enum):
     text = "text"
     json = "json"
     markdown = "markdown"
+    latex = "latex"
 
 
 def reproduce_command(
     as_json: bool = typer.Option(False, "--json", help="Rows as JSON (same as --format json)."),
     markdown: bool = typer.Option(False, "--markdown", help="Markdown tables (same as --format markdown)."),
-    fmt: ReportFormat = typer.Option(ReportFormat.text, "--format", help="Output format."),
+    fmt: ReportFormat = typer.Option(ReportFormat.text, "--format", help="Output format (markdown and latex: "
+                                     "the tables in the layout of `wmrlab export`)."),
     tune: bool = typer.Option(False, "--tune", help="First tune all three controllers with the thesis's GA "
                               "settings (experiments/tuning/) and show the tables for the tuned gains too."),
 ) -> None:
@@ -32,13 +37,16 @@ def reproduce_command(
     if tune:
         from wmrlab.cli.tune import reproduce_tuned_report
 
+        if fmt is ReportFormat.latex:
+            raise SpecError("format", fmt.value, "with --tune: text, json or markdown")
+
         typer.echo(reproduce_tuned_report(fmt.value))
         return
     result = reproduce()
     if fmt is ReportFormat.json:
         print_json({"rows": [r.as_dict() for r in result.rows], "headlines": [h.as_dict() for h in result.headlines]})
-    elif fmt is ReportFormat.markdown:
-        typer.echo(_markdown(result))
+    elif fmt in (ReportFormat.markdown, ReportFormat.latex):
+        typer.echo(render(reproduction_tables(result), fmt.value), nl=False)
     else:
         typer.echo(_text(result))
 
@@ -71,15 +79,4 @@ def _text(result: Reproduction) -> str:
     lines.append(format_table(["table", "comparison", "wmrlab", "thesis"],
                               [[h.table, h.title, f"{h.ours:.2f} %", f"{h.thesis:.2f} %"] for h in result.headlines],
                               align_left=2))
-    return "\n".join(lines)
-
-
-def _markdown(result: Reproduction) -> str:
-    def row(cells):
-        return "| " + " | ".join(f"{c:.4f}" if isinstance(c, float) else str(c) for c in cells) + " |"
-
-    lines = [row(_HEADERS), "|" + "---|" * len(_HEADERS)]
-    lines += [row(r) for r in _rows(result)]
-    lines += ["", row(["table", "comparison", "wmrlab", "thesis"]), "|---|---|---|---|"]
-    lines += [row([h.table, h.title, f"{h.ours:.2f} %", f"{h.thesis:.2f} %"]) for h in result.headlines]
     return "\n".join(lines)

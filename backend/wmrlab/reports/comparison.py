@@ -1,0 +1,149 @@
+"""Comparison tables in the layout of Tables 5.10–5.15: rows = runs, columns = metrics, a reduction row.
+
+The best (lowest) value of every metric column is marked; the "reduced by %" rows follow
+`wmrlab.reports.reduction`. Which run a reduction row speaks for depends on `reduction`:
+
+- "first": the first run over each other run, one row per other run — the thesis's layout when two runs
+  are compared (its proposed controller first), with "X % more" where the first run is worse;
+- "best": per column, the best run over each other run, one row per run that is not the best everywhere;
+  every value is then ≥ 0 and the cell of the run that is itself the best is empty;
+- "auto" (default): "first" for two runs, "best" for three or more; "none": no reduction rows.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Literal
+
+from wmrlab.core.gains import CONTROLLER_LABELS
+from wmrlab.errors import SpecError
+from wmrlab.reports.columns import RMS_METRICS, metric_column, resolve_metrics
+from wmrlab.reports.describe import describe_scenario, label_key
+from wmrlab.reports.reduction import reduction as reduce_by
+from wmrlab.reports.table import Column, Row, Table, is_number
+
+ReductionMode = Literal["auto", "first", "best", "none"]
+LabelBy = Literal["auto", "controller", "name"]
+GroupBy = Literal["scenario"] | None
+REDUCTION_MODES = ("auto", "first", "best", "none")
+
+
+@dataclass(frozen=True)
+class RunSummary:
+    """What a comparison needs of a stored run. `scenario` is the normalised scenario dict (captions);
+    `scenario_key` groups runs of one situation (same scenario whatever the controller and gains)."""
+
+    id: int | None
+    controller: str
+    metrics: Mapping[str, float | None]
+    name: str | None = None
+    scenario: Mapping | None = None
+    scenario_key: str | None = None
+    gains: Mapping[str, float] = field(default_factory=dict)
+    diverged_at: float | None = None
+
+    def default_label(self, label_by: LabelBy = "auto") -> str:
+        controller = CONTROLLER_LABELS.get(self.controller, self.controller)
+        if label_by == "controller" or (label_by == "auto" and not self.name):
+            return controller
+        return self.name or controller
+
+
+def situation_key(scenario: Mapping) -> str:
+    """sha256 of a normalised scenario without controller, gains and name: runs that differ only in the
+    controller compare on equal terms and share this key."""
+    data = {k: v for k, v in scenario.items() if k not in ("controller", "gains", "name")}
+    return hashlib.sha256(json.dumps(data, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
+def run_labels(runs: Sequence[RunSummary], label_by: LabelBy = "auto") -> list[str]:
+    """Row labels; a label shared by several runs gets the run id (`BSC (#7)`) so rows stay distinct."""
+    labels = [run.default_label(label_by) for run in runs]
+    out = []
+    for run, label in zip(runs, labels):
+        if labels.count(label) > 1:
+            label = f"{label} (#{run.id})" if run.id is not None else f"{label} ({len(out) + 1})"
+        out.append(label)
+    return out
+
+
+def comparison_table(runs: Sequence[RunSummary], metrics: str | Sequence[str] | None = None,
+                     reduction: ReductionMode = "auto", label_by: LabelBy = "auto",
+                     caption: str | None = None, key: str | None = None) -> Table:
+    """One table of `runs` in the given order (see the module docstring for the reduction rows)."""
+    if not runs:
+        raise SpecError("runs", [], "a comparison needs at least one run")
+    if reduction not in REDUCTION_MODES:
+        raise SpecError("reduction", reduction, f"allowed: {', '.join(REDUCTION_MODES)}")
+    keys = resolve_metrics(metrics)
+    labels = run_labels(runs, label_by)
+    columns = (Column("run", "Run", kind="text"),) + tuple(metric_column(k) for k in keys)
+    rows = [Row((label,) + tuple(_value(run, k) for k in keys), meta=_meta(run))
+            for run, label in zip(runs, labels)]
+    rows += _reduction_rows(runs, labels, keys, reduction)
+    key = key or "compare-" + ("-".join(str(r.id) for r in runs) if all(r.id is not None for r in runs) else "runs")
+    notes = tuple(f"{label} diverged at t = {run.diverged_at:g} s; its metrics cover the samples before."
+                  for run, label in zip(runs, labels) if run.diverged_at is not None)
+    return Table(key=label_key(key), caption=caption or _caption(runs, labels, keys), columns=columns,
+                 rows=tuple(rows), label=label_key(key), notes=notes)
+
+
+def comparison_tables(runs: Sequence[RunSummary], metrics: str | Sequence[str] | None = None,
+                      group_by: GroupBy = None, reduction: ReductionMode = "auto",
+                      label_by: LabelBy = "auto") -> list[Table]:
+    """One table, or with `group_by="scenario"` one per situation in order of first appearance."""
+    if group_by is None:
+        return [comparison_table(runs, metrics, reduction, label_by)]
+    if group_by != "scenario":
+        raise SpecError("group_by", group_by, "allowed: scenario")
+    groups: dict[str, list[RunSummary]] = {}
+    for run in runs:
+        group = run.scenario_key or (situation_key(run.scenario) if run.scenario else f"run-{run.id}")
+        groups.setdefault(group, []).append(run)
+    return [comparison_table(members, metrics, reduction, label_by, key=f"compare-{group[:12]}")
+            for group, members in groups.items()]
+
+
+def _value(run: RunSummary, key: str) -> float | None:
+    value = run.metrics.get(key)
+    return float(value) if is_number(value) else None
+
+
+def _meta(run: RunSummary) -> dict:
+    meta = {"run_id": run.id, "controller": run.controller}
+    if run.name:
+        meta["name"] = run.name
+    if run.scenario_key:
+        meta["scenario_key"] = run.scenario_key
+    return meta
+
+
+def _reduction_rows(runs: Sequence[RunSummary], labels: list[str], keys: tuple[str, ...],
+                    mode: ReductionMode) -> list[Row]:
+    if len(runs) < 2 or mode == "none":
+        return []
+    if mode == "first" or (mode == "auto" and len(runs) == 2):
+        first = runs[0]
+        return [Row((f"reduced by % ({labels[0]} over {label})",)
+                    + tuple(reduce_by(_value(first, k), _value(run, k)) for k in keys),
+                    kind="reduction", meta={"reference": first.id, "other": run.id})
+                for run, label in zip(runs[1:], labels[1:])]
+    best = {k: min((v for r in runs if (v := _value(r, k)) is not None), default=None) for k in keys}
+    rows = []
+    for run, label in zip(runs, labels):
+        cells = tuple(None if _value(run, k) == best[k] else reduce_by(best[k], _value(run, k)) for k in keys)
+        if any(c is not None for c in cells):
+            rows.append(Row((f"reduced by % (best over {label})",) + cells, kind="reduction",
+                            meta={"reference": "best", "other": run.id}))
+    return rows
+
+
+def _caption(runs: Sequence[RunSummary], labels: list[str], keys: tuple[str, ...]) -> str:
+    what = "RMS tracking errors" if set(keys) <= set(RMS_METRICS) else "Tracking metrics"
+    names = labels[0] if len(labels) == 1 else ", ".join(labels[:-1]) + " and " + labels[-1]
+    scenarios = {situation_key(r.scenario) for r in runs if r.scenario}
+    where = describe_scenario(runs[0].scenario) if len(scenarios) == 1 and all(r.scenario for r in runs) else ""
+    return f"{what} of {names}" + (f", {where}" if where else "")

@@ -1,0 +1,58 @@
+"""Short human descriptions of scenarios for captions: "eight-shape trajectory from [1, 2, π/2], 62.83 s"."""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Mapping, Sequence
+
+_TRAJECTORY_NAMES = {"linear": "linear", "eight": "eight-shape", "circle": "circular", "formula": "formula"}
+_ANGLES = ((1, 2, "π/2"), (2, 3, "2π/3"), (1, 3, "π/3"), (1, 4, "π/4"), (3, 4, "3π/4"), (1, 6, "π/6"),
+           (1, 1, "π"))
+
+
+def format_angle(value: float) -> str:
+    """Multiples of π that the thesis uses for initial headings, else the number (`%g`)."""
+    for num, den, text in _ANGLES:
+        for sign in (1, -1):
+            if math.isclose(value, sign * math.pi * num / den):
+                return text if sign > 0 else "−" + text
+    return _signed(value)
+
+
+def format_pose(pose: Sequence[float]) -> str:
+    """An initial pose [x, y, θ] as the thesis writes it: `[1, 2, π/2]`."""
+    x, y, theta = pose
+    return f"[{_signed(x)}, {_signed(y)}, {format_angle(theta)}]"
+
+
+def _signed(value: float) -> str:
+    """`%g` with a true minus sign (U+2212), which LaTeX escaping turns into math."""
+    return f"{value:g}".replace("-", "−")
+
+
+def trajectory_name(kind: str) -> str:
+    """`eight` -> `eight-shape`, as the thesis names its references."""
+    return _TRAJECTORY_NAMES.get(kind, kind)
+
+
+def describe_scenario(scenario: Mapping | None) -> str:
+    """Trajectory, initial pose, horizon and (when present) the disturbance of a normalised scenario dict."""
+    if not scenario:
+        return ""
+    trajectory = scenario.get("trajectory") or {}
+    kind = trajectory.get("type", "linear")
+    parts = [f"{trajectory_name(kind)} trajectory"]
+    if "initial_pose" in scenario:
+        parts[0] += f" from {format_pose(scenario['initial_pose'])}"
+    if "duration" in scenario:
+        parts.append(f"{scenario['duration']:g} s")
+    disturbance = scenario.get("disturbance") or {}
+    if disturbance.get("amplitude"):
+        parts.append(f"disturbance {disturbance['amplitude']:g} sin({disturbance.get('frequency', 0):g} t) N·m")
+    return ", ".join(parts)
+
+
+def label_key(text: str) -> str:
+    """A LaTeX `\\label`/JSON key made of letters, digits, `-` and `:` only."""
+    return re.sub(r"[^A-Za-z0-9:]+", "-", text).strip("-").lower() or "table"

@@ -1,0 +1,164 @@
+"""Reading what the exports need from the database, through the storage layer's repositories.
+
+A selection names runs by id, by job, by tag and/or by scenario hash (a unique prefix of at least six hex
+digits is enough, as with git); every criterion given must hold (they are combined with AND). Ids that do
+not exist and selections that match nothing are errors that say so — an export never silently prints an
+empty table.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from sqlalchemy import select
+
+from wmrlab.db.engine import Database
+from wmrlab.db.errors import NotFoundError
+from wmrlab.db.models import Scenario, Tuning
+from wmrlab.db.records import RunRecord, TuningRecord
+from wmrlab.db.repositories import JobStore, RunFilter, RunStore, TuningStore
+from wmrlab.errors import SpecError
+from wmrlab.reports.comparison import RunSummary, run_labels
+from wmrlab.reports.gains import GainSet
+from wmrlab.reports.timeseries import RunSeries
+
+MAX_RUNS = 1000  # rows of one export
+_HEX = re.compile(r"[0-9a-f]{6,64}")
+
+
+@dataclass(frozen=True)
+class RunSelection:
+    runs: tuple[int, ...] = ()
+    job: int | None = None
+    tag: str | None = None
+    scenario: str | None = None
+
+    @property
+    def empty(self) -> bool:
+        return not self.runs and self.job is None and self.tag is None and self.scenario is None
+
+    def describe(self) -> str:
+        parts = []
+        if self.runs:
+            parts.append("runs " + ",".join(map(str, self.runs)))
+        if self.job is not None:
+            parts.append(f"job {self.job}")
+        if self.tag is not None:
+            parts.append(f"tag {self.tag!r}")
+        if self.scenario is not None:
+            parts.append(f"scenario {self.scenario}")
+        return " and ".join(parts)
+
+
+def parse_run_ids(text: str | None, field: str = "runs") -> tuple[int, ...]:
+    """`1,2,3` (spaces allowed, repeats dropped, order kept) → (1, 2, 3)."""
+    if text is None or not text.strip():
+        return ()
+    ids = []
+    for part in text.split(","):
+        part = part.strip()
+        if not part.isdigit() or int(part) < 1:
+            raise SpecError(field, text, "allowed: positive run ids separated by commas, e.g. 1,2,3")
+        ids.append(int(part))
+    return tuple(dict.fromkeys(ids))
+
+
+def resolve_scenario_hash(db: Database, prefix: str) -> str:
+    """The full scenario hash that `prefix` starts; an error when none or several do."""
+    text = prefix.strip().lower()
+    if not _HEX.fullmatch(text):
+        raise SpecError("scenario", prefix, "allowed: a scenario hash, or its first 6 or more hex digits")
+    with db.read() as session:
+        found = session.scalars(select(Scenario.hash).where(Scenario.hash.startswith(text, autoescape=True))
+                                .order_by(Scenario.hash).limit(5)).all()
+    if not found:
+        raise SpecError("scenario", prefix, "no stored scenario has this hash")
+    if len(found) > 1:
+        raise SpecError("scenario", prefix, f"ambiguous; it starts {', '.join(h[:12] for h in found)}…")
+    return found[0]
+
+
+def select_records(db: Database, selection: RunSelection) -> list[RunRecord]:
+    """Full run records of the selection: in the order of `runs` when ids are given, else by id."""
+    if selection.empty:
+        raise SpecError("selection", None, "name runs with --runs, --job, --tag or --scenario")
+    store = RunStore(db)
+    if selection.job is not None:
+        JobStore(db).get(selection.job)  # NotFoundError for an unknown job
+    if selection.runs:
+        if len(selection.runs) > MAX_RUNS:
+            raise SpecError("runs", len(selection.runs), f"at most {MAX_RUNS} runs in one export")
+        store.get_many(selection.runs)  # NotFoundError names the first unknown id
+    scenario = resolve_scenario_hash(db, selection.scenario) if selection.scenario is not None else None
+    where = RunFilter(job_id=selection.job, tag=selection.tag, scenario_hash=scenario,
+                      ids=list(selection.runs) if selection.runs else None)
+    page, total = store.list(where, sort="id", limit=MAX_RUNS + 1)
+    if total == 0:
+        raise SpecError("selection", selection.describe(), "no stored run matches")
+    if total > MAX_RUNS:
+        raise SpecError("selection", selection.describe(), f"{total} runs match; at most {MAX_RUNS} in one export")
+    ids = [r.id for r in page]
+    if selection.runs:
+        chosen = set(ids)
+        ids = [i for i in selection.runs if i in chosen]
+    return store.get_many(ids, full=True)
+
+
+def run_summary(record: RunRecord) -> RunSummary:
+    return RunSummary(id=record.id, controller=record.controller, metrics=dict(record.metrics), name=record.name,
+                      scenario=record.scenario, scenario_key=record.scenario_hash, gains=dict(record.gains),
+                      diverged_at=record.diverged_at if record.diverged else None)
+
+
+def select_runs(db: Database, selection: RunSelection) -> list[RunSummary]:
+    return [run_summary(r) for r in select_records(db, selection)]
+
+
+def run_series(db: Database, run_id: int) -> RunSeries:
+    """A run's full-resolution series with the metadata the .mat and JSON exports carry."""
+    store = RunStore(db)
+    record = store.get(run_id)
+    channels, values = store.series(run_id)
+    run = {"id": record.id, "name": record.name, "controller": record.controller, "gains": dict(record.gains),
+           "metrics": dict(record.metrics), "diverged": record.diverged, "diverged_at": record.diverged_at,
+           "scenario_hash": record.scenario_hash, "content_hash": record.content_hash, "tags": list(record.tags)}
+    return RunSeries(tuple(channels), values, run=run, scenario=record.scenario or {})
+
+
+def tuning_for(db: Database, *, tuning: int | None = None, job: int | None = None) -> TuningRecord:
+    """A tuning by its id, or the tuning a `tune` job produced."""
+    store = TuningStore(db)
+    if tuning is not None:
+        return store.get(tuning)
+    if job is None:
+        raise SpecError("tuning", None, "name a tuning with --tuning ID or its job with --job ID")
+    record = JobStore(db).get(job)
+    tuning_id = record.tuning_id
+    if tuning_id is None:
+        with db.read() as session:
+            tuning_id = session.scalar(select(Tuning.id).where(Tuning.job_id == job))
+    if tuning_id is None:
+        raise NotFoundError("tuning of job", job)
+    return store.get(tuning_id)
+
+
+def tuning_gain_set(record: TuningRecord) -> GainSet:
+    if not record.best_gains:
+        raise SpecError("tuning", record.id, "this tuning has no best gains yet")
+    objective = str(record.spec.get("objective", "itae"))
+    return GainSet(label=f"tuning {record.id}", controller=record.controller, gains=record.best_gains,
+                   objective=record.best_objective, objective_name=_objective_title(objective),
+                   meta={"tuning_id": record.id})
+
+
+def run_gain_sets(runs: Sequence[RunSummary], objective: str = "itae") -> list[GainSet]:
+    """The gains of runs, each with its own value of `objective` (ITAE by default, as Tables 5.1, 5.2, 5.9)."""
+    return [GainSet(label=label, controller=run.controller, gains=run.gains, objective=run.metrics.get(objective),
+                    objective_name=_objective_title(objective), meta={"run_id": run.id})
+            for run, label in zip(runs, run_labels(runs))]
+
+
+def _objective_title(objective: str) -> str:
+    return {"itae": "ITAE", "iae": "IAE", "ise": "ISE", "rms_epose": "RMS e_pose"}.get(objective, objective)

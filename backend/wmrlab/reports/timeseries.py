@@ -1,0 +1,102 @@
+"""A run's time series for export: CSV and JSON at full resolution (or rounded), and the channels' units.
+
+The channels are those of `wmrlab.core.simulate.CHANNELS` (whatever the stored run holds, in its order).
+By default every value is written in its shortest round-trip form, so a CSV reads back bit for bit; a
+`precision` writes that many decimals instead.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from wmrlab.errors import SpecError
+from wmrlab.reports.table import rounded
+
+CHANNEL_UNITS = {
+    "t": "s", "x": "m", "y": "m", "theta": "rad", "x_r": "m", "y_r": "m", "theta_r": "rad",
+    "v": "m/s", "omega": "rad/s", "v_c": "m/s", "omega_c": "rad/s",
+    "e_x": "m", "e_y": "m", "e_theta": "rad", "e_v": "m/s", "e_omega": "rad/s",
+    "tau_r": "N·m", "tau_l": "N·m", "e_pose": "m",
+}
+TIMESERIES_FORMATS = ("csv", "json", "mat")
+
+
+@dataclass(frozen=True)
+class RunSeries:
+    """`values[:, i]` is channel `channels[i]`. `run` carries the run's id, name, controller, gains,
+    metrics and hashes; `scenario` the normalised scenario (both for the .mat metadata and JSON)."""
+
+    channels: tuple[str, ...]
+    values: np.ndarray
+    run: Mapping = field(default_factory=dict)
+    scenario: Mapping = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.values.ndim != 2 or self.values.shape[1] != len(self.channels):
+            raise ValueError(f"series of shape {self.values.shape} for {len(self.channels)} channels")
+
+    def select(self, channels: Sequence[str] | str | None) -> RunSeries:
+        """The named channels in the order given (`t` first when it is not named); unknown names raise a
+        SpecError listing the channels there are."""
+        if channels is None:
+            return self
+        if isinstance(channels, str):
+            channels = [c.strip() for c in channels.split(",") if c.strip()]
+        unknown = [c for c in channels if c not in self.channels and c != "e_pose"]
+        if unknown:
+            raise SpecError("channels", unknown[0], f"allowed: {', '.join(self.channels)}, e_pose")
+        wanted = list(dict.fromkeys((["t"] if "t" not in channels and "t" in self.channels else []) + list(channels)))
+        columns = [self.column(c) for c in wanted]
+        return RunSeries(tuple(wanted), np.column_stack(columns), self.run, self.scenario)
+
+    def column(self, channel: str) -> np.ndarray:
+        if channel == "e_pose" and channel not in self.channels:
+            return np.hypot(self.column("e_x"), self.column("e_y"))  # position error, as in Metrics
+        return self.values[:, self.channels.index(channel)]
+
+
+def _formatter(precision: int | None):
+    if precision is None:
+        return repr
+    return lambda v: f"{rounded(v, precision):.{precision}f}"
+
+
+def series_csv(series: RunSeries, precision: int | None = None) -> str:
+    """A header of channel names, then one line per sample; non-finite values are written as empty cells."""
+    fmt = _formatter(precision)
+    out = io.StringIO()
+    out.write(",".join(series.channels) + "\n")
+    finite = np.isfinite(series.values).all()
+    for row in series.values.tolist():
+        if finite:
+            out.write(",".join(map(fmt, row)) + "\n")
+        else:
+            out.write(",".join(fmt(v) if np.isfinite(v) else "" for v in row) + "\n")
+    return out.getvalue()
+
+
+def series_json(series: RunSeries, precision: int | None = None) -> str:
+    """{run, channels, units, samples, series: {channel: [values]}}; non-finite values become null."""
+    def values(column: np.ndarray) -> list:
+        return [None if not np.isfinite(v) else (v if precision is None else rounded(v, precision))
+                for v in column.tolist()]
+
+    document = {
+        "run": dict(series.run),
+        "channels": list(series.channels),
+        "units": {c: CHANNEL_UNITS.get(c, "") for c in series.channels},
+        "samples": int(series.values.shape[0]),
+        "series": {c: values(series.values[:, i]) for i, c in enumerate(series.channels)},
+    }
+    return json.dumps(document, ensure_ascii=False, separators=(",", ":")) + "\n"
+
+
+def check_timeseries_format(fmt: str) -> str:
+    if fmt not in TIMESERIES_FORMATS:
+        raise SpecError("format", fmt, f"a time series is exported as one of: {', '.join(TIMESERIES_FORMATS)}")
+    return fmt
