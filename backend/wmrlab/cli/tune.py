@@ -32,6 +32,7 @@ class ProgressLine:
         self.stream = stream or sys.stderr
         self.enabled = enabled
         self.tty = self.stream.isatty()
+        self._drawn = False
 
     def __call__(self, report: GenerationReport) -> None:
         if not self.enabled:
@@ -45,14 +46,17 @@ class ProgressLine:
             line += f"  diverged {report.diverged}"
         if self.tty:
             self.stream.write("\r\x1b[2K" + line)
+            self._drawn = True
         else:
             self.stream.write(line + "\n")
         self.stream.flush()
 
     def close(self) -> None:
-        if self.enabled and self.tty:
+        """End the redrawn line (once)."""
+        if self._drawn:
             self.stream.write("\n")
             self.stream.flush()
+            self._drawn = False
 
 
 def tune_command(
@@ -133,13 +137,13 @@ def reproduce_tuned_report(fmt: str, quiet: bool = False) -> str:
 
     bars: dict[str, ProgressLine] = {}
 
-    def progress(controller: str, report: GenerationReport) -> None:
-        if controller not in bars:
+    def progress(spec: TuningSpec, report: GenerationReport) -> None:
+        if spec.controller not in bars:
             for bar in bars.values():
                 bar.close()
-            bars[controller] = ProgressLine(30, label=f"{CONTROLLER_LABELS[controller]:<9} ", enabled=not quiet)
-        bars[controller].total = max(bars[controller].total, report.generation)
-        bars[controller](report)
+            label = f"{CONTROLLER_LABELS[spec.controller]:<9} "
+            bars[spec.controller] = ProgressLine(spec.total_generations, label=label, enabled=not quiet)
+        bars[spec.controller](report)
 
     try:
         result = reproduce_tuned(on_generation=progress)

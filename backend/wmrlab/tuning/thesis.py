@@ -78,16 +78,16 @@ class TunedReproduction:
         }
 
 
-def reproduce_tuned(on_generation: Callable[[str, GenerationReport], None] | None = None,
+def reproduce_tuned(on_generation: Callable[[TuningSpec, GenerationReport], None] | None = None,
                     tuning_dir: Path | None = None, thesis_dir: Path | None = None) -> TunedReproduction:
     """Tune the three controllers as the thesis did, then rerun its RMS tables with the tuned gains.
 
-    `on_generation(controller, report)` follows the three runs.
+    `on_generation(spec, report)` follows the three runs.
     """
     specs = thesis_tuning_specs(tuning_dir)
     results = {}
     for controller, spec in specs.items():
-        report = None if on_generation is None else (lambda r, c=controller: on_generation(c, r))
+        report = None if on_generation is None else (lambda r, s=spec: on_generation(s, r))
         results[controller] = run_tuning(spec, on_generation=report)
     thesis_objectives = {c: objective_of(s, gains_dict(thesis_gains(c))) for c, s in specs.items()}
     directory = thesis_dir or experiments_dir() / "thesis"
