@@ -16,7 +16,6 @@ import numpy as np
 import pygad
 
 from wmrlab.core.gains import CONTROLLER_LABELS, CONTROLLERS, gains_dict, thesis_gains
-from wmrlab.core.reference_ode import simulate_reference
 from wmrlab.paths import experiments_dir
 from wmrlab.tuning import run_tuning
 from wmrlab.tuning.objective import DIVERGED
@@ -45,6 +44,8 @@ def _cli_wall_time(repeats: int) -> float:
 
 def _baseline_per_evaluation(population: int, generations: int) -> tuple[float, int]:
     """Seconds per evaluation of pygad with one `solve_ivp` simulation per individual (no batching)."""
+    from wmrlab.core.reference_ode import simulate_reference
+
     spec = _thesis_spec()
     scenario, _ = spec.scenarios[0]
     setup = scenario.to_setup()
@@ -65,6 +66,17 @@ def _baseline_per_evaluation(population: int, generations: int) -> tuple[float, 
     return (time.perf_counter() - start) / ga.num_fitness_evaluations, ga.num_fitness_evaluations
 
 
+def _per_evaluation_figure(ours: float, quick: bool) -> dict:
+    figure = {"name": "tune: time per evaluation", "value": 1e3 * ours, "unit": "ms"}
+    try:
+        base, evaluations = _baseline_per_evaluation(*((2, 1) if quick else (6, 2)))
+    except ImportError:
+        return {**figure, "note": "baseline unavailable: wmrlab.core.reference_ode is missing"}
+    return {**figure, "baseline": 1e3 * base, "ratio": base / ours,
+            "note": f"baseline: pygad, one solve_ivp {BASELINE_ODE['method']} (rtol {BASELINE_ODE['rtol']:g}) "
+                    f"per individual, {evaluations} evaluations"}
+
+
 def _seed_study(controller: str, seeds: range) -> tuple[list[float], float]:
     """Best objective of the thesis's GA run for each seed, and the objective of the thesis's gains."""
     spec = _thesis_spec(controller)
@@ -81,16 +93,13 @@ def figures(quick: bool = False) -> list[dict]:
     result = run_tuning(spec)
     in_process = time.perf_counter() - start
     ours = in_process / result.evaluations
-    base, base_evaluations = _baseline_per_evaluation(*((2, 1) if quick else (6, 2)))
     out = [
         {"name": "tune: thesis GA, wmrlab tune end to end", "value": _cli_wall_time(1 if quick else 3),
          "unit": "s", "note": "BSC+NPID 30×30, linear, 5 s, dt 1 ms; fresh interpreter, JIT cache warm; "
                                "target ≤ 3 s"},
         {"name": "tune: thesis GA in process", "value": in_process, "unit": "s",
          "note": f"{result.evaluations} evaluations"},
-        {"name": "tune: time per evaluation", "value": 1e3 * ours, "unit": "ms", "baseline": 1e3 * base,
-         "ratio": base / ours, "note": f"baseline: pygad, one solve_ivp {BASELINE_ODE['method']} "
-                                       f"(rtol {BASELINE_ODE['rtol']:g}) per individual, {base_evaluations} evals"},
+        _per_evaluation_figure(ours, quick),
         {"name": "tune: BSC+NPID tuned ITAE (seed 2022)", "value": result.best_objective, "unit": "",
          "baseline": objective_of(spec, gains_dict(thesis_gains("bsc_npid"))),
          "note": "baseline: Table 5.1's gains on the same scenario"},
