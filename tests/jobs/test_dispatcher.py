@@ -58,10 +58,11 @@ def test_the_same_hash_returns_the_stored_run_unless_forced(stores, dispatcher):
 
 
 def test_a_failing_task_fails_its_job_with_the_reason_and_stores_nothing(stores, dispatcher):
-    job = submit_simulation(stores, {"controller": "bsc", "duration": 2.0,
-                                     "trajectory": {"type": "formula", "x": "1/(t-1)", "y": "t"}})
+    # a payload that no longer validates (as after an incompatible upgrade): the task raises
+    job, _ = stores.jobs.submit("simulate", {"runs": [{"scenario": {"controller": "lqr"}, "content_hash": "x"}]})
+    dispatcher.wake()
     done = wait_for(stores, job.id)
-    assert done.status == "failed" and "not finite" in done.error and done.attempts == 1
+    assert done.status == "failed" and "controller" in done.error and done.attempts == 1
     assert stores.runs.list()[1] == 0
 
 

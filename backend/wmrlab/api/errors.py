@@ -1,0 +1,102 @@
+"""Every error leaves as {"detail": [{"field", "value", "message"}]} with the status that fits it."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from fastapi import FastAPI, Request
+from fastapi.encoders import jsonable_encoder
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+from starlette.exceptions import HTTPException
+
+from wmrlab.db.errors import ConflictError, NotFoundError, SchemaError
+from wmrlab.spec import SpecValidationError, describe_errors
+
+_SOURCES = ("body", "query", "path", "header", "cookie")
+_KINDS = ("simulate", "tune")
+
+
+def error_response(status: int, errors: list[dict[str, Any]], headers: dict | None = None) -> JSONResponse:
+    detail = _finite(jsonable_encoder(errors, custom_encoder={bytes: _text}))
+    return JSONResponse({"detail": detail}, status_code=status, headers=headers)
+
+
+def _finite(value: Any) -> Any:
+    """The value given may be NaN or infinite; JSON cannot carry those, so they are echoed as text."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return str(value)
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_finite(v) for v in value]
+    return value
+
+
+def _text(value: bytes) -> str:
+    return value.decode("utf-8", "replace")[:200]
+
+
+class _Errors:
+    """Lets `describe_errors` read FastAPI's error dicts as it reads a pydantic ValidationError."""
+
+    def __init__(self, errors: list[dict]):
+        self._errors = errors
+
+    def errors(self, include_url: bool = False) -> list[dict]:
+        return self._errors
+
+
+def request_errors(exc: RequestValidationError) -> list[dict[str, Any]]:
+    out = []
+    for err in exc.errors():
+        loc = list(err.get("loc", ()))
+        source = loc.pop(0) if loc and loc[0] in _SOURCES else "body"
+        if source == "body" and loc and loc[0] in _KINDS:
+            loc.pop(0)  # the discriminator's tag
+        if err.get("type") in ("union_tag_invalid", "union_tag_not_found"):
+            value = (err.get("ctx") or {}).get("tag")
+            out.append({"field": "kind", "value": value, "message": "allowed: 'simulate', 'tune'"})
+            continue
+        if err.get("type") == "json_invalid":
+            out.append({"field": "body", "value": None,
+                        "message": f"not valid JSON: {(err.get('ctx') or {}).get('error', err.get('msg'))}"})
+            continue
+        if source == "header":
+            loc = [f"header {loc[0]}" if loc else "header"]
+        (entry,) = describe_errors(_Errors([{**err, "loc": tuple(loc)}]))
+        if not loc:
+            entry["field"] = "body"
+        out.append(entry)
+    return out
+
+
+def install_error_handlers(app: FastAPI) -> None:
+    @app.exception_handler(RequestValidationError)
+    async def _invalid_request(request: Request, exc: RequestValidationError):
+        return error_response(422, request_errors(exc))
+
+    @app.exception_handler(SpecValidationError)
+    async def _invalid_spec(request: Request, exc: SpecValidationError):
+        return error_response(422, exc.errors)
+
+    @app.exception_handler(NotFoundError)
+    async def _not_found(request: Request, exc: NotFoundError):
+        return error_response(404, [{"field": "id", "value": exc.ident, "message": str(exc)}])
+
+    @app.exception_handler(ConflictError)
+    async def _conflict(request: Request, exc: ConflictError):
+        return error_response(409, [{"field": "status", "value": None, "message": str(exc)}])
+
+    @app.exception_handler(SchemaError)
+    async def _schema(request: Request, exc: SchemaError):
+        return error_response(503, [{"field": "database", "value": None, "message": str(exc)}])
+
+    @app.exception_handler(HTTPException)
+    async def _http(request: Request, exc: HTTPException):
+        if isinstance(exc.detail, list):
+            return error_response(exc.status_code, exc.detail, exc.headers)
+        field = "path" if exc.status_code in (404, 405) else "request"
+        return error_response(exc.status_code, [{"field": field, "value": request.url.path,
+                                                 "message": str(exc.detail)}], exc.headers)

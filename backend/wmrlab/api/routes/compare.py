@@ -1,0 +1,50 @@
+"""/api/compare: runs side by side, metric by metric, with the best marked as in Tables 5.10–5.15."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Query
+
+from wmrlab.api.deps import ServicesDep
+from wmrlab.api.schemas.common import ERRORS
+from wmrlab.api.schemas.runs import ComparedRun, ComparisonPublic
+from wmrlab.core.gains import CONTROLLER_LABELS
+from wmrlab.db.comparison import compare
+from wmrlab.db.records import RUN_METRICS
+from wmrlab.spec import SpecValidationError
+
+router = APIRouter(prefix="/api/compare", tags=["runs"])
+
+MAX_RUNS = 50
+
+
+def parse_ids(text: str, field: str = "runs") -> list[int]:
+    parts = [p.strip() for p in text.split(",") if p.strip()]
+    if not parts or not all(p.isdigit() and 0 < int(p) < 2**62 for p in parts) or len(parts) > MAX_RUNS:
+        raise SpecValidationError([{"field": field, "value": text,
+                                    "message": f"allowed: 1 to {MAX_RUNS} run ids separated by commas"}])
+    return list(dict.fromkeys(int(p) for p in parts))
+
+
+@router.get("", response_model=ComparisonPublic, responses={404: ERRORS[404], 422: ERRORS[422]})
+def compare_runs(
+    services: ServicesDep,
+    runs: Annotated[str, Query(max_length=2000, description="Run ids, e.g. 1,2,3")],
+    metrics: Annotated[str | None, Query(max_length=1000, description="Comma-separated; default all")] = None,
+) -> ComparisonPublic:
+    ids = parse_ids(runs)
+    names = list(RUN_METRICS) if not metrics else [m.strip() for m in metrics.split(",") if m.strip()]
+    if not names or any(m not in RUN_METRICS for m in names):
+        raise SpecValidationError([{"field": "metrics", "value": metrics,
+                                    "message": f"allowed: {', '.join(RUN_METRICS)}"}])
+    table = compare(services.runs.get_many(ids), list(dict.fromkeys(names)))
+    return ComparisonPublic(
+        metrics=table.metrics,
+        runs=[ComparedRun(id=r.id, name=r.name, label=CONTROLLER_LABELS.get(r.controller, r.controller),
+                          controller=r.controller, trajectory=r.trajectory, initial_pose=r.initial_pose,
+                          gains=r.gains, values={m: r.metrics.get(m) for m in table.metrics})
+              for r in table.runs],
+        best=table.best,
+        improvement={m: {str(i): v for i, v in per.items()} for m, per in table.improvement.items()},
+    )

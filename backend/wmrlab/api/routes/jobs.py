@@ -1,0 +1,109 @@
+"""/api/jobs: submit simulations and tunings, follow them (polling or Server-Sent Events), cancel them."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+from typing import Annotated, Literal
+
+from fastapi import APIRouter, Body, Header, Path, Query, Request, Response
+from fastapi.concurrency import run_in_threadpool
+from pydantic_core import to_json
+from sse_starlette.sse import EventSourceResponse
+
+from wmrlab.api.deps import ServicesDep
+from wmrlab.api.schemas.common import ERRORS
+from wmrlab.api.schemas.jobs import JobCreate, JobDetail, JobPage, JobPublic, SimulateJobCreate
+from wmrlab.jobs.states import FINISHED, JobKind
+from wmrlab.jobs.submission import (Labels, request_hash, simulate_payload, simulation_specs, submit,
+                                    tune_payload, tuning_spec)
+
+router = APIRouter(prefix="/api/jobs", tags=["jobs"])
+
+JobId = Annotated[int, Path(ge=1, le=2**62)]
+EVENT_POLL_SECONDS = 0.25
+
+
+@router.post("", status_code=202, response_model=JobPublic, responses={k: ERRORS[k] for k in (409, 413, 422)})
+def create_job(
+    services: ServicesDep,
+    response: Response,
+    body: Annotated[JobCreate, Body()],
+    idempotency_key: Annotated[str | None, Header(min_length=1, max_length=200)] = None,
+) -> JobPublic:
+    """Queue a job. The same `Idempotency-Key` returns the same job; a simulation whose runs are stored already
+    (same hash) succeeds at once with them unless `force` is set."""
+    labels = Labels(name=body.name, tags=body.tags, notes=body.notes)
+    if isinstance(body, SimulateJobCreate):
+        kind = JobKind.SIMULATE
+        payload = simulate_payload(simulation_specs(body.scenario, body.controllers, body.gains), labels, body.force)
+    else:
+        kind = JobKind.TUNE
+        payload = tune_payload(tuning_spec(body.spec, services.settings.max_tuning_work), labels)
+    job, created = submit(services.jobs, services.runs, kind, payload,
+                          max_attempts=services.settings.max_attempts, idempotency_key=idempotency_key,
+                          body_hash=request_hash(body.model_dump(mode="json")) if idempotency_key else None)
+    if created:
+        services.job_queued()
+    else:
+        response.headers["Idempotent-Replayed"] = "true"
+    response.headers["Location"] = f"/api/jobs/{job.id}"
+    return JobPublic.of(job)
+
+
+@router.get("", response_model=JobPage, responses={422: ERRORS[422]})
+def list_jobs(
+    services: ServicesDep,
+    status: Literal["queued", "running", "succeeded", "failed", "cancelled"] | None = None,
+    kind: Literal["simulate", "tune"] | None = None,
+    limit: Annotated[int, Query(ge=1, le=500)] = 50,
+    offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
+) -> JobPage:
+    items, total = services.jobs.list(status=status, kind=kind, limit=limit, offset=offset)
+    return JobPage(items=[JobPublic.of(j) for j in items], total=total, limit=limit, offset=offset)
+
+
+@router.get("/{job_id}", response_model=JobDetail, responses={404: ERRORS[404]})
+def get_job(services: ServicesDep, job_id: JobId) -> JobDetail:
+    return JobDetail.of(services.jobs.get(job_id))
+
+
+@router.post("/{job_id}/cancel", status_code=202, response_model=JobPublic,
+             responses={404: ERRORS[404], 409: ERRORS[409]})
+def cancel_job(services: ServicesDep, job_id: JobId) -> JobPublic:
+    """A queued job is cancelled at once; a running tuning stops at its next generation, a running simulation
+    at the next heartbeat (about a second). 409 for a job that has finished."""
+    return JobPublic.of(services.jobs.request_cancel(job_id))
+
+
+@router.get("/{job_id}/events", responses={404: ERRORS[404], 200: {"content": {"text/event-stream": {}}}})
+async def job_events(
+    services: ServicesDep,
+    request: Request,
+    job_id: JobId,
+    last_event_id: Annotated[int | None, Header(ge=0, le=2**62)] = None,
+    after: Annotated[int | None, Query(ge=0, le=2**62, description="Resume after this event id")] = None,
+) -> EventSourceResponse:
+    """Server-Sent Events read from the database: `status`, `progress`, `generation` (a GA generation's best,
+    mean, worst and best gains) and a final `end`. Each event's id resumes the stream (Last-Event-ID)."""
+    await run_in_threadpool(services.jobs.get, job_id)  # 404 before the stream starts
+    start = last_event_id if last_event_id is not None else (after or 0)
+
+    async def stream():
+        last = start
+        while not await request.is_disconnected():
+            events = await run_in_threadpool(services.jobs.events_after, job_id, last)
+            for event in events:
+                last = event.id
+                yield {"id": str(event.id), "event": event.event,
+                       "data": to_json({"job_id": job_id, **event.data}, inf_nan_mode="null").decode()}
+                if event.event == "end":
+                    return
+            if not events:
+                job = await run_in_threadpool(services.jobs.get, job_id)
+                if job.status in FINISHED and not await run_in_threadpool(services.jobs.events_after, job_id, last):
+                    yield {"event": "end", "data": json.dumps({"job_id": job_id, "status": job.status})}
+                    return
+                await asyncio.sleep(EVENT_POLL_SECONDS)
+
+    return EventSourceResponse(stream())

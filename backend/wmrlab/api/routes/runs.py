@@ -1,0 +1,100 @@
+"""/api/runs: stored runs — list (filter, sort by any metric, paginate), detail, time series, edit, delete."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+import numpy as np
+from fastapi import APIRouter, Path, Query, Response
+from pydantic_core import to_json
+
+from wmrlab.api.deps import ServicesDep
+from wmrlab.api.downsample import minmax_indices
+from wmrlab.api.schemas.common import ERRORS
+from wmrlab.core.simulate import CHANNELS
+from wmrlab.api.schemas.runs import RunPage, RunPublic, RunSummary, RunUpdate
+from wmrlab.db.repositories import SORTABLE, RunFilter
+from wmrlab.spec import SpecValidationError
+
+router = APIRouter(prefix="/api/runs", tags=["runs"])
+
+RunId = Annotated[int, Path(ge=1, le=2**62)]
+SortKey = Literal[tuple(SORTABLE) + tuple(f"-{s}" for s in SORTABLE)]  # type: ignore[valid-type]
+Hash = Annotated[str, Query(min_length=64, max_length=64, pattern="^[0-9a-f]{64}$")]
+DERIVED = ("e_pose", "tau_d")  # √(e_x² + e_y²) [m]; the disturbance torque τ_d on each wheel [N·m]
+SERVED_CHANNELS = [c for c in CHANNELS if c != "t"] + list(DERIVED)
+
+
+@router.get("", response_model=RunPage, responses={422: ERRORS[422]})
+def list_runs(
+    services: ServicesDep,
+    controller: Literal["bsc", "bsc_pid", "bsc_npid"] | None = None,
+    trajectory: Literal["linear", "eight", "circle", "formula"] | None = None,
+    tag: Annotated[str | None, Query(min_length=1, max_length=64)] = None,
+    job: Annotated[int | None, Query(ge=1, le=2**62)] = None,
+    tuning: Annotated[int | None, Query(ge=1, le=2**62)] = None,
+    scenario_hash: Hash = None,
+    content_hash: Hash = None,
+    sort: Annotated[SortKey, Query(description="A metric or column; '-' first for descending")] = "-id",
+    limit: Annotated[int, Query(ge=1, le=500)] = 50,
+    offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
+) -> RunPage:
+    where = RunFilter(controller=controller, trajectory=trajectory, tag=tag, job_id=job, tuning_id=tuning,
+                      scenario_hash=scenario_hash, content_hash=content_hash)
+    items, total = services.runs.list(where, sort=sort, limit=limit, offset=offset)
+    return RunPage(items=[RunSummary.of(r) for r in items], total=total, limit=limit, offset=offset, sort=sort)
+
+
+@router.get("/{run_id}", response_model=RunPublic, responses={404: ERRORS[404]})
+def get_run(services: ServicesDep, run_id: RunId) -> RunPublic:
+    return RunPublic.of(services.runs.get(run_id), SERVED_CHANNELS)
+
+
+@router.get("/{run_id}/timeseries", responses={404: ERRORS[404], 422: ERRORS[422],
+                                                200: {"content": {"application/json": {}}}})
+def get_timeseries(
+    services: ServicesDep,
+    run_id: RunId,
+    channels: Annotated[str | None, Query(max_length=1000, description="Comma-separated; default all")] = None,
+    max_points: Annotated[int, Query(ge=10, le=1_000_000)] = 2000,
+    full: Annotated[bool, Query(description="Every sample, no downsampling")] = False,
+) -> Response:
+    """`{"t": [...], "<channel>": [...], ...}` on one time grid, downsampled (per-bucket min and max of every
+    channel kept) to at most `max_points` samples unless `full`."""
+    run = services.runs.get(run_id)
+    names, data = services.runs.series(run_id)
+    available = [n for n in names if n != "t"] + list(DERIVED)
+    wanted = available if not channels else [c.strip() for c in channels.split(",") if c.strip()]
+    unknown = [c for c in wanted if c not in available]
+    if unknown or not wanted:
+        raise SpecValidationError([{"field": "channels", "value": channels,
+                                    "message": f"allowed: {', '.join(available)}"}])
+    wanted = list(dict.fromkeys(wanted))
+    columns = np.column_stack([_channel(c, names, data, run.scenario) for c in wanted])
+    rows = np.arange(len(data)) if full else minmax_indices(columns, max_points)
+    out = {"t": data[rows, names.index("t")].tolist()}
+    for i, name in enumerate(wanted):
+        out[name] = columns[rows, i].tolist()
+    return Response(to_json(out, inf_nan_mode="null"), media_type="application/json")
+
+
+def _channel(name: str, names: list[str], data: np.ndarray, scenario: dict) -> np.ndarray:
+    if name == "e_pose":
+        return np.hypot(data[:, names.index("e_x")], data[:, names.index("e_y")])
+    if name == "tau_d":  # τ_d = amplitude · sin(frequency · t)
+        d = scenario["disturbance"]
+        return d["amplitude"] * np.sin(d["frequency"] * data[:, names.index("t")])
+    return data[:, names.index(name)]
+
+
+@router.patch("/{run_id}", response_model=RunPublic, responses={404: ERRORS[404], 422: ERRORS[422]})
+def update_run(services: ServicesDep, run_id: RunId, body: RunUpdate) -> RunPublic:
+    run = services.runs.update(run_id, name=body.name, notes=body.notes, tags=body.tags,
+                               fields=set(body.model_fields_set))
+    return RunPublic.of(run, SERVED_CHANNELS)
+
+
+@router.delete("/{run_id}", status_code=204, responses={404: ERRORS[404]})
+def delete_run(services: ServicesDep, run_id: RunId) -> Response:
+    services.runs.delete(run_id)
+    return Response(status_code=204)

@@ -1,0 +1,74 @@
+"""/api/health, /api/presets (the files in experiments/) and /api/thesis (the reproduction of the tables)."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter
+
+from wmrlab import MODEL_VERSION, __version__
+from wmrlab.api.deps import ServicesDep
+from wmrlab.api.schemas.service import HealthPublic, PresetPublic, ThesisPublic
+from wmrlab.errors import WmrlabError
+from wmrlab.paths import experiments_dir
+from wmrlab.spec import ScenarioSpec, load_document
+
+router = APIRouter(prefix="/api", tags=["service"])
+
+
+@router.get("/health", response_model=HealthPublic)
+def health(services: ServicesDep) -> HealthPublic:
+    dispatcher = services.dispatcher
+    return HealthPublic(
+        status="ok", version=__version__, model_version=MODEL_VERSION, database=services.db.describe(),
+        schema_revision=services.schema_revision,
+        executor=dispatcher.executor.describe() if dispatcher else None,
+        dispatcher=dispatcher.owner if dispatcher else None, jobs=services.jobs.counts(),
+    )
+
+
+@router.get("/presets", response_model=list[PresetPublic])
+def presets(services: ServicesDep) -> list[PresetPublic]:
+    """Every scenario and tuning file under experiments/, as written and normalised (ready to submit)."""
+    return services.cached("presets", load_presets)
+
+
+def load_presets() -> list[PresetPublic]:
+    from wmrlab.tuning import TuningSpec
+
+    root = experiments_dir()
+    out = []
+    for path in sorted(p for p in root.rglob("*") if p.suffix in (".toml", ".json") and p.is_file()):
+        try:
+            document = load_document(path)
+            if "population" in document or "generations" in document:
+                spec = TuningSpec.parse(document, base_dir=path.parent)
+                kind, controller = "tuning", spec.controller
+            elif "controller" in document:
+                spec = ScenarioSpec.parse(document)
+                kind, controller = "scenario", spec.controller
+            else:
+                continue
+        except WmrlabError:
+            continue  # not a scenario or tuning file (e.g. tables.toml)
+        out.append(PresetPublic(path=path.relative_to(root).as_posix(), kind=kind, name=document.get("name"),
+                                controller=controller, document=document, normalised=spec.normalised()))
+    return out
+
+
+@router.get("/thesis", response_model=ThesisPublic)
+def thesis(services: ServicesDep) -> ThesisPublic:
+    """The thesis's RMS tables reproduced with its GA gains, beside the printed values (computed once)."""
+    return services.cached("thesis", reproduction)
+
+
+def reproduction() -> ThesisPublic:
+    import math
+
+    from wmrlab.reproduction import reproduce
+
+    result = reproduce()
+    rows = []
+    for row in result.rows:
+        data = row.as_dict()
+        data["deviation"] = [d if math.isfinite(d) else None for d in data["deviation"]]
+        rows.append(data)
+    return ThesisPublic(rows=rows, headlines=[h.as_dict() for h in result.headlines])

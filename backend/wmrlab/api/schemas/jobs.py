@@ -1,0 +1,100 @@
+"""Request and response bodies of /api/jobs."""
+
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, Field, field_validator
+
+from wmrlab.api.schemas.common import Strict
+from wmrlab.db.records import JobRecord
+from wmrlab.spec.scenario import ControllerName
+
+Tag = Annotated[str, Field(min_length=1, max_length=64)]
+
+
+class Labelled(Strict):
+    name: str | None = Field(None, max_length=200, description="Name of the runs this job stores")
+    tags: list[Tag] = Field(default_factory=list, max_length=20)
+    notes: str | None = Field(None, max_length=10_000)
+
+
+class SimulateJobCreate(Labelled):
+    """One scenario simulated with each listed controller (default: the scenario's own)."""
+
+    kind: Literal["simulate"]
+    scenario: dict[str, Any] = Field(description="A scenario as in experiments/*.toml (wmrlab.spec.ScenarioSpec)")
+    controllers: list[ControllerName] | None = Field(None, min_length=1, max_length=3)
+    gains: dict[ControllerName, dict[str, float]] | None = Field(
+        None, description="Gains per controller; missing gains take the thesis's values")
+    force: bool = Field(False, description="Simulate even if a run with the same hash is stored")
+
+    @field_validator("controllers")
+    @classmethod
+    def _distinct(cls, value: list[str] | None) -> list[str] | None:
+        if value is not None and len(set(value)) != len(value):
+            raise ValueError("each controller at most once")
+        return value
+
+
+class TuneJobCreate(Labelled):
+    """A GA tuning (a tuning spec as in experiments/tuning/*.toml, scenarios inline)."""
+
+    kind: Literal["tune"]
+    spec: dict[str, Any]
+
+
+JobCreate = Annotated[SimulateJobCreate | TuneJobCreate, Field(discriminator="kind")]
+
+
+class JobPublic(BaseModel):
+    id: int
+    kind: str
+    status: Literal["queued", "running", "succeeded", "failed", "cancelled"]
+    progress: float
+    attempts: int
+    max_attempts: int
+    cancel_requested: bool
+    error: str | None
+    run_ids: list[int]
+    reused_run_ids: list[int]
+    tuning_id: int | None
+    name: str | None
+    tags: list[str]
+    controllers: list[str]
+    created_at: datetime
+    started_at: datetime | None
+    finished_at: datetime | None
+    updated_at: datetime
+
+    @classmethod
+    def of(cls, job: JobRecord) -> JobPublic:
+        payload, result = job.payload, job.result or {}
+        if job.kind == "tune":
+            controllers = [payload.get("spec", {}).get("controller")]
+        else:
+            controllers = [r["scenario"]["controller"] for r in payload.get("runs", [])]
+        return cls(
+            id=job.id, kind=job.kind, status=job.status, progress=job.progress, attempts=job.attempts,
+            max_attempts=job.max_attempts, cancel_requested=job.cancel_requested, error=job.error,
+            run_ids=result.get("run_ids", []), reused_run_ids=result.get("reused_run_ids", []),
+            tuning_id=result.get("tuning_id"), name=payload.get("name"), tags=payload.get("tags") or [],
+            controllers=[c for c in controllers if c], created_at=job.created_at, started_at=job.started_at,
+            finished_at=job.finished_at, updated_at=job.updated_at,
+        )
+
+
+class JobDetail(JobPublic):
+    payload: dict[str, Any] = Field(description="What the job runs: normalised scenarios or tuning spec")
+
+    @classmethod
+    def of(cls, job: JobRecord) -> JobDetail:
+        return cls(**JobPublic.of(job).model_dump(), payload=job.payload)
+
+
+class JobPage(BaseModel):
+    items: list[JobPublic]
+    total: int
+    limit: int
+    offset: int

@@ -1,0 +1,91 @@
+"""Response and update bodies of /api/runs and /api/compare."""
+
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Any
+
+from pydantic import BaseModel, Field
+
+from wmrlab.api.schemas.common import Strict
+from wmrlab.api.schemas.jobs import Tag
+from wmrlab.core.gains import CONTROLLER_LABELS
+from wmrlab.db.records import RunRecord
+
+
+class RunSummary(BaseModel):
+    id: int
+    name: str | None
+    tags: list[str]
+    notes: str | None
+    controller: str
+    label: str = Field(description='"BSC", "BSC+PID" or "BSC+NPID"')
+    trajectory: str
+    initial_pose: list[float]
+    disturbance_amplitude: float
+    duration: float
+    dt: float
+    job_id: int | None
+    tuning_id: int | None
+    scenario_hash: str = Field(description="Hash of the controller-independent scenario (shared by its runs)")
+    content_hash: str = Field(description="Hash of scenario + controller + gains + model version (dedupe key)")
+    gains: dict[str, float]
+    metrics: dict[str, float | None]
+    diverged: bool
+    diverged_at: float | None
+    samples: int
+    created_at: datetime
+
+    @classmethod
+    def of(cls, run: RunRecord) -> RunSummary:
+        data = run.as_dict()
+        data.pop("scenario"), data.pop("provenance"), data.pop("scenario_id")
+        return cls(**data, label=CONTROLLER_LABELS.get(run.controller, run.controller))
+
+
+class RunPublic(RunSummary):
+    scenario: dict[str, Any]
+    provenance: dict[str, Any]
+    channels: list[str] = Field(description="Channels GET /api/runs/{id}/timeseries serves")
+
+    @classmethod
+    def of(cls, run: RunRecord, channels: list[str] | None = None) -> RunPublic:
+        return cls(**RunSummary.of(run).model_dump(), scenario=run.scenario, provenance=run.provenance,
+                   channels=channels or [])
+
+
+class RunPage(BaseModel):
+    items: list[RunSummary]
+    total: int
+    limit: int
+    offset: int
+    sort: str
+
+
+class RunUpdate(Strict):
+    """Only the fields given change; null clears name or notes."""
+
+    name: str | None = Field(None, max_length=200)
+    tags: list[Tag] | None = Field(None, max_length=20)
+    notes: str | None = Field(None, max_length=10_000)
+
+
+class ComparedRun(BaseModel):
+    id: int
+    name: str | None
+    label: str
+    controller: str
+    trajectory: str
+    initial_pose: list[float]
+    gains: dict[str, float]
+    values: dict[str, float | None]
+
+
+class ComparisonPublic(BaseModel):
+    """Rows = runs, columns = metrics; the best run per metric and its reduction of each other run [%]."""
+
+    metrics: list[str]
+    runs: list[ComparedRun]
+    best: dict[str, int | None]
+    improvement: dict[str, dict[str, float | None]] = Field(
+        description="metric -> run id -> (other − best)/other × 100, as in Tables 5.10–5.15")

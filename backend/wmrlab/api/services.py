@@ -1,0 +1,40 @@
+"""What the API's routes work with: the settings, the stores, the dispatcher and a few caches."""
+
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass, field
+from typing import Any
+
+from wmrlab.db.engine import Database
+from wmrlab.db.repositories import JobStore, RunStore, TuningStore
+from wmrlab.jobs.dispatcher import Dispatcher
+from wmrlab.settings import Settings
+
+
+@dataclass
+class Services:
+    settings: Settings
+    db: Database
+    jobs: JobStore
+    runs: RunStore
+    tunings: TuningStore
+    dispatcher: Dispatcher | None = None
+    schema_revision: str | None = None
+    _cache: dict[str, Any] = field(default_factory=dict)
+    _cache_lock: threading.Lock = field(default_factory=threading.Lock)
+
+    @classmethod
+    def open(cls, settings: Settings, db: Database) -> Services:
+        return cls(settings=settings, db=db, jobs=JobStore(db), runs=RunStore(db), tunings=TuningStore(db))
+
+    def cached(self, key: str, compute):
+        """`compute()` once per server (thesis reproduction, presets)."""
+        with self._cache_lock:
+            if key not in self._cache:
+                self._cache[key] = compute()
+            return self._cache[key]
+
+    def job_queued(self) -> None:
+        if self.dispatcher is not None:
+            self.dispatcher.wake()

@@ -1,0 +1,43 @@
+"""Comparing stored runs metric by metric, as the thesis's Tables 5.10–5.15 do.
+
+For every metric (lower is better for all of them) the best run is marked and its improvement over each other
+run is given as the reduction (other − best)/other in percent.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from wmrlab.db.records import RUN_METRICS, RunRecord
+
+
+@dataclass(frozen=True)
+class Comparison:
+    runs: list[RunRecord]
+    metrics: list[str]
+    best: dict[str, int | None]  # metric -> id of the best run (None when no run has a value)
+    improvement: dict[str, dict[int, float | None]]  # metric -> run id -> % reduction by the best run
+
+
+def improvement(best: float, other: float) -> float | None:
+    """(other − best)/other in percent; None when `other` is 0 (no reduction is defined)."""
+    if other == 0:
+        return None
+    return 100.0 * (other - best) / other
+
+
+def compare(runs: Sequence[RunRecord], metrics: Sequence[str] = RUN_METRICS) -> Comparison:
+    best: dict[str, int | None] = {}
+    gains: dict[str, dict[int, float | None]] = {}
+    for metric in metrics:
+        values = {r.id: r.metrics.get(metric) for r in runs}
+        finite = {i: v for i, v in values.items() if v is not None and math.isfinite(v)}
+        if not finite:
+            best[metric], gains[metric] = None, {}
+            continue
+        winner = min(finite, key=lambda i: (finite[i], list(values).index(i)))
+        best[metric] = winner
+        gains[metric] = {i: improvement(finite[winner], v) for i, v in finite.items() if i != winner}
+    return Comparison(runs=list(runs), metrics=list(metrics), best=best, improvement=gains)
