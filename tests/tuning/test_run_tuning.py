@@ -171,3 +171,18 @@ def test_diverging_populations_still_give_a_finite_result():
     assert np.isfinite(result.best_objective)
     assert all(np.isfinite([r.best, r.mean, r.worst]).all() for r in result.history)
     assert result.history[0].diverged > 0
+
+
+def test_without_elitism_the_result_is_the_best_ever_evaluated():
+    result = run_tuning(small_spec(elitism=0, generations=8))
+    bests = [r.best for r in result.history]
+    assert result.best_objective == min(bests)
+    assert objective_of(result.spec, result.best_gains) == result.best_objective
+
+
+def test_a_spec_without_seed_reports_the_seed_that_replays_it():
+    spec = TuningSpec.parse({"controller": "bsc", "population": 6, "generations": 2,
+                             "scenario": {"duration": 0.5}})
+    first = run_tuning(spec)
+    replay = run_tuning(spec.model_copy(update={"seed": first.seed}))
+    assert history_values(replay) == history_values(first) and replay.best_gains == first.best_gains

@@ -91,7 +91,9 @@ def tune_command(
 def json_summary(result: TuningResult, thesis_objective: float) -> dict:
     """The `--json` document: best_gains, best_objective, history, metrics, and some context."""
     entries = result.metrics
-    metrics = entries[0]["metrics"] if len(entries) == 1 else {e["name"]: e["metrics"] for e in entries}
+    names = [e["name"] for e in entries]
+    keys = [n if names.count(n) == 1 else f"{n} ({i + 1})" for i, n in enumerate(names)]
+    metrics = entries[0]["metrics"] if len(entries) == 1 else {k: e["metrics"] for k, e in zip(keys, entries)}
     return {
         "best_gains": result.best_gains,
         "best_objective": result.best_objective,

@@ -16,7 +16,8 @@ class GenerationReport:
     """The population after `generation` (0: the initial population).
 
     best, mean, worst: objective over the population (diverged individuals count with their penalty);
-    best_gains: the gains of the best individual so far; evaluations: individuals simulated so far
+    best_gains: the gains of this population's best individual (with elitism > 0, the best so far, and
+    `best` never increases); evaluations: individuals simulated so far
     (elites and unchanged parents are not simulated again); elapsed [s] since the run started;
     eta [s]: estimated time to the generation limit or the time budget, None before it can be estimated;
     diverged: individuals of this population that diverged.

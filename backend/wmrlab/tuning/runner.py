@@ -154,7 +154,7 @@ def run_tuning(spec: TuningSpec, on_generation: Callable[[GenerationReport], Non
         gene_type=float,
         gene_space=[{"low": float(lo), "high": float(hi)} for lo, hi in zip(low, high)],
         parent_selection_type=spec.selection,
-        keep_elitism=spec.elitism,
+        keep_elitism=spec.elites,
         crossover_type=spec.crossover,
         random_seed=seed,
         on_fitness=on_initial_population,

@@ -6,14 +6,19 @@ Written as JSON or TOML (see `experiments/tuning/`):
     objective = "itae"            # itae | iae | ise | rms_epose
     population = 30               # Table 4.1
     generations = 30              # Table 4.1
-    seed = 1
+    seed = 1                      # omitted: drawn afresh and reported in the result
+    selection = "tournament"      # pygad parent selection: sss | rws | sus | rank | random | tournament
+    crossover = "uniform"         # uniform | scattered | single_point | two_points
+    parents_mating = 15           # default: half the population
+    elitism = 2                   # best individuals kept unchanged (default 2)
     [scenario]                    # inline, or `scenario = "path/relative/to/this/file.toml"`
     duration = 5.0
     [bounds]                      # per gain [lo, hi]; missing gains take Table 4.1's bounds; lo == hi fixes
     kx = [0, 100]                 # a gain at that value
     [mutation]                    # see wmrlab.tuning.mutation
-    type = "gaussian"
-    sigma = 0.1
+    type = "gaussian"             # or "pygad_random"
+    sigma = 0.1                   # step σ as a fraction of each gene's range
+    shrink = 0.0                  # σ narrows linearly by this fraction over the run
     [stop]
     target = 0.05                 # stop once the best objective is <= target
     stall_generations = 10        # ... or has not improved for this many generations
@@ -92,7 +97,7 @@ class _Settings(BaseModel):
     population: int = Field(30, ge=2, le=10_000)
     generations: int = Field(30, ge=1, le=10_000)
     parents_mating: int | None = Field(None, ge=2)
-    elitism: int = Field(2, ge=0)
+    elitism: int | None = Field(None, ge=0)
     selection: Literal["sss", "rws", "sus", "rank", "random", "tournament"] = "tournament"
     crossover: Literal["uniform", "scattered", "single_point", "two_points"] = "uniform"
     bounds: dict[str, tuple[float, float]] = Field(default_factory=dict)
@@ -112,7 +117,7 @@ class _Settings(BaseModel):
         if self.parents_mating is not None and self.parents_mating > self.population:
             raise field_error("parents_mating", self.parents_mating,
                               f"allowed: 2 <= parents_mating <= population ({self.population})")
-        if self.elitism >= self.population:
+        if self.elitism is not None and self.elitism >= self.population:
             raise field_error("elitism", self.elitism,
                               f"allowed: 0 <= elitism < population ({self.population})")
         stop_generations = self.stop.generations
@@ -187,7 +192,13 @@ class TuningSpec(_Settings):
 
     @property
     def mating_parents(self) -> int:
+        """`parents_mating`, by default half the population (at least 2)."""
         return self.parents_mating or max(2, self.population // 2)
+
+    @property
+    def elites(self) -> int:
+        """`elitism`: the best individuals carried over unchanged, by default 2 (1 in a population of 2)."""
+        return self.elitism if self.elitism is not None else min(2, self.population - 1)
 
     def full_bounds(self) -> dict[str, tuple[float, float]]:
         """[lo, hi] of every gain, Table 4.1's where the spec gives none."""
@@ -205,6 +216,7 @@ class TuningSpec(_Settings):
         data = self.model_dump(mode="json", exclude={"scenarios", "bounds"})
         data["bounds"] = {name: list(b) for name, b in self.full_bounds().items()}
         data["parents_mating"] = self.mating_parents
+        data["elitism"] = self.elites
         data["generations"] = self.total_generations
         data["stop"] = {**data["stop"], "generations": None}
         data["scenarios"] = [{"scenario": s.normalised(), "weight": w} for s, w in self.scenarios]
