@@ -12,7 +12,8 @@ $(STAMP): pyproject.toml
 
 .PHONY: serve test bench reproduce
 serve: $(STAMP)
-	$(BIN)/wmrlab reproduce
+	$(BIN)/wmrlab db upgrade
+	$(BIN)/wmrlab serve
 
 test: $(STAMP)
 	$(BIN)/python -m pytest

@@ -56,6 +56,7 @@ class Dispatcher:
 
     # -- life cycle ---------------------------------------------------------------------------------------
     def start(self) -> Dispatcher:
+        self.executor.warm()
         for target, name in ((self._claim_loop, "claim"), (self._heartbeat_loop, "heartbeat")):
             thread = threading.Thread(target=target, name=f"wmrlab-dispatcher-{name}", daemon=True)
             thread.start()
@@ -80,7 +81,7 @@ class Dispatcher:
             self._running.clear()
         for entry in left:
             self.jobs.release(entry.lease)
-        self.executor.shutdown(wait=False)
+        self.executor.shutdown(wait=True)
 
     @property
     def busy(self) -> int:

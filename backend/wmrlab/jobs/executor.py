@@ -27,6 +27,9 @@ class Executor(ABC):
     def is_lost(self, exc: BaseException) -> bool:
         """Whether a future's exception means the execution was lost (requeue) rather than the task failing."""
 
+    def warm(self) -> None:
+        """Get ready for the first job (start processes, connect to a cluster)."""
+
     def recover(self) -> None:
         """Called after a lost execution (rebuild a broken pool)."""
 

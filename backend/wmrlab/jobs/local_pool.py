@@ -22,6 +22,12 @@ class LocalPoolExecutor(Executor):
         self._lock = threading.Lock()
         self._pool = self._new_pool()
 
+    def warm(self) -> None:
+        """Start every process now (each loads the compiled kernels) rather than on the first jobs."""
+        with self._lock:
+            for _ in range(self._workers):
+                self._pool.submit(_ready)
+
     def _new_pool(self) -> ProcessPoolExecutor:
         methods = multiprocessing.get_all_start_methods()
         context = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
@@ -53,6 +59,8 @@ class LocalPoolExecutor(Executor):
     def _replace(self) -> None:
         self._pool.shutdown(wait=False, cancel_futures=True)
         self._pool = self._new_pool()
+        for _ in range(self._workers):
+            self._pool.submit(_ready)
 
     def pids(self) -> list[int]:
         """The current pool processes (tests kill one)."""
@@ -64,3 +72,7 @@ class LocalPoolExecutor(Executor):
 
     def describe(self) -> str:
         return f"local process pool of {self._workers} ({self._threads} numba thread(s) each)"
+
+
+def _ready() -> None:
+    """A no-op: submitting it makes the pool start a process."""
