@@ -60,8 +60,13 @@ def situation_key(scenario: Mapping) -> str:
 
 
 def run_labels(runs: Sequence[RunSummary], label_by: LabelBy = "auto") -> list[str]:
-    """Row labels; a label shared by several runs gets the run id (`BSC (#7)`) so rows stay distinct."""
-    labels = [run.default_label(label_by) for run in runs]
+    """Row labels. Runs that would share a label are told apart by their controller (`eight (BSC)`), and
+    where that is not enough by their id (`BSC (#7)`)."""
+    first = [run.default_label(label_by) for run in runs]
+    labels = []
+    for run, label in zip(runs, first):
+        controller = CONTROLLER_LABELS.get(run.controller, run.controller)
+        labels.append(f"{label} ({controller})" if first.count(label) > 1 and label != controller else label)
     out = []
     for run, label in zip(runs, labels):
         if labels.count(label) > 1:
@@ -143,7 +148,10 @@ def _reduction_rows(runs: Sequence[RunSummary], labels: list[str], keys: tuple[s
 
 def _caption(runs: Sequence[RunSummary], labels: list[str], keys: tuple[str, ...]) -> str:
     what = "RMS tracking errors" if set(keys) <= set(RMS_METRICS) else "Tracking metrics"
-    names = labels[0] if len(labels) == 1 else ", ".join(labels[:-1]) + " and " + labels[-1]
+    if len(labels) > 4:
+        names = f"{len(labels)} runs"
+    else:
+        names = labels[0] if len(labels) == 1 else ", ".join(labels[:-1]) + " and " + labels[-1]
     scenarios = {situation_key(r.scenario) for r in runs if r.scenario}
     where = describe_scenario(runs[0].scenario) if len(scenarios) == 1 and all(r.scenario for r in runs) else ""
     return f"{what} of {names}" + (f", {where}" if where else "")

@@ -2,7 +2,8 @@
 
 Variables:
 - one n×1 double column vector per channel, named as the channel (`t`, `x`, `y`, `theta`, `x_r`, …,
-  `tau_l`), plus `e_pose` = √(e_x² + e_y²) — `plot(t, e_pose)` next to a Simulink `out.tout`;
+  `tau_l`), plus `e_pose` = √(e_x² + e_y²) and the disturbance torque `tau_d` — `plot(t, e_pose)` next to a
+  Simulink `out.tout`;
 - `channels`: a cell array of the channel names in the stored order; `units`: a struct channel → unit;
 - `run`: a struct with the run's id, name, controller, gains, metrics and hashes;
 - `scenario`: the normalised scenario as a (nested) struct.
@@ -63,6 +64,8 @@ def mat_variables(series: RunSeries) -> dict:
     channels = list(series.channels)
     if "e_pose" not in channels and {"e_x", "e_y"} <= set(channels):
         channels.append("e_pose")
+    if "tau_d" not in channels and "t" in channels and series.scenario.get("disturbance"):
+        channels.append("tau_d")
     for channel in channels:
         variables[matlab_name(channel)] = np.ascontiguousarray(series.column(channel), dtype=float).reshape(-1, 1)
     names = np.empty((len(series.channels), 1), dtype=object)

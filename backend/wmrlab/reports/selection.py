@@ -25,7 +25,12 @@ from wmrlab.reports.gains import GainSet
 from wmrlab.reports.timeseries import RunSeries
 
 MAX_RUNS = 1000  # rows of one export
+MAX_ID = 2**62
 _HEX = re.compile(r"[0-9a-f]{6,64}")
+
+
+class EmptySelection(SpecError):
+    """A well-formed selection that matches no stored run (the REST API answers 404)."""
 
 
 @dataclass(frozen=True)
@@ -59,7 +64,7 @@ def parse_run_ids(text: str | None, field: str = "runs") -> tuple[int, ...]:
     ids = []
     for part in text.split(","):
         part = part.strip()
-        if not part.isdigit() or int(part) < 1:
+        if not (part.isascii() and part.isdigit()) or not 1 <= int(part) <= MAX_ID:
             raise SpecError(field, text, "allowed: positive run ids separated by commas, e.g. 1,2,3")
         ids.append(int(part))
     return tuple(dict.fromkeys(ids))
@@ -74,36 +79,50 @@ def resolve_scenario_hash(db: Database, prefix: str) -> str:
         found = session.scalars(select(Scenario.hash).where(Scenario.hash.startswith(text, autoescape=True))
                                 .order_by(Scenario.hash).limit(5)).all()
     if not found:
-        raise SpecError("scenario", prefix, "no stored scenario has this hash")
+        raise EmptySelection("scenario", prefix, "no stored scenario has this hash")
     if len(found) > 1:
         raise SpecError("scenario", prefix, f"ambiguous; it starts {', '.join(h[:12] for h in found)}…")
     return found[0]
 
 
 def select_records(db: Database, selection: RunSelection) -> list[RunRecord]:
-    """Full run records of the selection: in the order of `runs` when ids are given, else by id."""
+    """Full run records of the selection, in the order of `runs` when ids are given, else in the job's order
+    (its controllers as submitted, runs it reused from earlier jobs included), else by id."""
     if selection.empty:
-        raise SpecError("selection", None, "name runs with --runs, --job, --tag or --scenario")
+        raise SpecError("selection", None, "name runs by id (--runs), --job, --tag or --scenario")
     store = RunStore(db)
-    if selection.job is not None:
-        JobStore(db).get(selection.job)  # NotFoundError for an unknown job
+    order: list[int] | None = None
     if selection.runs:
         if len(selection.runs) > MAX_RUNS:
             raise SpecError("runs", len(selection.runs), f"at most {MAX_RUNS} runs in one export")
         store.get_many(selection.runs)  # NotFoundError names the first unknown id
+        order = list(selection.runs)
+    if selection.job is not None:
+        job_runs = _job_run_ids(db, store, selection.job)
+        order = [i for i in order if i in set(job_runs)] if order is not None else job_runs
     scenario = resolve_scenario_hash(db, selection.scenario) if selection.scenario is not None else None
-    where = RunFilter(job_id=selection.job, tag=selection.tag, scenario_hash=scenario,
-                      ids=list(selection.runs) if selection.runs else None)
+    where = RunFilter(tag=selection.tag, scenario_hash=scenario, ids=order)
     page, total = store.list(where, sort="id", limit=MAX_RUNS + 1)
     if total == 0:
-        raise SpecError("selection", selection.describe(), "no stored run matches")
+        raise EmptySelection("selection", selection.describe(), "no stored run matches")
     if total > MAX_RUNS:
         raise SpecError("selection", selection.describe(), f"{total} runs match; at most {MAX_RUNS} in one export")
     ids = [r.id for r in page]
-    if selection.runs:
+    if order is not None:
         chosen = set(ids)
-        ids = [i for i in selection.runs if i in chosen]
+        ids = [i for i in order if i in chosen]
     return store.get_many(ids, full=True)
+
+
+def _job_run_ids(db: Database, store: RunStore, job_id: int) -> list[int]:
+    job = JobStore(db).get(job_id)  # NotFoundError for an unknown job
+    ids = list(dict.fromkeys(job.run_ids))
+    if not ids:
+        page, _ = store.list(RunFilter(job_id=job_id), sort="id", limit=MAX_RUNS + 1)
+        ids = [r.id for r in page]
+    if not ids:
+        raise EmptySelection("job", job_id, f"the job is {job.status} and has no stored runs")
+    return ids
 
 
 def run_summary(record: RunRecord) -> RunSummary:

@@ -21,8 +21,9 @@ CHANNEL_UNITS = {
     "t": "s", "x": "m", "y": "m", "theta": "rad", "x_r": "m", "y_r": "m", "theta_r": "rad",
     "v": "m/s", "omega": "rad/s", "v_c": "m/s", "omega_c": "rad/s",
     "e_x": "m", "e_y": "m", "e_theta": "rad", "e_v": "m/s", "e_omega": "rad/s",
-    "tau_r": "N·m", "tau_l": "N·m", "e_pose": "m",
+    "tau_r": "N·m", "tau_l": "N·m", "e_pose": "m", "tau_d": "N·m",
 }
+DERIVED = ("e_pose", "tau_d")
 TIMESERIES_FORMATS = ("csv", "json", "mat")
 
 
@@ -47,17 +48,23 @@ class RunSeries:
             return self
         if isinstance(channels, str):
             channels = [c.strip() for c in channels.split(",") if c.strip()]
-        unknown = [c for c in channels if c not in self.channels and c != "e_pose"]
+        unknown = [c for c in channels if c not in self.channels and c not in DERIVED]
         if unknown:
-            raise SpecError("channels", unknown[0], f"allowed: {', '.join(self.channels)}, e_pose")
+            raise SpecError("channels", unknown[0], f"allowed: {', '.join(self.channels + DERIVED)}")
         wanted = list(dict.fromkeys((["t"] if "t" not in channels and "t" in self.channels else []) + list(channels)))
         columns = [self.column(c) for c in wanted]
         return RunSeries(tuple(wanted), np.column_stack(columns), self.run, self.scenario)
 
     def column(self, channel: str) -> np.ndarray:
-        if channel == "e_pose" and channel not in self.channels:
+        if channel in self.channels:
+            return self.values[:, self.channels.index(channel)]
+        if channel == "e_pose":
             return np.hypot(self.column("e_x"), self.column("e_y"))  # position error, as in Metrics
-        return self.values[:, self.channels.index(channel)]
+        if channel == "tau_d":  # τ_d = amplitude · sin(frequency · t) on each wheel
+            disturbance = self.scenario.get("disturbance") or {}
+            t = self.column("t")
+            return disturbance.get("amplitude", 0.0) * np.sin(disturbance.get("frequency", 0.0) * t)
+        raise KeyError(channel)
 
 
 def _formatter(precision: int | None):

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Literal
 
 from fastapi import APIRouter, Query
 
 from wmrlab.api.deps import ServicesDep
+from wmrlab.api.routes import exports
 from wmrlab.api.schemas.common import ERRORS
 from wmrlab.api.schemas.runs import ComparedRun, ComparisonPublic
 from wmrlab.core.gains import CONTROLLER_LABELS
@@ -32,7 +33,12 @@ def compare_runs(
     services: ServicesDep,
     runs: Annotated[str, Query(max_length=2000, description="Run ids, e.g. 1,2,3")],
     metrics: Annotated[str | None, Query(max_length=1000, description="Comma-separated; default all")] = None,
+    format: Annotated[Literal["csv", "markdown", "latex", "json"] | None,
+                      Query(description="A download in this format (default metrics: the RMS errors)")] = None,
+    precision: Annotated[int, Query(ge=0, le=12, description="Decimals of a download")] = 4,
 ) -> ComparisonPublic:
+    if format is not None:
+        return exports.compare_download(services, runs=runs, metrics=metrics, fmt=format, precision=precision)
     ids = parse_ids(runs)
     names = list(RUN_METRICS) if not metrics else [m.strip() for m in metrics.split(",") if m.strip()]
     if not names or any(m not in RUN_METRICS for m in names):

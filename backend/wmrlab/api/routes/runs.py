@@ -10,6 +10,7 @@ from pydantic_core import to_json
 
 from wmrlab.api.deps import ServicesDep
 from wmrlab.api.downsample import minmax_indices
+from wmrlab.api.routes import exports
 from wmrlab.api.schemas.common import ERRORS
 from wmrlab.core.simulate import CHANNELS
 from wmrlab.api.schemas.runs import RunPage, RunPublic, RunSummary, RunUpdate
@@ -58,9 +59,14 @@ def get_timeseries(
     channels: Annotated[str | None, Query(max_length=1000, description="Comma-separated; default all")] = None,
     max_points: Annotated[int, Query(ge=10, le=1_000_000)] = 2000,
     full: Annotated[bool, Query(description="Every sample, no downsampling")] = False,
+    format: Annotated[Literal["csv", "json", "mat"] | None,
+                      Query(description="A full-resolution download in this format")] = None,
+    precision: Annotated[int | None, Query(ge=0, le=12, description="Decimals of a download")] = None,
 ) -> Response:
     """`{"t": [...], "<channel>": [...], ...}` on one time grid, downsampled (per-bucket min and max of every
-    channel kept) to at most `max_points` samples unless `full`."""
+    channel kept) to at most `max_points` samples unless `full`; with `format`, every sample as a download."""
+    if format is not None:
+        return exports.timeseries_download(services, run_id, fmt=format, channels=channels, precision=precision)
     run = services.runs.get(run_id)
     names, data = services.runs.series(run_id)
     available = [n for n in names if n != "t"] + list(DERIVED)

@@ -1,0 +1,120 @@
+"""/api/export: stored results as downloads — comparison and gain tables (CSV, Markdown, LaTeX, JSON), a run's
+time series (CSV, JSON, MATLAB .mat) and a tuning's history — with their media types and file names.
+
+The bytes are those of `wmrlab export` (both call `wmrlab.reports.exports`). `compare_download` and
+`timeseries_download` also answer `GET /api/compare?format=…` and `GET /api/runs/{id}/timeseries?format=…`.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from fastapi import APIRouter, HTTPException, Path, Query, Response
+
+from wmrlab.api.deps import ServicesDep
+from wmrlab.api.schemas.common import ERRORS
+from wmrlab.errors import SpecError
+from wmrlab.reports.exports import Export, export_gains, export_history, export_tables, export_timeseries
+from wmrlab.reports.selection import EmptySelection, RunSelection, parse_run_ids
+from wmrlab.spec import SpecValidationError
+
+router = APIRouter(prefix="/api/export", tags=["exports"])
+
+TableFormat = Literal["csv", "markdown", "latex", "json"]
+SeriesFormat = Literal["csv", "json", "mat"]
+Id = Annotated[int | None, Query(ge=1, le=2**62)]
+Runs = Annotated[str | None, Query(max_length=20000, description="Run ids in row order, e.g. 3,1,2")]
+Tag = Annotated[str | None, Query(min_length=1, max_length=64)]
+ScenarioHash = Annotated[str | None, Query(min_length=6, max_length=64, pattern="^[0-9a-f]+$",
+                                           description="A scenario hash or its first 6+ hex digits")]
+Metrics = Annotated[str | None, Query(max_length=1000, description="rms (default), itae, iae, ise, …")]
+Precision = Annotated[int, Query(ge=0, le=12, description="Decimals of the values")]
+_RESPONSES = {404: ERRORS[404], 422: ERRORS[422], 200: {"content": {
+    "text/csv": {}, "text/markdown": {}, "application/x-latex": {}, "application/json": {}}}}
+
+
+def download(export: Export) -> Response:
+    return Response(export.content, media_type=export.media_type,
+                    headers={"Content-Disposition": f'attachment; filename="{export.filename}"'})
+
+
+def _answer(make) -> Response:
+    """Run an export; input errors leave as 422 naming the field, an empty selection as 404."""
+    try:
+        return download(make())
+    except EmptySelection as exc:
+        raise HTTPException(404, detail=[_error(exc)]) from None
+    except SpecError as exc:
+        raise SpecValidationError([_error(exc)]) from None
+
+
+def _error(exc: SpecError) -> dict:
+    return {"field": exc.field, "value": exc.value, "message": exc.allowed}
+
+
+def _selection(runs: str | None, job: int | None, tag: str | None, scenario: str | None) -> RunSelection:
+    return RunSelection(runs=parse_run_ids(runs), job=job, tag=tag, scenario=scenario)
+
+
+def compare_download(services, *, runs: str | None = None, job: int | None = None, tag: str | None = None,
+                     scenario: str | None = None, metrics: str | None = None, group_by: str | None = None,
+                     reduction: str = "auto", label_by: str = "auto", fmt: str = "markdown",
+                     precision: int = 4) -> Response:
+    return _answer(lambda: export_tables(services.db, _selection(runs, job, tag, scenario), metrics=metrics,
+                                         group_by=group_by, reduction=reduction, label_by=label_by, fmt=fmt,
+                                         precision=precision))
+
+
+def timeseries_download(services, run_id: int, *, fmt: str = "csv", channels: str | None = None,
+                        precision: int | None = None) -> Response:
+    return _answer(lambda: export_timeseries(services.db, run_id, fmt=fmt, channels=channels,
+                                             precision=precision))
+
+
+@router.get("/tables", responses=_RESPONSES)
+def tables(
+    services: ServicesDep, runs: Runs = None, job: Id = None, tag: Tag = None, scenario: ScenarioHash = None,
+    metrics: Metrics = None, group_by: Literal["scenario"] | None = None,
+    reduction: Literal["auto", "first", "best", "none"] = "auto",
+    label_by: Literal["auto", "controller", "name"] = "auto", format: TableFormat = "markdown",
+    precision: Precision = 4,
+) -> Response:
+    """Comparison tables as in Tables 5.10–5.15: rows = runs, best value per column, "reduced by %" rows."""
+    return compare_download(services, runs=runs, job=job, tag=tag, scenario=scenario, metrics=metrics,
+                            group_by=group_by, reduction=reduction, label_by=label_by, fmt=format,
+                            precision=precision)
+
+
+@router.get("/gains", responses=_RESPONSES)
+def gains(
+    services: ServicesDep, runs: Runs = None, job: Id = None, tag: Tag = None, scenario: ScenarioHash = None,
+    tuning: Id = None, objective: Annotated[str, Query(max_length=32)] = "itae", format: TableFormat = "markdown",
+    precision: Precision = 4,
+) -> Response:
+    """Gain tables in the layout of Tables 5.1, 5.2 and 5.9: a tuning's best gains, or the selected runs'."""
+    def make() -> Export:
+        selection = _selection(runs, job, tag, scenario)
+        if tuning is None and selection.empty:
+            raise SpecError("selection", None, "name a tuning, or runs by runs, job, tag or scenario")
+        return export_gains(services.db, selection, tuning=tuning, objective=objective, fmt=format,
+                            precision=precision)
+
+    return _answer(make)
+
+
+@router.get("/history", responses=_RESPONSES)
+def history(services: ServicesDep, tuning: Id = None, job: Id = None, format: TableFormat = "csv",
+            precision: Precision = 4) -> Response:
+    """A tuning's per-generation history (by tuning id or by its job's id)."""
+    return _answer(lambda: export_history(services.db, tuning=tuning, job=job, fmt=format, precision=precision))
+
+
+@router.get("/timeseries/{run_id}", responses={**_RESPONSES, 200: {"content": {
+    "text/csv": {}, "application/json": {}, "application/x-matlab-data": {}}}})
+def timeseries(
+    services: ServicesDep, run_id: Annotated[int, Path(ge=1, le=2**62)], format: SeriesFormat = "csv",
+    channels: Annotated[str | None, Query(max_length=1000, description="Comma-separated; default all")] = None,
+    precision: Annotated[int | None, Query(ge=0, le=12, description="Decimals; default full precision")] = None,
+) -> Response:
+    """One run's signals at full resolution; `mat` is a MATLAB file of column vectors and metadata."""
+    return timeseries_download(services, run_id, fmt=format, channels=channels, precision=precision)

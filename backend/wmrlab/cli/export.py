@@ -1,0 +1,207 @@
+"""`wmrlab export tables|gains|timeseries|history`: stored results as CSV, Markdown, LaTeX, JSON or .mat.
+
+Reads the local database (`--db URL`, default the service's `WMRLAB_DATABASE_URL` or `db/wmrlab.sqlite`) or
+asks a running service (`--server URL`, over its REST API); writes to stdout or `-o FILE`. Without
+`--format` the format follows the suffix of `-o` (.csv .md .tex .json .mat), else the command's default.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import typer
+
+from wmrlab.errors import SpecError, WmrlabError
+from wmrlab.reports.exports import Export, export_gains, export_history, export_tables, export_timeseries
+from wmrlab.reports.render import SUFFIXES
+from wmrlab.reports.selection import RunSelection, parse_run_ids
+
+app = typer.Typer(help="Export stored runs, gains, time series and tuning histories for papers and MATLAB.",
+                  no_args_is_help=True)
+
+_BY_SUFFIX = {suffix: fmt for fmt, suffix in SUFFIXES.items()} | {".markdown": "markdown", ".txt": "markdown"}
+
+DB = typer.Option(None, "--db", help="Database URL (default: the service's, WMRLAB_DATABASE_URL).")
+SERVER = typer.Option(None, "--server", help="A running service to ask instead, e.g. http://127.0.0.1:8000.")
+OUTPUT = typer.Option(None, "--output", "-o", help="Write to this file instead of stdout.")
+PRECISION = typer.Option(4, "--precision", "-p", help="Decimals of the values (percentages keep 2).")
+RUNS = typer.Option(None, "--runs", help="Run ids, comma-separated, in the order of the rows (e.g. 3,1,2).")
+JOB = typer.Option(None, "--job", help="The runs of this job.")
+TAG = typer.Option(None, "--tag", help="The runs with this tag.")
+SCENARIO = typer.Option(None, "--scenario", help="The runs of this scenario (hash or a prefix of ≥ 6 digits).")
+
+
+def _format(fmt: str | None, output: Path | None, default: str) -> str:
+    if fmt is not None:
+        return fmt
+    if output is not None and output.suffix.lower() in _BY_SUFFIX:
+        return _BY_SUFFIX[output.suffix.lower()]
+    return default
+
+
+def _selection(runs: str | None, job: int | None, tag: str | None, scenario: str | None) -> RunSelection:
+    return RunSelection(runs=parse_run_ids(runs), job=job, tag=tag, scenario=scenario)
+
+
+def _source(db: str | None, server: str | None):
+    """The local Database, or None when the request goes to `server`."""
+    if db is not None and server is not None:
+        raise SpecError("--server", server, "give either --db or --server, not both")
+    if server is not None:
+        return None
+    from wmrlab.db.engine import connect
+    from wmrlab.db.migrate import check_schema
+    from wmrlab.settings import Settings
+
+    url = db or Settings().database_url
+    _require_sqlite_file(url)
+    database = connect(url)
+    check_schema(database)
+    return database
+
+
+def _require_sqlite_file(url: str) -> None:
+    """An export never creates a database: a SQLite file that does not exist is an error."""
+    from sqlalchemy.engine import make_url
+
+    try:
+        parsed = make_url(url)
+    except Exception as exc:  # malformed URL
+        raise SpecError("--db", url, f"not a database URL ({exc})") from None
+    path = parsed.database or ""
+    if parsed.get_backend_name() == "sqlite" and path not in ("", ":memory:") and not path.startswith("file:"):
+        if not Path(path).expanduser().is_file():
+            raise SpecError("--db", url, "no database file there; start the service once or run `wmrlab db upgrade`")
+
+
+def _emit(export: Export, output: Path | None) -> None:
+    if output is not None:
+        output.write_bytes(export.content)
+        typer.echo(f"wrote {output} ({len(export.content)} bytes, {export.media_type.split(';')[0]})", err=True)
+        return
+    if export.media_type.startswith("application/x-matlab") and sys.stdout.isatty():
+        raise SpecError("--output", None, "a .mat file is binary; write it with -o FILE.mat or redirect stdout")
+    sys.stdout.flush()
+    sys.stdout.buffer.write(export.content)
+    sys.stdout.buffer.flush()
+
+
+def _remote(server: str, path: str, params: dict) -> Export:
+    """GET an export route of a running service; its error body becomes this command's error line."""
+    import httpx
+
+    url = server.rstrip("/") + path
+    try:
+        response = httpx.get(url, params={k: v for k, v in params.items() if v is not None}, timeout=300)
+    except httpx.HTTPError as exc:
+        raise WmrlabError(f"server {server}: {exc}") from None
+    if response.status_code >= 400:
+        raise WmrlabError(f"server {server}: {_error_text(response)}")
+    disposition = response.headers.get("content-disposition", "")
+    filename = disposition.split("filename=", 1)[1].strip('"') if "filename=" in disposition else ""
+    return Export(response.content, response.headers.get("content-type", ""), filename)
+
+
+def _error_text(response) -> str:
+    """`field: got value; message` for each error of a {"detail": [...]} body, else the status line."""
+    try:
+        detail = response.json()["detail"]
+        return "; ".join(f"{e['field']}: got {e.get('value')!r}; {e['message']}" if e.get("value") is not None
+                         else f"{e['field']}: {e['message']}" for e in detail)
+    except (ValueError, KeyError, TypeError):
+        return f"HTTP {response.status_code} {response.reason_phrase}"
+
+
+@app.command("tables")
+def tables_command(
+    runs: str | None = RUNS, job: int | None = JOB, tag: str | None = TAG, scenario: str | None = SCENARIO,
+    metrics: str | None = typer.Option(None, "--metrics", "-m", help="Columns, comma-separated: rms (e_x, e_y, "
+                                       "e_theta, e_pose; the default), itae, iae, ise, peak_epose, "
+                                       "settling_time, peak_torque, control_energy, …"),
+    group_by: str | None = typer.Option(None, "--group-by", help="`scenario`: one table per scenario."),
+    reduction: str = typer.Option("auto", "--reduction", help="Reduction rows: auto (first over second for "
+                                  "two runs, best over each other run for more), first, best, none."),
+    label_by: str = typer.Option("auto", "--label-by", help="Row labels: auto (name, else controller), "
+                                 "controller, name."),
+    fmt: str | None = typer.Option(None, "--format", "-f", help="csv, markdown (default), latex, json."),
+    precision: int = PRECISION, output: Path | None = OUTPUT, db: str | None = DB, server: str | None = SERVER,
+) -> None:
+    """Thesis-style comparison tables (Tables 5.10–5.15): rows = runs, best value per column, reduction %."""
+    fmt = _format(fmt, output, "markdown")
+    selection = _selection(runs, job, tag, scenario)
+    database = _source(db, server)
+    if database is None:
+        export = _remote(server, "/api/export/tables", {
+            "runs": runs, "job": job, "tag": tag, "scenario": scenario, "metrics": metrics, "group_by": group_by,
+            "reduction": reduction, "label_by": label_by, "format": fmt, "precision": precision})
+    else:
+        export = export_tables(database, selection, metrics=metrics, group_by=group_by, reduction=reduction,
+                               label_by=label_by, fmt=fmt, precision=precision)
+    _emit(export, output)
+
+
+@app.command("gains")
+def gains_command(
+    runs: str | None = RUNS, job: int | None = JOB, tag: str | None = TAG, scenario: str | None = SCENARIO,
+    tuning: int | None = typer.Option(None, "--tuning", help="A tuning's best gains and objective."),
+    objective: str = typer.Option("itae", "--objective", help="For runs: the metric shown as the objective."),
+    fmt: str | None = typer.Option(None, "--format", "-f", help="csv, markdown (default), latex, json."),
+    precision: int = PRECISION, output: Path | None = OUTPUT, db: str | None = DB, server: str | None = SERVER,
+) -> None:
+    """Gain tables in the layout of Tables 5.1, 5.2 and 5.9, with the objective value."""
+    fmt = _format(fmt, output, "markdown")
+    selection = _selection(runs, job, tag, scenario)
+    if tuning is None and selection.empty:
+        raise SpecError("selection", None, "name a tuning with --tuning, or runs with --runs, --job, --tag, "
+                        "--scenario")
+    database = _source(db, server)
+    if database is None:
+        export = _remote(server, "/api/export/gains", {
+            "runs": runs, "job": job, "tag": tag, "scenario": scenario, "tuning": tuning, "objective": objective,
+            "format": fmt, "precision": precision})
+    else:
+        export = export_gains(database, selection, tuning=tuning, objective=objective, fmt=fmt,
+                              precision=precision)
+    _emit(export, output)
+
+
+@app.command("timeseries")
+def timeseries_command(
+    run: int = typer.Argument(..., metavar="RUN", help="Run id."),
+    channels: str | None = typer.Option(None, "--channels", help="Channels, comma-separated (t always "
+                                        "first); default all. e_pose is computed from e_x and e_y."),
+    fmt: str | None = typer.Option(None, "--format", "-f", help="csv (default), json, mat."),
+    precision: int | None = typer.Option(None, "--precision", "-p", help="Decimals; default: every value "
+                                         "in full (round-trip) precision."),
+    output: Path | None = OUTPUT, db: str | None = DB, server: str | None = SERVER,
+) -> None:
+    """One run's signals at full resolution, as CSV or as a MATLAB .mat to plot beside Simulink output."""
+    fmt = _format(fmt, output, "csv")
+    database = _source(db, server)
+    if database is None:
+        export = _remote(server, f"/api/export/timeseries/{run}",
+                         {"format": fmt, "channels": channels, "precision": precision})
+    else:
+        export = export_timeseries(database, run, fmt=fmt, channels=channels, precision=precision)
+    _emit(export, output)
+
+
+@app.command("history")
+def history_command(
+    tuning: int | None = typer.Option(None, "--tuning", help="Tuning id."),
+    job: int | None = typer.Option(None, "--job", help="The tuning run by this job."),
+    fmt: str | None = typer.Option(None, "--format", "-f", help="csv (default), markdown, latex, json."),
+    precision: int = PRECISION, output: Path | None = OUTPUT, db: str | None = DB, server: str | None = SERVER,
+) -> None:
+    """A tuning's per-generation history: best, mean and worst objective and the best gains so far."""
+    fmt = _format(fmt, output, "csv")
+    if tuning is None and job is None:
+        raise SpecError("tuning", None, "name a tuning with --tuning ID or its job with --job ID")
+    database = _source(db, server)
+    if database is None:
+        export = _remote(server, "/api/export/history",
+                         {"tuning": tuning, "job": job, "format": fmt, "precision": precision})
+    else:
+        export = export_history(database, tuning=tuning, job=job, fmt=fmt, precision=precision)
+    _emit(export, output)
