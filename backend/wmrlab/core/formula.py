@@ -20,35 +20,67 @@ MAX_LENGTH = 200  # characters
 MAX_NODES = 100  # syntax-tree nodes
 MAX_DEPTH = 20
 MAX_CONSTANT = 1e6  # |number| allowed in a formula
+MAX_DERIVATIVE_NODES = 5000  # distinct nodes of the third derivative (what evaluating the reference costs)
 
 FUNCTIONS = ("sin", "cos", "tan", "exp", "log", "sqrt", "sinh", "cosh", "tanh", "atan", "abs")
 
 
 class Expression:
-    def evaluate(self, t: np.ndarray) -> np.ndarray:
+    """A node of a parsed formula. Derivatives share subtrees, so both operations below walk the tree as a
+    graph: `memo` (keyed by node identity) makes each shared node evaluate or differentiate once."""
+
+    def evaluate(self, t: np.ndarray, memo: dict | None = None) -> np.ndarray:
+        memo = {} if memo is None else memo
+        hit = memo.get(id(self))
+        if hit is None:
+            hit = memo[id(self)] = (self, self._evaluate(t, memo))  # the node is kept so its id stays unique
+        return hit[1]
+
+    def derivative(self, memo: dict | None = None) -> Expression:
+        memo = {} if memo is None else memo
+        hit = memo.get(id(self))
+        if hit is None:
+            hit = memo[id(self)] = (self, self._derivative(memo))
+        return hit[1]
+
+    def _evaluate(self, t: np.ndarray, memo: dict) -> np.ndarray:
         raise NotImplementedError
 
-    def derivative(self) -> Expression:
+    def _derivative(self, memo: dict) -> Expression:
         raise NotImplementedError
+
+    def children(self) -> tuple[Expression, ...]:
+        return tuple(v for v in vars(self).values() if isinstance(v, Expression))
+
+
+def distinct_nodes(expr: Expression, limit: int) -> int:
+    """Number of distinct nodes of `expr` (shared subtrees once), counting stops past `limit`."""
+    seen, stack = set(), [expr]
+    while stack and len(seen) <= limit:
+        node = stack.pop()
+        if id(node) not in seen:
+            seen.add(id(node))
+            stack.extend(node.children())
+    return len(seen)
 
 
 @dataclass(frozen=True)
 class Const(Expression):
     value: float
 
-    def evaluate(self, t):
+    def _evaluate(self, t, memo):
         return np.full(np.shape(t), self.value)
 
-    def derivative(self):
+    def _derivative(self, memo):
         return ZERO
 
 
 @dataclass(frozen=True)
 class Time(Expression):
-    def evaluate(self, t):
+    def _evaluate(self, t, memo):
         return np.asarray(t, dtype=float)
 
-    def derivative(self):
+    def _derivative(self, memo):
         return ONE
 
 
@@ -60,11 +92,11 @@ class Add(Expression):
     a: Expression
     b: Expression
 
-    def evaluate(self, t):
-        return self.a.evaluate(t) + self.b.evaluate(t)
+    def _evaluate(self, t, memo):
+        return self.a.evaluate(t, memo) + self.b.evaluate(t, memo)
 
-    def derivative(self):
-        return add(self.a.derivative(), self.b.derivative())
+    def _derivative(self, memo):
+        return add(self.a.derivative(memo), self.b.derivative(memo))
 
 
 @dataclass(frozen=True)
@@ -72,11 +104,11 @@ class Mul(Expression):
     a: Expression
     b: Expression
 
-    def evaluate(self, t):
-        return self.a.evaluate(t) * self.b.evaluate(t)
+    def _evaluate(self, t, memo):
+        return self.a.evaluate(t, memo) * self.b.evaluate(t, memo)
 
-    def derivative(self):
-        return add(mul(self.a.derivative(), self.b), mul(self.a, self.b.derivative()))
+    def _derivative(self, memo):
+        return add(mul(self.a.derivative(memo), self.b), mul(self.a, self.b.derivative(memo)))
 
 
 @dataclass(frozen=True)
@@ -84,11 +116,11 @@ class Div(Expression):
     a: Expression
     b: Expression
 
-    def evaluate(self, t):
-        return self.a.evaluate(t) / self.b.evaluate(t)
+    def _evaluate(self, t, memo):
+        return self.a.evaluate(t, memo) / self.b.evaluate(t, memo)
 
-    def derivative(self):
-        num = add(mul(self.a.derivative(), self.b), neg(mul(self.a, self.b.derivative())))
+    def _derivative(self, memo):
+        num = add(mul(self.a.derivative(memo), self.b), neg(mul(self.a, self.b.derivative(memo))))
         return div(num, power(self.b, Const(2.0)))
 
 
@@ -97,15 +129,16 @@ class Pow(Expression):
     a: Expression
     b: Expression
 
-    def evaluate(self, t):
-        return np.power(self.a.evaluate(t), self.b.evaluate(t))
+    def _evaluate(self, t, memo):
+        return np.power(self.a.evaluate(t, memo), self.b.evaluate(t, memo))
 
-    def derivative(self):
+    def _derivative(self, memo):
         if isinstance(self.b, Const):  # (aⁿ)' = n aⁿ⁻¹ a'
             n = self.b.value
-            return mul(mul(Const(n), power(self.a, Const(n - 1.0))), self.a.derivative())
+            return mul(mul(Const(n), power(self.a, Const(n - 1.0))), self.a.derivative(memo))
         # (aᵇ)' = aᵇ (b' ln a + b a'/a)
-        inner = add(mul(self.b.derivative(), Func("log", self.a)), div(mul(self.b, self.a.derivative()), self.a))
+        inner = add(mul(self.b.derivative(memo), Func("log", self.a)),
+                    div(mul(self.b, self.a.derivative(memo)), self.a))
         return mul(self, inner)
 
 
@@ -114,14 +147,14 @@ class Func(Expression):
     name: str
     a: Expression
 
-    def evaluate(self, t):
-        x = self.a.evaluate(t)
+    def _evaluate(self, t, memo):
+        x = self.a.evaluate(t, memo)
         if self.name == "sign":
             return np.sign(x)
         return getattr(np, {"atan": "arctan"}.get(self.name, self.name))(x)
 
-    def derivative(self):
-        a, da = self.a, self.a.derivative()
+    def _derivative(self, memo):
+        a, da = self.a, self.a.derivative(memo)
         outer = {
             "sin": lambda: Func("cos", a),
             "cos": lambda: neg(Func("sin", a)),
@@ -201,6 +234,18 @@ def parse_formula(text: str, field: str = "formula") -> Expression:
     if nodes > MAX_NODES:
         raise FormulaError(f"{field}: expression has {nodes} syntax nodes; at most {MAX_NODES} allowed")
     return _translate(tree.body, field, depth=0)
+
+
+def derivative_chain(text: str, field: str = "formula", orders: int = 3) -> tuple[Expression, ...]:
+    """The parsed formula and its derivatives up to `orders`, or FormulaError if they grow too large."""
+    chain = [parse_formula(text, field)]
+    for order in range(1, orders + 1):
+        chain.append(chain[-1].derivative())
+        nodes = distinct_nodes(chain[-1], MAX_DERIVATIVE_NODES)
+        if nodes > MAX_DERIVATIVE_NODES:
+            raise FormulaError(f"{field}: derivative of order {order} has more than {MAX_DERIVATIVE_NODES} "
+                               f"distinct terms; simplify the expression")
+    return tuple(chain)
 
 
 def _translate(node: ast.AST, field: str, depth: int) -> Expression:

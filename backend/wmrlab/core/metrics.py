@@ -53,3 +53,40 @@ class Metrics:
 
 
 METRIC_NAMES = tuple(name for name in M_NAMES if name not in ("diverged", "diverged_at", "samples"))
+
+
+def metrics_from_series(series: np.ndarray, diverged_at: float | None = None,
+                        settling_fraction: float | None = None, settling_floor: float | None = None) -> Metrics:
+    """The metrics of `Metrics` recomputed from a sampled series (columns `kernel.CHANNELS`) with numpy.
+
+    Independent of the kernel's running sums: RMS over the rows, trapezoidal integrals over the `t` column,
+    the settling band max(fraction · peak e_pose, floor) (defaults from `wmrlab.core.setup`).
+    """
+    from wmrlab.core.kernel import CHANNELS
+    from wmrlab.core.setup import SETTLING_FLOOR, SETTLING_FRACTION
+
+    fraction = SETTLING_FRACTION if settling_fraction is None else settling_fraction
+    floor = SETTLING_FLOOR if settling_floor is None else settling_floor
+    col = {name: series[:, i] for i, name in enumerate(CHANNELS)}
+    t = col["t"]
+    errors = np.stack([col["e_x"], col["e_y"], col["e_theta"], col["e_v"], col["e_omega"]])
+    e_pose = np.hypot(col["e_x"], col["e_y"])
+    tau_sq = col["tau_r"] ** 2 + col["tau_l"] ** 2
+    peak_index = int(np.argmax(e_pose)) if len(t) else 0
+    peak = float(e_pose[peak_index]) if len(t) else 0.0
+    outside = np.flatnonzero(e_pose > max(fraction * peak, floor))
+    settling = 0.0 if outside.size == 0 else float(t[min(outside[-1] + 1, len(t) - 1)])
+
+    def rms(x: np.ndarray) -> float:
+        return float(np.sqrt(np.mean(x**2))) if len(x) else 0.0
+
+    return Metrics(
+        rms_ex=rms(col["e_x"]), rms_ey=rms(col["e_y"]), rms_eth=rms(col["e_theta"]), rms_epose=rms(e_pose),
+        itae=float(np.trapezoid(t * np.abs(errors).sum(axis=0), t)),
+        iae=float(np.trapezoid(np.abs(errors).sum(axis=0), t)),
+        ise=float(np.trapezoid((errors**2).sum(axis=0), t)),
+        peak_epose=peak, peak_epose_time=float(t[peak_index]) if len(t) else 0.0, settling_time=settling,
+        peak_torque=float(np.max(np.abs([col["tau_r"], col["tau_l"]]))) if len(t) else 0.0,
+        control_energy=float(np.trapezoid(tau_sq, t)),
+        diverged=diverged_at is not None, diverged_at=diverged_at, samples=len(t),
+    )

@@ -13,6 +13,7 @@ from wmrlab.core.gains import CONTROLLER_CODES, gains_vector
 from wmrlab.core.metrics import Metrics
 from wmrlab.core.setup import SETTLING_FLOOR, SETTLING_FRACTION, SimulationSetup
 from wmrlab.core.trajectories import Trajectory, reference_profile
+from wmrlab.errors import SpecError
 
 CHANNELS = kernel.CHANNELS
 
@@ -54,13 +55,18 @@ class BatchMetrics:
 
 
 @lru_cache(maxsize=8)
-def _reference(trajectory: Trajectory, dt: float, steps: int) -> np.ndarray:
-    """The reference at the half-steps t = j·dt/2, j = 0..2n, shared by every simulation of a scenario."""
+def reference_table(trajectory: Trajectory, dt: float, steps: int) -> np.ndarray:
+    """The reference at the half-steps t = j·dt/2, j = 0..2n, shared by every simulation of a scenario.
+
+    Raises SpecError (field `trajectory`) when the reference or one of its derivatives is not finite.
+    """
     t = np.arange(2 * steps + 1) * (0.5 * dt)
     ref = np.ascontiguousarray(reference_profile(trajectory, t))
     if not np.isfinite(ref).all():
         bad = t[~np.isfinite(ref).all(axis=1)][0]
-        raise ValueError(f"trajectory: the reference is not finite at t = {bad:g} s")
+        raise SpecError("trajectory", trajectory.as_dict(),
+                        f"the reference and its first three derivatives must be finite on [0, duration]; "
+                        f"they are not at t = {bad:g} s")
     ref.setflags(write=False)
     return ref
 
@@ -95,7 +101,7 @@ def _initial_state(setup: SimulationSetup) -> np.ndarray:
 def simulate(setup: SimulationSetup) -> SimulationResult:
     """Run one scenario; the series holds every sample up to the end or to divergence."""
     steps = setup.steps
-    ref = _reference(setup.trajectory, setup.dt, steps)
+    ref = reference_table(setup.trajectory, setup.dt, steps)
     series = np.empty((steps + 1, kernel.N_CHANNELS))
     epose = np.empty(steps + 1)
     metrics = np.empty(kernel.N_METRICS)
@@ -109,7 +115,7 @@ def simulate_batch(setup: SimulationSetup, gain_rows: np.ndarray) -> BatchMetric
     gain_rows = np.ascontiguousarray(np.atleast_2d(gain_rows), dtype=float)
     if gain_rows.shape[1] != 9:
         raise ValueError(f"gain_rows: expected 9 columns in kernel layout, got {gain_rows.shape[1]}")
-    ref = _reference(setup.trajectory, setup.dt, setup.steps)
+    ref = reference_table(setup.trajectory, setup.dt, setup.steps)
     out = np.empty((gain_rows.shape[0], kernel.N_METRICS))
     kernel.run_batch(_initial_state(setup), ref, gain_rows, _parameters(setup), out)
     return BatchMetrics(values=out)

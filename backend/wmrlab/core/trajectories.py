@@ -7,7 +7,7 @@ from typing import ClassVar, Protocol
 
 import numpy as np
 
-from wmrlab.core.formula import Expression, parse_formula
+from wmrlab.core.formula import derivative_chain
 
 # Below this squared reference speed [m²/s²] the heading is undefined: θ_r holds and ω_r is 0.
 _MIN_SPEED_SQ = 1e-12
@@ -101,22 +101,17 @@ class Formula:
     _trees: tuple = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
-        trees = []
-        for name in ("x", "y"):
-            expr: Expression = parse_formula(getattr(self, name), field=f"trajectory.{name}")
-            chain = [expr]
-            for _ in range(3):
-                chain.append(chain[-1].derivative())
-            trees.append(chain)
-        object.__setattr__(self, "_trees", tuple(tuple(c) for c in trees))
+        trees = tuple(derivative_chain(getattr(self, name), field=f"trajectory.{name}") for name in ("x", "y"))
+        object.__setattr__(self, "_trees", trees)
 
     def derivatives(self, t):
         t = np.asarray(t, dtype=float)
         out = np.empty((4, 2, t.size))
         with np.errstate(all="ignore"):
             for axis, chain in enumerate(self._trees):
+                memo: dict = {}  # the orders share subtrees: each is evaluated once
                 for order, expr in enumerate(chain):
-                    out[order, axis] = np.broadcast_to(expr.evaluate(t), t.shape)
+                    out[order, axis] = np.broadcast_to(expr.evaluate(t, memo), t.shape)
         return out
 
     def as_dict(self):
@@ -133,21 +128,22 @@ def reference_profile(trajectory: Trajectory, t: np.ndarray) -> np.ndarray:
     (eqs. 4.1–4.4); v̇_r and ω̇_r exact from the third derivatives.
     """
     D = trajectory.derivatives(t)
-    (x, y), (dx, dy), (ddx, ddy), (dddx, dddy) = D
-    speed_sq = dx * dx + dy * dy
-    moving = speed_sq > _MIN_SPEED_SQ
-    safe_sq = np.where(moving, speed_sq, 1.0)
-    theta = np.unwrap(np.arctan2(dy, dx))
-    if not moving.all():
-        theta = _hold_heading(theta, moving)
-    v = np.sqrt(speed_sq)
-    cross = ddy * dx - ddx * dy
-    omega = np.where(moving, cross / safe_sq, 0.0)
-    dot = dx * ddx + dy * ddy
-    v_dot = np.where(moving, dot / np.sqrt(safe_sq), 0.0)
-    cross_dot = dddy * dx - dddx * dy  # d/dt (ÿẋ − ẍẏ)
-    omega_dot = np.where(moving, (cross_dot * speed_sq - 2.0 * cross * dot) / (safe_sq * safe_sq), 0.0)
-    return np.column_stack([x, y, theta, v, omega, v_dot, omega_dot])
+    with np.errstate(all="ignore"):  # a formula may leave its domain; the caller checks finiteness
+        (x, y), (dx, dy), (ddx, ddy), (dddx, dddy) = D
+        speed_sq = dx * dx + dy * dy
+        moving = speed_sq > _MIN_SPEED_SQ
+        safe_sq = np.where(moving, speed_sq, 1.0)
+        theta = np.unwrap(np.arctan2(dy, dx))
+        if not moving.all():
+            theta = _hold_heading(theta, moving)
+        v = np.sqrt(speed_sq)
+        cross = ddy * dx - ddx * dy
+        omega = np.where(moving, cross / safe_sq, 0.0)
+        dot = dx * ddx + dy * ddy
+        v_dot = np.where(moving, dot / np.sqrt(safe_sq), 0.0)
+        cross_dot = dddy * dx - dddx * dy  # d/dt (ÿẋ − ẍẏ)
+        omega_dot = np.where(moving, (cross_dot * speed_sq - 2.0 * cross * dot) / (safe_sq * safe_sq), 0.0)
+        return np.column_stack([x, y, theta, v, omega, v_dot, omega_dot])
 
 
 def _hold_heading(theta: np.ndarray, moving: np.ndarray) -> np.ndarray:

@@ -11,6 +11,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 from wmrlab import MODEL_VERSION
 from wmrlab.core.gains import CONTROLLERS, gain_names
 from wmrlab.core.setup import Disturbance, SimulationSetup
+from wmrlab.core.simulate import reference_table
+from wmrlab.errors import SpecError
 from wmrlab.spec.errors import SpecValidationError, describe_errors, field_error
 from wmrlab.spec.robot import PlantSpec, RobotSpec
 from wmrlab.spec.trajectory import LinearSpec, TrajectorySpec
@@ -70,6 +72,12 @@ class ScenarioSpec(BaseModel):
         if steps > MAX_STEPS:
             raise field_error("duration", self.duration,
                               f"duration/dt = {steps} steps exceeds the budget of {MAX_STEPS} steps")
+        if self.trajectory.type == "formula":
+            # the reference must exist wherever the simulation samples it
+            try:
+                reference_table(self.trajectory.build(), self.dt, steps)
+            except SpecError as exc:
+                raise field_error("trajectory", exc.value, exc.allowed) from None
         if self.plant is not None:
             try:
                 self.plant.over(self.robot)

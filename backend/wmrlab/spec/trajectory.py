@@ -6,7 +6,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from wmrlab.core.formula import MAX_LENGTH, parse_formula
+from wmrlab.core.formula import MAX_LENGTH, derivative_chain
 from wmrlab.core.trajectories import Circle, Eight, Formula, Linear
 from wmrlab.errors import FormulaError
 
@@ -68,7 +68,7 @@ class FormulaSpec(_Spec):
     @classmethod
     def _parses(cls, value: str, info) -> str:
         try:
-            parse_formula(value, field=info.field_name)
+            derivative_chain(value, field=info.field_name)
         except FormulaError as exc:
             raise ValueError(str(exc).split(": ", 1)[1]) from None
         return value
