@@ -1,0 +1,116 @@
+"""A real `wmrlab serve` (or `wmrlab worker`) process on a temporary SQLite file, for reliability tests."""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import httpx
+
+FAST_LEASES = {"WMRLAB_LEASE_SECONDS": "3", "WMRLAB_HEARTBEAT_SECONDS": "0.3", "WMRLAB_POLL_SECONDS": "0.1"}
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _environment(db_url: str, extra: dict[str, str]) -> dict[str, str]:
+    env = {k: v for k, v in os.environ.items() if not k.startswith("WMRLAB_")}
+    return {**env, "WMRLAB_DATABASE_URL": db_url, **FAST_LEASES, **extra}
+
+
+class LiveProcess:
+    """A wmrlab sub-command in its own process group (so a hard stop takes its pool processes too)."""
+
+    def __init__(self, args: list[str], db_url: str, log: Path, env: dict[str, str] | None = None):
+        self.log_path = log
+        self._log = open(log, "ab")
+        self.process = subprocess.Popen([sys.executable, "-c", "from wmrlab.cli.main import main; main()", *args],
+                                        env=_environment(db_url, env or {}), stdout=self._log,
+                                        stderr=subprocess.STDOUT, start_new_session=True)
+
+    def kill_hard(self) -> None:
+        """SIGKILL the whole process group: the server and every pool process, no shutdown at all."""
+        try:
+            os.killpg(self.process.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        self.process.wait(timeout=10)
+
+    def stop(self) -> None:
+        if self.process.poll() is None:
+            self.process.send_signal(signal.SIGTERM)
+            try:
+                self.process.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                self.kill_hard()
+        try:  # pool processes left behind by a crash
+            os.killpg(self.process.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        self._log.close()
+
+    def log(self) -> str:
+        return self.log_path.read_text(errors="replace")
+
+    def pool_pids(self) -> list[int]:
+        """The pool's worker processes: children of the forkserver, itself a child of this process."""
+        pids = []
+        for child in _children(self.process.pid):
+            if b"forkserver" in Path(f"/proc/{child}/cmdline").read_bytes():
+                pids.extend(_children(child))
+        return pids
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for task in Path(f"/proc/{pid}/task").iterdir():
+        text = (task / "children").read_text().split()
+        out.extend(int(p) for p in text)
+    return out
+
+
+class LiveServer(LiveProcess):
+    def __init__(self, db_url: str, log: Path, workers: int = 2, env: dict[str, str] | None = None):
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        super().__init__(["serve", "--port", str(self.port), "--workers", str(workers)], db_url, log, env)
+        self.wait_ready()
+
+    def wait_ready(self, timeout: float = 60.0) -> None:
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.process.poll() is not None:
+                raise AssertionError(f"server exited with {self.process.returncode}:\n{self.log()}")
+            try:
+                if httpx.get(f"{self.url}/api/health", timeout=1).status_code == 200:
+                    return
+            except httpx.HTTPError:
+                pass
+            time.sleep(0.1)
+        raise AssertionError(f"server not ready after {timeout} s:\n{self.log()}")
+
+    def client(self) -> httpx.Client:
+        return httpx.Client(base_url=self.url, timeout=30)
+
+
+def wait_all(client: httpx.Client, job_ids: list[int], timeout: float = 120.0) -> list[dict]:
+    deadline = time.monotonic() + timeout
+    pending = set(job_ids)
+    jobs: dict[int, dict] = {}
+    while pending and time.monotonic() < deadline:
+        for job_id in sorted(pending):
+            job = client.get(f"/api/jobs/{job_id}").json()
+            if job["status"] in ("succeeded", "failed", "cancelled"):
+                jobs[job_id] = job
+                pending.discard(job_id)
+        time.sleep(0.1)
+    assert not pending, f"jobs still unfinished after {timeout} s: {sorted(pending)}"
+    return [jobs[i] for i in job_ids]
