@@ -73,9 +73,10 @@ async function health() {
   const box = document.getElementById("health");
   try {
     const status = await get("/health");
-    const text = status && status.status ? status.status : "ok";
-    replace(box, h("span", { class: "dot dot-ok" }), ` service ${text}`);
-    box.title = JSON.stringify(status);
+    const jobs = status.jobs || {};
+    const busy = ["running", "queued"].filter((s) => jobs[s]).map((s) => `${jobs[s]} ${s}`).join(", ");
+    replace(box, h("span", { class: "dot dot-ok" }), ` service ${status.status}${busy ? ` · ${busy}` : ""}`);
+    box.title = `wmrlab ${status.version} · model ${status.model_version} · ${status.database} · ${status.executor || "no local workers"}`;
   } catch (err) {
     replace(box, h("span", { class: "dot dot-bad" }), " service unreachable");
     box.title = err.message;
@@ -85,3 +86,4 @@ async function health() {
 if (location.pathname === "/") history.replaceState(null, "", "/runs" + location.search);
 show();
 health();
+setInterval(health, 5000);

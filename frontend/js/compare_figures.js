@@ -2,9 +2,10 @@
 // velocities against their commands, wheel torques and the disturbance — one trace per run in each panel.
 
 import { REFERENCE_COLOUR } from "./controllers.js";
-import { axis, baseLayout } from "./plots.js";
+import { axis, baseLayout, BOTTOM_LEGEND } from "./plots.js";
 
-export const CHANNELS = ["x", "y", "x_r", "y_r", "e_x", "e_y", "e_theta", "v", "omega", "v_c", "omega_c", "tau_r", "tau_l"];
+// e_pose = √(e_x² + e_y²) and τ_d = A·sin(f t) are derived by the API on the same time grid.
+export const CHANNELS = ["x", "y", "x_r", "y_r", "e_x", "e_y", "e_theta", "e_pose", "v", "omega", "v_c", "omega_c", "tau_r", "tau_l", "tau_d"];
 
 function line(style, extra = {}) {
   return { color: style.colour, dash: style.dash, width: 1.6, ...extra };
@@ -45,7 +46,8 @@ export function pathFigure(items) {
     xaxis: axis("x [m]"),
     yaxis: axis("y [m]", { scaleanchor: "x", scaleratio: 1 }),
     annotations,
-    margin: { l: 60, r: 16, t: 64, b: 44 },
+    legend: BOTTOM_LEGEND,
+    margin: { l: 60, r: 16, t: 44, b: 80 },
   });
   return { traces, layout };
 }
@@ -56,7 +58,11 @@ function stacked(items, panels, title, extraTraces = []) {
   const n = panels.length;
   const gap = 0.06;
   const height = (1 - gap * (n - 1)) / n;
-  const layout = baseLayout({ title: { text: title, x: 0.02 }, margin: { l: 64, r: 16, t: 64, b: 44 } });
+  // The legend sits under the time axis so that a long one never covers the title.
+  const layout = baseLayout({
+    title: { text: title, x: 0.02 }, margin: { l: 64, r: 16, t: 44, b: 92 },
+    legend: BOTTOM_LEGEND,
+  });
   panels.forEach((panel, p) => {
     const suffix = p === 0 ? "" : String(p + 1);
     const top = 1 - p * (height + gap);
@@ -84,18 +90,12 @@ function stacked(items, panels, title, extraTraces = []) {
   return { traces, layout };
 }
 
-function ePose(series) {
-  if (series.e_pose) return series.e_pose;
-  if (!series.e_x || !series.e_y) return null;
-  return series.e_x.map((ex, k) => Math.hypot(ex, series.e_y[k]));
-}
-
 export function errorFigure(items) {
   return stacked(items, [
     { title: "e_x [m]", series: [{ value: "e_x" }] },
     { title: "e_y [m]", series: [{ value: "e_y" }] },
     { title: "e_θ [rad]", series: [{ value: "e_theta" }] },
-    { title: "e_pose [m]", series: [{ value: ePose }] },
+    { title: "e_pose [m]", series: [{ value: "e_pose" }] },
   ], "Pose errors against time (eq. 4.24)");
 }
 
@@ -107,24 +107,23 @@ export function velocityFigure(items) {
   ], "Velocities v, ω (solid) against their commands v_c, ω_c (dotted)");
 }
 
-/** τ_d = A·sin(f t) of each distinct disturbance, on the runs' own time samples (section 5.2.3). */
+/** The disturbance τ_d = A·sin(f t) of each distinct scenario disturbance (section 5.2.3), as the API serves it. */
 function disturbanceTraces(items) {
   const seen = new Map();
   for (const item of items) {
     const d = item.run.scenario?.disturbance;
-    if (!d || !Number(d.amplitude)) continue;
+    if (!d || !Number(d.amplitude) || !item.series.tau_d) continue;
     const key = `${d.amplitude}/${d.frequency}`;
-    if (!seen.has(key)) seen.set(key, { d, t: item.series.t });
+    if (!seen.has(key)) seen.set(key, { d, series: item.series });
   }
   const traces = [];
-  for (const { d, t } of seen.values()) {
+  for (const { d, series } of seen.values()) {
     const label = `τ_d = ${d.amplitude}·sin(${d.frequency} t)`;
-    const y = t.map((tk) => d.amplitude * Math.sin(d.frequency * tk));
     for (const panel of [0, 1]) {
       traces.push({
         panel,
         trace: {
-          type: "scatter", mode: "lines", x: t, y, name: label, legendgroup: label, showlegend: panel === 0,
+          type: "scatter", mode: "lines", x: series.t, y: series.tau_d, name: label, legendgroup: label, showlegend: panel === 0,
           line: { color: "#999999", width: 1, dash: "dot" }, meta: { role: "disturbance" },
         },
       });

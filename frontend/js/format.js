@@ -23,7 +23,7 @@ export function metricHeader(key) {
   return m.unit ? `${m.label} [${m.unit}]` : m.label;
 }
 
-/** Four significant digits, exponent form outside 1e-3…1e5; "—" for missing. */
+/** Four significant digits, exponent form outside 1e-5…1e6; "—" for missing. */
 export function num(value, digits = 4) {
   if (value === null || value === undefined || value === "") return "—";
   if (typeof value === "boolean") return value ? "yes" : "no";
@@ -31,7 +31,7 @@ export function num(value, digits = 4) {
   if (!Number.isFinite(x)) return String(value);
   if (x === 0) return "0";
   const a = Math.abs(x);
-  if (a < 1e-3 || a >= 1e5) return x.toExponential(digits - 1);
+  if (a < 1e-5 || a >= 1e6) return x.toExponential(digits - 1);
   return x.toPrecision(digits).replace(/(\.\d*?)0+$/, "$1").replace(/\.$/, "");
 }
 
@@ -40,9 +40,24 @@ export function percent(value) {
   return `${Number(value).toFixed(2)} %`;
 }
 
+/** An angle as a simple multiple of π when it is one (π/2, −2π/3), else in radians. */
+export function angle(value) {
+  const x = Number(value);
+  if (!Number.isFinite(x) || x === 0) return num(x, 3);
+  for (const d of [1, 2, 3, 4, 6]) {
+    const k = Math.round((x * d) / Math.PI);
+    if (k !== 0 && Math.abs(x - (k * Math.PI) / d) < 1e-9) {
+      const top = `${k < 0 ? "−" : ""}${Math.abs(k) === 1 ? "" : Math.abs(k)}π`;
+      return d === 1 ? top : `${top}/${d}`;
+    }
+  }
+  return num(x, 3);
+}
+
+/** [x, y, θ] with θ as a multiple of π where it is one. */
 export function pose(values) {
   if (!Array.isArray(values)) return "—";
-  return `[${values.map((v) => num(v, 3)).join(", ")}]`;
+  return `[${values.map((v, i) => (i === 2 ? angle(v) : num(v, 3))).join(", ")}]`;
 }
 
 /** "1 min 05 s" style duration from seconds. */

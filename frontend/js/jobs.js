@@ -114,7 +114,7 @@ export function streamJob(id, onEvent) {
     }
     onEvent(type, data, event);
   };
-  for (const type of ["progress", "status", "final", "done", "end", "result", "error_event"]) {
+  for (const type of ["generation", "progress", "status", "end"]) {
     source.addEventListener(type, handle(type));
   }
   source.onmessage = handle("message");

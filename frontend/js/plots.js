@@ -12,10 +12,13 @@ export function baseLayout(overrides = {}) {
     paper_bgcolor: "#ffffff",
     plot_bgcolor: "#ffffff",
     hovermode: "x unified",
-    legend: { orientation: "h", x: 0, y: 1.02, yanchor: "bottom" },
+    // Title on the left, a short legend on the right above the plot; long legends go under it (BOTTOM_LEGEND).
+    legend: { orientation: "h", x: 1, xanchor: "right", y: 1.02, yanchor: "bottom" },
     ...overrides,
   };
 }
+
+export const BOTTOM_LEGEND = { orientation: "h", x: 0, xanchor: "left", yref: "container", y: 0.005, yanchor: "bottom" };
 
 export function axis(title, extra = {}) {
   return { title: { text: title, standoff: 6 }, gridcolor: "#e6e6e6", zerolinecolor: "#bbbbbb", automargin: true, ...extra };
@@ -29,6 +32,36 @@ export function purge(div) {
   if (window.Plotly && div) window.Plotly.purge(div);
 }
 
+/** y ranges [lo, hi] (5 % padding) per y axis of the traces' samples with lo <= x <= hi. */
+export function visibleYRanges(div, x0, x1) {
+  const found = {};
+  for (const trace of div.data || []) {
+    if (trace.visible === false || trace.visible === "legendonly") continue;
+    const name = trace.yaxis && trace.yaxis !== "y" ? `yaxis${trace.yaxis.slice(1)}` : "yaxis";
+    const range = found[name] || [Infinity, -Infinity];
+    const xs = trace.x || [];
+    const ys = trace.y || [];
+    for (let k = 0; k < xs.length; k++) {
+      const y = ys[k];
+      if (xs[k] < x0 || xs[k] > x1 || y === null || !Number.isFinite(y)) continue;
+      if (y < range[0]) range[0] = y;
+      if (y > range[1]) range[1] = y;
+    }
+    found[name] = range;
+  }
+  const out = {};
+  for (const [name, [lo, hi]] of Object.entries(found)) {
+    if (!Number.isFinite(lo)) continue;
+    const pad = hi > lo ? 0.05 * (hi - lo) : Math.abs(lo) * 0.05 || 1e-6;
+    out[name] = [lo - pad, hi + pad];
+  }
+  return out;
+}
+
+/**
+ * Figures whose x axis is time: zooming one zooms all of them, and every panel's y axis then fits the samples
+ * in view (Plotly's own autorange would keep fitting the whole run, start transient included).
+ */
 export class TimeAxisGroup {
   constructor() {
     this.figures = [];
@@ -42,19 +75,43 @@ export class TimeAxisGroup {
 
   relayout(source, event) {
     if (this.syncing) return;
-    let update = null;
+    let range = null;
+    let auto = false;
     for (const [key, value] of Object.entries(event)) {
       const m = /^xaxis\d*\.(range\[0\]|range\[1\]|autorange|range)$/.exec(key);
       if (!m) continue;
-      update = update || {};
-      update[m[1]] = value;
+      if (m[1] === "autorange") auto = true;
+      else if (m[1] === "range") range = [...value];
+      else {
+        range = range || [null, null];
+        range[m[1] === "range[0]" ? 0 : 1] = value;
+      }
     }
-    if (!update) return;
+    if (!auto && !range) return;
+    const userY = Object.keys(event).some((k) => k.startsWith("yaxis"));
+    this.apply(auto ? null : range, source, userY);
+  }
+
+  /** Show [t0, t1] on every figure (null: the whole run). */
+  apply(range, source = null, keepSourceY = false) {
     this.syncing = true;
-    // Within a figure the subplots' x axes match "x", so setting `xaxis` moves all of them.
-    const changes = Object.fromEntries(Object.entries(update).map(([part, value]) => [`xaxis.${part}`, value]));
-    const work = this.figures.filter((div) => div !== source).map((div) => window.Plotly.relayout(div, changes));
-    Promise.allSettled(work).finally(() => {
+    const work = this.figures.map((div) => {
+      const changes = {};
+      if (div !== source) {
+        if (range) changes["xaxis.range"] = range;
+        else changes["xaxis.autorange"] = true;
+      }
+      if (!(div === source && keepSourceY)) {
+        const axes = Object.keys(div.layout).filter((k) => /^yaxis\d*$/.test(k));
+        const fitted = range ? visibleYRanges(div, range[0], range[1]) : {};
+        for (const name of axes) {
+          if (fitted[name]) changes[`${name}.range`] = fitted[name];
+          else changes[`${name}.autorange`] = true;
+        }
+      }
+      return Object.keys(changes).length ? window.Plotly.relayout(div, changes) : Promise.resolve();
+    });
+    return Promise.allSettled(work).finally(() => {
       this.syncing = false;
     });
   }

@@ -47,9 +47,15 @@ export async function render(root, { query: search }) {
   if (improvement) root.append(section("Improvement (as in Tables 5.10–5.15)", improvement));
   root.append(section("Gains", gainsTable(items)));
 
+  const group = new TimeAxisGroup();
+  const horizon = Math.max(...items.map((i) => i.series.t[i.series.t.length - 1]));
+  const after = Math.min(1, horizon / 10);
+  root.append(h("div", { class: "figure-tools" }, h("span", { class: "muted small" }, "Time axis:"),
+    h("button", { type: "button", "data-action": "whole-run", onclick: () => group.apply(null) }, "whole run"),
+    h("button", { type: "button", "data-action": "after-start", onclick: () => group.apply([after, horizon]) }, `from t = ${num(after)} s (after the start transient)`),
+    h("span", { class: "muted small" }, "Zooming any time axis zooms all of them and fits each panel's y axis to what is in view; double-click resets.")));
   const figures = h("div", { class: "figures" });
   root.append(figures);
-  const group = new TimeAxisGroup();
   const divs = [];
   const specs = [
     ["path", pathFigure, "fig-square"],
@@ -66,11 +72,11 @@ export async function render(root, { query: search }) {
     if (name !== "path") group.add(div);
   }
   const elapsed = performance.now() - started;
-  root.dataset.ready = "true";
   root.dataset.renderMs = String(Math.round(elapsed));
+  root.dataset.readyAt = String(Math.round(performance.now()));
+  root.dataset.ready = "true";
   root.append(h("p", { class: "muted small" },
-    `${items.length} runs, ≤ ${MAX_POINTS} points per series, drawn in ${(elapsed / 1000).toFixed(2)} s. `,
-    "Zoom on any time axis to zoom all of them; double-click to reset."));
+    `${items.length} runs, at most ${MAX_POINTS} samples per series (per-bucket minima and maxima kept), drawn in ${(elapsed / 1000).toFixed(2)} s.`));
   return () => {
     group.purge();
     for (const div of divs) purge(div);

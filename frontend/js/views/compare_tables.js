@@ -1,95 +1,54 @@
-// The compare view's tables: metrics per run with the best value per column marked (from GET /api/compare),
-// the improvement of the best run over each other run, and the gains of each run.
+// The compare view's tables from GET /api/compare ({metrics, runs: [{id, values}], best: {metric: run id},
+// improvement: {metric: {run id: %}}}): the metrics per run with the best of each column marked, the
+// reduction that column's best run achieves over each other run (Tables 5.10–5.15), and the gains.
 
 import { h } from "../dom.js";
 import { metricHeader, num, percent } from "../format.js";
-import { gainsOf, metricsOf } from "../runs_data.js";
+import { gainsOf } from "../runs_data.js";
 
-function swatchCell(item) {
+function runCell(item) {
   return h("th", { scope: "row" }, h("span", { class: "swatch", style: { background: item.style.colour } }), " ",
     item.style.label, h("span", { class: "muted" }, ` #${item.run.id}`));
 }
 
-/** The metric columns of the compare answer, in its order. */
-function metricKeys(compare, items) {
-  if (compare && Array.isArray(compare.metrics)) return compare.metrics.map((m) => (typeof m === "string" ? m : m.key ?? m.name));
-  const first = metricsOf(items[0].run);
-  return Object.keys(first).filter((k) => typeof first[k] === "number");
-}
-
-function rowFor(compare, runId) {
-  const rows = (compare && compare.rows) || [];
-  return rows.find((r) => (r.run_id ?? r.id ?? r.run) === runId) || null;
-}
-
-function valueOf(row, item, key) {
-  if (row) {
-    const values = row.values || row.metrics || row;
-    if (values[key] !== undefined) return values[key];
-  }
-  return metricsOf(item.run)[key];
-}
-
-function isBest(compare, row, runId, key) {
-  if (row && row.best && typeof row.best === "object" && !Array.isArray(row.best)) return Boolean(row.best[key]);
-  if (row && Array.isArray(row.best)) return row.best.includes(key);
-  const best = compare && compare.best;
-  if (best && best[key] !== undefined) {
-    const v = best[key];
-    return Array.isArray(v) ? v.includes(runId) : (v && typeof v === "object" ? (v.run_id ?? v.run) === runId : v === runId);
-  }
-  return false;
+function valuesOf(compare, runId) {
+  const row = (compare.runs || []).find((r) => r.id === runId);
+  return (row && row.values) || {};
 }
 
 export function metricTable(compare, items) {
-  const keys = metricKeys(compare, items);
-  return h("div", { class: "table-wrap" }, h("table", { class: "data", "data-table": "metrics" },
-    h("thead", {}, h("tr", {}, h("th", {}, "run"), keys.map((k) => h("th", { class: "num" }, metricHeader(k))))),
+  const keys = compare.metrics || [];
+  const best = compare.best || {};
+  return h("div", {}, h("div", { class: "table-wrap" }, h("table", { class: "data", "data-table": "metrics" },
+    h("thead", {}, h("tr", {}, h("th", {}, "run"), keys.map((k) => h("th", { class: "num", "data-metric": k }, metricHeader(k))))),
     h("tbody", {}, items.map((item) => {
-      const row = rowFor(compare, item.run.id);
-      return h("tr", { "data-run": item.run.id }, swatchCell(item), keys.map((key) => {
-        const best = isBest(compare, row, item.run.id, key);
-        return h("td", { class: ["num", best && "best"], title: best ? "best in this column" : null }, num(valueOf(row, item, key)));
+      const values = valuesOf(compare, item.run.id);
+      return h("tr", { "data-run": item.run.id }, runCell(item), keys.map((key) => {
+        const isBest = best[key] === item.run.id;
+        return h("td", { class: ["num", isBest && "best"], "data-metric": key, title: isBest ? "best in this column" : null }, num(values[key]));
       }));
-    })),
-  ), h("p", { class: "muted small" }, "Highlighted: the best (lowest) value of each column."));
+    })))),
+  h("p", { class: "muted small" }, "Highlighted: the best (lowest) value of each column."));
 }
 
-/** Improvement entries as [{best, other, values: {metric: %}}]. */
-function improvements(compare) {
-  const raw = compare && (compare.improvements || compare.improvement);
-  if (!raw) return [];
-  if (Array.isArray(raw)) {
-    const grouped = new Map();
-    for (const e of raw) {
-      const best = e.best_run ?? e.best ?? e.run_id ?? e.from;
-      const other = e.other_run ?? e.other ?? e.over ?? e.to;
-      const key = `${best}/${other}`;
-      if (!grouped.has(key)) grouped.set(key, { best, other, values: {} });
-      if (e.values) Object.assign(grouped.get(key).values, e.values);
-      else if (e.metric !== undefined) grouped.get(key).values[e.metric] = e.percent ?? e.value;
-    }
-    return [...grouped.values()];
-  }
-  return [];
-}
-
+/** Per run and metric: how much the column's best run reduces this run's value, 100·(this − best)/this. */
 export function improvementTable(compare, items) {
-  const entries = improvements(compare);
-  if (!entries.length) return null;
-  const keys = metricKeys(compare, items);
+  const keys = (compare.metrics || []).filter((k) => compare.improvement && compare.improvement[k]);
+  if (!keys.length || items.length < 2) return null;
   const byId = Object.fromEntries(items.map((i) => [i.run.id, i]));
-  const name = (id) => (byId[id] ? `${byId[id].style.label} #${id}` : `#${id}`);
-  return h("div", { class: "table-wrap" }, h("table", { class: "data", "data-table": "improvement" },
-    h("thead", {}, h("tr", {}, h("th", {}, "improvement"), keys.map((k) => h("th", { class: "num" }, metricHeader(k))))),
-    h("tbody", {}, entries.map((e) => h("tr", {},
-      h("th", { scope: "row" }, `${name(e.best)} over ${name(e.other)}`),
+  const label = (id) => (byId[id] ? `${byId[id].style.label} #${id}` : `#${id}`);
+  return h("div", {}, h("div", { class: "table-wrap" }, h("table", { class: "data", "data-table": "improvement" },
+    h("thead", {},
+      h("tr", {}, h("th", {}, "best run of the column"), keys.map((k) => h("th", { class: "num" }, metricHeader(k)))),
+      h("tr", { class: "subhead" }, h("th", {}, ""), keys.map((k) => h("th", { class: "num muted" }, compare.best[k] ? label(compare.best[k]) : "—")))),
+    h("tbody", {}, items.map((item) => h("tr", { "data-run": item.run.id },
+      h("th", { scope: "row" }, "over ", [...runCell(item).childNodes]),
       keys.map((k) => {
-        const v = e.values[k];
+        if (compare.best[k] === item.run.id) return h("td", { class: "num muted" }, "best");
+        const v = compare.improvement[k][String(item.run.id)];
         return h("td", { class: ["num", Number(v) > 0 && "gain", Number(v) < 0 && "loss"] }, percent(v));
-      }),
-    ))),
-  ), h("p", { class: "muted small" }, "Reduction of the other run's value: 100·(other − best)/other."));
+      })))))),
+  h("p", { class: "muted small" }, "Each cell: the reduction of this run's value by the column's best run, 100·(this − best)/this, as in Tables 5.10–5.15."));
 }
 
 export function gainsTable(items) {
@@ -99,7 +58,7 @@ export function gainsTable(items) {
     h("thead", {}, h("tr", {}, h("th", {}, "run"), names.map((g) => h("th", { class: "num" }, g)))),
     h("tbody", {}, items.map((item) => {
       const gains = gainsOf(item.run);
-      return h("tr", { "data-run": item.run.id }, swatchCell(item), names.map((g) => h("td", { class: "num" }, num(gains[g], 6))));
+      return h("tr", { "data-run": item.run.id }, runCell(item), names.map((g) => h("td", { class: "num" }, num(gains[g], 6))));
     })),
   ));
 }

@@ -28,7 +28,7 @@ export class ConvergencePlot {
       title: { text: `GA convergence: ${this.objective} per generation`, x: 0.02 },
       hovermode: "x unified",
       xaxis: axis("generation", { rangemode: "tozero" }),
-      yaxis: axis(`${this.objective}${this.log ? " (log scale)" : ""}`, { type: this.log ? "log" : "linear" }),
+      yaxis: axis(`${this.objective}${this.log ? " (log scale)" : ""}`, { type: this.log ? "log" : "linear", dtick: this.log ? "D2" : undefined, tickformat: this.log ? ".2~g" : undefined }),
       margin: { l: 70, r: 16, t: 64, b: 44 },
     });
   }
@@ -64,7 +64,7 @@ export class ConvergencePlot {
 
   toggleScale() {
     this.log = !this.log;
-    return window.Plotly.relayout(this.div, { "yaxis.type": this.log ? "log" : "linear", "yaxis.title.text": `${this.objective}${this.log ? " (log scale)" : ""}` });
+    return window.Plotly.relayout(this.div, this.layout());
   }
 
   get points() {

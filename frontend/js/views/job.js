@@ -4,26 +4,24 @@
 import { ApiError, get, post, query } from "../api.js";
 import { controllerLabel } from "../controllers.js";
 import { h, link, notice, replace, section } from "../dom.js";
-import { num, timestamp } from "../format.js";
+import { disturbanceLabel, num, pose, timestamp } from "../format.js";
 import { etaText, isTerminal, jobLine, pollJob, progressBar, progressFraction, setProgress, statusBadge, streamJob } from "../jobs.js";
 import { ConvergencePlot, generationOf } from "./convergence.js";
 import { gainsVersusThesis, runTunedAndThesis } from "./gains_compare.js";
 
 export function runIdsOf(job) {
-  return job.run_ids || (job.result && job.result.run_ids) || [];
+  return job.run_ids || [];
 }
 
 export function tuningIdOf(job) {
-  return job.tuning_id ?? (job.result && job.result.tuning_id) ?? null;
+  return job.tuning_id ?? null;
 }
 
-/** The tuned controller, its scenario and settings, from the job's request. */
+/** The tuned controller, its (first) scenario and settings, from the job's normalised tuning spec. */
 export function tuneRequestOf(job) {
-  const payload = job.payload || job.request || {};
-  const spec = payload.spec || job.spec || {};
-  const scenario = spec.scenario && typeof spec.scenario === "object" ? spec.scenario
-    : (Array.isArray(spec.scenarios) && spec.scenarios[0] && (spec.scenarios[0].scenario || spec.scenarios[0])) || {};
-  return { spec, controller: spec.controller || job.controller, scenario };
+  const spec = (job.payload && job.payload.spec) || {};
+  const scenario = ((spec.scenarios || [])[0] || {}).scenario || {};
+  return { spec, controller: spec.controller || (job.controllers || [])[0], scenario };
 }
 
 export async function render(root, { params, query: search, navigate }) {
@@ -47,6 +45,7 @@ export async function render(root, { params, query: search, navigate }) {
   }
   const body = job.kind === "tune" ? tuneBody(job, navigate) : simulateBody(job);
   root.append(body.node);
+  if (body.start) body.start();  // figures are drawn once they are in the page, at its width
   if (body.stop) stops.push(body.stop);
   stops.push(pollJob(id, (fresh) => {
     head.update(fresh);
@@ -94,7 +93,7 @@ function groupPanel(ids, navigate) {
     const all = ids.map((i) => jobs.get(i));
     if (all.every((j) => j && j.status === "succeeded") && !action.childNodes.length) {
       replace(action, all[0].kind === "tune"
-        ? compareButton(() => Promise.all(all.map((j) => get(`/jobs/${j.id}`))).then((full) => full.map(tunedItem)), navigate, "Run every tuned controller and its thesis gains, then compare")
+        ? compareButton(() => Promise.all(all.map((j) => get(`/jobs/${j.id}`).then(tunedItem))), navigate, "Run every tuned controller and its thesis gains, then compare")
         : h("button", { type: "button", class: "primary", onclick: () => navigate(`/compare${query({ runs: all.flatMap(runIdsOf) })}`) }, "Compare all runs"));
     }
   };
@@ -119,20 +118,24 @@ function simulateBody(job) {
       ids.length === 1 ? h("p", { class: "muted" }, "One run: pick others in the ", link(`/runs`, "runs table"), " to compare it with.") : null);
   };
   update(job);
-  const payload = job.payload || {};
-  const controllers = payload.controllers || (payload.scenario && [payload.scenario.controller]) || [];
+  const first = ((job.payload || {}).runs || [])[0];
+  const scenario = (first && first.scenario) || {};
+  const name = job.name || scenario.name;
   return {
     node: section("Simulation",
-      controllers.length ? h("p", {}, `Controllers: ${controllers.map(controllerLabel).join(", ")}`) : null,
-      payload.scenario && payload.scenario.name ? h("p", { class: "muted" }, `Scenario: `, payload.scenario.name) : null, runs),
+      h("p", {}, `Controllers: ${(job.controllers || []).map(controllerLabel).join(", ") || "—"}`),
+      name ? h("p", {}, "Name: ", h("span", { class: "job-name" }, name)) : null,
+      scenario.trajectory ? h("p", { class: "muted" }, `${scenario.trajectory.type} reference · ${num(scenario.duration)} s · dt ${num(scenario.dt)} s · from ${pose(scenario.initial_pose)} · τ_d ${disturbanceLabel(scenario.disturbance)}`) : null,
+      runs),
     update,
   };
 }
 
-function tunedItem(job) {
+/** What "run tuned vs thesis" needs for a finished tune job: its tuning's best gains and the stored tuned run. */
+async function tunedItem(job) {
   const { controller, scenario } = tuneRequestOf(job);
-  const result = job.result || {};
-  return { controller, scenario, gains: result.best_gains || job.best_gains };
+  const tuning = await get(`/tunings/${tuningIdOf(job)}`);
+  return { controller, scenario, gains: tuning.best_gains, tunedRunId: runIdsOf(job)[0], tuning };
 }
 
 function compareButton(items, navigate, label) {
@@ -170,47 +173,51 @@ function tuneBody(job, navigate) {
     if (last && last.generation > row.generation) return;
     last = { ...data, ...row };
     line.textContent = `generation ${row.generation}${total ? ` of ${total}` : ""} · best ${num(row.best)} · mean ${num(row.mean)} · ${etaText(data.elapsed, data.eta)}`;
-    if (data.best_gains) replace(gainsBox, await gainsVersusThesis(request.controller, data.best_gains));
+    if (data.best_gains) replace(gainsBox, await gainsVersusThesis(request.controller, data.best_gains, request.spec.bounds));
   };
-  convergence.draw([]);
-  const stream = streamJob(job.id, (type, data) => {
-    if (data && generationOf(data)) onGeneration(data);
-    if (type === "final" || type === "end" || type === "done") stream.close();
-  });
+  let stream = null;
+  const start = () => {
+    convergence.draw([]);
+    stream = streamJob(job.id, (type, data) => {
+      if (data && generationOf(data)) onGeneration(data);
+      if (type === "end") stream.close();
+    });
+  };
 
+  // The stream replays every stored generation and ends by itself ("end"); once the job has finished the
+  // stored history fills in anything the stream has not delivered.
   let finished = false;
   const update = async (j) => {
-    if (finished || j.status !== "succeeded") {
-      if (isTerminal(j)) stream.close();
+    if (finished || !isTerminal(j) || tuningIdOf(j) === null) return;
+    finished = true;
+    let item;
+    try {
+      item = await tunedItem(j);
+    } catch (err) {
+      replace(done, notice("error", err.message));
       return;
     }
-    finished = true;
-    stream.close();
-    const tuningId = tuningIdOf(j);
-    if (tuningId !== null) {
-      try {
-        const tuning = await get(`/tunings/${tuningId}`);
-        await convergence.add((tuning.history || []).map(generationOf).filter(Boolean));
-        j = { ...j, result: { ...(j.result || {}), best_gains: tuning.best_gains ?? j.result?.best_gains, best_objective: tuning.best_objective } };
-      } catch (err) {
-        console.error(err);
-      }
-    }
-    const item = tunedItem(j);
+    await convergence.add(item.tuning.history.map(generationOf).filter(Boolean));
+    if (j.status !== "succeeded") return;
+    current.remove();
     replace(done, section("Tuned gains",
-      h("p", {}, `Best ${objective.toUpperCase()} ${num(j.result && j.result.best_objective)}`,
-        tuningId !== null ? [" · ", link(`/tunings/${tuningId}`, `tuning ${tuningId}`)] : null),
-      await gainsVersusThesis(item.controller, item.gains),
+      h("p", {}, `Best ${objective.toUpperCase()} ${num(item.tuning.best_objective)} · stopped by ${item.tuning.stopped_by ?? "—"} · `,
+        link(`/tunings/${item.tuning.id}`, `tuning ${item.tuning.id}`)),
+      await gainsVersusThesis(item.controller, item.gains, request.spec.bounds),
       compareButton(async () => [item], navigate, `Run ${controllerLabel(item.controller)} with tuned and thesis gains, then compare`)));
   };
-  update(job);
+  const current = section("Current best gains", gainsBox);
   return {
     node: h("div", {},
       section(`GA tuning of ${controllerLabel(request.controller)}`, line, figure, h("p", { class: "small" }, scale)),
-      section("Current best gains", gainsBox), done),
+      current, done),
+    start: () => {
+      start();
+      update(job);
+    },
     update,
     stop: () => {
-      stream.close();
+      if (stream) stream.close();
       if (window.Plotly) window.Plotly.purge(figure);
     },
   };

@@ -27,7 +27,8 @@ export async function render(root, { navigate, query: search }) {
   const refresh = () => {
     gains.show(chosen(), tune.checked);
     tuning.node.hidden = !tune.checked;
-    submit.textContent = tune.checked ? `Tune ${chosen().length} and run` : `Run ${chosen().length}`;
+    const names = chosen().map(controllerLabel).join(", ");
+    submit.textContent = tune.checked ? `Tune and run ${names}` : `Run ${names}`;
     submit.disabled = chosen().length === 0;
   };
   const only = (list) => () => {
@@ -74,17 +75,20 @@ export async function render(root, { navigate, query: search }) {
   });
 
   const load = (preset) => {
-    const doc = preset.document || {};
     const isTuning = preset.kind === "tuning";
-    const sc = isTuning ? (doc.scenario && typeof doc.scenario === "object" ? doc.scenario : {}) : doc;
+    // A tuning file may name its scenario by path; its normalised form has every scenario inline.
+    const spec = isTuning ? preset.normalised || {} : {};
+    const sc = isTuning ? ((spec.scenarios || [])[0] || {}).scenario || {} : preset.document || {};
     scenario.load(sc);
-    const controller = doc.controller;
+    const controller = preset.controller || (isTuning ? spec.controller : sc.controller);
     if (controller && boxes[controller]) only([controller])();
-    if (controller && catalog[controller]) gains.load(controller, isTuning ? {} : (sc.gains || {}), isTuning ? (doc.bounds || {}) : {});
+    if (controller && catalog[controller]) {
+      gains.load(controller, isTuning ? {} : sc.gains || {}, isTuning ? (preset.document || {}).bounds || {} : {});
+    }
     tune.checked = isTuning;
-    if (isTuning) tuning.load(doc);
+    if (isTuning) tuning.load(spec);
     refresh();
-    replace(status, h("span", { class: "muted" }, `loaded preset ${preset.name}`));
+    replace(status, h("span", { class: "muted" }, "loaded preset ", preset.path));
   };
 
   const recent = recentJobs();

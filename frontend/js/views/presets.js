@@ -4,16 +4,15 @@ import { get } from "../api.js";
 import { controllerLabel } from "../controllers.js";
 import { h, notice, section } from "../dom.js";
 
-/** One preset as {name, path, kind: "scenario"|"tuning"|…, document}. */
+/** One preset as GET /api/presets gives it: {path, kind: "scenario"|"tuning", name, controller, document, normalised}. */
 function presetOf(entry) {
-  const document = entry.document ?? entry.content ?? entry.data ?? entry.body ?? {};
-  const path = entry.path ?? entry.name;
-  return { ...entry, path, name: entry.name ?? path, kind: entry.kind ?? entry.type ?? "scenario", document };
+  return { ...entry, name: entry.name ?? entry.path, document: entry.document ?? {} };
 }
 
 function folderOf(preset) {
   const parts = String(preset.path).split("/");
-  return parts.length > 1 ? parts.slice(0, -1).join("/") : "experiments";
+  const folder = parts.length > 1 ? parts.slice(0, -1).join("/") : "experiments";
+  return preset.kind === "tuning" ? `${folder} (GA tuning specs)` : `${folder} (scenarios)`;
 }
 
 export async function presetPicker(onPick, initial) {
@@ -26,7 +25,7 @@ export async function presetPicker(onPick, initial) {
   const list = (Array.isArray(data) ? data : data.presets ?? data.items ?? []).map(presetOf);
   const groups = new Map();
   for (const p of list) {
-    const key = `${folderOf(p)} · ${p.kind}`;
+    const key = folderOf(p);
     if (!groups.has(key)) groups.set(key, []);
     groups.get(key).push(p);
   }
@@ -44,13 +43,12 @@ export async function presetPicker(onPick, initial) {
         buttons.push(b);
         return h("li", {}, b);
       })))));
-  const first = list.find((p) => p.path === initial || p.name === initial);
+  const first = list.find((p) => p.path === initial);
   if (first) queueMicrotask(() => buttons[list.indexOf(first)].click());
   return node;
 }
 
 function presetTitle(p) {
-  const doc = p.document || {};
-  const title = doc.name || String(p.name).split("/").pop();
-  return doc.controller && !String(title).includes(controllerLabel(doc.controller)) ? `${title} (${controllerLabel(doc.controller)})` : title;
+  const title = p.name || String(p.path).split("/").pop();
+  return p.controller && !String(title).includes(controllerLabel(p.controller)) ? `${title} (${controllerLabel(p.controller)})` : title;
 }

@@ -63,8 +63,8 @@ export async function render(root, { query: search, navigate }) {
   root.append(body);
   updateSelection();
 
-  const params = { ...state };
-  if (!params.order && params.sort) params.order = "asc";
+  // The API takes one sort key, "-" first for descending.
+  const params = { ...state, sort: state.sort ? `${state.order === "desc" ? "-" : ""}${state.sort}` : "", order: "" };
   let page;
   try {
     page = pageOf(await get(`/runs${query(params)}`));
@@ -124,8 +124,9 @@ function table(runs, state, go, selected, updateSelection, reload) {
     h("th", {}, h("span", { class: "sr-only" }, "select")),
     sortHeader("id", "run", state, go),
     h("th", {}, "name"), h("th", {}, "controller"), h("th", {}, "trajectory"), h("th", {}, "initial pose"), h("th", {}, "τ_d [N·m]"),
+    h("th", {}, "tags"), h("th", {}, "job"),
     METRICS.map((m) => sortHeader(m.key, metricHeader(m.key), state, go)),
-    h("th", {}, "diverged"), h("th", {}, "tags"), h("th", {}, "job"), sortHeader("created_at", "created", state, go, false), h("th", {}, ""));
+    h("th", {}, "diverged"), sortHeader("created_at", "created", state, go, false), h("th", {}, ""));
   const tbody = h("tbody", {});
   for (const run of runs) {
     const metrics = metricsOf(run);
@@ -138,16 +139,16 @@ function table(runs, state, go, selected, updateSelection, reload) {
     const row = h("tr", { "data-run": run.id },
       h("td", {}, box),
       h("td", { class: "num" }, String(run.id)),
-      h("td", { class: "name" }, h("span", { class: "run-name" }, runTitle(run)),
+      h("td", { class: "name" }, h("span", { class: ["run-name", !run.name && "muted"] }, runTitle(run)),
         run.notes ? h("div", { class: "muted small run-notes" }, run.notes) : null),
       h("td", {}, h("span", { class: "swatch", style: { background: controllerColour(run.controller) } }), " ", controllerLabel(run.controller)),
       h("td", {}, trajectoryLabel(trajectoryOf(run))),
       h("td", { class: "nowrap" }, pose(initialPoseOf(run))),
       h("td", { class: "nowrap" }, run.disturbance_amplitude !== undefined ? num(run.disturbance_amplitude, 3) : disturbanceLabel(disturbanceOf(run))),
-      METRICS.map((m) => h("td", { class: "num" }, num(metrics[m.key]))),
-      h("td", {}, metrics.diverged ? h("span", { class: "badge status-failed" }, `at ${num(metrics.diverged_at, 3)} s`) : "no"),
       h("td", { class: "tags" }, tagsOf(run).map((t) => h("span", { class: "tag" }, t))),
       h("td", {}, run.job_id ? link(`/jobs/${run.job_id}`, String(run.job_id)) : "—"),
+      METRICS.map((m) => h("td", { class: "num" }, num(metrics[m.key]))),
+      h("td", {}, metrics.diverged ? h("span", { class: "badge status-failed" }, `at ${num(metrics.diverged_at, 3)} s`) : "no"),
       h("td", { class: "nowrap muted" }, timestamp(run.created_at)),
       h("td", { class: "nowrap" },
         h("button", { type: "button", class: "link", "data-action": "edit", onclick: () => toggleEdit(row, run, reload) }, "edit"),

@@ -37,7 +37,7 @@ function tableNode(name, rows, runButton) {
         h("th", { scope: "row" }, h("span", { class: "swatch", style: { background: controllerColour(row.controller) } }), " ", row.label || controllerLabel(row.controller)),
         COLUMNS.map(([key], i) => [
           h("td", { class: "num" }, num(row[key])),
-          h("td", { class: "num muted" }, num(row.thesis && row.thesis[i])),
+          h("td", { class: "num muted" }, row.thesis ? Number(row.thesis[i]).toFixed(4) : "—"),  // printed with 4 decimals
           deviationCell(row.deviation && row.deviation[i]),
         ])))))));
 }

@@ -47,7 +47,7 @@ export async function render(root, { params, navigate }) {
       + ` · seed ${spec.seed ?? tuning.seed ?? "—"} · stopped by ${tuning.stopped_by ?? "—"} · finished ${timestamp(tuning.finished_at)}`,
       tuning.job_id ? [" · ", link(`/jobs/${tuning.job_id}`, `job ${tuning.job_id}`)] : null),
     section("Convergence", figure),
-    section(`Best gains (${(spec.objective || "itae").toUpperCase()} ${num(tuning.best_objective)})`, await gainsVersusThesis(controller, tuning.best_gains),
+    section(`Best gains (${(spec.objective || "itae").toUpperCase()} ${num(tuning.best_objective)})`, await gainsVersusThesis(controller, tuning.best_gains, spec.bounds),
       h("div", { class: "form-actions" }, button, status)),
   );
   const plot = new ConvergencePlot(figure, (spec.objective || "itae").toUpperCase());

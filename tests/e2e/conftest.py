@@ -1,0 +1,150 @@
+"""Browser tests of the dashboard against a live `wmrlab serve` with a temporary SQLite database.
+
+The server runs as a subprocess on a free loopback port for the whole session; Debian's Chromium (installed
+by `.ci/run`) is driven by Playwright. Screenshots go to `test-artifacts/e2e/`.
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import httpx
+import pytest
+
+CHROMIUM = Path("/usr/bin/chromium")
+CHROMIUM_ARGS = [
+    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+    "--disable-background-networking", "--disable-component-update", "--disable-sync",
+]
+ARTIFACTS = Path(__file__).resolve().parents[2] / "test-artifacts" / "e2e"
+VIEWPORT = {"width": 1440, "height": 1000}
+START_TIMEOUT = 90.0  # s: the first start compiles the numba kernels unless their cache is warm
+
+
+def _free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _wmrlab() -> list[str]:
+    exe = Path(sys.executable).with_name("wmrlab")
+    return [str(exe)] if exe.exists() else [sys.executable, "-m", "wmrlab.cli.main"]
+
+
+class Server:
+    def __init__(self, base_url: str, log: Path):
+        self.base_url = base_url
+        self.log = log
+        self.http = httpx.Client(base_url=base_url, timeout=30.0)
+
+    def url(self, path: str) -> str:
+        return self.base_url + path
+
+    def submit(self, body: dict) -> dict:
+        response = self.http.post("/api/jobs", json=body)
+        assert response.status_code == 202, response.text
+        return response.json()
+
+    def wait(self, job_id: int, timeout: float = 120.0) -> dict:
+        """The job once it has finished (bounded wait)."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            job = self.http.get(f"/api/jobs/{job_id}").json()
+            if job["status"] in ("succeeded", "failed", "cancelled"):
+                return job
+            time.sleep(0.2)
+        raise AssertionError(f"job {job_id} did not finish within {timeout} s")
+
+    def simulate(self, scenario: dict, controllers: list[str], **extra) -> list[int]:
+        job = self.wait(self.submit({"kind": "simulate", "scenario": scenario, "controllers": controllers, **extra})["id"])
+        assert job["status"] == "succeeded", job
+        return list(job["run_ids"])
+
+
+@pytest.fixture(scope="session")
+def server(tmp_path_factory) -> Iterator[Server]:
+    workdir = tmp_path_factory.mktemp("wmrlab-e2e")
+    env = {**os.environ, "WMRLAB_DATABASE_URL": f"sqlite:///{workdir / 'e2e.sqlite'}", "PYTHONUNBUFFERED": "1"}
+    upgrade = subprocess.run([*_wmrlab(), "db", "upgrade"], env=env, capture_output=True, text=True, timeout=120)
+    assert upgrade.returncode == 0, upgrade.stderr
+    port = _free_port()
+    log = workdir / "server.log"
+    with log.open("w") as out:
+        process = subprocess.Popen([*_wmrlab(), "serve", "--host", "127.0.0.1", "--port", str(port), "--workers", "2"],
+                                   env=env, stdout=out, stderr=subprocess.STDOUT, cwd=workdir)
+    base_url = f"http://127.0.0.1:{port}"
+    try:
+        deadline = time.monotonic() + START_TIMEOUT
+        while True:
+            if process.poll() is not None:
+                raise AssertionError(f"wmrlab serve exited with {process.returncode}:\n{log.read_text()}")
+            try:
+                if httpx.get(base_url + "/api/health", timeout=2.0).status_code == 200:
+                    break
+            except httpx.HTTPError:
+                pass
+            if time.monotonic() > deadline:
+                raise AssertionError(f"wmrlab serve did not answer within {START_TIMEOUT} s:\n{log.read_text()}")
+            time.sleep(0.25)
+        yield Server(base_url, log)
+    finally:
+        process.terminate()
+        try:
+            process.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            process.wait(timeout=10)
+
+
+@pytest.fixture(scope="session")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    if not CHROMIUM.exists():
+        pytest.fail(f"{CHROMIUM} is missing: `apt-get install chromium` (.ci/run does it)")
+    with sync_playwright() as playwright:
+        instance = playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+        yield instance
+        instance.close()
+
+
+@pytest.fixture()
+def page(browser, request):
+    """A fresh page; any uncaught script error fails the test."""
+    context = browser.new_context(viewport=VIEWPORT)
+    page = context.new_page()
+    errors: list[str] = []
+    page.on("pageerror", lambda exc: errors.append(str(exc)))
+    # A failed request (an expected 404) is logged by the browser too; only script errors count.
+    page.on("console", lambda msg: errors.append(msg.text)
+            if msg.type == "error" and not msg.text.startswith("Failed to load resource") else None)
+    page.set_default_timeout(30_000)
+    yield page
+    context.close()
+    assert not errors, f"script errors in the page: {errors}"
+
+
+@pytest.fixture(scope="session")
+def artifacts_dir() -> Path:
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    return ARTIFACTS
+
+
+@pytest.fixture(scope="session")
+def screenshot():
+    """screenshot(page, name): save test-artifacts/e2e/<name>.png (the whole page) and return its path."""
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+
+    def take(page, name: str, full_page: bool = True) -> Path:
+        path = ARTIFACTS / f"{name}.png"
+        page.screenshot(path=str(path), full_page=full_page)
+        return path
+
+    return take
