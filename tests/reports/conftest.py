@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import os
-import shutil
-import subprocess
 from pathlib import Path
 
 import pytest
 
+from tests.reports.latex_compile import compile_latex as compile_latex_in
 from wmrlab.reports import RunSummary
-from wmrlab.reports.render import latex_document
 
 GOLDEN = Path(__file__).parent / "golden"
 
@@ -69,18 +67,4 @@ def golden():
 @pytest.fixture
 def compile_latex(tmp_path):
     """Run pdflatex on rendered tables wrapped in a minimal document; returns the log."""
-    if shutil.which("pdflatex") is None:
-        if os.environ.get("CI"):
-            pytest.fail("pdflatex is missing; .ci/run installs texlive-latex-base and texlive-latex-recommended")
-        pytest.skip("pdflatex is not installed (apt-get install texlive-latex-base texlive-latex-recommended)")
-
-    def run(body: str) -> str:
-        (tmp_path / "tables.tex").write_text(latex_document(body), encoding="utf-8")
-        done = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "tables.tex"],
-                              cwd=tmp_path, capture_output=True, text=True, timeout=120)
-        log = (tmp_path / "tables.log").read_text(errors="replace") if (tmp_path / "tables.log").exists() else ""
-        assert done.returncode == 0, f"pdflatex failed:\n{done.stdout[-3000:]}"
-        assert (tmp_path / "tables.pdf").stat().st_size > 0
-        return log
-
-    return run
+    return lambda body: compile_latex_in(body, tmp_path)

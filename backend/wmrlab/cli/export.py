@@ -15,7 +15,7 @@ import typer
 from wmrlab.errors import SpecError, WmrlabError
 from wmrlab.reports.exports import Export, export_gains, export_history, export_tables, export_timeseries
 from wmrlab.reports.render import SUFFIXES
-from wmrlab.reports.selection import RunSelection, parse_run_ids
+from wmrlab.reports.selection import RunSelection, SelectionError, parse_run_ids
 
 app = typer.Typer(help="Export stored runs, gains, time series and tuning histories for papers and MATLAB.",
                   no_args_is_help=True)
@@ -153,7 +153,7 @@ def gains_command(
     fmt = _format(fmt, output, "markdown")
     selection = _selection(runs, job, tag, scenario)
     if tuning is None and selection.empty:
-        raise SpecError("selection", None, "name a tuning with --tuning, or runs with --runs, --job, --tag, "
+        raise SelectionError("selection", None, "name a tuning with --tuning, or runs with --runs, --job, --tag, "
                         "--scenario")
     database = _source(db, server)
     if database is None:
@@ -197,7 +197,7 @@ def history_command(
     """A tuning's per-generation history: best, mean and worst objective and the best gains so far."""
     fmt = _format(fmt, output, "csv")
     if tuning is None and job is None:
-        raise SpecError("tuning", None, "name a tuning with --tuning ID or its job with --job ID")
+        raise SelectionError("tuning", None, "name a tuning with --tuning ID or its job with --job ID")
     database = _source(db, server)
     if database is None:
         export = _remote(server, "/api/export/history",

@@ -29,7 +29,16 @@ MAX_ID = 2**62
 _HEX = re.compile(r"[0-9a-f]{6,64}")
 
 
-class EmptySelection(SpecError):
+class SelectionError(SpecError):
+    """A selection that names nothing or matches nothing; without a value the message is just what to do."""
+
+    def __init__(self, field: str, value: object, allowed: str):
+        super().__init__(field, value, allowed)
+        if value is None:
+            self.args = (f"{field}: {allowed}",)
+
+
+class EmptySelection(SelectionError):
     """A well-formed selection that matches no stored run (the REST API answers 404)."""
 
 
@@ -64,7 +73,7 @@ def parse_run_ids(text: str | None, field: str = "runs") -> tuple[int, ...]:
     ids = []
     for part in text.split(","):
         part = part.strip()
-        if not (part.isascii() and part.isdigit()) or not 1 <= int(part) <= MAX_ID:
+        if not (part.isascii() and part.isdigit() and len(part) <= 19) or not 1 <= int(part) <= MAX_ID:
             raise SpecError(field, text, "allowed: positive run ids separated by commas, e.g. 1,2,3")
         ids.append(int(part))
     return tuple(dict.fromkeys(ids))
@@ -89,7 +98,7 @@ def select_records(db: Database, selection: RunSelection) -> list[RunRecord]:
     """Full run records of the selection, in the order of `runs` when ids are given, else in the job's order
     (its controllers as submitted, runs it reused from earlier jobs included), else by id."""
     if selection.empty:
-        raise SpecError("selection", None, "name runs by id (--runs), --job, --tag or --scenario")
+        raise SelectionError("selection", None, "name runs by id (--runs), --job, --tag or --scenario")
     store = RunStore(db)
     order: list[int] | None = None
     if selection.runs:
@@ -152,7 +161,7 @@ def tuning_for(db: Database, *, tuning: int | None = None, job: int | None = Non
     if tuning is not None:
         return store.get(tuning)
     if job is None:
-        raise SpecError("tuning", None, "name a tuning with --tuning ID or its job with --job ID")
+        raise SelectionError("tuning", None, "name a tuning with --tuning ID or its job with --job ID")
     record = JobStore(db).get(job)
     tuning_id = record.tuning_id
     if tuning_id is None:

@@ -15,7 +15,7 @@ from wmrlab.api.deps import ServicesDep
 from wmrlab.api.schemas.common import ERRORS
 from wmrlab.errors import SpecError
 from wmrlab.reports.exports import Export, export_gains, export_history, export_tables, export_timeseries
-from wmrlab.reports.selection import EmptySelection, RunSelection, parse_run_ids
+from wmrlab.reports.selection import EmptySelection, RunSelection, SelectionError, parse_run_ids
 from wmrlab.spec import SpecValidationError
 
 router = APIRouter(prefix="/api/export", tags=["exports"])
@@ -95,7 +95,7 @@ def gains(
     def make() -> Export:
         selection = _selection(runs, job, tag, scenario)
         if tuning is None and selection.empty:
-            raise SpecError("selection", None, "name a tuning, or runs by runs, job, tag or scenario")
+            raise SelectionError("selection", None, "name a tuning, or runs by runs, job, tag or scenario")
         return export_gains(services.db, selection, tuning=tuning, objective=objective, fmt=format,
                             precision=precision)
 
