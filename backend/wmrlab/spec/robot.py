@@ -13,7 +13,7 @@ _DEFAULT = RobotParams()
 class RobotSpec(BaseModel):
     """Robot parameters (Table 3.1) [kg, kg·m², m, N·m]."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
 
     mass: float = Field(_DEFAULT.mass, gt=0, le=1e4)
     inertia: float = Field(_DEFAULT.inertia, gt=0, le=1e4)
@@ -38,7 +38,7 @@ class RobotSpec(BaseModel):
 class PlantSpec(BaseModel):
     """Parameters of the simulated robot where they differ from the controller's nominal `[robot]`."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
 
     mass: float | None = Field(None, gt=0, le=1e4)
     inertia: float | None = Field(None, gt=0, le=1e4)

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import hashlib
 import json
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, Strict, ValidationError, field_validator, model_validator
 
 from wmrlab import MODEL_VERSION
 from wmrlab.core.gains import CONTROLLERS, gain_names
@@ -21,12 +21,16 @@ MAX_STEPS = 2_000_000  # duration/dt: one scenario's work budget
 MAX_GAIN = 1e5
 
 ControllerName = Literal["bsc", "bsc_pid", "bsc_npid"]
+# Numbers are strict (no strings, no booleans); a vector may be written as a list (JSON, TOML).
+Pose = Annotated[tuple[float, float, float], Strict(False)]
+Velocity = Annotated[tuple[float, float], Strict(False)]
+_VECTOR_SHAPES = {"initial_pose": "[x m, y m, theta rad]", "initial_velocity": "[v m/s, omega rad/s]"}
 
 
 class DisturbanceSpec(BaseModel):
     """τ_d = amplitude · sin(frequency · t) on both wheels [N·m, rad/s]."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
 
     amplitude: float = Field(0.0, ge=-1e4, le=1e4)
     frequency: float = Field(2.0, ge=0, le=1e4)
@@ -35,14 +39,14 @@ class DisturbanceSpec(BaseModel):
 class ScenarioSpec(BaseModel):
     """Every field but `controller` is optional; missing gains take the thesis's values."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
 
     controller: ControllerName
     name: str | None = Field(None, max_length=200)
     duration: float = Field(10.0, gt=0, le=3600)
     dt: float = Field(0.001, ge=1e-5, le=0.1)
-    initial_pose: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    initial_velocity: tuple[float, float] = (0.0, 0.0)
+    initial_pose: Pose = (0.0, 0.0, 0.0)
+    initial_velocity: Velocity = (0.0, 0.0)
     npid_delta: float = Field(1.0, gt=0, le=1e4)
     derivative_filter: float = Field(100.0, gt=0, le=1e5)
     dynamics: Literal["appendix", "text"] = "appendix"
@@ -51,6 +55,14 @@ class ScenarioSpec(BaseModel):
     disturbance: DisturbanceSpec = Field(default_factory=DisturbanceSpec)
     robot: RobotSpec = Field(default_factory=RobotSpec)
     plant: PlantSpec | None = None
+
+    @field_validator("initial_pose", "initial_velocity", mode="before")
+    @classmethod
+    def _vector_shape(cls, value, info):
+        shape = _VECTOR_SHAPES[info.field_name]
+        if not isinstance(value, (list, tuple)) or len(value) != shape.count(",") + 1:
+            raise ValueError(f"allowed: {shape.count(',') + 1} numbers {shape}")
+        return value
 
     @field_validator("initial_pose", "initial_velocity")
     @classmethod
@@ -69,6 +81,8 @@ class ScenarioSpec(BaseModel):
             if not 0 <= value <= MAX_GAIN:
                 raise field_error(f"gains.{name}", value, f"allowed: 0 <= gain <= {MAX_GAIN:g}")
         steps = round(self.duration / self.dt)
+        if self.duration < self.dt:
+            raise field_error("duration", self.duration, f"must be at least one step dt = {self.dt:g} s")
         if steps > MAX_STEPS:
             raise field_error("duration", self.duration,
                               f"duration/dt = {steps} steps exceeds the budget of {MAX_STEPS} steps")
