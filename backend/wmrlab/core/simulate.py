@@ -98,6 +98,11 @@ def _initial_state(setup: SimulationSetup) -> np.ndarray:
     return s0
 
 
+# The kernel's inputs for one setup, shared with the ensemble entry point (`wmrlab.core.ensemble`).
+kernel_parameters = _parameters
+kernel_initial_state = _initial_state
+
+
 def simulate(setup: SimulationSetup) -> SimulationResult:
     """Run one scenario; the series holds every sample up to the end or to divergence."""
     steps = setup.steps
