@@ -70,7 +70,12 @@ class RunSeries:
 def _formatter(precision: int | None):
     if precision is None:
         return repr
-    return lambda v: f"{rounded(v, precision):.{precision}f}"
+
+    def fixed(value: float) -> str:
+        text = f"{value:.{precision}f}"  # correctly rounded; only a negative zero needs mending
+        return text[1:] if text[0] == "-" and not text.strip("-0.") else text
+
+    return fixed
 
 
 def series_csv(series: RunSeries, precision: int | None = None) -> str:
@@ -90,6 +95,8 @@ def series_csv(series: RunSeries, precision: int | None = None) -> str:
 def series_json(series: RunSeries, precision: int | None = None) -> str:
     """{run, channels, units, samples, series: {channel: [values]}}; non-finite values become null."""
     def values(column: np.ndarray) -> list:
+        if precision is None and np.isfinite(column).all():
+            return column.tolist()
         return [None if not np.isfinite(v) else (v if precision is None else rounded(v, precision))
                 for v in column.tolist()]
 
