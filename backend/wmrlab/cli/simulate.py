@@ -11,6 +11,7 @@ from wmrlab.cli.output import format_table, print_json
 from wmrlab.core import simulate
 from wmrlab.core.gains import CONTROLLER_LABELS
 from wmrlab.core.simulate import CHANNELS
+from wmrlab.errors import WmrlabError
 from wmrlab.spec import load_scenario
 
 METRIC_UNITS = {
@@ -29,7 +30,10 @@ def simulate_command(
     spec = load_scenario(file)
     result = simulate(spec.to_setup())
     if out is not None:
-        np.savetxt(out, result.series, delimiter=",", header=",".join(CHANNELS), comments="", fmt="%.10g")
+        try:
+            np.savetxt(out, result.series, delimiter=",", header=",".join(CHANNELS), comments="", fmt="%.10g")
+        except OSError as exc:
+            raise WmrlabError(f"--out {out}: cannot be written ({exc.strerror})") from None
     metrics = result.metrics.as_dict()
     if as_json:
         print_json({"scenario": spec.normalised(), "metrics": metrics})

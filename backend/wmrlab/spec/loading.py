@@ -14,7 +14,12 @@ def load_document(path: str | Path) -> dict:
     path = Path(path)
     if not path.is_file():
         raise WmrlabError(f"{path}: no such file")
-    text = path.read_text(encoding="utf-8")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise WmrlabError(f"{path}: not UTF-8 text (byte {exc.start})") from None
+    except OSError as exc:
+        raise WmrlabError(f"{path}: cannot be read ({exc.strerror})") from None
     try:
         if path.suffix.lower() == ".toml":
             data = tomllib.loads(text)
