@@ -100,9 +100,15 @@ def test_work_budget_names_the_field():
     ({"scenario": {"duration": -1}}, "scenario.duration"),
     ({"scenario": {"trajectory": {"type": "eight", "tx": 0}}}, "scenario.trajectory.tx"),
     ({"colour": "red"}, "colour"),
+    ({"population": "30"}, "population"),
+    ({"seed": True}, "seed"),
+    ({"bounds": {"kx": ["0", 1]}}, "bounds.kx.0"),
+    ({"bounds": {"kx": [0, 1, 2]}}, "bounds.kx"),
+    ({"mutation": {"probability": "0.2"}}, "mutation.probability"),
+    ({"scenarios": [{"scenario": {}, "weight": "2"}], "scenario": None}, "scenarios.0.weight"),
 ])
 def test_errors_name_the_field(patch, field):
-    errors = errors_of({**BASE, **patch})
+    errors = errors_of({k: v for k, v in {**BASE, **patch}.items() if v is not None})
     assert field in errors, errors
     assert errors[field]["message"]
 

@@ -36,9 +36,9 @@ from __future__ import annotations
 import hashlib
 import json
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, Strict, ValidationError, model_validator
 
 from wmrlab import MODEL_VERSION
 from wmrlab.core.gains import CONTROLLERS, gain_names
@@ -54,12 +54,14 @@ MAX_WORK = 10_000_000_000
 MAX_SCENARIOS = 50
 
 Objective = Literal["itae", "iae", "ise", "rms_epose"]
+# Numbers are strict (no strings, no booleans); a [lo, hi] pair may be written as a list (JSON, TOML).
+Bounds = Annotated[tuple[float, float], Strict(False)]
 
 
 class MutationSpec(BaseModel):
     """`gaussian` (default): bounded Gaussian steps scaled to each gene's range; `pygad_random`: pygad's own."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
 
     type: Literal["gaussian", "pygad_random"] = "gaussian"
     sigma: float = Field(0.1, gt=0, le=1)
@@ -78,7 +80,7 @@ class MutationSpec(BaseModel):
 class StopSpec(BaseModel):
     """Stop criteria besides the generation count; the first one met ends the run."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
 
     generations: int | None = Field(None, ge=1, le=10_000)
     target: float | None = Field(None, ge=0)
@@ -89,7 +91,7 @@ class StopSpec(BaseModel):
 class _Settings(BaseModel):
     """Everything of a tuning spec but its scenarios, which `TuningSpec.parse` resolves first."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
 
     controller: Literal["bsc", "bsc_pid", "bsc_npid"]
     name: str | None = Field(None, max_length=200)
@@ -100,7 +102,7 @@ class _Settings(BaseModel):
     elitism: int | None = Field(None, ge=0)
     selection: Literal["sss", "rws", "sus", "rank", "random", "tournament"] = "tournament"
     crossover: Literal["uniform", "scattered", "single_point", "two_points"] = "uniform"
-    bounds: dict[str, tuple[float, float]] = Field(default_factory=dict)
+    bounds: dict[str, Bounds] = Field(default_factory=dict)
     mutation: MutationSpec = Field(default_factory=MutationSpec)
     seed: int | None = Field(None, ge=0, le=2**32 - 1)
     stop: StopSpec = Field(default_factory=StopSpec)
@@ -258,7 +260,7 @@ def _scenario_entries(scenario, scenarios) -> list[tuple[str, object, float]] | 
 
 
 class _WeightedScenario(BaseModel):
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
 
     scenario: dict | str
     weight: float = Field(1.0, gt=0, le=1e6)
