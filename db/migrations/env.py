@@ -29,11 +29,20 @@ def run_offline() -> None:
 def run_online() -> None:
     db = config.attributes.get("database") or Database(config.get_main_option("sqlalchemy.url"))
     with db.engine.connect() as connection:
-        context.configure(connection=connection, target_metadata=target_metadata, render_as_batch=True,
-                          render_item=render_item)
-        with context.begin_transaction():
-            context.run_migrations()
-        connection.commit()
+        # A batch migration rebuilds a table (copy, drop, rename); with foreign keys enforced, the drop would
+        # cascade into the tables that reference it. The pragma only takes effect outside a transaction.
+        raw = connection.connection.driver_connection if db.is_sqlite else None
+        if raw is not None:
+            raw.execute("PRAGMA foreign_keys=OFF")
+        try:
+            context.configure(connection=connection, target_metadata=target_metadata, render_as_batch=True,
+                              render_item=render_item)
+            with context.begin_transaction():
+                context.run_migrations()
+            connection.commit()
+        finally:
+            if raw is not None:
+                raw.execute("PRAGMA foreign_keys=ON")
 
 
 if context.is_offline_mode():

@@ -46,3 +46,25 @@ def test_a_database_from_a_newer_wmrlab_is_refused(db):
         session.execute(text("UPDATE alembic_version SET version_num = 'ffff'"))
     with pytest.raises(SchemaError, match="newer than this wmrlab"):
         check_schema(db)
+
+
+def test_a_database_at_0001_keeps_its_runs_through_the_upgrade_and_back(tmp_path):
+    from wmrlab.db.repositories import RunStore
+
+    old = Database(f"sqlite:///{tmp_path / 'old.sqlite'}")
+    upgrade(old, "0001")
+    with old.write() as session:
+        session.execute(text("INSERT INTO scenarios (id, hash, trajectory, body, created_at) "
+                             "VALUES (1, 'h', 'linear', '{}', '2026-01-01 00:00:00')"))
+        session.execute(text(
+            "INSERT INTO runs (id, scenario_id, content_hash, scenario_hash, controller, trajectory, initial_pose, "
+            "disturbance_amplitude, duration, dt, gains, scenario, provenance, diverged, samples, created_at) "
+            "VALUES (1, 1, 'c', 'h', 'bsc', 'linear', '[0, 0, 0]', 0.0, 1.0, 0.001, '{\"kx\": 1.0}', "
+            "'{\"duration\": 1.0}', '{\"wmrlab\": \"0.1.0\"}', 0, 1001, '2026-01-01 00:00:00')"))
+    upgrade(old)
+    run = RunStore(old).get(1)
+    assert run.scenario == {"duration": 1.0} and run.provenance == {"wmrlab": "0.1.0"}
+    downgrade(old, "0001")
+    with old.read() as session:
+        row = session.execute(text("SELECT scenario, provenance FROM runs WHERE id = 1")).one()
+    assert row == ('{"duration": 1.0}', '{"wmrlab": "0.1.0"}')

@@ -2,8 +2,8 @@
 
 from wmrlab.db.models.base import Base, utcnow
 from wmrlab.db.models.job import Job, JobEvent
-from wmrlab.db.models.run import Run, RunSeries, RunTag, Scenario
+from wmrlab.db.models.run import Run, RunDocument, RunSeries, RunTag, Scenario
 from wmrlab.db.models.tuning import Tuning, TuningGeneration
 
-__all__ = ["Base", "utcnow", "Job", "JobEvent", "Run", "RunSeries", "RunTag", "Scenario", "Tuning",
+__all__ = ["Base", "utcnow", "Job", "JobEvent", "Run", "RunDocument", "RunSeries", "RunTag", "Scenario", "Tuning",
            "TuningGeneration"]

@@ -44,8 +44,6 @@ class Run(Base):
     duration: Mapped[float] = mapped_column(Float)
     dt: Mapped[float] = mapped_column(Float)
     gains: Mapped[dict[str, float]] = mapped_column(JSON)
-    scenario: Mapped[dict[str, Any]] = mapped_column(JSON)  # normalised, as simulated
-    provenance: Mapped[dict[str, Any]] = mapped_column(JSON)
     # metrics (wmrlab.core.metrics.Metrics), one column each
     rms_ex: Mapped[float | None] = mapped_column(Float)
     rms_ey: Mapped[float | None] = mapped_column(Float)
@@ -64,6 +62,8 @@ class Run(Base):
     samples: Mapped[int] = mapped_column(Integer)
     created_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow)
 
+    document: Mapped[RunDocument] = relationship(cascade="all, delete-orphan", lazy="select",
+                                                 passive_deletes=True)
     tag_rows: Mapped[list[RunTag]] = relationship(cascade="all, delete-orphan", lazy="selectin",
                                                   order_by="RunTag.position")
 
@@ -75,6 +75,16 @@ class Run(Base):
     @property
     def tags(self) -> list[str]:
         return [t.tag for t in self.tag_rows]
+
+
+class RunDocument(Base):
+    """The normalised scenario as simulated and the provenance of a run (apart, so listings scan narrow rows)."""
+
+    __tablename__ = "run_documents"
+
+    run_id: Mapped[int] = mapped_column(ForeignKey("runs.id", ondelete="CASCADE"), primary_key=True)
+    scenario: Mapped[dict[str, Any]] = mapped_column(JSON)
+    provenance: Mapped[dict[str, Any]] = mapped_column(JSON)
 
 
 class RunTag(Base):

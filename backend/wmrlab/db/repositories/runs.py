@@ -10,12 +10,12 @@ from typing import Any
 import numpy as np
 from sqlalchemy import delete, func, select
 from sqlalchemy.exc import IntegrityError
-from sqlalchemy.orm import Session, defer
+from sqlalchemy.orm import Session, selectinload
 
 from wmrlab.db import series as series_codec
 from wmrlab.db.engine import Database
 from wmrlab.db.errors import NotFoundError
-from wmrlab.db.models import Run, RunSeries, RunTag, Scenario, utcnow
+from wmrlab.db.models import Run, RunDocument, RunSeries, RunTag, Scenario, utcnow
 from wmrlab.db.records import RUN_METRICS, NewRun, RunRecord
 
 SORTABLE: tuple[str, ...] = RUN_METRICS + (
@@ -49,7 +49,7 @@ def run_record(run: Run, full: bool = False) -> RunRecord:
         disturbance_amplitude=run.disturbance_amplitude, duration=run.duration, dt=run.dt, gains=run.gains,
         metrics={m: getattr(run, m) for m in RUN_METRICS}, diverged=run.diverged, diverged_at=run.diverged_at,
         samples=run.samples, created_at=run.created_at,
-        scenario=run.scenario if full else None, provenance=run.provenance if full else None,
+        scenario=run.document.scenario if full else None, provenance=run.document.provenance if full else None,
     )
 
 
@@ -68,7 +68,8 @@ class RunStore:
             name=new.name, notes=new.notes, controller=new.controller,
             trajectory=new.scenario["trajectory"]["type"], initial_pose=list(new.scenario["initial_pose"]),
             disturbance_amplitude=new.scenario["disturbance"]["amplitude"], duration=new.scenario["duration"],
-            dt=new.scenario["dt"], gains=new.gains, scenario=new.scenario, provenance=new.provenance,
+            dt=new.scenario["dt"], gains=new.gains,
+            document=RunDocument(scenario=new.scenario, provenance=new.provenance),
             diverged=bool(new.metrics.get("diverged", False)),
             diverged_at=finite_or_none(new.metrics.get("diverged_at")),
             samples=int(new.metrics.get("samples", 0)), created_at=utcnow(), **metrics,
@@ -128,6 +129,7 @@ class RunStore:
             if run is None:
                 raise NotFoundError("run", run_id)
             session.execute(delete(RunSeries).where(RunSeries.run_id == run_id))
+            session.execute(delete(RunDocument).where(RunDocument.run_id == run_id))
             session.delete(run)
 
     # -- reading ------------------------------------------------------------------------------------------
@@ -141,7 +143,10 @@ class RunStore:
     def get_many(self, run_ids: Sequence[int], full: bool = False) -> list[RunRecord]:
         """The runs in the order asked; NotFoundError names the first missing id."""
         with self.db.read() as session:
-            rows = {r.id: r for r in session.scalars(select(Run).where(Run.id.in_(list(run_ids))))}
+            query = select(Run).where(Run.id.in_(list(run_ids)))
+            if full:
+                query = query.options(selectinload(Run.document))
+            rows = {r.id: r for r in session.scalars(query)}
             for run_id in run_ids:
                 if run_id not in rows:
                     raise NotFoundError("run", run_id)
@@ -155,15 +160,17 @@ class RunStore:
         if column_name not in SORTABLE:
             raise ValueError(f"sort: unknown column {column_name!r}")
         column = getattr(Run, column_name)
-        query = self._filtered(select(Run), where)
         order = column.desc() if descending else column.asc()
-        # NULLs (non-finite metrics) last either way, then id for a stable order
-        ordered = query.order_by(column.is_(None), order, Run.id.desc() if descending else Run.id.asc())
+        # NULLs (non-finite metrics) last either way, then id for a stable order. The page's ids are sorted
+        # first and its rows fetched after: sorting whole rows of a large table costs far more than the ids.
+        page = (self._filtered(select(Run.id), where)
+                .order_by(column.is_(None), order, Run.id.desc() if descending else Run.id.asc())
+                .limit(limit).offset(offset))
         with self.db.read() as session:
             total = session.scalar(self._filtered(select(func.count(Run.id)), where))
-            rows = session.scalars(ordered.options(defer(Run.scenario), defer(Run.provenance))
-                                   .limit(limit).offset(offset)).all()
-            return [run_record(r) for r in rows], int(total or 0)
+            ids = session.scalars(page).all()
+            rows = {r.id: r for r in session.scalars(select(Run).where(Run.id.in_(ids)))} if ids else {}
+            return [run_record(rows[i]) for i in ids], int(total or 0)
 
     @staticmethod
     def _filtered(query, where: RunFilter):
