@@ -96,3 +96,24 @@ def test_an_attempt_whose_lease_was_reclaimed_stores_nothing(stores, settings):
     assert execute(Invocation("simulate", second.lease, payload, stores.db.url)) == "succeeded"
     assert execute(Invocation("simulate", Lease(job.id, "new", 2), payload, stores.db.url)) == "fenced"
     assert stores.runs.list()[1] == 1
+
+
+def test_jobs_of_a_dead_process_on_this_host_are_requeued_at_start(stores, settings):
+    import socket
+    import subprocess
+    import sys
+
+    gone = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
+    dead_owner = f"{socket.gethostname()}:{int(gone.stdout)}:abcd"
+    orphan = submit_simulation(stores, {"controller": "bsc", "duration": 0.5})
+    stores.jobs.claim(dead_owner, 1, lease_seconds=3600)
+    alive = submit_simulation(stores, {"controller": "bsc", "duration": 0.6})
+    stores.jobs.claim(f"{socket.gethostname()}:{os.getpid()}:efgh", 1, lease_seconds=3600)
+    elsewhere = submit_simulation(stores, {"controller": "bsc", "duration": 0.7})
+    stores.jobs.claim("another-host:1:ijkl", 1, lease_seconds=3600)
+    dispatcher = Dispatcher(stores.db, LocalPoolExecutor(1, 1), settings).start()
+    try:
+        assert wait_for(stores, orphan.id).status == "succeeded"
+        assert stores.jobs.get(alive.id).status == "running" and stores.jobs.get(elsewhere.id).status == "running"
+    finally:
+        dispatcher.stop(grace=0)

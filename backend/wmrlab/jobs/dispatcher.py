@@ -33,6 +33,21 @@ def owner_name() -> str:
     return f"{socket.gethostname()}:{os.getpid()}:{uuid.uuid4().hex[:8]}"
 
 
+def owner_is_dead(owner: str) -> bool:
+    """True for an owner on this host whose process no longer exists (a server or worker that crashed)."""
+    host, _, rest = owner.partition(":")
+    pid = rest.partition(":")[0]
+    if host != socket.gethostname() or not pid.isdigit():
+        return False
+    try:
+        os.kill(int(pid), 0)
+    except ProcessLookupError:
+        return True
+    except PermissionError:
+        return False
+    return False
+
+
 @dataclass
 class _Running:
     lease: Lease
@@ -57,6 +72,9 @@ class Dispatcher:
     # -- life cycle ---------------------------------------------------------------------------------------
     def start(self) -> Dispatcher:
         self.executor.warm()
+        orphans = self.jobs.requeue_orphans(owner_is_dead)
+        if orphans:
+            log.warning("requeued jobs of a crashed process on this host: %s", orphans)
         for target, name in ((self._claim_loop, "claim"), (self._heartbeat_loop, "heartbeat")):
             thread = threading.Thread(target=target, name=f"wmrlab-dispatcher-{name}", daemon=True)
             thread.start()

@@ -7,6 +7,7 @@ a write from an attempt whose lease was lost (expired and reclaimed, or the job 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from datetime import timedelta
 from typing import Any
 
@@ -180,6 +181,19 @@ class JobStore:
                 reason = f"lease of {job.lease_owner} expired (worker lost) on attempt {job.attempts}"
                 (failed if self._retry_or_fail(session, job, reason) else requeued).append(job.id)
         return requeued, failed
+
+    def requeue_orphans(self, is_dead: Callable[[str], bool]) -> list[int]:
+        """Requeue running jobs whose lease owner is known to be dead (without waiting for the lease to expire)."""
+        requeued = []
+        with self.db.write() as session:
+            jobs = session.scalars(select(Job).where(Job.status == JobStatus.RUNNING.value)
+                                   .with_for_update(skip_locked=True)).all()
+            for job in jobs:
+                if job.lease_owner and is_dead(job.lease_owner):
+                    reason = f"{job.lease_owner} is no longer running (attempt {job.attempts})"
+                    if not self._retry_or_fail(session, job, reason):
+                        requeued.append(job.id)
+        return requeued
 
     def requeue(self, lease: Lease, reason: str) -> bool:
         """Give a job back to the queue after its execution was lost (fenced); fails it when out of attempts."""
