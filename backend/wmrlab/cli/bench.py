@@ -5,19 +5,30 @@ from __future__ import annotations
 import typer
 
 from wmrlab.cli.output import format_table, print_json
+from wmrlab.errors import SpecError
 
 
 def bench_command(
     as_json: bool = typer.Option(False, "--json", help="Print the figures as JSON."),
     quick: bool = typer.Option(False, "--quick", help="Fewer repetitions (for smoke tests)."),
+    only: list[str] = typer.Option([], "--only", help="Run only these benchmark modules (core, tuning, service); "
+                                   "repeat the option for several."),
 ) -> None:
     """Measure simulation and batch speed against a scipy solve_ivp baseline of the same model."""
-    from wmrlab.benchmarks import run_benchmarks
+    from wmrlab.benchmarks import MODULES, run_benchmarks
 
-    figures = run_benchmarks(quick=quick)
+    unknown = [name for name in only if name not in MODULES]
+    if unknown:
+        raise SpecError("--only", unknown[0], f"allowed: {', '.join(MODULES)}")
+    figures = run_benchmarks(quick=quick, only=tuple(only))
     if as_json:
         print_json(figures)
         return
-    rows = [[f["name"], f["value"], f["unit"], f.get("baseline", "-"), f.get("ratio", "-"), f.get("note", "")]
-            for f in figures["figures"]]
-    typer.echo(format_table(["figure", "value", "unit", "baseline", "ratio", "note"], rows, align_left=1))
+    rows, notes = [], []
+    for number, f in enumerate(figures["figures"], start=1):
+        rows.append([str(number), f["name"], f["value"], f["unit"], f.get("baseline", "-"), f.get("ratio", "-")])
+        if f.get("note"):
+            notes.append(f"[{number}] {f['note']}")
+    typer.echo(format_table(["#", "figure", "value", "unit", "baseline", "ratio"], rows, align_left=2))
+    if notes:
+        typer.echo("\n" + "\n".join(notes))
