@@ -21,7 +21,7 @@ import pygad
 
 from wmrlab.core import simulate
 from wmrlab.tuning.mutation import GaussianMutation
-from wmrlab.tuning.objective import DIVERGED, PopulationObjective
+from wmrlab.tuning.objective import DIVERGED, PopulationObjective, PopulationScore
 from wmrlab.tuning.result import GenerationReport, TuningResult
 from wmrlab.tuning.spec import TuningSpec
 
@@ -43,10 +43,11 @@ def _quiet_logger() -> logging.Logger:
 class _Run:
     """The state of one run: evaluations, the best individual so far, history and stop criteria."""
 
-    def __init__(self, spec: TuningSpec, on_generation, should_stop, start: float):
+    def __init__(self, spec: TuningSpec, on_generation, should_stop, start: float, objective=None):
         self.spec = spec
         self.names = spec.gene_names
-        self.objective = PopulationObjective(spec.controller, spec.scenarios, spec.objective)
+        self.objective = objective if objective is not None else PopulationObjective(spec.controller, spec.scenarios,
+                                                                                     spec.objective)
         self.on_generation = on_generation
         self.should_stop = should_stop
         self.start = start
@@ -127,15 +128,18 @@ def _mutation(spec: TuningSpec, low: np.ndarray, high: np.ndarray, seed: int) ->
 
 
 def run_tuning(spec: TuningSpec, on_generation: Callable[[GenerationReport], None] | None = None,
-               should_stop: Callable[[], bool] | None = None) -> TuningResult:
+               should_stop: Callable[[], bool] | None = None,
+               objective: Callable[[np.ndarray], PopulationScore] | None = None) -> TuningResult:
     """Tune `spec.controller`'s gains; `on_generation` receives every generation's report (0 first),
-    `should_stop` is polled after each generation and cancels the run when it returns True."""
+    `should_stop` is polled after each generation and cancels the run when it returns True. `objective`, a
+    callable from a (P, n_gains) array of gains to their PopulationScore, replaces the spec's weighted scenario
+    objective (a robust campaign objective); the tuned gains' metrics are still those of the spec's scenarios."""
     start = time.monotonic()
     seed = spec.seed if spec.seed is not None else int(np.random.SeedSequence().entropy % 2**32)
     bounds = spec.full_bounds()
     low = np.array([bounds[n][0] for n in spec.gene_names])
     high = np.array([bounds[n][1] for n in spec.gene_names])
-    run = _Run(spec, on_generation, should_stop, start)
+    run = _Run(spec, on_generation, should_stop, start, objective)
 
     def on_initial_population(ga, fitness):
         if ga.generations_completed == 0 and not run.history and run.report(ga):
