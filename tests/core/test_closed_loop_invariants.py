@@ -135,6 +135,11 @@ class TestDivergence:
         values = [v for k, v in m.as_dict().items() if isinstance(v, float)]
         assert all(math.isfinite(v) for v in values)
 
+    def test_far_start_is_not_taken_for_a_blow_up(self):
+        """The bound counts from the initial position error: 2 km off is a start, not a divergence."""
+        m = simulate(SimulationSetup("bsc_npid", duration=2.0, initial_pose=(2000.0, 0.0, 0.0))).metrics
+        assert not m.diverged and m.samples == 2001
+
     def test_converging_run_is_not_diverged(self):
         m = simulate(SimulationSetup("bsc_npid", duration=2.0)).metrics
         assert m.diverged is False and m.diverged_at is None and m.samples == 2001

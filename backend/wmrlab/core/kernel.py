@@ -135,7 +135,8 @@ def run(s0, ref, G, P, series, record, epose, metrics):
 
     `ref` holds the reference at the half-steps t = j·dt/2, j = 0..2n. `epose` (n+1) receives e_pose per
     sample for the settling time. Stops at the first sample whose state is non-finite or whose position
-    error exceeds the divergence bound.
+    error exceeds the divergence bound (P_BOUND beyond the initial position error, so that a far start is not
+    taken for a blow-up).
     """
     dt, n = P[P_DT], int(P[P_STEPS])
     s = s0.copy()
@@ -146,7 +147,7 @@ def run(s0, ref, G, P, series, record, epose, metrics):
     g_itae = g_iae = g_ise = g_energy = 0.0
     peak, peak_t, peak_tau = 0.0, 0.0, 0.0
     diverged, diverged_at, count = 0.0, -1.0, 0
-    bound = P[P_BOUND]
+    bound = P[P_BOUND] + math.hypot(ref[0, 0] - s0[0], ref[0, 1] - s0[1])
     for k in range(n + 1):
         t = k * dt
         tau_r, tau_l, vc, wc, ex, ey, eth, ev, ew = _derivative(s, ref, 2 * k, t, G, P, k1)

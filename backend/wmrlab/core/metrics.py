@@ -21,7 +21,8 @@ class Metrics:
     peak_torque [N·m]: max |τ_r|, |τ_l| commanded (after saturation, without the disturbance).
     control_energy [N²·m²·s]: ∫ (τ_r² + τ_l²) dt.
     diverged: the run stopped early at `diverged_at` [s] (non-finite state or position error beyond the
-    bound); the other metrics then cover the samples before that time.
+    bound: `divergence_bound` beyond the initial position error); the other metrics then cover the samples
+    before that time.
     """
 
     rms_ex: float

@@ -149,8 +149,8 @@ def simulate_reference(setup: SimulationSetup, method: str = "DOP853", rtol: flo
                        atol: float = 1e-12) -> tuple[np.ndarray, Metrics]:
     """Integrate `setup` with `solve_ivp` and return (series at t_k = k·dt, metrics from that series).
 
-    The run ends early, like the kernel's, when the position error leaves `setup.divergence_bound` or the
-    solver fails; the series then stops before that time and the metrics say diverged.
+    The run ends early, like the kernel's, when the position error grows `setup.divergence_bound` beyond the
+    initial one or the solver fails; the series then stops before that time and the metrics say diverged.
     """
     loop = ClosedLoop(setup)
     t_samples = np.arange(setup.steps + 1) * setup.dt
@@ -158,9 +158,12 @@ def simulate_reference(setup: SimulationSetup, method: str = "DOP853", rtol: flo
     s0[:3] = setup.initial_pose
     s0[3:5] = setup.initial_velocity
 
+    x_r0, y_r0 = reference_at(setup.trajectory, 0.0)[:2]
+    bound = setup.divergence_bound + math.hypot(x_r0 - s0[0], y_r0 - s0[1])
+
     def position_error(t, s):
         x_r, y_r = reference_at(setup.trajectory, t)[:2]
-        return setup.divergence_bound - math.hypot(x_r - s[0], y_r - s[1])
+        return bound - math.hypot(x_r - s[0], y_r - s[1])
 
     position_error.terminal = True
     solution = solve_ivp(loop, (0.0, t_samples[-1]), s0, method=method, rtol=rtol, atol=atol,

@@ -11,7 +11,7 @@ from wmrlab.core.trajectories import Linear, Trajectory
 # Settling band of e_pose: max(SETTLING_FRACTION · peak e_pose, SETTLING_FLOOR).
 SETTLING_FRACTION = 0.02
 SETTLING_FLOOR = 1e-3  # m
-DIVERGENCE_BOUND = 1e3  # m of position error
+DIVERGENCE_BOUND = 1e3  # m of position error beyond the initial one
 
 
 @dataclass(frozen=True)

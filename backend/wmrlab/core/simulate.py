@@ -54,12 +54,21 @@ class BatchMetrics:
         return [Metrics.from_vector(row) for row in self.values]
 
 
-@lru_cache(maxsize=8)
+# Tables up to this many steps are kept for reuse (8 of them: at most ~90 MB); longer ones are built per call.
+_CACHED_STEPS = 200_000
+
+
 def reference_table(trajectory: Trajectory, dt: float, steps: int) -> np.ndarray:
     """The reference at the half-steps t = j·dt/2, j = 0..2n, shared by every simulation of a scenario.
 
-    Raises SpecError (field `trajectory`) when the reference or one of its derivatives is not finite.
+    Read-only. Raises SpecError (field `trajectory`) when the reference or one of its derivatives is not finite.
     """
+    if steps <= _CACHED_STEPS:
+        return _cached_reference_table(trajectory, dt, steps)
+    return _build_reference_table(trajectory, dt, steps)
+
+
+def _build_reference_table(trajectory: Trajectory, dt: float, steps: int) -> np.ndarray:
     t = np.arange(2 * steps + 1) * (0.5 * dt)
     ref = np.ascontiguousarray(reference_profile(trajectory, t))
     if not np.isfinite(ref).all():
@@ -69,6 +78,9 @@ def reference_table(trajectory: Trajectory, dt: float, steps: int) -> np.ndarray
                         f"they are not at t = {bad:g} s")
     ref.setflags(write=False)
     return ref
+
+
+_cached_reference_table = lru_cache(maxsize=8)(_build_reference_table)
 
 
 def _parameters(setup: SimulationSetup) -> np.ndarray:
