@@ -40,6 +40,8 @@ SMOOTH = {
     "pid-eight-offset": SimulationSetup("bsc_pid", trajectory=Eight(), duration=3.0, initial_pose=(3.0, 2.0, PI / 2)),
     "pid-circle-text": SimulationSetup("bsc_pid", trajectory=Circle(3.0, -0.4), duration=3.0, dynamics="text",
                                        initial_pose=(-0.5, 0.5, -0.5), initial_velocity=(0.5, 0.1)),
+    "npid-linear-moving": SimulationSetup("bsc_npid", trajectory=Linear(0.5, -1.0), duration=4.0,
+                                          initial_pose=(0.2, 0.3, -0.8), initial_velocity=(0.8, -0.2)),
     "npid-eight-disturbed": SimulationSetup("bsc_npid", trajectory=Eight(), duration=4.0,
                                             disturbance=Disturbance(10.0, 3.0)),
     "npid-circle-plant-text": SimulationSetup("bsc_npid", trajectory=Circle(), duration=4.0, dynamics="text",
