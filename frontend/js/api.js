@@ -54,13 +54,13 @@ export const post = (path, body, options) => api(path, { ...options, method: "PO
 export const patch = (path, body, options) => api(path, { ...options, method: "PATCH", body });
 export const del = (path, options) => api(path, { ...options, method: "DELETE" });
 
-/** "?a=1&b=x" from an object, leaving out empty values. */
+/** "?a=1&b=x" from an object, leaving out empty values; lists become "1,2,3" (commas kept readable). */
 export function query(params) {
-  const search = new URLSearchParams();
+  const parts = [];
   for (const [key, value] of Object.entries(params)) {
     if (value === undefined || value === null || value === "") continue;
-    search.set(key, Array.isArray(value) ? value.join(",") : String(value));
+    const text = Array.isArray(value) ? value.join(",") : String(value);
+    parts.push(`${encodeURIComponent(key)}=${encodeURIComponent(text).replace(/%2C/gi, ",")}`);
   }
-  const text = search.toString();
-  return text ? `?${text}` : "";
+  return parts.length ? `?${parts.join("&")}` : "";
 }

@@ -4,7 +4,7 @@
 import { REFERENCE_COLOUR } from "./controllers.js";
 import { axis, baseLayout, BOTTOM_LEGEND } from "./plots.js";
 
-// e_pose = √(e_x² + e_y²) and τ_d = A·sin(f t) are derived by the API on the same time grid.
+// e_pose = √(e_x² + e_y²) and τ_d = A·sin(f t) are derived by the API on the run's time grid.
 export const CHANNELS = ["x", "y", "x_r", "y_r", "e_x", "e_y", "e_theta", "e_pose", "v", "omega", "v_c", "omega_c", "tau_r", "tau_l", "tau_d"];
 
 function line(style, extra = {}) {

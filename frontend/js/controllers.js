@@ -27,7 +27,9 @@ export function runStyles(runs) {
     const index = seen[run.controller] ?? 0;
     seen[run.controller] = index + 1;
     const repeated = runs.filter((r) => r.controller === run.controller).length > 1;
-    const label = repeated ? `${controllerLabel(run.controller)} #${run.id}` : controllerLabel(run.controller);
+    // Only numbers and fixed words go into a figure's labels, never user text.
+    let label = repeated ? `${controllerLabel(run.controller)} #${run.id}` : controllerLabel(run.controller);
+    if (repeated && run.tuning_id) label += ` (tuning ${run.tuning_id})`;
     return { colour: controllerColour(run.controller), dash: DASHES[index % DASHES.length], label };
   });
 }

@@ -24,8 +24,30 @@ export function axis(title, extra = {}) {
   return { title: { text: title, standoff: 6 }, gridcolor: "#e6e6e6", zerolinecolor: "#bbbbbb", automargin: true, ...extra };
 }
 
-export function plot(div, traces, layout, config = CONFIG) {
-  return window.Plotly.react(div, traces, layout, config);
+const PLOTLY_SRC = "/static/vendor/plotly.min.js";
+let loading = null;
+
+/** window.Plotly, loading the script on first use (views without figures never pay for it). */
+export function plotly() {
+  if (window.Plotly) return Promise.resolve(window.Plotly);
+  if (!loading) {
+    loading = new Promise((resolve, reject) => {
+      const script = document.createElement("script");
+      script.src = PLOTLY_SRC;
+      script.onload = () => resolve(window.Plotly);
+      script.onerror = () => {
+        loading = null;
+        reject(new Error(`could not load ${PLOTLY_SRC}`));
+      };
+      document.head.append(script);
+    });
+  }
+  return loading;
+}
+
+export async function plot(div, traces, layout, config = CONFIG) {
+  const Plotly = await plotly();
+  return Plotly.react(div, traces, layout, config);
 }
 
 export function purge(div) {

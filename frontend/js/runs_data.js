@@ -23,7 +23,9 @@ export function tagsOf(run) {
 }
 
 export function runTitle(run) {
-  return run.name || scenarioOf(run).name || `run ${run.id}`;
+  if (run.name) return run.name;
+  if (scenarioOf(run).name) return scenarioOf(run).name;
+  return run.tuning_id ? `tuned gains of tuning ${run.tuning_id}` : `run ${run.id}`;
 }
 
 export function trajectoryOf(run) {

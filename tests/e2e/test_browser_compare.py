@@ -91,6 +91,20 @@ def test_zooming_one_time_axis_zooms_the_others(page, server, eight_runs):
         return r && Math.abs(r[0] - 10) < 1e-9 && Math.abs(r[1] - 20) < 1e-9; })""", timeout=5_000)
     path_range = page.evaluate("() => document.querySelector('[data-figure=path]').layout.xaxis.range")
     assert path_range is None or path_range != [10, 20]  # the x–y plot is in metres, not seconds
+    # Each panel's y axis fits what is in view: e_y of the three runs over 10 s ≤ t ≤ 20 s at full resolution,
+    # with 5 % padding (the plotted series keep every bucket's extrema, so only the window's edges may differ).
+    in_view = []
+    for run in eight_runs:
+        series = server.http.get(f"/api/runs/{run}/timeseries", params={"channels": "e_y", "full": "true"}).json()
+        in_view += [y for t, y in zip(series["t"], series["e_y"]) if 10 <= t <= 20]
+    lo, hi = min(in_view), max(in_view)
+    pad = 0.05 * (hi - lo)
+    y_range = page.evaluate("() => document.querySelector('[data-figure=errors]').layout.yaxis2.range")
+    assert y_range == pytest.approx([lo - pad, hi + pad], abs=0.02 * (hi - lo))
+    full_range = page.evaluate("() => { const d = document.querySelector('[data-figure=errors]');"
+                               " return [Math.min(...d.data.filter(t => t.yaxis === 'y2').flatMap(t => t.y)),"
+                               " Math.max(...d.data.filter(t => t.yaxis === 'y2').flatMap(t => t.y))]; }")
+    assert full_range[1] - full_range[0] > 2 * (hi - lo)  # the start transient is out of view and out of range
 
 
 def test_the_disturbance_is_drawn_from_the_scenario(page, server, screenshot):

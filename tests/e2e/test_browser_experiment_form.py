@@ -44,20 +44,28 @@ def test_a_scenario_submitted_from_the_form_appears_as_a_run(page, server, scree
 
 
 def test_validation_messages_appear_next_to_their_fields(page, server, screenshot):
+    jobs_before = server.http.get("/api/jobs").json()["total"]
     page.goto(server.url("/new"))
     page.wait_for_selector("form.experiment-form")
     page.get_by_role("button", name="only BSC", exact=True).click()
     fill(page, "dt", "0.5")  # ScenarioSpec: dt <= 0.1
-    page.fill(".gains-table[data-controller=bsc] [data-field='gains.kx'] input", "-3")  # gains must be >= 0
     page.click("button[data-action=submit]")
     dt_error = page.locator("[data-field='dt'] .field-error")
     dt_error.wait_for()
-    assert "0.1" in dt_error.inner_text()
-    kx_error = page.locator(".gains-table[data-controller=bsc] [data-field='gains.kx'] .field-error")
+    assert "0.1" in dt_error.inner_text() and "0.5" in dt_error.inner_text()
+    screenshot(page, "new-experiment-validation-dt")
+
+    fill(page, "dt", "0.001")
+    kx = ".gains-table[data-controller=bsc] [data-field='gains.kx']"
+    page.fill(f"{kx} input", "-3")  # gains must lie in [0, 1e5]
+    page.click("button[data-action=submit]")
+    kx_error = page.locator(f"{kx} .field-error")
     kx_error.wait_for()
     assert "0 <= gain" in kx_error.inner_text() and "-3" in kx_error.inner_text()
+    assert page.locator("[data-field='dt'] .field-error").count() == 0  # cleared once dt was fixed
     assert re.search(r"/new$", page.url)  # nothing was submitted
-    screenshot(page, "new-experiment-validation")
+    assert server.http.get("/api/jobs").json()["total"] == jobs_before
+    screenshot(page, "new-experiment-validation-gain")
 
 
 def test_a_preset_fills_the_form(page, server):

@@ -43,10 +43,10 @@ def test_the_convergence_plot_gains_points_while_the_job_runs(page, server, scre
     page.wait_for_url(re.compile(r".*/compare\?runs=\d+,\d+$"), timeout=60_000)
     page.wait_for_selector("[data-ready=true]", timeout=60_000)
     tuned, thesis = (int(r) for r in page.url.split("runs=")[1].split(","))
-    result = server.http.get(f"/api/jobs/{job['id']}").json()["result"]
-    assert tuned in result["run_ids"]
+    finished = server.http.get(f"/api/jobs/{job['id']}").json()
+    assert tuned in finished["run_ids"]
     assert server.http.get(f"/api/runs/{tuned}").json()["gains"] == server.http.get(
-        f"/api/tunings/{result['tuning_id']}").json()["best_gains"]
+        f"/api/tunings/{finished['tuning_id']}").json()["best_gains"]
     thesis_gains = server.http.get(f"/api/runs/{thesis}").json()["gains"]
     assert thesis_gains["kx"] == 33.3095  # Table 5.1
     screenshot(page, "compare-tuned-vs-thesis")

@@ -19,7 +19,7 @@ def stored(server):
         "controller": "bsc", "population": 6, "generations": 3, "seed": 3,
         "scenario": {"duration": 1.0, "trajectory": {"type": "linear"}}}})["id"])
     assert job["status"] == "succeeded", job
-    return {"runs": runs, "tune_job": job["id"], "tuning": job["result"]["tuning_id"]}
+    return {"runs": runs, "tune_job": job["id"], "tuning": job["tuning_id"]}
 
 
 def views(stored):

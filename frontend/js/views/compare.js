@@ -5,11 +5,14 @@ import { controllerLabel, runStyles } from "../controllers.js";
 import { h, link, notice, replace, section } from "../dom.js";
 import { CHANNELS, errorFigure, pathFigure, torqueFigure, velocityFigure } from "../compare_figures.js";
 import { disturbanceLabel, num, pose, trajectoryLabel } from "../format.js";
-import { plot, TimeAxisGroup, purge } from "../plots.js";
+import { plot, plotly, purge, TimeAxisGroup } from "../plots.js";
 import { disturbanceOf, initialPoseOf, runTitle, trajectoryOf } from "../runs_data.js";
 import { gainsTable, improvementTable, metricTable } from "./compare_tables.js";
 
-export const MAX_POINTS = 2000;
+// The API cuts a series into buckets and keeps each requested channel's minimum and maximum in every bucket,
+// counting two samples per channel and bucket against max_points; channels share most of them, so asking for
+// 1000 per channel returns about 1000 samples per trace (0.06 s apart over a 62.8-s eight) in one request.
+export const MAX_POINTS = 1000 * CHANNELS.length;
 
 export function parseRunIds(query) {
   const raw = query.get("runs") || "";
@@ -31,11 +34,11 @@ export async function render(root, { query: search }) {
   const status = h("p", { class: "muted" }, `Loading runs ${ids.join(", ")}…`);
   root.append(status);
 
-  const channels = CHANNELS.join(",");
-  const [compare, runs, series] = await Promise.all([
+  const [, compare, runs, series] = await Promise.all([
+    plotly(),
     get(`/compare${query({ runs: ids })}`),
     Promise.all(ids.map((id) => get(`/runs/${id}`))),
-    Promise.all(ids.map((id) => get(`/runs/${id}/timeseries${query({ channels, max_points: MAX_POINTS })}`))),
+    Promise.all(ids.map((id) => get(`/runs/${id}/timeseries${query({ channels: CHANNELS, max_points: MAX_POINTS })}`))),
   ]);
   const styles = runStyles(runs);
   const items = runs.map((run, i) => ({ run, series: series[i], style: styles[i] }));
@@ -76,7 +79,7 @@ export async function render(root, { query: search }) {
   root.dataset.readyAt = String(Math.round(performance.now()));
   root.dataset.ready = "true";
   root.append(h("p", { class: "muted small" },
-    `${items.length} runs, at most ${MAX_POINTS} samples per series (per-bucket minima and maxima kept), drawn in ${(elapsed / 1000).toFixed(2)} s.`));
+    `${items.length} runs; series downsampled by the service (every bucket's minimum and maximum kept), ${items.map((i) => i.series.t.length).join(", ")} samples per trace; drawn in ${(elapsed / 1000).toFixed(2)} s.`));
   return () => {
     group.purge();
     for (const div of divs) purge(div);

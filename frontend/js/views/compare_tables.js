@@ -2,13 +2,14 @@
 // improvement: {metric: {run id: %}}}): the metrics per run with the best of each column marked, the
 // reduction that column's best run achieves over each other run (Tables 5.10–5.15), and the gains.
 
+import { controllerLabel } from "../controllers.js";
 import { h } from "../dom.js";
 import { metricHeader, num, percent } from "../format.js";
 import { gainsOf } from "../runs_data.js";
 
 function runCell(item) {
-  return h("th", { scope: "row" }, h("span", { class: "swatch", style: { background: item.style.colour } }), " ",
-    item.style.label, h("span", { class: "muted" }, ` #${item.run.id}`));
+  return h("th", { scope: "row", class: "nowrap" }, h("span", { class: "swatch", style: { background: item.style.colour } }), " ",
+    controllerLabel(item.run.controller), h("span", { class: "muted" }, ` #${item.run.id}`));
 }
 
 function valuesOf(compare, runId) {
@@ -36,7 +37,7 @@ export function improvementTable(compare, items) {
   const keys = (compare.metrics || []).filter((k) => compare.improvement && compare.improvement[k]);
   if (!keys.length || items.length < 2) return null;
   const byId = Object.fromEntries(items.map((i) => [i.run.id, i]));
-  const label = (id) => (byId[id] ? `${byId[id].style.label} #${id}` : `#${id}`);
+  const label = (id) => (byId[id] ? `${controllerLabel(byId[id].run.controller)} #${id}` : `#${id}`);
   return h("div", {}, h("div", { class: "table-wrap" }, h("table", { class: "data", "data-table": "improvement" },
     h("thead", {},
       h("tr", {}, h("th", {}, "best run of the column"), keys.map((k) => h("th", { class: "num" }, metricHeader(k)))),

@@ -14,8 +14,9 @@ export function generationOf(data) {
 }
 
 export class ConvergencePlot {
-  constructor(div, objective = "objective") {
+  constructor(div, objective = "objective", generations = null) {
     this.div = div;
+    this.total = generations;
     this.generations = new Set();
     this.objective = objective;
     this.log = true;
@@ -27,7 +28,8 @@ export class ConvergencePlot {
     return baseLayout({
       title: { text: `GA convergence: ${this.objective} per generation`, x: 0.02 },
       hovermode: "x unified",
-      xaxis: axis("generation", { rangemode: "tozero" }),
+      // The whole run's generations from the start, so the plot fills up as the GA proceeds.
+      xaxis: axis("generation", this.total ? { range: [-0.5, this.total + 0.5] } : { rangemode: "tozero" }),
       yaxis: axis(`${this.objective}${this.log ? " (log scale)" : ""}`, { type: this.log ? "log" : "linear", dtick: this.log ? "D2" : undefined, tickformat: this.log ? ".2~g" : undefined }),
       margin: { l: 70, r: 16, t: 64, b: 44 },
     });
@@ -63,6 +65,7 @@ export class ConvergencePlot {
   }
 
   toggleScale() {
+    if (!this.drawn) return undefined;
     this.log = !this.log;
     return window.Plotly.relayout(this.div, this.layout());
   }

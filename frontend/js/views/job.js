@@ -2,10 +2,12 @@
 // its best gains, time left, cancel, and when done one click to run and compare tuned vs thesis gains.
 
 import { ApiError, get, post, query } from "../api.js";
-import { controllerLabel } from "../controllers.js";
+import { controllerColour, controllerLabel } from "../controllers.js";
+import { runTitle } from "../runs_data.js";
 import { h, link, notice, replace, section } from "../dom.js";
 import { disturbanceLabel, num, pose, timestamp } from "../format.js";
 import { etaText, isTerminal, jobLine, pollJob, progressBar, progressFraction, setProgress, statusBadge, streamJob } from "../jobs.js";
+import { purge } from "../plots.js";
 import { ConvergencePlot, generationOf } from "./convergence.js";
 import { gainsVersusThesis, runTunedAndThesis } from "./gains_compare.js";
 
@@ -105,17 +107,47 @@ function groupPanel(ids, navigate) {
   return { node: section("Jobs of this experiment", lines, action), stop: () => stops.forEach((s) => s()) };
 }
 
+/** The runs a finished simulation stored (or found stored already), and the other runs of its scenario. */
+async function simulationResults(job) {
+  const ids = runIdsOf(job);
+  const runs = await Promise.all(ids.map((rid) => get(`/runs/${rid}`)));
+  const hashes = [...new Set(runs.map((r) => r.scenario_hash))];
+  const siblings = hashes.length === 1
+    ? (await get(`/runs${query({ scenario_hash: hashes[0], limit: 50 })}`)).items.filter((r) => !ids.includes(r.id))
+    : [];
+  const reused = new Set(job.reused_run_ids || []);
+  const table = h("table", { class: "data compact", "data-table": "job-runs" },
+    h("thead", {}, h("tr", {}, ["run", "controller", "name", "RMS e_pose [m]", "ITAE", "peak |τ| [N·m]", "diverged", ""].map((t) => h("th", {}, t)))),
+    h("tbody", {}, runs.map((r) => h("tr", { "data-run": r.id },
+      h("td", { class: "num" }, String(r.id)),
+      h("td", { class: "nowrap" }, h("span", { class: "swatch", style: { background: controllerColour(r.controller) } }), " ", controllerLabel(r.controller)),
+      h("td", {}, runTitle(r)),
+      h("td", { class: "num" }, num(r.metrics.rms_epose)), h("td", { class: "num" }, num(r.metrics.itae)),
+      h("td", { class: "num" }, num(r.metrics.peak_torque)),
+      h("td", {}, r.diverged ? h("span", { class: "badge status-failed" }, `at ${num(r.diverged_at, 3)} s`) : "no"),
+      h("td", { class: "muted small" }, reused.has(r.id) ? "stored before (same hash), not recomputed" : "")))));
+  const all = [...ids, ...siblings.map((r) => r.id)];
+  return h("div", {},
+    h("ul", { class: "run-links" }, ids.map((rid) => h("li", { "data-run": rid }, link(`/runs?job=${job.id}`, `run ${rid}`)))),
+    table,
+    h("div", { class: "form-actions" },
+      ids.length > 1 ? link(`/compare${query({ runs: ids })}`, h("span", { class: "button primary" }, `Compare these ${ids.length} runs`)) : null,
+      siblings.length ? link(`/compare${query({ runs: all.slice(0, 12) })}`, h("span", { class: "button" },
+        `Compare with the ${siblings.length} other stored run${siblings.length > 1 ? "s" : ""} of this scenario`)) : null,
+      ids.length === 1 && !siblings.length ? h("span", { class: "muted" }, "One run: pick others in the ", link("/runs", "runs table"), " to compare it with.") : null));
+}
+
 function simulateBody(job) {
   const runs = h("div", {}, h("p", { class: "muted" }, "The runs appear here when the job has finished."));
   let shown = false;
-  const update = (j) => {
+  const update = async (j) => {
     if (shown || j.status !== "succeeded") return;
     shown = true;
-    const ids = runIdsOf(j);
-    replace(runs,
-      h("ul", { class: "run-links" }, ids.map((rid) => h("li", { "data-run": rid }, link(`/runs?job=${j.id}`, `run ${rid}`)))),
-      ids.length > 1 ? h("p", {}, link(`/compare${query({ runs: ids })}`, h("span", { class: "button primary" }, `Compare these ${ids.length} runs`))) : null,
-      ids.length === 1 ? h("p", { class: "muted" }, "One run: pick others in the ", link(`/runs`, "runs table"), " to compare it with.") : null);
+    try {
+      replace(runs, await simulationResults(j));
+    } catch (err) {
+      replace(runs, notice("error", err.message));
+    }
   };
   update(job);
   const first = ((job.payload || {}).runs || [])[0];
@@ -159,7 +191,7 @@ function tuneBody(job, navigate) {
   const objective = request.spec.objective || "itae";
   const total = request.spec.generations || (request.spec.stop && request.spec.stop.generations) || null;
   const figure = h("div", { class: "figure fig-medium", "data-figure": "convergence" });
-  const convergence = new ConvergencePlot(figure, objective.toUpperCase());
+  const convergence = new ConvergencePlot(figure, objective.toUpperCase(), total);
   const line = h("p", { class: "tuning-line" }, "waiting for the first generation…");
   const gainsBox = h("div", {}, h("p", { class: "muted" }, "The best gains appear with the first generation."));
   const done = h("div", {});
@@ -218,7 +250,7 @@ function tuneBody(job, navigate) {
     update,
     stop: () => {
       if (stream) stream.close();
-      if (window.Plotly) window.Plotly.purge(figure);
+      purge(figure);
     },
   };
 }

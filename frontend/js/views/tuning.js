@@ -4,6 +4,7 @@ import { ApiError, get, query } from "../api.js";
 import { controllerLabel } from "../controllers.js";
 import { h, link, notice, section } from "../dom.js";
 import { num, timestamp } from "../format.js";
+import { purge } from "../plots.js";
 import { ConvergencePlot, generationOf } from "./convergence.js";
 import { gainsVersusThesis, runTunedAndThesis } from "./gains_compare.js";
 
@@ -52,5 +53,5 @@ export async function render(root, { params, navigate }) {
   );
   const plot = new ConvergencePlot(figure, (spec.objective || "itae").toUpperCase());
   await plot.draw(history);
-  return () => window.Plotly.purge(figure);
+  return () => purge(figure);
 }
