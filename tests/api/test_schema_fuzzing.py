@@ -20,9 +20,6 @@ _DIRECTORY = tempfile.TemporaryDirectory(prefix="wmrlab-fuzz-")
 app = create_app(api_settings(Path(_DIRECTORY.name) / "fuzz.sqlite"), dispatch=False)
 schema = schemathesis.openapi.from_asgi("/openapi.json", app).exclude(
     path="/api/jobs/{job_id}/events")  # a stream that stays open while its job is queued
-# /api/export/* answers 500 to a 20,000-digit run id (int() refuses > 4,300 digits in parse_run_ids); it joins
-# this run once its query parameters are bounded like those of /api/compare
-schema = schema.exclude(path_regex="^/api/export")
 
 
 @pytest.fixture(scope="module", autouse=True)
