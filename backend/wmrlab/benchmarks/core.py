@@ -5,8 +5,8 @@
 - The thesis's GA budget, 900 simulations of 5 s at 1 ms in 30 batches of 30 through `simulate_batch`; baseline:
   the same model under scipy's `solve_ivp` (`core.reference_ode`), one simulation at a time, a few measured and
   extrapolated to 900.
-- Cold start: the first simulation and batch in a fresh process with the numba cache as it is; baseline: a fresh
-  process importing numpy, scipy and numba only. Without `quick`, also the compilation from an empty cache.
+- Cold start: importing the core, the first simulation and the first batch in a fresh process with the numba
+  cache as it is; baseline: a fresh process importing numpy, scipy and numba, the floor of any such process. Without `quick`, also the compilation from an empty cache.
 
 Ratios are value / baseline: the core's cost as a multiple of the baseline's (< 1: the core is faster).
 """
@@ -50,7 +50,7 @@ simulate_batch(setup, gains_matrix("bsc_npid", np.tile(gains_vector(thesis_gains
 batched = time.perf_counter()
 print(json.dumps({"import": imported - start, "simulate": simulated - imported, "batch": batched - simulated}))
 """
-_IMPORT_FLOOR = "import time; start = time.perf_counter(); import numpy, scipy.integrate, numba; " \
+_IMPORT_FLOOR = "import time; start = time.perf_counter(); import numpy, scipy, numba; " \
                 "print(time.perf_counter() - start)"
 
 
