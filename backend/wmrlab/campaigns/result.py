@@ -1,0 +1,59 @@
+"""What a campaign run returns: its samples, every controller's metrics on them, and how the run ended."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from wmrlab.campaigns.quantities import apply_to_scenario
+from wmrlab.campaigns.spec import CampaignSpec
+from wmrlab.campaigns.statistics import summarise
+from wmrlab.campaigns.table import ResultTable
+
+STOP_REASONS = ("completed", "cancelled")
+
+
+@dataclass(frozen=True)
+class CampaignResult:
+    """table: the samples evaluated (all of them unless cancelled; a cancelled run keeps the samples done
+    before it stopped); seed: the seed of the draws (drawn afresh when the spec gives none);
+    evaluations: simulations run; elapsed [s]."""
+
+    spec: CampaignSpec
+    table: ResultTable
+    seed: int
+    stopped_by: str
+    evaluations: int
+    elapsed: float
+    _summaries: dict = field(default_factory=dict, repr=False, compare=False)
+
+    @property
+    def complete(self) -> bool:
+        return self.stopped_by == "completed"
+
+    def summary(self, metric: str | None = None) -> dict[str, Any]:
+        """`statistics.summarise` of the table for `metric` (default: the spec's), with the spec's band."""
+        metric = metric or self.spec.metric
+        if metric not in self._summaries:
+            self._summaries[metric] = summarise(self.table, metric, self.spec.band)
+        return self._summaries[metric]
+
+    def scenario(self, sample: int, slot: int) -> dict[str, Any]:
+        """Sample `sample` with controller `slot` as a normalised scenario: simulating it gives that row's
+        metrics exactly, with the full time series."""
+        base = self.spec.controllers[slot].scenario.normalised()
+        data = apply_to_scenario(base, self.table.sample_parameters(sample))
+        label = self.spec.controllers[slot].label
+        data["name"] = f"{self.spec.name or 'campaign'}: {label}, sample {sample}"[:200]
+        return data
+
+    def as_dict(self, include_samples: bool = True) -> dict[str, Any]:
+        data = {
+            "name": self.spec.name, "seed": self.seed, "stopped_by": self.stopped_by,
+            "evaluations": self.evaluations, "elapsed": self.elapsed, "content_hash": self.spec.content_hash(),
+            "controllers": [c.normalised() for c in self.spec.controllers],
+            "summary": self.summary(), "spec": self.spec.normalised(),
+        }
+        if include_samples:
+            data["samples"] = list(self.table.rows())
+        return data

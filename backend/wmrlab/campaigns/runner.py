@@ -1,0 +1,77 @@
+"""Running a campaign: its samples expanded, every controller on every sample through the core's ensemble
+path, in chunks with progress and cancellation between them.
+
+A chunk is a block of consecutive samples, each with every controller; its size aims at about half a second
+of simulation on two cores, so progress is smooth and a cancel request takes effect quickly. The order of the
+chunks changes nothing: each simulation is independent of the others.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import numpy as np
+
+from wmrlab.campaigns.expansion import SampleSet, expand
+from wmrlab.campaigns.quantities import apply_to_setup
+from wmrlab.campaigns.result import CampaignResult
+from wmrlab.campaigns.spec import CampaignSpec
+from wmrlab.campaigns.table import ResultTable
+from wmrlab.core.ensemble import simulate_ensemble
+from wmrlab.core.kernel import N_METRICS
+
+STEPS_PER_CHUNK = 4_000_000  # simulated RK4 steps per chunk
+MIN_CHUNK, MAX_CHUNK = 16, 8192  # simulations per chunk
+
+Progress = Callable[[int, int, float], None]
+
+
+def chunk_size(spec: CampaignSpec) -> int:
+    """Simulations per chunk for this horizon."""
+    return int(np.clip(STEPS_PER_CHUNK // (spec.steps + 1), MIN_CHUNK, MAX_CHUNK))
+
+
+def fresh_seed() -> int:
+    return int(np.random.SeedSequence().entropy % 2**32)
+
+
+def run_campaign(spec: CampaignSpec, on_progress: Progress | None = None,
+                 should_stop: Callable[[], bool] | None = None, chunk: int | None = None) -> CampaignResult:
+    """Evaluate every controller of `spec` on every sample.
+
+    `on_progress(done, total, elapsed)` follows each chunk (simulations done, of total, seconds);
+    `should_stop()` is polled before each chunk after the first and cancels the run when it returns True.
+    """
+    start = time.monotonic()
+    seed = spec.seed if spec.seed is not None else fresh_seed()
+    samples = expand(spec, seed)
+    setups = [c.scenario.to_setup() for c in spec.controllers]
+    n, c = len(samples), len(setups)
+    total = n * c
+    per_chunk = max(1, (chunk or chunk_size(spec)) // c)
+    metrics = np.empty((c, n, N_METRICS))
+    done_samples, stopped_by = 0, "completed"
+    while done_samples < n:
+        if done_samples and should_stop is not None and should_stop():
+            stopped_by = "cancelled"
+            break
+        block = range(done_samples, min(done_samples + per_chunk, n))
+        batch = [apply_to_setup(base, samples.parameters(i)) for base in setups for i in block]
+        values = simulate_ensemble(batch).values.reshape(c, len(block), N_METRICS)
+        metrics[:, block.start:block.stop] = values
+        done_samples = block.stop
+        if on_progress is not None:
+            on_progress(done_samples * c, total, time.monotonic() - start)
+    table = _table(spec, samples, metrics, done_samples)
+    return CampaignResult(spec=spec, table=table, seed=seed, stopped_by=stopped_by, evaluations=done_samples * c,
+                          elapsed=time.monotonic() - start)
+
+
+def _table(spec: CampaignSpec, samples: SampleSet, metrics: np.ndarray, done: int) -> ResultTable:
+    return ResultTable(
+        labels=tuple(e.label for e in spec.controllers), controllers=tuple(e.controller for e in spec.controllers),
+        names=samples.names, parameters=samples.values[:done], grid_names=samples.grid_names,
+        grid_values=samples.grid_values, grid_index=samples.grid_index[:done], draw=samples.draw[:done],
+        metrics=metrics[:, :done],
+    )
