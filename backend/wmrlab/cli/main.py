@@ -6,7 +6,7 @@ import sys
 
 import typer
 
-from wmrlab.cli import bench, db, export, reproduce, serve, simulate, tune, worker
+from wmrlab.cli import bench, campaign, db, export, reproduce, serve, simulate, tune, worker
 from wmrlab.errors import WmrlabError
 
 app = typer.Typer(
@@ -20,6 +20,7 @@ app.command("simulate")(simulate.simulate_command)
 app.command("reproduce")(reproduce.reproduce_command)
 app.command("bench")(bench.bench_command)
 app.command("tune")(tune.tune_command)
+app.command("campaign")(campaign.campaign_command)
 app.add_typer(export.app, name="export")
 app.command("serve")(serve.serve_command)
 app.command("worker")(worker.worker_command)
