@@ -60,7 +60,7 @@ function stacked(items, panels, title, extraTraces = []) {
   const height = (1 - gap * (n - 1)) / n;
   // The legend sits under the time axis so that a long one never covers the title.
   const layout = baseLayout({
-    title: { text: title, x: 0.02 }, margin: { l: 64, r: 16, t: 44, b: 92 },
+    title: { text: title, x: 0.02 }, margin: { l: 80, r: 16, t: 44, b: 92 },
     legend: BOTTOM_LEGEND,
   });
   panels.forEach((panel, p) => {

@@ -27,10 +27,11 @@ export async function render(root, { query: search }) {
   document.title = `wmrlab · compare ${ids.join(", ")}`;
   root.append(h("h1", {}, "Compare runs"));
   if (bad.length) root.append(notice("error", `Not a run id: ${bad.join(", ")}. The address takes ?runs=12,13,14.`));
-  if (ids.length < 2) {
+  if (ids.length < 1) {
     root.append(notice("info", "Pick two or more runs in the ", link("/runs", "runs table"), " and press Compare."));
     return undefined;
   }
+  if (ids.length === 1) root.append(notice("info", "One run on its own; pick more in the ", link("/runs", "runs table"), " to compare it with others."));
   const status = h("p", { class: "muted" }, `Loading runs ${ids.join(", ")}…`);
   root.append(status);
 
@@ -89,7 +90,7 @@ export async function render(root, { query: search }) {
 function runChips(items) {
   return h("div", { class: "chips" }, items.map(({ run, style }) => h("div", { class: "chip", "data-run": run.id },
     h("span", { class: "swatch", style: { background: style.colour } }),
-    h("strong", {}, style.label), " ",
+    h("strong", {}, style.label), " · ",
     h("span", { class: "chip-name" }, runTitle(run)),
     h("span", { class: "muted" },
       ` · #${run.id} · ${trajectoryLabel(trajectoryOf(run))} · from ${pose(initialPoseOf(run))} · τ_d ${disturbanceLabel(disturbanceOf(run))}`),

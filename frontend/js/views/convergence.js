@@ -29,7 +29,10 @@ export class ConvergencePlot {
       title: { text: `GA convergence: ${this.objective} per generation`, x: 0.02 },
       hovermode: "x unified",
       // The whole run's generations from the start, so the plot fills up as the GA proceeds.
-      xaxis: axis("generation", this.total ? { range: [-0.5, this.total + 0.5] } : { rangemode: "tozero" }),
+      xaxis: axis("generation", {
+        ...(this.total ? { range: [-0.5, this.total + 0.5] } : { rangemode: "tozero" }),
+        ...(this.total && this.total <= 20 ? { tick0: 0, dtick: 1 } : { tickformat: "d" }),
+      }),
       yaxis: axis(`${this.objective}${this.log ? " (log scale)" : ""}`, { type: this.log ? "log" : "linear", dtick: this.log ? "D2" : undefined, tickformat: this.log ? ".2~g" : undefined }),
       margin: { l: 70, r: 16, t: 64, b: 44 },
     });

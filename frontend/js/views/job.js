@@ -134,7 +134,8 @@ async function simulationResults(job) {
       ids.length > 1 ? link(`/compare${query({ runs: ids })}`, h("span", { class: "button primary" }, `Compare these ${ids.length} runs`)) : null,
       siblings.length ? link(`/compare${query({ runs: all.slice(0, 12) })}`, h("span", { class: "button" },
         `Compare with the ${siblings.length} other stored run${siblings.length > 1 ? "s" : ""} of this scenario`)) : null,
-      ids.length === 1 && !siblings.length ? h("span", { class: "muted" }, "One run: pick others in the ", link("/runs", "runs table"), " to compare it with.") : null));
+      ids.length === 1 ? link(`/compare${query({ runs: ids })}`, h("span", { class: "button primary" }, "Plot this run")) : null,
+      ids.length === 1 && !siblings.length ? h("span", { class: "muted" }, "Pick others in the ", link("/runs", "runs table"), " to compare it with.") : null));
 }
 
 function simulateBody(job) {

@@ -49,9 +49,9 @@ export async function render(root, { query: search, navigate }) {
   const compareButton = h("button", { type: "button", class: "primary", disabled: true, "data-action": "compare" }, "Compare selected");
   const selectionText = h("span", { class: "muted" });
   const updateSelection = () => {
-    compareButton.disabled = selected.size < 2;
+    compareButton.disabled = selected.size < 1;
     compareButton.textContent = `Compare selected (${selected.size})`;
-    selectionText.textContent = selected.size ? ` runs ${[...selected].sort((a, b) => a - b).join(", ")}` : " select two or more runs";
+    selectionText.textContent = selected.size ? ` runs ${[...selected].sort((a, b) => a - b).join(", ")}` : " select runs to plot and compare";
   };
   compareButton.addEventListener("click", () => navigate(`/compare?runs=${[...selected].join(",")}`));
 

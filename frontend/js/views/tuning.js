@@ -44,14 +44,14 @@ export async function render(root, { params, navigate }) {
   root.append(
     h("div", { class: "view-head" }, h("h1", {}, `Tuning ${id} `, h("span", { class: "muted" }, controllerLabel(controller)))),
     h("p", { class: "muted small" },
-      `objective ${(spec.objective || "itae").toUpperCase()} · population ${spec.population ?? "—"} · generations ${history.length}${spec.generations ? ` of ${spec.generations}` : ""}`
+      `objective ${(spec.objective || "itae").toUpperCase()} · population ${spec.population ?? "—"} · generation ${history.length ? history[history.length - 1].generation : "—"}${spec.generations ? ` of ${spec.generations}` : ""}`
       + ` · seed ${spec.seed ?? tuning.seed ?? "—"} · stopped by ${tuning.stopped_by ?? "—"} · finished ${timestamp(tuning.finished_at)}`,
       tuning.job_id ? [" · ", link(`/jobs/${tuning.job_id}`, `job ${tuning.job_id}`)] : null),
     section("Convergence", figure),
     section(`Best gains (${(spec.objective || "itae").toUpperCase()} ${num(tuning.best_objective)})`, await gainsVersusThesis(controller, tuning.best_gains, spec.bounds),
       h("div", { class: "form-actions" }, button, status)),
   );
-  const plot = new ConvergencePlot(figure, (spec.objective || "itae").toUpperCase());
+  const plot = new ConvergencePlot(figure, (spec.objective || "itae").toUpperCase(), spec.generations || null);
   await plot.draw(history);
   return () => purge(figure);
 }
