@@ -13,7 +13,8 @@ import pytest
 
 from tests.api.live import LiveProcess, LiveServer, wait_all
 
-TUNING = {"controller": "bsc", "population": 10, "generations": 30, "seed": 5, "scenario": {"duration": 1.0}}
+# long enough (a few seconds) that a process can be killed while it runs, even on a loaded machine
+TUNING = {"controller": "bsc", "population": 20, "generations": 60, "seed": 5, "scenario": {"duration": 2.0}}
 
 
 @pytest.fixture
@@ -44,7 +45,7 @@ def test_a_pool_process_killed_mid_job_is_replaced_and_the_job_completes_once(db
             assert done["status"] == "succeeded" and done["attempts"] == 2
             runs = all_runs(client)
             assert [r["id"] for r in runs] == done["run_ids"] and runs[0]["tuning_id"] == done["tuning_id"]
-            assert len(client.get(f"/api/tunings/{done['tuning_id']}").json()["history"]) == 31
+            assert len(client.get(f"/api/tunings/{done['tuning_id']}").json()["history"]) == 61
             assert server.pool_pids() and server.pool_pids() != pids
     finally:
         server.stop()

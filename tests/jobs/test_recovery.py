@@ -22,7 +22,7 @@ def test_a_killed_pool_process_is_replaced_and_its_job_completes_once(stores, se
     executor = LocalPoolExecutor(1, 1)
     dispatcher = Dispatcher(stores.db, executor, settings).start()
     try:
-        job = submit_tuning(stores, small_tuning(generations=40, duration=1.0, population=10))
+        job = submit_tuning(stores, small_tuning(generations=60, duration=2.0, population=20))
         wait_for(stores, job.id, until=lambda j: generations_seen(stores, j.id) >= 2)
         (pid,) = executor.pids()
         os.kill(pid, signal.SIGKILL)
@@ -31,7 +31,7 @@ def test_a_killed_pool_process_is_replaced_and_its_job_completes_once(stores, se
         assert len(done.run_ids) == 1
         assert stores.runs.list()[1] == 1
         tuning = stores.tunings.get(done.tuning_id)
-        assert [g.generation for g in tuning.history] == list(range(41))  # the retry's history, complete
+        assert [g.generation for g in tuning.history] == list(range(61))  # the retry's history, complete
         assert pid not in executor.pids()
         # the rebuilt pool keeps working
         assert wait_for(stores, submit_simulation(stores, {"controller": "bsc"}).id).status == "succeeded"
