@@ -12,8 +12,8 @@ from wmrlab.api.deps import ServicesDep
 from wmrlab.api.downsample import minmax_indices
 from wmrlab.api.routes import exports
 from wmrlab.api.schemas.common import ERRORS
-from wmrlab.core.simulate import CHANNELS
 from wmrlab.api.schemas.runs import RunPage, RunPublic, RunSummary, RunUpdate
+from wmrlab.core.simulate import CHANNELS
 from wmrlab.db.repositories import SORTABLE, RunFilter
 from wmrlab.spec import SpecValidationError
 
