@@ -76,8 +76,9 @@ function stacked(items, panels, title, extraTraces = []) {
         if (!y) continue;
         traces.push({
           type: "scatter", mode: "lines", x: item.series.t, y, xaxis: `x${suffix}`, yaxis: `y${suffix}`,
+          // A command (v_c, ω_c) shares its run's legend entry: one click hides the run with its command.
           name: series.suffix ? `${item.style.label} ${series.suffix}` : item.style.label,
-          legendgroup: `run${item.run.id}${series.suffix || ""}`, showlegend: p === 0 || Boolean(series.legendEach),
+          legendgroup: `run${item.run.id}`, showlegend: p === 0 && !series.suffix,
           line: line(item.style, series.line || {}), opacity: series.opacity ?? 1,
           meta: { role: series.role || "run", run: item.run.id, panel: panel.title },
         });

@@ -62,16 +62,18 @@ export async function render(root, { query: search }) {
   root.append(figures);
   const divs = [];
   const specs = [
-    ["path", pathFigure, "fig-square"],
-    ["errors", errorFigure, "fig-tall"],
-    ["velocities", velocityFigure, "fig-medium"],
-    ["torques", torqueFigure, "fig-medium"],
+    ["path", pathFigure, 620],
+    ["errors", errorFigure, 620],
+    ["velocities", velocityFigure, 440],
+    ["torques", torqueFigure, 440],
   ];
-  for (const [name, build, size] of specs) {
-    const div = h("div", { class: `figure ${size}`, "data-figure": name });
+  for (const [name, build, height] of specs) {
+    const { traces, layout } = build(items);
+    // Room for a legend of many runs (about four entries per line) below the plot.
+    const entries = traces.filter((t) => t.showlegend !== false).length;
+    const div = h("div", { class: "figure", "data-figure": name, style: { height: `${height + 22 * Math.max(0, Math.ceil(entries / 4) - 1)}px` } });
     figures.append(div);
     divs.push(div);
-    const { traces, layout } = build(items);
     await plot(div, traces, layout);
     if (name !== "path") group.add(div);
   }
