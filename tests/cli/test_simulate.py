@@ -82,8 +82,8 @@ BAD = {
     "bad gain": ('controller = "bsc"\n[gains]\nkp1 = 1.0\n', "gains.kp1: got 1.0; unknown gain for bsc"),
     "formula": ('controller = "bsc"\n[trajectory]\ntype = "formula"\nx = "__import__(\'os\')"\ny = "t"\n',
                 "trajectory.x: got \"__import__('os')\"; function '__import__' is not allowed"),
-    "reference not finite": ('controller = "bsc"\n[trajectory]\ntype = "formula"\nx = "sqrt(t - 1)"\ny = "t"\n',
-                             "must be finite on [0, duration]"),
+    "reference not finite": ('controller = "bsc"\n[trajectory]\ntype = "formula"\nx = "sqrt(t - 1)"\n'
+                             'y = "t"\n', "must be finite on [0, duration]"),
     "not toml": ("controller = \n", "not valid TOML"),
     "budget": ('controller = "bsc"\nduration = 3000.0\ndt = 0.0001\n', "exceeds the budget"),
 }
@@ -131,7 +131,8 @@ def test_installed_command_runs_a_thesis_scenario():
     assert done.returncode == 0, done.stderr
     metrics = json.loads(done.stdout)["metrics"]
     assert metrics["rms_epose"] == pytest.approx(0.0039, abs=0.0006)  # Table 5.10, BSC row
-    failed = subprocess.run([str(command), "simulate", "nowhere.toml"], capture_output=True, text=True, timeout=120)
+    failed = subprocess.run([str(command), "simulate", "nowhere.toml"], capture_output=True, text=True,
+                            timeout=120)
     assert failed.returncode == 2
     assert failed.stderr.strip() == "error: nowhere.toml: no such file"
     assert "Traceback" not in failed.stderr

@@ -13,16 +13,18 @@ from wmrlab.core.reference_ode import heading_error
 from wmrlab.core.robot import RobotParams
 from wmrlab.core.trajectories import Circle, Eight, Formula, Linear, reference_profile
 
-EVERY_TRAJECTORY = [Linear(), Linear(-1.0, 0.2), Eight(), Eight(3.0, 4.0, 2.0, 3.0), Circle(), Circle(1.0, -1.5),
-                    Formula("3*sin(t/4)", "t**2/10 + 2*t"), Formula("sqrt(1+t)*cos(t/2)", "sqrt(1+t)*sin(t/2)")]
+EVERY_TRAJECTORY = [Linear(), Linear(-1.0, 0.2), Eight(), Eight(3.0, 4.0, 2.0, 3.0), Circle(),
+                    Circle(1.0, -1.5), Formula("3*sin(t/4)", "t**2/10 + 2*t"),
+                    Formula("sqrt(1+t)*cos(t/2)", "sqrt(1+t)*sin(t/2)")]
 CONSTANT_VELOCITY = [Linear(), Linear(0.3, -2.0), Circle(), Circle(4.0, -0.3)]
 RIGID = RobotParams(com_offset=0.0)
 
 
 def _on_reference(controller: str, trajectory, dynamics: str = "appendix", duration: float = 8.0):
     x_r, y_r, theta_r, v_r, omega_r = reference_profile(trajectory, np.array([0.0]))[0, :5]
-    return SimulationSetup(controller, trajectory=trajectory, duration=duration, robot=RIGID, dynamics=dynamics,
-                           initial_pose=(x_r, y_r, theta_r), initial_velocity=(v_r, omega_r))
+    return SimulationSetup(controller, trajectory=trajectory, duration=duration, robot=RIGID,
+                           dynamics=dynamics, initial_pose=(x_r, y_r, theta_r),
+                           initial_velocity=(v_r, omega_r))
 
 
 def _max_errors(result) -> tuple[float, float]:
@@ -49,7 +51,7 @@ def _assert_stays_on(setup):
 @pytest.mark.parametrize("dynamics", ["appendix", "text"])
 @pytest.mark.parametrize("trajectory", EVERY_TRAJECTORY, ids=repr)
 def test_bsc_started_on_the_reference_stays_on_it(trajectory, dynamics):
-    """e = 0 and w = w_r make u = ẇ_r (eqs. 4.36, 4.46, 4.49) and the computed torque reproduces it exactly."""
+    """e = 0 and w = w_r make u = ẇ_r (eqs. 4.36, 4.46, 4.49); the computed torque reproduces it exactly."""
     _assert_stays_on(_on_reference("bsc", trajectory, dynamics))
 
 

@@ -89,8 +89,8 @@ def test_worst_case_formulas_stay_cheap():
 
 # (text, f, f', f'', f''') with the derivatives worked out by hand
 CLOSED_FORMS = [
-    ("3*sin(t/4)", lambda t: 3 * np.sin(t / 4), lambda t: 0.75 * np.cos(t / 4), lambda t: -0.1875 * np.sin(t / 4),
-     lambda t: -0.046875 * np.cos(t / 4)),
+    ("3*sin(t/4)", lambda t: 3 * np.sin(t / 4), lambda t: 0.75 * np.cos(t / 4),
+     lambda t: -0.1875 * np.sin(t / 4), lambda t: -0.046875 * np.cos(t / 4)),
     ("t**2/10 + exp(-t)", lambda t: t**2 / 10 + np.exp(-t), lambda t: t / 5 - np.exp(-t),
      lambda t: 0.2 + np.exp(-t), lambda t: -np.exp(-t)),
     ("sqrt(1+t)*cos(t)", lambda t: np.sqrt(1 + t) * np.cos(t),
@@ -102,10 +102,12 @@ CLOSED_FORMS = [
      lambda t: (2 - 2 * t**2) / (1 + t**2) ** 2, lambda t: (4 * t**3 - 12 * t) / (1 + t**2) ** 3),
     ("2**t", lambda t: 2**t, lambda t: math.log(2) * 2**t, lambda t: math.log(2) ** 2 * 2**t,
      lambda t: math.log(2) ** 3 * 2**t),
-    ("-pi*t + +t", lambda t: (1 - math.pi) * t, lambda t: (1 - math.pi) + 0 * t, lambda t: 0 * t, lambda t: 0 * t),
+    ("-pi*t + +t", lambda t: (1 - math.pi) * t, lambda t: (1 - math.pi) + 0 * t, lambda t: 0 * t,
+     lambda t: 0 * t),
     ("tanh(t) - atan(t)", lambda t: np.tanh(t) - np.arctan(t), lambda t: 1 / np.cosh(t) ** 2 - 1 / (1 + t**2),
      lambda t: -2 * np.tanh(t) / np.cosh(t) ** 2 + 2 * t / (1 + t**2) ** 2,
-     lambda t: (4 * np.tanh(t) ** 2 - 2 / np.cosh(t) ** 2) / np.cosh(t) ** 2 + (2 - 6 * t**2) / (1 + t**2) ** 3),
+     lambda t: ((4 * np.tanh(t) ** 2 - 2 / np.cosh(t) ** 2) / np.cosh(t) ** 2
+                + (2 - 6 * t**2) / (1 + t**2) ** 3)),
 ]
 
 

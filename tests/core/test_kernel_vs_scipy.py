@@ -29,15 +29,19 @@ RMS_AND_ITAE = ("rms_ex", "rms_ey", "rms_eth", "rms_epose", "itae")
 PI = math.pi
 
 SMOOTH = {
-    "bsc-linear-offset": SimulationSetup("bsc", trajectory=Linear(), duration=4.0, initial_pose=(2.0, 1.0, PI / 2)),
-    "bsc-eight-disturbed": SimulationSetup("bsc", trajectory=Eight(), duration=4.0, initial_pose=(1.0, 2.0, PI / 2),
+    "bsc-linear-offset": SimulationSetup("bsc", trajectory=Linear(), duration=4.0,
+                                         initial_pose=(2.0, 1.0, PI / 2)),
+    "bsc-eight-disturbed": SimulationSetup("bsc", trajectory=Eight(), duration=4.0,
+                                           initial_pose=(1.0, 2.0, PI / 2),
                                            disturbance=Disturbance(4.0, 2.0)),
-    "bsc-circle-plant": SimulationSetup("bsc", trajectory=Circle(), duration=4.0, initial_pose=(0.2, -0.4, 0.3),
+    "bsc-circle-plant": SimulationSetup("bsc", trajectory=Circle(), duration=4.0,
+                                        initial_pose=(0.2, -0.4, 0.3),
                                         plant=RobotParams(mass=140.0, inertia=17.0, com_offset=0.12)),
-    "bsc-formula-text": SimulationSetup("bsc", trajectory=Formula("3*sin(t/4)", "t**2/10 + exp(-t)"), duration=4.0,
-                                        initial_pose=(0.1, 0.9, 0.5), dynamics="text"),
+    "bsc-formula-text": SimulationSetup("bsc", trajectory=Formula("3*sin(t/4)", "t**2/10 + exp(-t)"),
+                                        duration=4.0, initial_pose=(0.1, 0.9, 0.5), dynamics="text"),
     "pid-linear": SimulationSetup("bsc_pid", trajectory=Linear(), duration=3.0),
-    "pid-eight-offset": SimulationSetup("bsc_pid", trajectory=Eight(), duration=3.0, initial_pose=(3.0, 2.0, PI / 2)),
+    "pid-eight-offset": SimulationSetup("bsc_pid", trajectory=Eight(), duration=3.0,
+                                        initial_pose=(3.0, 2.0, PI / 2)),
     "pid-circle-text": SimulationSetup("bsc_pid", trajectory=Circle(3.0, -0.4), duration=3.0, dynamics="text",
                                        initial_pose=(-0.5, 0.5, -0.5), initial_velocity=(0.5, 0.1)),
     "npid-linear-moving": SimulationSetup("bsc_npid", trajectory=Linear(0.5, -1.0), duration=4.0,
@@ -51,15 +55,17 @@ SMOOTH = {
 
 # Table 5.5's start, 3 m off: the kinematic law asks for |ω| ≈ 190 rad/s in the first instants (K_y v_r e_y),
 # the heading turns ~0.19 rad per 1-ms step and RK4's local error (|ω| dt)⁵/5! is ~2e-6 per step there.
-LARGE_OFFSET = SimulationSetup("bsc_npid", trajectory=Linear(), duration=4.0, initial_pose=(3.0, 0.0, 2 * PI / 3))
+LARGE_OFFSET = SimulationSetup("bsc_npid", trajectory=Linear(), duration=4.0,
+                               initial_pose=(3.0, 0.0, 2 * PI / 3))
 
 SATURATED = {
     # NPID under a limit switches between ±τ_max (bang-bang): first order
     "npid-linear-limit": SimulationSetup("bsc_npid", trajectory=Linear(), duration=3.0,
                                          initial_pose=(0.3, -0.2, 0.1), robot=RobotParams(torque_limit=60.0)),
     # BSC enters and leaves the limit (kinks): second order or better
-    "bsc-formula-limit": SimulationSetup("bsc", trajectory=Formula("3*sin(t/4)", "t**2/10 + exp(-t)"), duration=3.0,
-                                         initial_pose=(0.1, 0.9, 0.5), robot=RobotParams(torque_limit=80.0)),
+    "bsc-formula-limit": SimulationSetup("bsc", trajectory=Formula("3*sin(t/4)", "t**2/10 + exp(-t)"),
+                                         duration=3.0, initial_pose=(0.1, 0.9, 0.5),
+                                         robot=RobotParams(torque_limit=80.0)),
 }
 
 

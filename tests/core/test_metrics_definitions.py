@@ -15,8 +15,10 @@ from wmrlab.core.simulate import CHANNELS
 from wmrlab.core.trajectories import Circle, Eight, Linear
 
 SETUPS = {
-    "bsc-linear-offset": SimulationSetup("bsc", trajectory=Linear(), duration=6.0, initial_pose=(0.5, -0.5, 0.3)),
-    "pid-eight": SimulationSetup("bsc_pid", trajectory=Eight(), duration=8.0, initial_pose=(1.0, 2.0, math.pi / 2)),
+    "bsc-linear-offset": SimulationSetup("bsc", trajectory=Linear(), duration=6.0,
+                                         initial_pose=(0.5, -0.5, 0.3)),
+    "pid-eight": SimulationSetup("bsc_pid", trajectory=Eight(), duration=8.0,
+                                 initial_pose=(1.0, 2.0, math.pi / 2)),
     "npid-circle-disturbed": SimulationSetup("bsc_npid", trajectory=Circle(), duration=8.0,
                                              disturbance=Disturbance(4.0, 2.0)),
 }
@@ -51,7 +53,8 @@ def test_energy_peaks_and_itae_by_hand(name):
     ea = sum(t * np.abs(e) for e in errors)
     itae = sum(0.5 * (ea[i - 1] + ea[i]) * (t[i] - t[i - 1]) for i in range(1, len(t)))
     assert m.itae == pytest.approx(itae, rel=1e-11)
-    assert m.rms_epose == pytest.approx(math.sqrt(np.mean(result["e_x"] ** 2 + result["e_y"] ** 2)), rel=1e-12)
+    mean_square = np.mean(result["e_x"] ** 2 + result["e_y"] ** 2)
+    assert m.rms_epose == pytest.approx(math.sqrt(mean_square), rel=1e-12)
 
 
 class TestSettlingTime:
@@ -93,7 +96,8 @@ class TestSettlingTime:
 
     def test_never_settling_run_reports_the_horizon(self):
         """Under the real actuator limit the thesis's gains do not track (interpretation, item 4)."""
-        setup = SimulationSetup("bsc_npid", trajectory=Eight(), duration=10.0, robot=RobotParams(torque_limit=20.45))
+        setup = SimulationSetup("bsc_npid", trajectory=Eight(), duration=10.0,
+                                robot=RobotParams(torque_limit=20.45))
         m = simulate(setup).metrics
         assert m.rms_epose > 0.5
         assert m.settling_time == pytest.approx(setup.duration)
@@ -102,7 +106,8 @@ class TestSettlingTime:
 class TestBatch:
     @pytest.mark.parametrize("controller", ["bsc", "bsc_pid", "bsc_npid"])
     def test_batch_rows_equal_single_simulations(self, controller):
-        setup = SimulationSetup(controller, trajectory=Eight(), duration=5.0, initial_pose=(1.0, 2.0, math.pi / 2))
+        setup = SimulationSetup(controller, trajectory=Eight(), duration=5.0,
+                                initial_pose=(1.0, 2.0, math.pi / 2))
         rng = np.random.default_rng(7)
         base = np.array(astuple(thesis_gains(controller)))
         rows = base * rng.uniform(0.5, 1.5, size=(7, base.size))

@@ -8,7 +8,8 @@ from wmrlab.core.trajectories import Circle, Eight, Formula, Linear, reference_p
 TRAJECTORIES = [
     Linear(), Linear(-0.7, 0.3), Eight(), Eight(ax=2.0, ay=-3.0, tx=1.5, ty=4.0), Circle(), Circle(3.0, -0.4),
     Formula("3*sin(t/4)", "2*sin(t/8)"), Formula("t**2/10 + exp(-t)", "sqrt(1+t)*cos(t)"),
-    Formula("sqrt(1+t)*cos(t)", "sqrt(1+t)*sin(t)"), Formula("log(2+t) * atan(t)", "cosh(t/5) - tanh(t) / (3 + t)"),
+    Formula("sqrt(1+t)*cos(t)", "sqrt(1+t)*sin(t)"),
+    Formula("log(2+t) * atan(t)", "cosh(t/5) - tanh(t) / (3 + t)"),
     Formula("t**(1+t/10)", "2**t / 10 - abs(t - 0.5)"),
 ]
 T = np.linspace(0.2, 9.7, 41)  # avoids t = 0.5, where abs() has its kink
@@ -39,8 +40,9 @@ def test_reference_rates_match_finite_differences(trajectory):
     np.testing.assert_allclose(v_r_dot, _central(lambda t: at(t, 3), T), atol=1e-7 * (1 + abs(v_r_dot).max()))
     np.testing.assert_allclose(omega_r_dot, _central(lambda t: at(t, 4), T),
                                atol=1e-6 * (1 + abs(omega_r_dot).max()))
-    np.testing.assert_allclose(_central(lambda t: at(t, 0), T), v_r * np.cos(theta_r), atol=1e-7 * (1 + v_r.max()))
-    np.testing.assert_allclose(_central(lambda t: at(t, 1), T), v_r * np.sin(theta_r), atol=1e-7 * (1 + v_r.max()))
+    speed_tol = 1e-7 * (1 + v_r.max())
+    np.testing.assert_allclose(_central(lambda t: at(t, 0), T), v_r * np.cos(theta_r), atol=speed_tol)
+    np.testing.assert_allclose(_central(lambda t: at(t, 1), T), v_r * np.sin(theta_r), atol=speed_tol)
 
 
 def test_thesis_eight_matches_appendix_a6():

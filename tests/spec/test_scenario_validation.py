@@ -14,8 +14,8 @@ from wmrlab.spec.scenario import MAX_STEPS
 # (document, field named, a word the message must contain)
 INVALID = {
     "unknown field": ({"controller": "bsc", "durration": 5}, "durration", "unknown field"),
-    "unknown nested field": ({"controller": "bsc", "trajectory": {"type": "linear", "vz": 1}}, "trajectory.vz",
-                             "unknown field"),
+    "unknown nested field": ({"controller": "bsc", "trajectory": {"type": "linear", "vz": 1}},
+                             "trajectory.vz", "unknown field"),
     "unknown robot field": ({"controller": "bsc", "robot": {"wheels": 3}}, "robot.wheels", "unknown field"),
     "missing controller": ({}, "controller", "required"),
     "unknown controller": ({"controller": "lqr"}, "controller", "bsc_npid"),
@@ -23,7 +23,8 @@ INVALID = {
     "boolean for number": ({"controller": "bsc", "dt": True}, "dt", "number"),
     "negative duration": ({"controller": "bsc", "duration": -1.0}, "duration", "greater than 0"),
     "dt too small": ({"controller": "bsc", "dt": 1e-7}, "dt", "greater than or equal to 0.00001"),
-    "dt above duration": ({"controller": "bsc", "duration": 0.01, "dt": 0.1}, "duration", "at least one step"),
+    "dt above duration": ({"controller": "bsc", "duration": 0.01, "dt": 0.1}, "duration",
+                          "at least one step"),
     "nan": ({"controller": "bsc", "dt": math.nan}, "dt", "finite"),
     "inf": ({"controller": "bsc", "duration": math.inf}, "duration", "finite"),
     "inf in a gain": ({"controller": "bsc", "gains": {"kx": math.inf}}, "gains.kx", "finite"),
@@ -37,13 +38,15 @@ INVALID = {
     "unknown trajectory": ({"controller": "bsc", "trajectory": {"type": "spiral"}}, "trajectory", "formula"),
     "eight out of range": ({"controller": "bsc", "trajectory": {"type": "eight", "ax": 1e9}}, "trajectory.ax",
                            "1000"),
-    "standing circle": ({"controller": "bsc", "trajectory": {"type": "circle", "omega": 0.0}}, "trajectory.omega",
-                        "must not be 0"),
-    "formula import": ({"controller": "bsc", "trajectory": {"type": "formula", "x": "__import__('os')", "y": "t"}},
+    "standing circle": ({"controller": "bsc", "trajectory": {"type": "circle", "omega": 0.0}},
+                        "trajectory.omega", "must not be 0"),
+    "formula import": ({"controller": "bsc",
+                        "trajectory": {"type": "formula", "x": "__import__('os')", "y": "t"}},
                        "trajectory.x", "not allowed"),
     "formula attribute": ({"controller": "bsc", "trajectory": {"type": "formula", "x": "t", "y": "t.real"}},
                           "trajectory.y", "not allowed"),
-    "formula too long": ({"controller": "bsc", "trajectory": {"type": "formula", "x": "t+" * 150 + "t", "y": "t"}},
+    "formula too long": ({"controller": "bsc",
+                          "trajectory": {"type": "formula", "x": "t+" * 150 + "t", "y": "t"}},
                          "trajectory.x", "200"),
     "formula missing y": ({"controller": "bsc", "trajectory": {"type": "formula", "x": "t"}}, "trajectory.y",
                           "required"),
@@ -52,7 +55,8 @@ INVALID = {
     "massless robot": ({"controller": "bsc", "robot": {"mass": 0.0}}, "robot.mass", "greater than 0"),
     "inertia below m d^2": ({"controller": "bsc", "robot": {"inertia": 1.0}}, "robot.inertia", "I − m_t d²"),
     "plant inertia": ({"controller": "bsc", "plant": {"inertia": 1.0}}, "plant.inertia", "I − m_t d²"),
-    "torque limit": ({"controller": "bsc", "robot": {"torque_limit": -5.0}}, "robot.torque_limit", "greater than 0"),
+    "torque limit": ({"controller": "bsc", "robot": {"torque_limit": -5.0}}, "robot.torque_limit",
+                     "greater than 0"),
     "dynamics": ({"controller": "bsc", "dynamics": "simulink"}, "dynamics", "'appendix' or 'text'"),
     "disturbance type": ({"controller": "bsc", "disturbance": {"amplitude": "4"}}, "disturbance.amplitude",
                          "number"),
@@ -188,7 +192,8 @@ def test_the_thesis_directory_holds_its_thirteen_scenarios():
 @pytest.mark.parametrize("path", THESIS, ids=lambda p: p.name)
 def test_every_thesis_scenario_parses(path):
     spec = load_scenario(path)
-    assert spec.full_gains() == {n: getattr(thesis_gains(spec.controller), n) for n in gain_names(spec.controller)}
+    thesis = thesis_gains(spec.controller)
+    assert spec.full_gains() == {n: getattr(thesis, n) for n in gain_names(spec.controller)}
     assert spec.dt == 0.001
     if spec.trajectory.type == "eight":
         assert spec.to_setup().trajectory == Eight()

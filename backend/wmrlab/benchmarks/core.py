@@ -1,12 +1,13 @@
 """Speed of the simulation core, each figure beside a baseline measured in this run.
 
 - RK4 step cost of BSC+NPID on the eight shape, series recorded, warm; baseline: `minimal_loop`, the same
-  arithmetic as one allocation-free compiled loop with the model hard-coded (its series must equal the kernel's).
-- The thesis's GA budget, 900 simulations of 5 s at 1 ms in 30 batches of 30 through `simulate_batch`; baseline:
-  the same model under scipy's `solve_ivp` (`core.reference_ode`), one simulation at a time, a few measured and
-  extrapolated to 900.
+  arithmetic as one allocation-free compiled loop with the model hard-coded (its series equals the kernel's).
+- The thesis's GA budget, 900 simulations of 5 s at 1 ms in 30 batches of 30 through `simulate_batch`;
+  baseline: the same model under scipy's `solve_ivp` (`core.reference_ode`), one simulation at a time, a few
+  measured and extrapolated to 900.
 - Cold start: importing the core, the first simulation and the first batch in a fresh process with the numba
-  cache as it is; baseline: a fresh process importing numpy, scipy and numba, the floor of any such process. Without `quick`, also the compilation from an empty cache.
+  cache as it is; baseline: a fresh process importing numpy, scipy and numba, the floor of any such process.
+  Without `quick`, also the compilation from an empty cache.
 
 Ratios are value / baseline: the core's cost as a multiple of the baseline's (< 1: the core is faster).
 """
@@ -48,7 +49,8 @@ simulate(setup)
 simulated = time.perf_counter()
 simulate_batch(setup, gains_matrix("bsc_npid", np.tile(gains_vector(thesis_gains("bsc_npid")), (2, 1))))
 batched = time.perf_counter()
-print(json.dumps({"import": imported - start, "simulate": simulated - imported, "batch": batched - simulated}))
+print(json.dumps({"import": imported - start, "simulate": simulated - imported,
+                  "batch": batched - simulated}))
 """
 _IMPORT_FLOOR = "import time; start = time.perf_counter(); import numpy, scipy, numba; " \
                 "print(time.perf_counter() - start)"
@@ -78,16 +80,18 @@ def _step_cost(quick: bool) -> dict:
     ours = floor = float("inf")
     for _ in range(5 if quick else 20):  # interleaved, so both see the same machine load
         ours = min(ours, _best(lambda: simulate(setup), 3))
-        floor = min(floor, _best(lambda: minimal_npid_loop(ref, setup.dt, setup.steps, gains, floor_series), 3))
+        floor = min(floor, _best(lambda: minimal_npid_loop(ref, setup.dt, setup.steps, gains, floor_series),
+                                 3))
     per_step, floor_per_step = 1e9 * ours / setup.steps, 1e9 * floor / setup.steps
     return {"name": "RK4 step, BSC+NPID, eight shape, series recorded", "value": per_step, "unit": "ns/step",
             "baseline": floor_per_step, "ratio": per_step / floor_per_step,
             "note": f"target <= 2x; a 10-s run takes {1e3 * ours:.1f} ms warm, through simulate(); baseline: "
-                    f"allocation-free njit loop, model hard-coded, same series (max difference {difference:.1e})"}
+                    f"allocation-free njit loop, model hard-coded, same series "
+                    f"(max difference {difference:.1e})"}
 
 
 def _population(rng: np.random.Generator) -> np.ndarray:
-    """Table 5.1's gains spread by ±20 %: a population that tracks, like a GA's after its first generations."""
+    """Table 5.1's gains spread by ±20 %: a population that tracks, as a GA's does after a few generations."""
     base = np.array(astuple(thesis_gains("bsc_npid")))
     return gains_matrix("bsc_npid", base * rng.uniform(0.8, 1.2, size=(GA_POPULATION, base.size)))
 
@@ -115,11 +119,12 @@ def _ga_budget(quick: bool) -> list[dict]:
         agreement = max(agreement, abs(batch_itae - metrics.itae) / metrics.itae)
     per_simulation = (time.perf_counter() - start) / measured
     baseline = per_simulation * GA_POPULATION * GA_GENERATIONS
-    return [{"name": "GA budget: 900 simulations of 5 s at 1 ms (30 batches of 30)", "value": ours, "unit": "s",
-             "baseline": baseline, "ratio": ours / baseline,
+    return [{"name": "GA budget: 900 simulations of 5 s at 1 ms (30 batches of 30)", "value": ours,
+             "unit": "s", "baseline": baseline, "ratio": ours / baseline,
              "note": f"target <= 1.5 s on 2 cores; {threads} numba threads, {1e3 * ours / 900:.2f} ms per "
                      f"simulation; baseline: solve_ivp {SCIPY_BASELINE['method']} (rtol "
-                     f"{SCIPY_BASELINE['rtol']:g}) per simulation, {measured} measured and extrapolated to 900, "
+                     f"{SCIPY_BASELINE['rtol']:g}) per simulation, {measured} measured and extrapolated to "
+                     f"900, "
                      f"{baseline / ours:.0f}x slower; its ITAE agrees within {agreement:.1e}"}]
 
 
@@ -138,14 +143,16 @@ def _cold_start(quick: bool) -> list[dict]:
     total = sum(cold.values())
     out = [{"name": "cold start: import, first simulate and first batch in a fresh process", "value": total,
             "unit": "s", "baseline": floor, "ratio": total / floor,
-            "note": f"numba cache as found; import {cold['import']:.2f} s, simulate {cold['simulate']:.2f} s, "
+            "note": f"numba cache as found; import {cold['import']:.2f} s, "
+                    f"simulate {cold['simulate']:.2f} s, "
                     f"batch {cold['batch']:.2f} s; baseline: a fresh process importing numpy, scipy, numba"}]
     if not quick:
         with tempfile.TemporaryDirectory() as empty:
             compiled = json.loads(_fresh_process(_COLD_START, {"NUMBA_CACHE_DIR": empty}))
-        out.append({"name": "cold start with an empty numba cache (compilation)", "value": sum(compiled.values()),
-                    "unit": "s", "baseline": total, "ratio": sum(compiled.values()) / total,
-                    "note": f"simulate {compiled['simulate']:.1f} s, batch {compiled['batch']:.1f} s to compile; "
-                            f"paid once per installation, then loaded from the cache; baseline: the warm-cache "
-                            f"cold start"})
+        compile_time = sum(compiled.values())
+        out.append({"name": "cold start with an empty numba cache (compilation)", "value": compile_time,
+                    "unit": "s", "baseline": total, "ratio": compile_time / total,
+                    "note": f"simulate {compiled['simulate']:.1f} s, batch {compiled['batch']:.1f} s to "
+                            f"compile; paid once per installation, then loaded from the cache; baseline: the "
+                            f"warm-cache cold start"})
     return out

@@ -1,10 +1,10 @@
 """The benchmark's floor: BSC+NPID on Table 3.1's robot written as one allocation-free compiled RK4 loop.
 
 Everything the kernel keeps general (controller choice, dynamics variant, nominal vs plant parameters,
-saturation, disturbance, metrics, divergence checks) is fixed here: the robot's parameters and the NPID options
-are literals, the state lives in local scalars, and the only memory touched is the shared reference table and
-the series being written. It follows the same equations as `wmrlab.core.kernel` so that its series can be
-checked against the kernel's.
+saturation, disturbance, metrics, divergence checks) is fixed here: the robot's parameters and the NPID
+options are literals, the state lives in local scalars, and the only memory touched is the shared reference
+table and the series being written. It follows the same equations as `wmrlab.core.kernel`, so that its series
+can be checked against the kernel's.
 """
 
 from __future__ import annotations
@@ -37,13 +37,14 @@ def _rates(x, y, th, v, w, z1, z2, f1, f2, xr, yr, thr, vr, wr, kx, ky, kth, kp1
     tl = 0.5 * _R * (g1 - g2 / _L)
     return (v * c - _D * w * s, v * s + _D * w * c, w,  # eq. 3.34
             (tr + tl) / (_R * _M), _L * (tr - tl) / (_R * (_I - _M * _D * _D)),  # Appendix A1
-            math.exp(-e1 * e1 / _TWO_DELTA_SQ) * e1, math.exp(-e2 * e2 / _TWO_DELTA_SQ) * e2, d1, d2,  # eq. 4.68
+            math.exp(-e1 * e1 / _TWO_DELTA_SQ) * e1, math.exp(-e2 * e2 / _TWO_DELTA_SQ) * e2,  # eq. 4.68
+            d1, d2,
             vc, wc, ex, ey, eth, e1, e2, tr, tl)
 
 
 @njit(cache=True)
 def minimal_npid_loop(ref, dt, n, g, series):
-    """Integrate from the origin at rest; write the 18 channels of `kernel.CHANNELS` per sample into `series`."""
+    """Integrate from the origin at rest, writing the 18 channels of `kernel.CHANNELS` into `series`."""
     kx, ky, kth, kp1, ki1, kd1, kp2, ki2, kd2 = g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7], g[8]
     x = y = th = v = w = z1 = z2 = f1 = f2 = 0.0
     h = 0.5 * dt
@@ -52,18 +53,21 @@ def minimal_npid_loop(ref, dt, n, g, series):
         r1 = _rates(x, y, th, v, w, z1, z2, f1, f2, ref[j, 0], ref[j, 1], ref[j, 2], ref[j, 3], ref[j, 4],
                     kx, ky, kth, kp1, ki1, kd1, kp2, ki2, kd2)
         row = series[k]
-        row[0], row[1], row[2], row[3], row[4], row[5], row[6] = k * dt, x, y, th, ref[j, 0], ref[j, 1], ref[j, 2]
-        row[7], row[8], row[9], row[10], row[11], row[12], row[13] = v, w, r1[9], r1[10], r1[11], r1[12], r1[13]
+        row[0], row[1], row[2], row[3] = k * dt, x, y, th
+        row[4], row[5], row[6], row[7], row[8] = ref[j, 0], ref[j, 1], ref[j, 2], v, w
+        row[9], row[10], row[11], row[12], row[13] = r1[9], r1[10], r1[11], r1[12], r1[13]
         row[14], row[15], row[16], row[17] = r1[14], r1[15], r1[16], r1[17]
         if k == n:
             break
         m = j + 1
-        r2 = _rates(x + h * r1[0], y + h * r1[1], th + h * r1[2], v + h * r1[3], w + h * r1[4], z1 + h * r1[5],
-                    z2 + h * r1[6], f1 + h * r1[7], f2 + h * r1[8], ref[m, 0], ref[m, 1], ref[m, 2], ref[m, 3],
-                    ref[m, 4], kx, ky, kth, kp1, ki1, kd1, kp2, ki2, kd2)
-        r3 = _rates(x + h * r2[0], y + h * r2[1], th + h * r2[2], v + h * r2[3], w + h * r2[4], z1 + h * r2[5],
-                    z2 + h * r2[6], f1 + h * r2[7], f2 + h * r2[8], ref[m, 0], ref[m, 1], ref[m, 2], ref[m, 3],
-                    ref[m, 4], kx, ky, kth, kp1, ki1, kd1, kp2, ki2, kd2)
+        r2 = _rates(x + h * r1[0], y + h * r1[1], th + h * r1[2], v + h * r1[3], w + h * r1[4],
+                    z1 + h * r1[5], z2 + h * r1[6], f1 + h * r1[7], f2 + h * r1[8],
+                    ref[m, 0], ref[m, 1], ref[m, 2], ref[m, 3], ref[m, 4],
+                    kx, ky, kth, kp1, ki1, kd1, kp2, ki2, kd2)
+        r3 = _rates(x + h * r2[0], y + h * r2[1], th + h * r2[2], v + h * r2[3], w + h * r2[4],
+                    z1 + h * r2[5], z2 + h * r2[6], f1 + h * r2[7], f2 + h * r2[8],
+                    ref[m, 0], ref[m, 1], ref[m, 2], ref[m, 3], ref[m, 4],
+                    kx, ky, kth, kp1, ki1, kd1, kp2, ki2, kd2)
         e = j + 2
         r4 = _rates(x + dt * r3[0], y + dt * r3[1], th + dt * r3[2], v + dt * r3[3], w + dt * r3[4],
                     z1 + dt * r3[5], z2 + dt * r3[6], f1 + dt * r3[7], f2 + dt * r3[8], ref[e, 0], ref[e, 1],

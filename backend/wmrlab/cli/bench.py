@@ -11,8 +11,8 @@ from wmrlab.errors import SpecError
 def bench_command(
     as_json: bool = typer.Option(False, "--json", help="Print the figures as JSON."),
     quick: bool = typer.Option(False, "--quick", help="Fewer repetitions (for smoke tests)."),
-    only: list[str] = typer.Option([], "--only", help="Run only these benchmark modules (core, tuning, service); "
-                                   "repeat the option for several."),
+    only: list[str] = typer.Option([], "--only", help="Run only these benchmark modules (core, tuning, "
+                                   "service); repeat the option for several."),
 ) -> None:
     """Measure simulation and batch speed against a scipy solve_ivp baseline of the same model."""
     from wmrlab.benchmarks import MODULES, run_benchmarks
@@ -26,7 +26,8 @@ def bench_command(
         return
     rows, notes = [], []
     for number, f in enumerate(figures["figures"], start=1):
-        rows.append([str(number), f["name"], f["value"], f["unit"], f.get("baseline", "-"), f.get("ratio", "-")])
+        rows.append([str(number), f["name"], f["value"], f["unit"], f.get("baseline", "-"),
+                     f.get("ratio", "-")])
         if f.get("note"):
             notes.append(f"[{number}] {f['note']}")
     typer.echo(format_table(["#", "figure", "value", "unit", "baseline", "ratio"], rows, align_left=2))

@@ -57,7 +57,8 @@ METRIC_NAMES = tuple(name for name in M_NAMES if name not in ("diverged", "diver
 
 
 def metrics_from_series(series: np.ndarray, diverged_at: float | None = None,
-                        settling_fraction: float | None = None, settling_floor: float | None = None) -> Metrics:
+                        settling_fraction: float | None = None,
+                        settling_floor: float | None = None) -> Metrics:
     """The metrics of `Metrics` recomputed from a sampled series (columns `kernel.CHANNELS`) with numpy.
 
     Independent of the kernel's running sums: RMS over the rows, trapezoidal integrals over the `t` column,

@@ -61,7 +61,7 @@ class ClosedLoop:
         self.same_model = _physical(self.nominal) == _physical(self.plant)
 
     def control(self, t: float, s: np.ndarray, matrices: tuple | None = None) -> dict:
-        """Controller outputs at state s: errors, w_c, wheel torques (saturated) and controller-state rates."""
+        """Controller outputs at state s: errors, w_c, wheel torques (saturated), controller-state rates."""
         x, y, theta, v, omega, z1, z2, f1, f2 = s
         x_r, y_r, theta_r, v_r, omega_r, v_r_dot, omega_r_dot = reference_at(self.setup.trajectory, t)
         g = self.gains

@@ -61,7 +61,7 @@ _CACHED_STEPS = 200_000
 def reference_table(trajectory: Trajectory, dt: float, steps: int) -> np.ndarray:
     """The reference at the half-steps t = j·dt/2, j = 0..2n, shared by every simulation of a scenario.
 
-    Read-only. Raises SpecError (field `trajectory`) when the reference or one of its derivatives is not finite.
+    Read-only. Raises SpecError (field `trajectory`) when the reference or a derivative of it is not finite.
     """
     if steps <= _CACHED_STEPS:
         return _cached_reference_table(trajectory, dt, steps)

@@ -101,7 +101,8 @@ class Formula:
     _trees: tuple = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
-        trees = tuple(derivative_chain(getattr(self, name), field=f"trajectory.{name}") for name in ("x", "y"))
+        trees = tuple(derivative_chain(getattr(self, name), field=f"trajectory.{name}")
+                      for name in ("x", "y"))
         object.__setattr__(self, "_trees", trees)
 
     def derivatives(self, t):
