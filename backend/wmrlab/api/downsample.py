@@ -2,7 +2,8 @@
 
 The samples are cut into equal buckets; in each bucket the indices of the minimum and the maximum of every
 requested channel are kept (plus the first and last sample). Peaks and troughs therefore survive in every
-channel, and all channels stay on the same time stamps.
+channel, and all channels stay on the same time stamps. Channels often peak at the same samples, so the
+bucket count is raised while the union of kept samples stays within the budget.
 """
 
 from __future__ import annotations
@@ -15,19 +16,29 @@ def minmax_indices(columns: np.ndarray, max_points: int) -> np.ndarray:
     samples, channels = columns.shape
     if samples <= max_points:
         return np.arange(samples)
+    low = np.where(np.isnan(columns), np.inf, columns)
+    high = np.where(np.isnan(columns), -np.inf, columns)
     buckets = max(1, (max_points - 2) // (2 * max(1, channels)))
-    edges = np.linspace(0, samples, buckets + 1).astype(np.int64)
-    keep = [np.array([0, samples - 1])]
-    width = int(np.max(np.diff(edges)))
-    starts = edges[:-1]
-    offsets = starts[:, None] + np.arange(width)[None, :]
-    valid = offsets < edges[1:, None]
-    offsets = np.minimum(offsets, samples - 1)
-    for c in range(channels):
-        values = columns[offsets, c]
-        low = np.where(valid, np.nan_to_num(values, nan=np.inf), np.inf)
-        high = np.where(valid, np.nan_to_num(values, nan=-np.inf), -np.inf)
-        rows = np.arange(buckets)
-        keep.append(offsets[rows, np.argmin(low, axis=1)])
-        keep.append(offsets[rows, np.argmax(high, axis=1)])
-    return np.unique(np.concatenate(keep))
+    best = _bucket_extrema(low, high, buckets)
+    while buckets * 2 <= samples // 2:
+        finer = _bucket_extrema(low, high, buckets * 2)
+        if finer.size > max_points:
+            break
+        best, buckets = finer, buckets * 2
+    return best
+
+
+def _bucket_extrema(low: np.ndarray, high: np.ndarray, buckets: int) -> np.ndarray:
+    """Indices of each bucket's minimum and maximum per channel (buckets of equal width; the last one is
+    padded with the final sample, which leaves its extrema unchanged)."""
+    samples, channels = low.shape
+    width = -(-samples // buckets)
+    pad = width * buckets - samples
+    if pad:
+        low = np.concatenate([low, np.repeat(low[-1:], pad, axis=0)])
+        high = np.concatenate([high, np.repeat(high[-1:], pad, axis=0)])
+    starts = (np.arange(buckets) * width)[:, None]
+    lowest = low.reshape(buckets, width, channels).argmin(axis=1) + starts
+    highest = high.reshape(buckets, width, channels).argmax(axis=1) + starts
+    picked = np.concatenate([lowest.ravel(), highest.ravel(), [0, samples - 1]])
+    return np.unique(np.minimum(picked, samples - 1))
