@@ -87,3 +87,25 @@ def test_an_unknown_job_says_so(page, server):
     page.goto(server.url("/jobs/999999"))
     page.wait_for_selector("main .notice-error")
     assert "no job 999999" in page.inner_text("main .notice-error")
+
+
+def test_a_run_is_renamed_tagged_and_deleted_from_the_table(page, server):
+    (run,) = server.simulate({**SHORT_LINEAR, "duration": 1.75, "name": "to edit"}, ["bsc_pid"])
+    page.goto(server.url("/runs"))
+    row = page.locator(f"tr[data-run='{run}']")
+    row.locator("[data-action=edit]").click()
+    form = page.locator(f"form.edit-form[data-run='{run}']")
+    form.locator("input[name=name]").fill("renamed in the table")
+    form.locator("input[name=tags]").fill("alpha, beta")
+    form.locator("textarea[name=notes]").fill("a note")
+    form.locator("button[type=submit]").click()
+    page.wait_for_function(f"() => document.querySelector(\"tr[data-run='{run}'] .run-name\")?.textContent === 'renamed in the table'")
+    stored = server.http.get(f"/api/runs/{run}").json()
+    assert (stored["name"], stored["tags"], stored["notes"]) == ("renamed in the table", ["alpha", "beta"], "a note")
+
+    page.goto(server.url("/runs?tag=beta"))
+    assert page.locator("[data-table=runs] tbody tr").count() == 1
+    page.once("dialog", lambda dialog: dialog.accept())
+    page.locator(f"tr[data-run='{run}'] [data-action=delete]").click()
+    page.wait_for_selector("main .notice-info")  # no run carries the tag any more
+    assert server.http.get(f"/api/runs/{run}").status_code == 404
