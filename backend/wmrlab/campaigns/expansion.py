@@ -37,6 +37,16 @@ class SampleSet:
         return tuple(len(v) for v in self.grid_values)
 
 
+def layout(spec: CampaignSpec) -> dict:
+    """Labels, controllers, varied quantities and grid axes of `spec`, without drawing a sample."""
+    scenario = spec.base.normalised()
+    grid = spec.vary.grid_axes()
+    return {"labels": [c.label for c in spec.controllers], "controllers": [c.controller for c in spec.controllers],
+            "names": list(spec.vary.axes()), "grid_names": list(grid),
+            "grid_values": [[float(x) for x in axis.grid_values(base_value(name, scenario))]
+                            for name, axis in grid.items()]}
+
+
 def expand(spec: CampaignSpec, seed: int) -> SampleSet:
     """Every sample of `spec`, its random quantities drawn from `seed`."""
     scenario = spec.base.normalised()

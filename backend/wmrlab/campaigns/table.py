@@ -6,7 +6,7 @@ summary (`wmrlab.campaigns.statistics`) is computed the same way from either.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -61,3 +61,49 @@ class ResultTable:
                 yield {"sample": index, "slot": slot, "label": label, "controller": self.controllers[slot],
                        "parameters": parameters, "grid_index": point, "draw": int(self.draw[index]),
                        "metrics": self.sample_metrics(slot, index)}
+
+    def layout(self) -> dict[str, Any]:
+        """What it takes besides the rows to read a stored table back: labels, quantities, grid axes."""
+        return {"labels": list(self.labels), "controllers": list(self.controllers), "names": list(self.names),
+                "grid_names": list(self.grid_names), "grid_values": [list(v) for v in self.grid_values]}
+
+    def sample_records(self) -> Iterator[dict[str, Any]]:
+        """{sample, parameters, grid_index, draw} per sample, for storage."""
+        for index in range(self.samples):
+            yield {"sample": index, "parameters": self.sample_parameters(index),
+                   "grid_index": [int(i) for i in self.grid_index[index]], "draw": int(self.draw[index])}
+
+    def metric_records(self) -> Iterator[dict[str, Any]]:
+        """{sample, slot, metrics} per sample and controller, for storage."""
+        for index in range(self.samples):
+            for slot in range(len(self.labels)):
+                yield {"sample": index, "slot": slot, "metrics": self.sample_metrics(slot, index)}
+
+    @classmethod
+    def from_records(cls, layout: Mapping[str, Any], samples: Sequence[Mapping[str, Any]],
+                     metrics: Iterable[Mapping[str, Any]]) -> ResultTable:
+        """The table of stored records (`layout()`, `sample_records()`, `metric_records()`); missing metric
+        values (stored as NULL) read as NaN."""
+        names = tuple(layout["names"])
+        count = len(samples)
+        labels = tuple(layout["labels"])
+        values = np.full((len(labels), count, len(M_NAMES)), np.nan)
+        position = {int(s["sample"]): i for i, s in enumerate(samples)}
+        for record in metrics:
+            i = position.get(int(record["sample"]))
+            if i is None:
+                continue
+            m = record["metrics"]
+            row = [np.nan if m.get(name) is None else float(m[name]) for name in M_NAMES]
+            row[M_NAMES.index("diverged")] = float(bool(m.get("diverged")))
+            row[M_NAMES.index("diverged_at")] = -1.0 if m.get("diverged_at") is None else float(m["diverged_at"])
+            values[int(record["slot"]), i] = row
+        grid_names = tuple(layout["grid_names"])
+        return cls(
+            labels=labels, controllers=tuple(layout["controllers"]), names=names,
+            parameters=np.array([[s["parameters"][n] for n in names] for s in samples],
+                                dtype=float).reshape(count, len(names)),
+            grid_names=grid_names, grid_values=tuple(tuple(v) for v in layout["grid_values"]),
+            grid_index=np.array([s["grid_index"] for s in samples], dtype=np.int64).reshape(count, len(grid_names)),
+            draw=np.array([s["draw"] for s in samples], dtype=np.int64), metrics=values,
+        )

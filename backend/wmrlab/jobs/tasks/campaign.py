@@ -1,0 +1,148 @@
+"""The `campaign` task: every controller on every sample, progress as the chunks complete, the samples and the
+summary stored together at the end; with `tune`, a robust tuning first, stored as the job's tuning.
+
+The campaign row exists from submission on (`CampaignStore.create`); an attempt resets it and starts over, so a
+retried job stores its samples once. Cancellation is polled between chunks (and between GA generations); a
+cancelled campaign keeps its row, marked cancelled, with no samples.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+from wmrlab.core import simulate
+from wmrlab.db.repositories.campaigns import CampaignStore
+from wmrlab.jobs.context import TaskContext
+from wmrlab.jobs.states import JobStatus
+from wmrlab.jobs.tasks.runs import new_run
+
+PROGRESS_SECONDS = 0.5  # at most one progress write per this interval (and the last one)
+
+
+def campaign_task(payload: dict[str, Any], ctx: TaskContext) -> str:
+    from wmrlab.campaigns import CampaignSpec, run_campaign
+    from wmrlab.campaigns.expansion import layout
+
+    spec = CampaignSpec.parse(payload["spec"])
+    store = CampaignStore(ctx.db)
+    campaign_id = ctx.write(lambda s: store.create(
+        s, job_id=ctx.job_id, name=payload.get("name") or spec.name, spec=spec.normalised(),
+        content_hash=spec.content_hash(), seed=spec.seed, total=spec.evaluations))
+    ctx.write(lambda s: store.start(s, campaign_id, layout(spec), spec.evaluations))
+    tuning_phase = 0.0
+    if payload.get("tune") and spec.tuning is not None:
+        tuning_phase = 0.5
+        spec = _tune(spec, ctx, store, campaign_id)
+        if spec is None:
+            return "cancelled"
+    progress = _Progress(ctx, store, campaign_id, start=tuning_phase)
+    result = run_campaign(spec, on_progress=progress, should_stop=ctx.should_stop)
+    extra = {"campaign_id": campaign_id}
+    if not result.complete:  # a cancel request, or the lease was lost (then this write fails)
+        ctx.complete([], {}, extra=extra, status=JobStatus.CANCELLED, before=lambda s: store.finish(
+            s, campaign_id, status="cancelled", done=result.evaluations, elapsed=result.elapsed))
+        return "cancelled"
+    summary = result.summary()
+    runs, reused = _worst_runs(result, payload, ctx, campaign_id)
+
+    def store_all(session) -> None:
+        store.finish(session, campaign_id, status="succeeded", done=result.evaluations, elapsed=result.elapsed,
+                     summary=summary, samples=result.table.sample_records(), metrics=result.table.metric_records())
+
+    ctx.complete(runs, reused, extra=extra, before=store_all)
+    return "succeeded"
+
+
+class _Progress:
+    """`on_progress` of the run: the job's progress and a `progress` event, the campaign's done count."""
+
+    def __init__(self, ctx: TaskContext, store: CampaignStore, campaign_id: int, start: float = 0.0):
+        self.ctx, self.store, self.campaign_id = ctx, store, campaign_id
+        self.start = start
+        self._last = 0.0
+
+    def __call__(self, done: int, total: int, elapsed: float) -> None:
+        now = time.monotonic()
+        if done < total and now - self._last < PROGRESS_SECONDS:
+            return
+        self._last = now
+        rate = done / elapsed if elapsed > 0 else None
+        data = {"campaign_id": self.campaign_id, "done": done, "total": total, "elapsed": elapsed,
+                "eta": (total - done) / rate if rate else None}
+
+        def write(session) -> None:
+            self.store.progress(session, self.campaign_id, done)
+            job = self.ctx.jobs.fenced(session, self.ctx.lease)
+            job.progress = min(1.0, self.start + (1.0 - self.start) * done / total) if total else 1.0
+            self.ctx.jobs.add_event(session, job, "progress", data)
+
+        self.ctx.write(write)
+
+
+def _tune(spec, ctx: TaskContext, store: CampaignStore, campaign_id: int):
+    """The robust tuning, each generation stored and sent as a `generation` event; the campaign with the tuned
+    controller added, or None when cancelled."""
+    from wmrlab.campaigns.expansion import layout
+    from wmrlab.campaigns.robust import run_robust_tuning, with_tuned
+
+    robust = spec.tuning
+    tuning_id = ctx.write(lambda s: ctx.tunings.start(s, ctx.job_id, robust.spec.controller, robust.normalised(),
+                                                      robust.spec.seed))
+    total = robust.spec.total_generations + 1
+
+    def on_generation(report) -> None:
+        data = report.as_dict()
+
+        def write(session) -> None:
+            ctx.tunings.add_generation(session, tuning_id, data)
+            job = ctx.jobs.fenced(session, ctx.lease)
+            job.progress = 0.5 * min(1.0, (report.generation + 1) / total)
+            ctx.jobs.add_event(session, job, "generation", {"tuning_id": tuning_id, "campaign_id": campaign_id,
+                                                            **data})
+
+        ctx.write(write)
+
+    tuned = run_robust_tuning(spec, on_generation=on_generation, should_stop=ctx.should_stop)
+    result = tuned.result
+    summary = {k: v for k, v in tuned.as_dict().items() if k != "history"}
+
+    def finish_tuning(session) -> None:
+        ctx.tunings.finish(session, tuning_id, best_gains=result.best_gains, best_objective=result.best_objective,
+                           stopped_by=result.stopped_by, result=summary, seed=result.seed)
+
+    if result.stopped_by == "cancelled":
+        def cancel(session) -> None:
+            finish_tuning(session)
+            store.finish(session, campaign_id, status="cancelled", done=0, elapsed=result.elapsed)
+
+        ctx.complete([], {}, extra={"campaign_id": campaign_id, "tuning_id": tuning_id},
+                     status=JobStatus.CANCELLED, before=cancel)
+        return None
+    extended = with_tuned(spec, tuned)
+    ctx.write(lambda s: (finish_tuning(s), store.set_tuning(s, campaign_id, tuning_id, extended.normalised(),
+                                                            layout(extended), extended.evaluations)))
+    return extended
+
+
+def _worst_runs(result, payload: dict[str, Any], ctx: TaskContext, campaign_id: int):
+    """The spec's `worst_runs` worst samples of each controller, simulated with their full series as runs."""
+    from wmrlab.spec import ScenarioSpec
+
+    count = result.spec.worst_runs
+    runs, reused, slot = [], {}, 0
+    if not count:
+        return runs, reused
+    summary = result.summary()
+    for controller_slot, entry in enumerate(summary["controllers"]):
+        for worst in entry["worst"][:count]:
+            spec = ScenarioSpec.parse(result.scenario(worst["sample"], controller_slot))
+            existing = ctx.runs.find_by_hash(spec.content_hash())
+            if existing is not None:
+                reused[slot] = existing
+            else:
+                runs.append(new_run(slot, spec, simulate(spec.to_setup()), job_id=ctx.job_id,
+                                    attempt=ctx.lease.attempt, labels={"name": spec.name, "tags": payload.get("tags")},
+                                    seed=result.seed, tags=["campaign", f"campaign-{campaign_id}", "worst"]))
+            slot += 1
+    return runs, reused

@@ -1,0 +1,147 @@
+"""The campaign task on a real process pool: stored samples against the campaign run directly, progress events,
+cancellation, retries, worst runs and robust tuning."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.jobs.helpers import wait_for
+from wmrlab.campaigns import CampaignSpec, run_campaign
+from wmrlab.campaigns.table import ResultTable
+from wmrlab.core import simulate
+from wmrlab.db.repositories.campaigns import CampaignStore
+from wmrlab.jobs.campaign_submission import campaign_payload, campaign_spec, submit_campaign
+from wmrlab.jobs.dispatcher import Dispatcher
+from wmrlab.jobs.local_pool import LocalPoolExecutor
+from wmrlab.jobs.submission import Labels
+from wmrlab.spec import ScenarioSpec, SpecValidationError
+
+CAMPAIGN = {
+    "name": "jobs", "base": {"duration": 1.0}, "samples": 6, "seed": 21,
+    "vary": {"disturbance": {"amplitude": {"values": [0.0, 10.0]}}, "initial_pose": {"y": {"uniform": [-0.5, 0.5]}}},
+}
+
+
+@pytest.fixture
+def dispatcher(stores, settings):
+    d = Dispatcher(stores.db, LocalPoolExecutor(1, 1), settings).start()
+    yield d
+    d.stop(grace=0)
+
+
+def _submit(stores, data: dict, tune: bool = False, **labels):
+    spec = campaign_spec(data, stores.tunings, tune)
+    job, campaign_id, _ = submit_campaign(stores.jobs, stores.runs, CampaignStore(stores.db), spec,
+                                          campaign_payload(spec, Labels(**labels), tune), max_attempts=3)
+    return job, campaign_id
+
+
+def _stored_table(stores, campaign_id: int) -> ResultTable:
+    campaigns = CampaignStore(stores.db)
+    record = campaigns.get(campaign_id)
+    return ResultTable.from_records(record.layout, campaigns.samples(campaign_id), campaigns.metrics(campaign_id))
+
+
+def test_a_campaign_stores_what_running_it_directly_computes(stores, dispatcher):
+    job, campaign_id = _submit(stores, CAMPAIGN, name="mine")
+    assert CampaignStore(stores.db).get(campaign_id).status == "queued"  # visible before it runs
+    done = wait_for(stores, job.id)
+    assert done.status == "succeeded", done.error
+    assert done.result["campaign_id"] == campaign_id
+    record = CampaignStore(stores.db).get(campaign_id)
+    assert (record.status, record.done, record.total, record.name) == ("succeeded", 36, 36, "mine")
+    direct = run_campaign(CampaignSpec.parse(CAMPAIGN))
+    stored = _stored_table(stores, campaign_id)
+    assert (stored.parameters == direct.table.parameters).all()
+    assert (stored.metrics == direct.table.metrics).all()
+    assert record.summary == direct.summary()
+    events = stores.jobs.events_after(job.id)
+    progress = [e.data for e in events if e.event == "progress"]
+    assert progress and progress[-1]["done"] == progress[-1]["total"] == 36
+    assert all(p["campaign_id"] == campaign_id for p in progress) and events[-1].event == "end"
+
+
+def test_the_worst_samples_are_stored_as_full_runs(stores, dispatcher):
+    job, campaign_id = _submit(stores, {**CAMPAIGN, "worst_runs": 1, "controllers": [{"controller": "bsc"}]})
+    done = wait_for(stores, job.id)
+    assert done.status == "succeeded", done.error
+    (run,) = stores.runs.get_many(done.run_ids)
+    summary = CampaignStore(stores.db).get(campaign_id).summary
+    worst = summary["controllers"][0]["worst"][0]
+    assert run.metrics["rms_epose"] == pytest.approx(worst["value"], rel=1e-12)
+    assert f"campaign-{campaign_id}" in run.tags and run.disturbance_amplitude == 10.0
+    assert run.initial_pose[1] == worst["parameters"]["initial_pose.y"]
+    channels, series = stores.runs.series(run.id)
+    assert series.shape[0] == 1001
+
+
+def test_cancel_stops_between_chunks_and_stores_no_samples(stores, dispatcher):
+    long = {**CAMPAIGN, "base": {"duration": 20.0}, "samples": 400}
+    job, campaign_id = _submit(stores, long)
+    wait_for(stores, job.id, until=lambda j: j.progress > 0)
+    stores.jobs.request_cancel(job.id)
+    done = wait_for(stores, job.id)
+    assert done.status == "cancelled"
+    record = CampaignStore(stores.db).get(campaign_id)
+    assert record.status == "cancelled" and 0 < record.done < record.total
+    assert CampaignStore(stores.db).count_samples(campaign_id) == 0
+
+
+def test_a_retried_attempt_starts_over_and_stores_once(stores, dispatcher, settings):
+    job, campaign_id = _submit(stores, CAMPAIGN)
+    first = wait_for(stores, job.id)
+    assert first.status == "succeeded"
+    # replay the job as a second attempt would: same row, samples replaced, not doubled
+    from wmrlab.db.records import Lease
+    from wmrlab.jobs.context import TaskContext
+    from wmrlab.jobs.tasks.campaign import campaign_task
+
+    with stores.db.write() as session:
+        from wmrlab.db.models import Job
+
+        row = session.get(Job, job.id)
+        row.status, row.lease_owner, row.attempts = "running", "test", 2
+    assert campaign_task(stores.jobs.get(job.id).payload, TaskContext(stores.db, Lease(job.id, "test", 2))) == \
+        "succeeded"
+    assert CampaignStore(stores.db).count_samples(campaign_id) == 12
+    assert CampaignStore(stores.db).by_job(job.id).id == campaign_id
+
+
+def test_robust_tuning_in_the_job_stores_a_tuning_and_the_tuned_controller(stores, dispatcher):
+    data = {**CAMPAIGN, "controllers": [{"controller": "bsc"}],
+            "tuning": {"controller": "bsc", "samples": 3, "population": 4, "generations": 2, "seed": 3}}
+    job, campaign_id = _submit(stores, data, tune=True)
+    done = wait_for(stores, job.id)
+    assert done.status == "succeeded", done.error
+    record = CampaignStore(stores.db).get(campaign_id)
+    tuning = stores.tunings.get(record.tuning_id)
+    assert [g.generation for g in tuning.history] == [0, 1, 2]
+    assert record.layout["labels"] == ["BSC", "BSC (robust mean)"]
+    assert record.spec["controllers"][1]["gains"] == pytest.approx(tuning.best_gains)
+    assert record.total == record.done == 24
+    events = [e.event for e in stores.jobs.events_after(job.id)]
+    assert events.count("generation") == 3 and "progress" in events
+
+
+def test_bad_requests_name_the_spec_field_and_queue_nothing(stores):
+    with pytest.raises(SpecValidationError) as info:
+        campaign_spec({**CAMPAIGN, "samples": 0}, stores.tunings)
+    assert info.value.errors[0]["field"] == "spec.samples"
+    with pytest.raises(SpecValidationError) as info:
+        campaign_spec({**CAMPAIGN, "controllers": [{"controller": "bsc", "tuning": 99}]}, stores.tunings)
+    assert info.value.errors[0] == {"field": "spec.controllers.0.tuning", "value": 99,
+                                    "message": "no tuning 99 is stored"}
+    with pytest.raises(SpecValidationError, match="no `tuning` table"):
+        campaign_spec(CAMPAIGN, stores.tunings, tune=True)
+    assert stores.jobs.list()[1] == 0
+
+
+def test_a_seedless_request_is_given_a_seed_that_the_payload_keeps(stores):
+    spec = campaign_spec({**CAMPAIGN, "seed": None}, stores.tunings)
+    payload = campaign_payload(spec, Labels())
+    assert payload["spec"]["seed"] == spec.seed is not None
+    sample = run_campaign(CampaignSpec.parse(payload["spec"]))
+    again = run_campaign(spec)
+    assert (sample.table.metrics == again.table.metrics).all()
+    scenario = ScenarioSpec.parse(sample.scenario(0, 0))
+    assert simulate(scenario.to_setup()).metrics.as_dict() == sample.table.sample_metrics(0, 0)
