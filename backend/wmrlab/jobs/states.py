@@ -23,3 +23,4 @@ FINISHED = frozenset({JobStatus.SUCCEEDED, JobStatus.FAILED, JobStatus.CANCELLED
 class JobKind(StrEnum):
     SIMULATE = "simulate"
     TUNE = "tune"
+    CAMPAIGN = "campaign"
