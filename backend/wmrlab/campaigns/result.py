@@ -13,6 +13,14 @@ from wmrlab.campaigns.table import ResultTable
 STOP_REASONS = ("completed", "cancelled")
 
 
+def sample_scenario(spec: CampaignSpec, slot: int, sample: int, parameters: dict[str, float]) -> dict[str, Any]:
+    """The scenario of one sample with one controller entry, named after both."""
+    entry = spec.controllers[slot]
+    data = apply_to_scenario(entry.scenario.normalised(), parameters)
+    data["name"] = f"{spec.name or 'campaign'}: {entry.label}, sample {sample}"[:200]
+    return data
+
+
 @dataclass(frozen=True)
 class CampaignResult:
     """table: the samples evaluated (all of them unless cancelled; a cancelled run keeps the samples done
@@ -41,11 +49,7 @@ class CampaignResult:
     def scenario(self, sample: int, slot: int) -> dict[str, Any]:
         """Sample `sample` with controller `slot` as a normalised scenario: simulating it gives that row's
         metrics exactly, with the full time series."""
-        base = self.spec.controllers[slot].scenario.normalised()
-        data = apply_to_scenario(base, self.table.sample_parameters(sample))
-        label = self.spec.controllers[slot].label
-        data["name"] = f"{self.spec.name or 'campaign'}: {label}, sample {sample}"[:200]
-        return data
+        return sample_scenario(self.spec, slot, sample, self.table.sample_parameters(sample))
 
     def as_dict(self, include_samples: bool = True) -> dict[str, Any]:
         data = {

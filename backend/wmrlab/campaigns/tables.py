@@ -128,3 +128,15 @@ def _grid_points(values: Sequence[Sequence[float]]) -> list[tuple[float, ...]]:
     for axis in values:
         points = [p + (v,) for p in points for v in axis]
     return points
+
+
+def render_campaign(which: str, summary: Mapping[str, Any], rows: Iterable[Mapping[str, Any]] | None = None, *,
+                    fmt: str = "csv", precision: int = 4, name: str | None = None,
+                    statistic: str = "mean") -> tuple[bytes, str, str]:
+    """One table in one of `wmrlab.reports.TABLE_FORMATS`: (content, media type, download file name)."""
+    from wmrlab.reports.render import MEDIA_TYPES, SUFFIXES, check_table_format, render
+
+    check_table_format(fmt)
+    text = render(campaign_table(which, summary, rows, name=name, statistic=statistic), fmt, precision)
+    stem = label_key(f"campaign-{name or 'result'}-{which}")[:100]
+    return text.encode("utf-8"), MEDIA_TYPES[fmt], f"wmrlab-{stem}{SUFFIXES[fmt]}"

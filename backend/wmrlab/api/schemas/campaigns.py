@@ -1,0 +1,79 @@
+"""Request and response bodies of /api/campaigns."""
+
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field
+
+from wmrlab.api.schemas.jobs import JobPublic, Labelled
+
+
+class CampaignCreate(Labelled):
+    """A robustness campaign (a campaign spec as in experiments/campaigns/*.toml, the base scenario inline)."""
+
+    spec: dict[str, Any] = Field(description="A campaign spec (wmrlab.campaigns.CampaignSpec)")
+    tune: bool = Field(False, description="First tune the spec's `tuning` table's controller against the campaign")
+
+
+class CampaignSubmitted(BaseModel):
+    campaign_id: int
+    job: JobPublic
+
+
+class SampleRow(BaseModel):
+    """One sample: the varied quantities' values and each controller's metrics, in the order of `labels`."""
+
+    sample: int
+    parameters: dict[str, float]
+    grid_index: list[int]
+    draw: int
+    metrics: list[dict[str, Any] | None]
+
+
+class CampaignBrief(BaseModel):
+    id: int
+    job_id: int | None
+    name: str | None
+    status: Literal["queued", "running", "succeeded", "failed", "cancelled"]
+    done: int
+    total: int
+    labels: list[str]
+    created_at: datetime
+    finished_at: datetime | None
+
+
+class CampaignPublic(CampaignBrief):
+    seed: int | None
+    content_hash: str
+    error: str | None = Field(description="Why its job failed")
+    tuning_id: int | None = Field(description="The robust tuning run before the campaign, if any")
+    elapsed: float | None
+    spec: dict[str, Any] = Field(description="The normalised spec, every gain explicit")
+    layout: dict[str, Any] | None = Field(description="labels, controllers, varied quantities and grid axes")
+    summary: dict[str, Any] | None = Field(description="Per controller: statistics, worst cases; per grid point; "
+                                                       "the band (wmrlab.campaigns.statistics.summarise)")
+    samples: list[SampleRow] | None = None
+
+
+class CampaignPage(BaseModel):
+    items: list[CampaignBrief]
+    total: int
+    limit: int
+    offset: int
+
+
+class SamplePage(BaseModel):
+    labels: list[str]
+    items: list[SampleRow]
+    total: int
+    limit: int
+    offset: int
+
+
+class SampleRunsCreate(BaseModel):
+    model_config = {"extra": "forbid"}
+
+    slots: list[int] | None = Field(None, min_length=1, max_length=12,
+                                    description="Controller slots (default: every controller of the campaign)")
