@@ -10,7 +10,7 @@ from fastapi import FastAPI
 from wmrlab import __version__
 from wmrlab.api.body_limit import BodyLimitMiddleware
 from wmrlab.api.errors import install_error_handlers
-from wmrlab.api.routes import compare, dashboard_support, exports, frontend, jobs, runs, service, tunings
+from wmrlab.api.routes import campaigns, compare, dashboard_support, exports, frontend, jobs, runs, service, tunings
 from wmrlab.api.services import Services
 from wmrlab.db.engine import connect
 from wmrlab.db.migrate import ensure_schema
@@ -50,7 +50,7 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
         lifespan=lifespan,
     )
     install_error_handlers(app)
-    for module in (jobs, runs, compare, tunings, service, dashboard_support, exports):
+    for module in (jobs, runs, compare, tunings, campaigns, service, dashboard_support, exports):
         app.include_router(module.router)
     frontend.mount_frontend(app)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)
