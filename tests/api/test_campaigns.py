@@ -135,3 +135,10 @@ def test_a_running_campaign_reports_progress_events_and_can_be_cancelled(client)
     assert "event: progress" in text and '"campaign_id"' in text and "event: end" in text
     campaign = client.get(f"/api/campaigns/{body['campaign_id']}").json()
     assert campaign["status"] == "cancelled" and campaign["samples"] == []
+
+
+def test_campaign_jobs_list_by_kind_with_their_controllers(client, finished):
+    _, job = finished
+    listed = client.get("/api/jobs", params={"kind": "campaign", "limit": 500}).json()["items"]
+    mine = next(j for j in listed if j["id"] == job["id"])
+    assert mine["kind"] == "campaign" and mine["controllers"] == ["bsc", "bsc_pid", "bsc_npid"]

@@ -55,7 +55,7 @@ def create_job(
 def list_jobs(
     services: ServicesDep,
     status: Literal["queued", "running", "succeeded", "failed", "cancelled"] | None = None,
-    kind: Literal["simulate", "tune"] | None = None,
+    kind: Literal["simulate", "tune", "campaign"] | None = None,
     limit: Annotated[int, Query(ge=1, le=500)] = 50,
     offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
 ) -> JobPage:

@@ -73,6 +73,8 @@ class JobPublic(BaseModel):
         payload, result = job.payload, job.result or {}
         if job.kind == "tune":
             controllers = [payload.get("spec", {}).get("controller")]
+        elif job.kind == "campaign":
+            controllers = [c.get("controller") for c in payload.get("spec", {}).get("controllers", [])]
         else:
             controllers = [r["scenario"]["controller"] for r in payload.get("runs", [])]
         return cls(
