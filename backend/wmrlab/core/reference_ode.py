@@ -1,7 +1,8 @@
 """A second, independent implementation of the closed-loop model, integrated by scipy's `solve_ivp`.
 
-It shares nothing with the compiled kernel but the parameter records and the matrices of Appendix A1:
-the plant's accelerations are solved from H̄ ẇ + C̄ w = Ē τ with `np.linalg.solve` (not the closed form),
+It shares with the compiled kernel only the parameter records, the matrices of Appendix A1 and the
+trajectories' exact derivatives (which are checked against finite differences on their own): the plant's
+accelerations are solved from H̄ ẇ + C̄ w = Ē τ with `np.linalg.solve` (not the closed form),
 the torque of eq. 4.42 likewise from the nominal model's matrices, the controllers are written again from
 the thesis's equations, the reference is evaluated from the trajectory's derivatives at the solver's own
 times (no half-step table), and the metrics are computed from the sampled series with numpy
