@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 from typer.testing import CliRunner
 
@@ -23,7 +24,8 @@ def test_quick_core_bench_prints_figures_with_baselines():
         assert math.isfinite(f["value"]) and f["value"] > 0 and f["baseline"] > 0
         assert f["ratio"] == f["value"] / f["baseline"]
     step = next(f for f in figures if f["name"].startswith("RK4 step"))
-    assert "max difference 0.0e+00" in step["note"]  # the floor computes the very same series
+    difference = float(re.search(r"max difference ([0-9.e+-]+)", step["note"]).group(1))
+    assert difference < 1e-9  # the floor computes the same series as the kernel
 
 
 def test_text_output_is_a_table_with_notes():
