@@ -2,7 +2,7 @@
 
 Tolerances, and why they differ by case:
 - smooth closed loops: RMS errors and ITAE agree within 1e-5 relative at dt = 1 ms;
-- BSC+PID: its derivative path makes a fast mode λ ≈ −(Kp1 + Kd1·N) ≈ −1060 s⁻¹ (λ·dt ≈ −1.06), which RK4
+- BSC+PID: its derivative path makes a fast mode λ ≈ −(Kp1 + Kd1·N + N) ≈ −1060 s⁻¹ (λ·dt ≈ −1.06), which RK4
   resolves only to a few percent per step during the first ~20 ms; RMS and ITAE still agree within 1e-5,
   while the start-up-dominated control energy converges at fourth order as dt shrinks;
 - starting metres off the reference: the first instants demand |ω| of ~190 rad/s, which RK4 at 1 ms follows
