@@ -18,6 +18,7 @@ from wmrlab.campaigns.band import BandSpec
 from wmrlab.campaigns.quantities import QUANTITIES
 from wmrlab.campaigns.table import ResultTable
 from wmrlab.core.metrics import METRIC_NAMES
+from wmrlab.errors import SpecError
 
 PERCENTILES = (5, 25, 50, 75, 95)
 STATISTICS = ("mean", "std", "min", "p5", "p25", "p50", "p75", "p95", "max")
@@ -123,6 +124,8 @@ def band_crossing(table: ResultTable, slot: int, band: BandSpec,
 def summarise(table: ResultTable, metric: str = "rms_epose", band: BandSpec | None = None) -> dict[str, Any]:
     """The whole summary: quantities, per-controller distributions and worst cases of `metric`, per-point
     statistics on a grid, and, for a 1-D sweep with a band, where each controller leaves it."""
+    if metric not in METRIC_NAMES:
+        raise SpecError("metric", metric, f"allowed: {', '.join(METRIC_NAMES)}")
     grid = None
     if table.grid_names:
         grid = {"names": list(table.grid_names), "values": [list(v) for v in table.grid_values],
