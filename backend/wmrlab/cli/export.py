@@ -1,4 +1,4 @@
-"""`wmrlab export tables|gains|timeseries|history`: stored results as CSV, Markdown, LaTeX, JSON or .mat.
+"""`wmrlab export tables|gains|timeseries|history|campaign`: stored results as CSV, Markdown, LaTeX, JSON, .mat.
 
 Reads the local database (`--db URL`, default the service's `WMRLAB_DATABASE_URL` or `db/wmrlab.sqlite`) or
 asks a running service (`--server URL`, over its REST API); writes to stdout or `-o FILE`. Without
@@ -204,4 +204,37 @@ def history_command(
                          {"tuning": tuning, "job": job, "format": fmt, "precision": precision})
     else:
         export = export_history(database, tuning=tuning, job=job, fmt=fmt, precision=precision)
+    _emit(export, output)
+
+
+@app.command("campaign")
+def campaign_command(
+    campaign: int | None = typer.Argument(None, metavar="[CAMPAIGN]", help="Campaign id (stored by the service)."),
+    file: Path | None = typer.Option(None, "--file", help="Read a result of `wmrlab campaign --out FILE` instead."),
+    table: str = typer.Option("summary", "--table", "-t", help="summary (default), band, points, samples."),
+    metric: str | None = typer.Option(None, "--metric", "-m", help="Summarise this metric instead of the "
+                                      "campaign's (rms_epose, itae, peak_torque, …)."),
+    statistic: str = typer.Option("mean", "--statistic", help="For --table points: the statistic per point."),
+    fmt: str | None = typer.Option(None, "--format", "-f", help="csv (default), markdown, latex, json."),
+    precision: int = PRECISION, output: Path | None = OUTPUT, db: str | None = DB, server: str | None = SERVER,
+) -> None:
+    """A robustness campaign's summary per controller, band crossing, grid points or samples."""
+    from wmrlab.campaigns.result_file import load_result_file
+    from wmrlab.campaigns.tables import render_campaign
+    from wmrlab.reports.campaign_exports import export_campaign
+
+    fmt = _format(fmt, output, "csv")
+    if (campaign is None) == (file is None):
+        raise SelectionError("campaign", campaign, "name a stored campaign by its id, or a result file with --file")
+    if file is not None:
+        result = load_result_file(file)
+        rows = list(result.table.rows()) if table == "samples" else None
+        export = Export(*render_campaign(table, result.summary_of(metric), rows, fmt=fmt, precision=precision,
+                                         name=result.name, statistic=statistic))
+    elif (database := _source(db, server)) is None:
+        export = _remote(server, f"/api/campaigns/{campaign}/export", {
+            "table": table, "format": fmt, "precision": precision, "metric": metric, "statistic": statistic})
+    else:
+        export = export_campaign(database, campaign, table=table, fmt=fmt, precision=precision, metric=metric,
+                                 statistic=statistic)
     _emit(export, output)
