@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import importlib
 
-MODULES = ("core", "tuning", "service")
+MODULES = ("core", "tuning", "service", "campaign")
 
 
 def run_benchmarks(quick: bool = False, only: tuple[str, ...] = ()) -> dict:
