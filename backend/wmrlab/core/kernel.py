@@ -1,7 +1,8 @@
 """The compiled RK4 loop: plant, controller and metrics, allocation-free inside the step.
 
-Everything is scalar arithmetic on float64 arrays prepared by `wmrlab.core.simulate`; the layouts of the
-parameter vector `P`, the gain vector `G`, the state and the outputs are given by the constants below.
+Everything is scalar arithmetic: the state and the four RK4 stages live in local variables (tuples that the
+compiler keeps in registers); memory is touched only to read the reference, gain and parameter vectors made by
+`wmrlab.core.simulate` and to write the outputs. Their layouts are given by the constants below.
 """
 
 from __future__ import annotations
@@ -43,9 +44,8 @@ def wrap_angle(a):
 
 
 @njit(cache=True, inline="always")
-def _control(s, ref, j, G, P):
-    """Controller at state s against reference row j: torques and the signals worth recording."""
-    x, y, th, v, w = s[0], s[1], s[2], s[3], s[4]
+def _control(x, y, th, v, w, z1, z2, f1, f2, ref, j, G, P):
+    """Controller at the state (x … f2) against reference row j: torques and the signals worth recording."""
     xr, yr, thr, vr, wr, vrd, wrd = ref[j, 0], ref[j, 1], ref[j, 2], ref[j, 3], ref[j, 4], ref[j, 5], ref[j, 6]
     kx, ky, kth = G[0], G[1], G[2]
     c, sn = math.cos(th), math.sin(th)
@@ -76,8 +76,8 @@ def _control(s, ref, j, G, P):
     else:
         n_filter = P[P_FILTER_N]
         # Filtered derivative as in Simulink's PID block: D = N (e − f), ḟ = D
-        d1 = n_filter * (e1 - s[7])
-        d2 = n_filter * (e2 - s[8])
+        d1 = n_filter * (e1 - f1)
+        d2 = n_filter * (e2 - f2)
         if controller == 2.0:
             # eqs. 4.67–4.68: the integrator sees exp(−e²/(2Δ²)) e
             two_delta_sq = 2.0 * P[P_NPID_DELTA] * P[P_NPID_DELTA]
@@ -87,8 +87,8 @@ def _control(s, ref, j, G, P):
             dz1, dz2 = e1, e2
         df1, df2 = d1, d2
         # eq. 4.64 per loop
-        u1 = G[3] * e1 + G[4] * s[5] + G[5] * d1
-        u2 = G[6] * e2 + G[7] * s[6] + G[8] * d2
+        u1 = G[3] * e1 + G[4] * z1 + G[5] * d1
+        u2 = G[6] * e2 + G[7] * z2 + G[8] * d2
     # eq. 4.42: τ = Ē⁻¹ (H̄ u + C̄ w) with the nominal model
     if P[P_DYNAMICS] == 0.0:
         f1 = m * u1
@@ -105,28 +105,26 @@ def _control(s, ref, j, G, P):
 
 
 @njit(cache=True, inline="always")
-def _derivative(s, ref, j, t, G, P, out):
-    """ṡ into `out`; returns the controller's outputs at s."""
-    tau_r, tau_l, vc, wc, ex, ey, eth, e1, e2, dz1, dz2, df1, df2 = _control(s, ref, j, G, P)
+def _derivative(x, y, th, v, w, z1, z2, f1, f2, ref, j, t, G, P):
+    """(ṡ as a 9-tuple, the controller's outputs at s); the state travels as scalars, never through memory."""
+    tau_r, tau_l, vc, wc, ex, ey, eth, e1, e2, dz1, dz2, df1, df2 = _control(x, y, th, v, w, z1, z2, f1, f2,
+                                                                           ref, j, G, P)
     m, inertia, r, half_track, d = P[P_PLANT], P[P_PLANT + 1], P[P_PLANT + 2], P[P_PLANT + 3], P[P_PLANT + 4]
     # Section 5.2.3: τ_d = A sin(f t) on both wheels, plant only
     dist = P[P_DIST_AMP] * math.sin(P[P_DIST_FREQ] * t)
     tr, tl = tau_r + dist, tau_l + dist
-    th, v, w = s[2], s[3], s[4]
     # eq. 3.34: kinematics with the centre of mass offset d
-    out[0] = v * math.cos(th) - d * w * math.sin(th)
-    out[1] = v * math.sin(th) + d * w * math.cos(th)
-    out[2] = w
+    dx = v * math.cos(th) - d * w * math.sin(th)
+    dy = v * math.sin(th) + d * w * math.cos(th)
     if P[P_DYNAMICS] == 0.0:
         # Appendix A1: v̇ = (τ_r + τ_l)/(r m), ω̇ = L (τ_r − τ_l)/(r (I − m d²))
-        out[3] = (tr + tl) / (r * m)
-        out[4] = half_track * (tr - tl) / (r * (inertia - m * d * d))
+        dv = (tr + tl) / (r * m)
+        dw = half_track * (tr - tl) / (r * (inertia - m * d * d))
     else:
         # eq. 3.88
-        out[3] = ((tr + tl) / r + m * d * w * w) / m
-        out[4] = (half_track * (tr - tl) / r - m * d * w * v) / inertia
-    out[5], out[6], out[7], out[8] = dz1, dz2, df1, df2
-    return tau_r, tau_l, vc, wc, ex, ey, eth, e1, e2
+        dv = ((tr + tl) / r + m * d * w * w) / m
+        dw = (half_track * (tr - tl) / r - m * d * w * v) / inertia
+    return (dx, dy, w, dv, dw, dz1, dz2, df1, df2), (tau_r, tau_l, vc, wc, ex, ey, eth, e1, e2)
 
 
 @njit(cache=True)
@@ -139,9 +137,7 @@ def run(s0, ref, G, P, series, record, epose, metrics):
     taken for a blow-up).
     """
     dt, n = P[P_DT], int(P[P_STEPS])
-    s = s0.copy()
-    stages = np.empty((5, N_STATE))
-    k1, k2, k3, k4, tmp = stages[0], stages[1], stages[2], stages[3], stages[4]
+    x, y, th, v, w, z1, z2, f1, f2 = s0[0], s0[1], s0[2], s0[3], s0[4], s0[5], s0[6], s0[7], s0[8]
     sum_ex2 = sum_ey2 = sum_eth2 = 0.0
     itae = iae = ise = energy = 0.0
     g_itae = g_iae = g_ise = g_energy = 0.0
@@ -150,20 +146,20 @@ def run(s0, ref, G, P, series, record, epose, metrics):
     bound = P[P_BOUND] + math.hypot(ref[0, 0] - s0[0], ref[0, 1] - s0[1])
     for k in range(n + 1):
         t = k * dt
-        tau_r, tau_l, vc, wc, ex, ey, eth, ev, ew = _derivative(s, ref, 2 * k, t, G, P, k1)
+        k1, signals = _derivative(x, y, th, v, w, z1, z2, f1, f2, ref, 2 * k, t, G, P)
+        tau_r, tau_l, vc, wc, ex, ey, eth, ev, ew = signals
         ep = math.sqrt(ex * ex + ey * ey)
-        finite = True
-        for i in range(N_STATE):
-            if not math.isfinite(s[i]):
-                finite = False
+        finite = (math.isfinite(x) and math.isfinite(y) and math.isfinite(th) and math.isfinite(v)
+                  and math.isfinite(w) and math.isfinite(z1) and math.isfinite(z2) and math.isfinite(f1)
+                  and math.isfinite(f2))
         if not finite or not math.isfinite(tau_r + tau_l + ev + ew) or not ep <= bound:
             diverged, diverged_at = 1.0, t
             break
         if record:
             row = series[k]
-            row[0], row[1], row[2], row[3] = t, s[0], s[1], s[2]
+            row[0], row[1], row[2], row[3] = t, x, y, th
             row[4], row[5], row[6] = ref[2 * k, 0], ref[2 * k, 1], ref[2 * k, 2]
-            row[7], row[8], row[9], row[10] = s[3], s[4], vc, wc
+            row[7], row[8], row[9], row[10] = v, w, vc, wc
             row[11], row[12], row[13], row[14], row[15] = ex, ey, eth, ev, ew
             row[16], row[17] = tau_r, tau_l
         # Metrics over the samples (interpretation 11); trapezoidal integrals as in Appendix B1
@@ -187,18 +183,26 @@ def run(s0, ref, G, P, series, record, epose, metrics):
         if k == n:
             break
         # Classical RK4, controller evaluated at every stage
-        half = 0.5 * dt
-        for i in range(N_STATE):
-            tmp[i] = s[i] + half * k1[i]
-        _derivative(tmp, ref, 2 * k + 1, t + half, G, P, k2)
-        for i in range(N_STATE):
-            tmp[i] = s[i] + half * k2[i]
-        _derivative(tmp, ref, 2 * k + 1, t + half, G, P, k3)
-        for i in range(N_STATE):
-            tmp[i] = s[i] + dt * k3[i]
-        _derivative(tmp, ref, 2 * k + 2, t + dt, G, P, k4)
-        for i in range(N_STATE):
-            s[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+        h = 0.5 * dt
+        k2 = _derivative(x + h * k1[0], y + h * k1[1], th + h * k1[2], v + h * k1[3], w + h * k1[4],
+                         z1 + h * k1[5], z2 + h * k1[6], f1 + h * k1[7], f2 + h * k1[8],
+                         ref, 2 * k + 1, t + h, G, P)[0]
+        k3 = _derivative(x + h * k2[0], y + h * k2[1], th + h * k2[2], v + h * k2[3], w + h * k2[4],
+                         z1 + h * k2[5], z2 + h * k2[6], f1 + h * k2[7], f2 + h * k2[8],
+                         ref, 2 * k + 1, t + h, G, P)[0]
+        k4 = _derivative(x + dt * k3[0], y + dt * k3[1], th + dt * k3[2], v + dt * k3[3], w + dt * k3[4],
+                         z1 + dt * k3[5], z2 + dt * k3[6], f1 + dt * k3[7], f2 + dt * k3[8],
+                         ref, 2 * k + 2, t + dt, G, P)[0]
+        q = dt / 6.0
+        x += q * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
+        y += q * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1])
+        th += q * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2])
+        v += q * (k1[3] + 2.0 * k2[3] + 2.0 * k3[3] + k4[3])
+        w += q * (k1[4] + 2.0 * k2[4] + 2.0 * k3[4] + k4[4])
+        z1 += q * (k1[5] + 2.0 * k2[5] + 2.0 * k3[5] + k4[5])
+        z2 += q * (k1[6] + 2.0 * k2[6] + 2.0 * k3[6] + k4[6])
+        f1 += q * (k1[7] + 2.0 * k2[7] + 2.0 * k3[7] + k4[7])
+        f2 += q * (k1[8] + 2.0 * k2[8] + 2.0 * k3[8] + k4[8])
     _finish_metrics(metrics, count, dt, sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, peak, peak_t,
                     peak_tau, energy, diverged, diverged_at, epose, P)
     return count
