@@ -6,6 +6,7 @@ import logging
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
+from fastapi.middleware.gzip import GZipMiddleware
 
 from wmrlab import __version__
 from wmrlab.api.body_limit import BodyLimitMiddleware
@@ -53,5 +54,7 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
     for module in (jobs, runs, compare, tunings, campaigns, service, dashboard_support, exports):
         app.include_router(module.router)
     frontend.mount_frontend(app)
+    # Plotly's bundle and full-resolution series compress several-fold; SSE streams are left alone.
+    app.add_middleware(GZipMiddleware, minimum_size=1024)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)
     return app
