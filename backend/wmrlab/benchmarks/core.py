@@ -108,6 +108,11 @@ def _ga_budget(quick: bool) -> list[dict]:
 
     ours = _best(budget, 1 if quick else 3)
     threads = numba.get_num_threads()
+    numba.set_num_threads(1)  # the same budget on one core, to show how much the machine's load left us
+    try:
+        serial = _best(budget, 1)
+    finally:
+        numba.set_num_threads(threads)
     measured = 1 if quick else 3
     gains_cls, n_gains = type(setup.gains), len(gain_names("bsc_npid"))
     start = time.perf_counter()
@@ -122,10 +127,10 @@ def _ga_budget(quick: bool) -> list[dict]:
     return [{"name": "GA budget: 900 simulations of 5 s at 1 ms (30 batches of 30)", "value": ours,
              "unit": "s", "baseline": baseline, "ratio": ours / baseline,
              "note": f"target <= 1.5 s on 2 cores; {threads} numba threads, {1e3 * ours / 900:.2f} ms per "
-                     f"simulation; baseline: solve_ivp {SCIPY_BASELINE['method']} (rtol "
-                     f"{SCIPY_BASELINE['rtol']:g}) per simulation, {measured} measured and extrapolated to "
-                     f"900, "
-                     f"{baseline / ours:.0f}x slower; its ITAE agrees within {agreement:.1e}"}]
+                     f"simulation ({serial:.2f} s on 1 thread: {serial / ours:.2f}x parallel speed-up); "
+                     f"baseline: solve_ivp {SCIPY_BASELINE['method']} (rtol {SCIPY_BASELINE['rtol']:g}) per "
+                     f"simulation, {measured} measured and extrapolated to 900, {baseline / ours:.0f}x "
+                     f"slower; its ITAE agrees within {agreement:.1e}"}]
 
 
 def _fresh_process(code: str, env: dict | None = None) -> str:
