@@ -1,25 +1,199 @@
-// A robustness campaign: /campaigns/{id}. Campaign jobs (sweeps and Monte Carlo) report through the same
-// job API; their summary figures — metric against swept parameter per controller, heat maps, box plots —
-// are drawn here once the service stores campaigns.
+// A robustness campaign: /campaigns/{id}[?metric=itae] — its progress live while its job runs, then the
+// summary per controller, the metric against the swept quantity (lines with percentile bands), heat maps of
+// a 2-D grid, box plots of random draws, and the worst cases, each one click from its full run.
 
-import { ApiError, get } from "../api.js";
-import { h, link, notice } from "../dom.js";
-import { jobLine } from "../jobs.js";
+import { ApiError, get, post, query } from "../api.js";
+import { append, h, link, notice, replace, section } from "../dom.js";
+import { METRICS, duration, num, timestamp } from "../format.js";
+import { isTerminal, pollJob, progressBar, setProgress, statusBadge, streamJob, waitForJob } from "../jobs.js";
+import { purge } from "../plots.js";
+import { drawBoxes, drawHeatmaps, drawSweep, slotStyles } from "./campaign_figures.js";
+import { bandTable, summaryTable, worstTable } from "./campaign_tables.js";
 
-export async function render(root, { params }) {
+export async function render(root, { params, query: search, navigate }) {
   const id = Number(params.id);
   document.title = `wmrlab · campaign ${id}`;
-  root.append(h("h1", {}, `Campaign ${id}`));
+  let metric = search.get("metric") || null;
+  let campaign;
   try {
-    const campaign = await get(`/campaigns/${id}`);
-    root.append(campaign.job_id ? jobLine(await get(`/jobs/${campaign.job_id}`)) : null,
-      h("pre", { class: "json" }, JSON.stringify(campaign, null, 2)));
+    campaign = await get(`/campaigns/${id}${query({ samples: false, metric })}`);
   } catch (err) {
+    root.append(h("h1", {}, `Campaign ${id}`));
     if (err instanceof ApiError && err.status === 404) {
-      root.append(notice("info", `No campaign ${id} is stored. Campaigns are started as jobs; see the `, link("/runs", "runs"), "."));
-    } else {
-      root.append(notice("error", err.message));
+      root.append(notice("info", `No campaign ${id} is stored. Campaigns run as jobs: POST /api/campaigns with a spec, or run `,
+        h("code", {}, "wmrlab campaign SPEC"), " for a campaign without the service. See the ", link("/runs", "runs"), "."));
+      return undefined;
     }
+    root.append(notice("error", err.message));
+    return undefined;
   }
-  return undefined;
+  const figures = [];
+  const stops = [];
+  const badge = h("span", {});
+  const bar = progressBar(campaign.total ? campaign.done / campaign.total : null);
+  const line = h("p", { class: "muted small campaign-progress" });
+  const error = h("div", {});
+  const cancelButton = h("button", { type: "button", class: "danger", "data-action": "cancel", onclick: () => cancel() }, "Cancel campaign");
+  const results = h("div", { "data-results": "pending" });
+  const head = (c) => {
+    replace(badge, statusBadge(c.status));
+    setProgress(bar, c.status === "succeeded" ? 1 : c.total ? c.done / c.total : null);
+    cancelButton.hidden = isTerminal(c);
+    replace(error, c.status === "failed" ? notice("error", `Failed: ${c.error || "no reason given"}`)
+      : c.status === "cancelled" ? notice("warn", `Cancelled after ${c.done} of ${c.total} simulations; nothing is stored but the campaign's spec.`) : null);
+  };
+  const spec = campaign.spec || {};
+  append(root, [
+    h("div", { class: "view-head" }, h("h1", {}, `Campaign ${id}`, campaign.name ? `: ${campaign.name}` : "", " ", badge),
+      h("div", { class: "actions" }, cancelButton)),
+    h("p", { class: "muted small" }, describe(campaign), " · created ", timestamp(campaign.created_at),
+      campaign.job_id ? [" · ", link(`/jobs/${campaign.job_id}`, `job ${campaign.job_id}`)] : null,
+      campaign.tuning_id ? [" · robust tuning: ", link(`/tunings/${campaign.tuning_id}`, `tuning ${campaign.tuning_id}`)] : null),
+    spec.description ? h("p", { class: "lede" }, spec.description) : null,
+    bar, line, error, results]);
+  head(campaign);
+
+  const cancel = async () => {
+    try {
+      await post(`/jobs/${campaign.job_id}/cancel`, {});
+    } catch (err) {
+      window.alert(err.message);
+    }
+  };
+
+  const show = async (fresh) => {
+    campaign = fresh;
+    head(campaign);
+    figures.splice(0).forEach(purge);
+    if (campaign.status !== "succeeded" || !campaign.summary) {
+      replace(results, isTerminal(campaign) ? null : h("p", { class: "muted" }, "The summary and figures appear when the campaign has finished."));
+      return;
+    }
+    await showResults(results, campaign, figures, {
+      metric: campaign.summary.metric,
+      onMetric: async (key) => {
+        metric = key;
+        history.replaceState(null, "", `/campaigns/${id}${query({ metric: key })}`);
+        await show(await get(`/campaigns/${id}${query({ samples: false, metric: key })}`));
+      },
+      onOpen: (sample, slots, button) => openSample(id, sample, slots, button, navigate),
+    });
+  };
+
+  if (!isTerminal(campaign) && campaign.job_id) {
+    line.textContent = campaign.status === "queued" ? "queued: waiting for a worker" : "running…";
+    const stream = streamJob(campaign.job_id, (type, data) => {
+      if (type === "progress" && data && data.total) {
+        setProgress(bar, data.done / data.total);
+        line.textContent = `${data.done} of ${data.total} simulations · elapsed ${duration(data.elapsed)} · remaining ${duration(data.eta)}`;
+      } else if (type === "generation" && data) {
+        line.textContent = `robust tuning: generation ${data.generation} · best ${num(data.best)}`;
+      }
+    });
+    stops.push(() => stream.close());
+    stops.push(pollJob(campaign.job_id, async (job) => {
+      if (!isTerminal(job)) return;
+      stream.close();
+      line.textContent = "";
+      await show(await get(`/campaigns/${id}${query({ samples: false, metric })}`));
+    }, { interval: 1000 }));
+  }
+  await show(campaign);
+  return () => {
+    stops.forEach((stop) => stop());
+    figures.forEach(purge);
+  };
+}
+
+function describe(c) {
+  const layout = c.layout || {};
+  const names = layout.names || [];
+  const grid = layout.grid_names || [];
+  const shape = (layout.grid_values || []).map((v) => v.length);
+  const draws = (c.spec || {}).samples || 1;
+  const parts = [`${c.total} simulations: ${(c.labels || []).length} controllers`];
+  if (grid.length) parts.push(`grid ${shape.join(" × ")} over ${grid.join(", ")}`);
+  const random = names.filter((n) => !grid.includes(n));
+  if (random.length) parts.push(`${draws} random draws of ${random.join(", ")} (seed ${c.seed})`);
+  if (c.elapsed !== null && c.elapsed !== undefined) parts.push(`computed in ${duration(c.elapsed)}`);
+  return parts.join(" · ");
+}
+
+async function showResults(root, campaign, figures, { metric, onMetric, onOpen }) {
+  const summary = campaign.summary;
+  const layout = campaign.layout || {};
+  const styles = slotStyles(layout.labels || summary.controllers.map((c) => c.label), layout.controllers || summary.controllers.map((c) => c.controller));
+  const select = h("select", { "data-control": "metric", onchange: (e) => onMetric(e.target.value) },
+    METRICS.map((m) => h("option", { value: m.key, selected: m.key === metric }, m.label)));
+  const downloads = h("p", { class: "small" }, "Download: ",
+    ["summary", summary.band ? "band" : null, summary.grid ? "points" : null, "samples"].filter(Boolean).flatMap((table) =>
+      ["csv", "latex"].map((fmt) => h("a", { href: `/api/campaigns/${campaign.id}/export${query({ table, format: fmt, metric })}`, download: "", class: "download", "data-download": `${table}-${fmt}` }, `${table} (${fmt === "latex" ? "LaTeX" : "CSV"})`)))
+      .flatMap((a, i) => (i ? [" · ", a] : [a])));
+  const body = [h("div", { class: "figure-tools" }, h("label", { class: "inline" }, "Metric ", select)), downloads,
+    section("Per controller", summaryTable(summary, styles))];
+  const grid = summary.grid;
+  if (summary.band) body.push(section("Band", bandTable(summary, styles)));
+  const drawn = [];
+  if (grid && grid.names.length === 1) {
+    const div = h("div", { class: "figure fig-medium", "data-figure": "campaign-sweep" });
+    let relative = false;
+    const toggle = h("button", { type: "button", class: "link", "data-action": "relative", onclick: () => {
+      relative = !relative;
+      toggle.textContent = relative ? "absolute values" : "relative to the first swept value";
+      drawSweep(div, summary, styles, { relative });
+    } }, "relative to the first swept value");
+    body.push(section(`Against ${grid.names[0]}`, div, h("p", { class: "small" }, "Show: ", toggle)));
+    drawn.push(() => drawSweep(div, summary, styles));
+    figures.push(div);
+  } else if (grid && grid.names.length === 2) {
+    const div = h("div", { class: "figure fig-medium", "data-figure": "campaign-heatmap" });
+    let shared = false;
+    const toggle = h("button", { type: "button", class: "link", "data-action": "shared-scale", onclick: () => {
+      shared = !shared;
+      toggle.textContent = shared ? "a colour scale per controller" : "one colour scale for all";
+      drawHeatmaps(div, summary, styles, { shared });
+    } }, "one colour scale for all");
+    body.push(section(`${grid.names[0]} × ${grid.names[1]}`, div, h("p", { class: "small" }, toggle)));
+    drawn.push(() => drawHeatmaps(div, summary, styles));
+    figures.push(div);
+  }
+  const random = (summary.quantities || []).some((q) => !q.grid);
+  if (random || !grid || grid.names.length > 2) {
+    const div = h("div", { class: "figure fig-medium", "data-figure": "campaign-box" });
+    body.push(section("Distribution per controller", div));
+    drawn.push(() => drawBoxes(div, summary, styles));
+    figures.push(div);
+  }
+  body.push(section("Worst cases", worstTable(summary, styles, onOpen)));
+  replace(root, body);
+  await Promise.all(drawn.map((draw) => draw()));  // in the page first: figures take its width
+  root.dataset.results = "ready";
+}
+
+/** Simulate a sample with the given controller slots (null: all) as stored runs, then compare them. */
+async function openSample(id, sample, slots, button, navigate) {
+  const status = h("span", { class: "muted small" }, " simulating…");
+  button.after(status);
+  button.disabled = true;
+  try {
+    let job = await post(`/campaigns/${id}/samples/${sample}/runs`, slots ? { slots } : {});
+    if (!isTerminal(job)) job = await waitForJob(job.id);
+    if (job.status !== "succeeded") throw new Error(`job ${job.id} ${job.status}${job.error ? `: ${job.error}` : ""}`);
+    navigate(`/compare${query({ runs: job.run_ids })}`);
+  } catch (err) {
+    status.textContent = ` ${err.message}`;
+    button.disabled = false;
+  }
+}
+
+/** The body of a campaign job's view (/jobs/{id}): where its campaign is. */
+export function campaignJobBody(job) {
+  const box = h("p", { class: "muted" }, "Looking up the campaign…");
+  const node = section("Robustness campaign", h("p", {}, `Controllers: ${(job.controllers || []).join(", ") || "—"}`), box);
+  get(`/campaigns${query({ job: job.id })}`).then((page) => {
+    const campaign = (page.items || [])[0];
+    replace(box, campaign ? [link(`/campaigns/${campaign.id}`, h("span", { class: "button primary", "data-action": "open-campaign" }, `Open campaign ${campaign.id}`)),
+      ` ${campaign.done} of ${campaign.total} simulations`] : "No campaign is stored for this job.");
+  }).catch((err) => replace(box, notice("error", err.message)));
+  return { node, update: () => {} };
 }
