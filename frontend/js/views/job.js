@@ -8,6 +8,7 @@ import { h, link, notice, replace, section } from "../dom.js";
 import { disturbanceLabel, num, pose, timestamp } from "../format.js";
 import { etaText, isTerminal, jobLine, pollJob, progressBar, progressFraction, setProgress, statusBadge, streamJob } from "../jobs.js";
 import { purge } from "../plots.js";
+import { campaignJobBody } from "./campaign.js";
 import { ConvergencePlot, generationOf } from "./convergence.js";
 import { gainsVersusThesis, runTunedAndThesis } from "./gains_compare.js";
 
@@ -45,7 +46,7 @@ export async function render(root, { params, query: search, navigate }) {
     root.append(panel.node);
     stops.push(panel.stop);
   }
-  const body = job.kind === "tune" ? tuneBody(job, navigate) : simulateBody(job);
+  const body = job.kind === "tune" ? tuneBody(job, navigate) : job.kind === "campaign" ? campaignJobBody(job) : simulateBody(job);
   root.append(body.node);
   if (body.start) body.start();  // figures are drawn once they are in the page, at its width
   if (body.stop) stops.push(body.stop);
