@@ -2,13 +2,19 @@ from __future__ import annotations
 
 import pytest
 
+from tests.databases import backend_params, fresh_database
 from wmrlab.db import Database
-from wmrlab.db.migrate import upgrade
+
+
+@pytest.fixture(params=backend_params())
+def backend(request) -> str:
+    return request.param
 
 
 @pytest.fixture
-def db(tmp_path) -> Database:
-    database = Database(f"sqlite:///{tmp_path / 'wmrlab.sqlite'}")
-    upgrade(database)
-    yield database
-    database.dispose()
+def db(backend, tmp_path) -> Database:
+    """A migrated database on each backend."""
+    with fresh_database(backend, tmp_path) as url:
+        database = Database(url)
+        yield database
+        database.dispose()

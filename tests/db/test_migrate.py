@@ -1,5 +1,7 @@
 from __future__ import annotations
 
+import json
+
 import pytest
 from alembic.autogenerate import compare_metadata
 from alembic.runtime.migration import MigrationContext
@@ -9,6 +11,7 @@ from wmrlab.db import Database
 from wmrlab.db.errors import SchemaError
 from wmrlab.db.migrate import check_schema, current_revision, downgrade, ensure_schema, head_revision, upgrade
 from wmrlab.db.models import Base
+from tests.databases import fresh_database
 
 
 def test_upgrade_creates_the_schema_that_the_models_describe(db):
@@ -18,6 +21,7 @@ def test_upgrade_creates_the_schema_that_the_models_describe(db):
     assert current_revision(db) == head_revision()
 
 
+@pytest.mark.parametrize("backend", ["sqlite"])
 def test_sqlite_runs_in_wal_mode_with_foreign_keys(db):
     with db.engine.connect() as connection:
         assert connection.exec_driver_sql("PRAGMA journal_mode").scalar() == "wal"
@@ -31,14 +35,23 @@ def test_downgrade_to_base_and_back(db):
     assert {"jobs", "runs", "tunings"} <= set(inspect(db.engine).get_table_names())
 
 
-def test_an_empty_database_is_created_but_an_unversioned_one_is_refused(tmp_path):
+def test_a_new_sqlite_file_is_created_with_its_directory(tmp_path):
     fresh = Database(f"sqlite:///{tmp_path / 'sub' / 'fresh.sqlite'}")
     assert ensure_schema(fresh) == head_revision()
-    foreign = Database(f"sqlite:///{tmp_path / 'foreign.sqlite'}")
-    with foreign.write() as session:
-        session.execute(text("CREATE TABLE something (x INTEGER)"))
-    with pytest.raises(SchemaError, match="wmrlab db upgrade"):
-        ensure_schema(foreign)
+
+
+def test_an_empty_database_is_created_but_an_unversioned_one_is_refused(backend, tmp_path):
+    with fresh_database(backend, tmp_path, migrated=False) as url:
+        fresh = Database(url)
+        assert ensure_schema(fresh) == head_revision()
+        fresh.dispose()
+    with fresh_database(backend, tmp_path, migrated=False) as url:
+        foreign = Database(url)
+        with foreign.write() as session:
+            session.execute(text("CREATE TABLE something (x INTEGER)"))
+        with pytest.raises(SchemaError, match="wmrlab db upgrade"):
+            ensure_schema(foreign)
+        foreign.dispose()
 
 
 def test_a_database_from_a_newer_wmrlab_is_refused(db):
@@ -48,10 +61,18 @@ def test_a_database_from_a_newer_wmrlab_is_refused(db):
         check_schema(db)
 
 
-def test_a_database_at_0001_keeps_its_runs_through_the_upgrade_and_back(tmp_path):
+def test_a_database_at_0001_keeps_its_runs_through_the_upgrade_and_back(backend, tmp_path):
+    with fresh_database(backend, tmp_path, migrated=False) as url:
+        old = Database(url)
+        try:
+            _upgrade_0001_with_a_run_and_back(old)
+        finally:
+            old.dispose()
+
+
+def _upgrade_0001_with_a_run_and_back(old: Database) -> None:
     from wmrlab.db.repositories import RunStore
 
-    old = Database(f"sqlite:///{tmp_path / 'old.sqlite'}")
     upgrade(old, "0001")
     with old.write() as session:
         session.execute(text("INSERT INTO scenarios (id, hash, trajectory, body, created_at) "
@@ -60,11 +81,12 @@ def test_a_database_at_0001_keeps_its_runs_through_the_upgrade_and_back(tmp_path
             "INSERT INTO runs (id, scenario_id, content_hash, scenario_hash, controller, trajectory, initial_pose, "
             "disturbance_amplitude, duration, dt, gains, scenario, provenance, diverged, samples, created_at) "
             "VALUES (1, 1, 'c', 'h', 'bsc', 'linear', '[0, 0, 0]', 0.0, 1.0, 0.001, '{\"kx\": 1.0}', "
-            "'{\"duration\": 1.0}', '{\"wmrlab\": \"0.1.0\"}', 0, 1001, '2026-01-01 00:00:00')"))
+            "'{\"duration\": 1.0}', '{\"wmrlab\": \"0.1.0\"}', false, 1001, '2026-01-01 00:00:00')"))
     upgrade(old)
     run = RunStore(old).get(1)
     assert run.scenario == {"duration": 1.0} and run.provenance == {"wmrlab": "0.1.0"}
     downgrade(old, "0001")
     with old.read() as session:
         row = session.execute(text("SELECT scenario, provenance FROM runs WHERE id = 1")).one()
-    assert row == ('{"duration": 1.0}', '{"wmrlab": "0.1.0"}')
+    # SQLite hands JSON back as text, psycopg parses it
+    assert [json.loads(v) if isinstance(v, str) else v for v in row] == [{"duration": 1.0}, {"wmrlab": "0.1.0"}]
