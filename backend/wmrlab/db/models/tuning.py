@@ -5,7 +5,7 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any
 
-from sqlalchemy import JSON, Float, ForeignKey, Index, Integer, String
+from sqlalchemy import JSON, BigInteger, Float, ForeignKey, Index, Integer, String
 from sqlalchemy.orm import Mapped, mapped_column
 
 from wmrlab.db.models.base import Base, UTCDateTime, utcnow
@@ -18,7 +18,7 @@ class Tuning(Base):
     job_id: Mapped[int | None] = mapped_column(ForeignKey("jobs.id", ondelete="SET NULL"))
     controller: Mapped[str] = mapped_column(String(16))
     spec: Mapped[dict[str, Any]] = mapped_column(JSON)
-    seed: Mapped[int | None] = mapped_column(Integer)
+    seed: Mapped[int | None] = mapped_column(BigInteger)  # 0 … 2**32 − 1
     best_gains: Mapped[dict[str, float] | None] = mapped_column(JSON)
     best_objective: Mapped[float | None] = mapped_column(Float)
     stopped_by: Mapped[str | None] = mapped_column(String(32))
