@@ -2,8 +2,8 @@ from __future__ import annotations
 
 import pytest
 
+from tests.databases import backend_params, fresh_database
 from wmrlab.db import Database
-from wmrlab.db.migrate import upgrade
 from wmrlab.db.repositories import JobStore, RunStore, TuningStore
 from wmrlab.settings import Settings
 
@@ -16,11 +16,16 @@ class Stores:
         self.tunings = TuningStore(db)
 
 
+@pytest.fixture(params=backend_params())
+def backend(request) -> str:
+    return request.param
+
+
 @pytest.fixture
-def db_url(tmp_path) -> str:
-    url = f"sqlite:///{tmp_path / 'wmrlab.sqlite'}"
-    upgrade(Database(url))
-    return url
+def db_url(backend, tmp_path) -> str:
+    """A migrated database on each backend (SQLite file, PostgreSQL database)."""
+    with fresh_database(backend, tmp_path) as url:
+        yield url
 
 
 @pytest.fixture
