@@ -5,30 +5,40 @@ import time
 import pytest
 from fastapi.testclient import TestClient
 
+from tests.databases import backend_params, fresh_database
 from wmrlab.api import create_app
 from wmrlab.settings import Settings
 
 FINISHED = {"succeeded", "failed", "cancelled"}
 
 
-def api_settings(path, **overrides) -> Settings:
-    values = dict(database_url=f"sqlite:///{path}", workers=1, lease_seconds=5, heartbeat_seconds=0.2,
+def api_settings(database, **overrides) -> Settings:
+    """Settings of a test service on `database`: a database URL, or the path of a SQLite file."""
+    url = database if isinstance(database, str) and "://" in database else f"sqlite:///{database}"
+    values = dict(database_url=url, workers=1, lease_seconds=5, heartbeat_seconds=0.2,
                   poll_seconds=0.1, max_body_bytes=65536)
     return Settings(**{**values, **overrides})
 
 
+@pytest.fixture(scope="module", params=backend_params())
+def api_backend(request) -> str:
+    return request.param
+
+
 @pytest.fixture(scope="module")
-def client(tmp_path_factory):
-    """A service with one pool process, shared by a module's tests."""
-    with TestClient(create_app(api_settings(tmp_path_factory.mktemp("api") / "wmrlab.sqlite"))) as c:
-        yield c
+def client(api_backend, tmp_path_factory):
+    """A service with one pool process, shared by a module's tests, on each backend."""
+    with fresh_database(api_backend, tmp_path_factory.mktemp("api")) as url:
+        with TestClient(create_app(api_settings(url))) as c:
+            yield c
 
 
 @pytest.fixture
-def queue_only(tmp_path):
+def queue_only(api_backend, tmp_path):
     """A service that queues jobs but runs none (as when only `wmrlab worker` processes execute them)."""
-    with TestClient(create_app(api_settings(tmp_path / "q.sqlite"), dispatch=False)) as c:
-        yield c
+    with fresh_database(api_backend, tmp_path, migrated=False) as url:
+        with TestClient(create_app(api_settings(url), dispatch=False)) as c:
+            yield c
 
 
 def wait_job(client, job_id: int, timeout: float = 60.0, until=lambda job: job["status"] in FINISHED) -> dict:

@@ -12,14 +12,17 @@ from concurrent.futures import ThreadPoolExecutor
 import pytest
 
 from tests.api.live import LiveProcess, LiveServer, wait_all
+from tests.databases import backend_params, fresh_database
 
 # long enough (a few seconds) that a process can be killed while it runs, even on a loaded machine
 TUNING = {"controller": "bsc", "population": 20, "generations": 60, "seed": 5, "scenario": {"duration": 2.0}}
 
 
-@pytest.fixture
-def db_url(tmp_path) -> str:
-    return f"sqlite:///{tmp_path / 'live.sqlite'}"
+@pytest.fixture(params=backend_params())
+def db_url(request, tmp_path) -> str:
+    """An empty database on each backend: the server creates the schema."""
+    with fresh_database(request.param, tmp_path, migrated=False) as url:
+        yield url
 
 
 def all_runs(client) -> list[dict]:
