@@ -3,4 +3,4 @@
 __version__ = "0.1.0"
 
 # Bumped whenever a change alters simulation results; part of every run's provenance hash.
-MODEL_VERSION = "1"
+MODEL_VERSION = "2"

@@ -83,13 +83,12 @@ def test_json_rows_have_the_documented_keys(reproduction):
     result = CliRunner().invoke(app, ["reproduce", "--json"])
     assert result.exit_code == 0, result.output
     data = json.loads(result.output)
-    assert len(data["rows"]) == len(reproduction.rows) == 18
-    for row, ours in zip(data["rows"], reproduction.rows):
+    assert isinstance(data, list) and len(data) == len(reproduction.rows) == 18
+    for row, ours in zip(data, reproduction.rows):
         assert ROW_KEYS <= row.keys()
         assert row["rms_epose"] == ours.rms_epose and row["thesis"] == ours.thesis
         assert len(row["initial_pose"]) == 3 and row["controller"] in ("bsc", "bsc_pid", "bsc_npid")
         assert row["trajectory"] in ("linear", "eight")
-    assert {h["table"] for h in data["headlines"]} == set(HEADLINES)
 
 
 def test_text_report_lists_every_table_and_headline(reproduction):

@@ -3,7 +3,8 @@
 The samples are cut into equal buckets; in each bucket the indices of the minimum and the maximum of every
 requested channel are kept (plus the first and last sample). Peaks and troughs therefore survive in every
 channel, and all channels stay on the same time stamps. Channels often peak at the same samples, so the
-bucket count is raised while the union of kept samples stays within the budget.
+bucket count is searched (doubling, then bisection) for the finest grid whose union of kept samples stays
+within the budget: `max_points` bounds the samples returned, shared by all channels.
 """
 
 from __future__ import annotations
@@ -18,14 +19,28 @@ def minmax_indices(columns: np.ndarray, max_points: int) -> np.ndarray:
         return np.arange(samples)
     low = np.where(np.isnan(columns), np.inf, columns)
     high = np.where(np.isnan(columns), -np.inf, columns)
-    buckets = max(1, (max_points - 2) // (2 * max(1, channels)))
-    best = _bucket_extrema(low, high, buckets)
-    while buckets * 2 <= samples // 2:
-        finer = _bucket_extrema(low, high, buckets * 2)
+    fits = max(1, (max_points - 2) // (2 * max(1, channels)))  # always within the budget
+    best = _bucket_extrema(low, high, fits)
+    too_many = None
+    while too_many is None and fits * 2 <= samples // 2:
+        finer = _bucket_extrema(low, high, fits * 2)
         if finer.size > max_points:
+            too_many = fits * 2
+        else:
+            best, fits = finer, fits * 2
+    for _ in range(_BISECTIONS):
+        if too_many is None or too_many - fits <= 1:
             break
-        best, buckets = finer, buckets * 2
+        middle = (fits + too_many) // 2
+        picked = _bucket_extrema(low, high, middle)
+        if picked.size > max_points:
+            too_many = middle
+        else:
+            best, fits = picked, middle
     return best
+
+
+_BISECTIONS = 4
 
 
 def _bucket_extrema(low: np.ndarray, high: np.ndarray, buckets: int) -> np.ndarray:

@@ -6,7 +6,7 @@ import typer
 
 from wmrlab.settings import Settings
 
-app = typer.Typer(help="Create or upgrade the database schema.", no_args_is_help=True)
+app = typer.Typer(help="Create or upgrade the database schema.", no_args_is_help=True, rich_markup_mode=None)
 
 DB_OPTION = typer.Option(None, "--db", help="Database URL [default: WMRLAB_DATABASE_URL or db/wmrlab.sqlite].")
 

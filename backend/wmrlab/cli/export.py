@@ -18,7 +18,7 @@ from wmrlab.reports.render import SUFFIXES
 from wmrlab.reports.selection import RunSelection, SelectionError, parse_run_ids
 
 app = typer.Typer(help="Export stored runs, gains, time series and tuning histories for papers and MATLAB.",
-                  no_args_is_help=True)
+                  no_args_is_help=True, rich_markup_mode=None)
 
 _BY_SUFFIX = {suffix: fmt for fmt, suffix in SUFFIXES.items()} | {".markdown": "markdown", ".txt": "markdown"}
 

@@ -14,6 +14,7 @@ app = typer.Typer(
     help="Simulate, GA-tune and compare trajectory-tracking controllers for two-wheeled mobile robots.",
     no_args_is_help=True,
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,  # usage errors as plain lines, not boxes
     add_completion=False,
 )
 app.command("simulate")(simulate.simulate_command)

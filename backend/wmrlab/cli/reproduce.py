@@ -44,7 +44,8 @@ def reproduce_command(
         return
     result = reproduce()
     if fmt is ReportFormat.json:
-        print_json({"rows": [r.as_dict() for r in result.rows], "headlines": [h.as_dict() for h in result.headlines]})
+        # A list of rows; the headline improvements are in the text, Markdown and LaTeX reports and /api/thesis.
+        print_json([r.as_dict() for r in result.rows])
     elif fmt in (ReportFormat.markdown, ReportFormat.latex):
         typer.echo(render(reproduction_tables(result), fmt.value), nl=False)
     else:

@@ -9,10 +9,10 @@ import { plot, plotly, purge, TimeAxisGroup } from "../plots.js";
 import { disturbanceOf, initialPoseOf, runTitle, trajectoryOf } from "../runs_data.js";
 import { gainsTable, improvementTable, metricTable } from "./compare_tables.js";
 
-// The API cuts a series into buckets and keeps each requested channel's minimum and maximum in every bucket,
-// counting two samples per channel and bucket against max_points; channels share most of them, so asking for
-// 1000 per channel returns about 1000 samples per trace (0.06 s apart over a 62.8-s eight) in one request.
-export const MAX_POINTS = 1000 * CHANNELS.length;
+// The API cuts a series into buckets and keeps each requested channel's minimum and maximum in every bucket;
+// max_points bounds the samples it returns, shared by all channels (one time grid), so every trace gets up to
+// 3000 points with its peaks kept.
+export const MAX_POINTS = 3000;
 
 export function parseRunIds(query) {
   const raw = query.get("runs") || "";
