@@ -52,7 +52,6 @@ def _sequential_baseline(spec: CampaignSpec, count: int) -> float:
     samples = expand(spec, spec.seed)
     setups = [apply_to_setup(c.scenario.to_setup(), samples.parameters(i))
               for c in spec.controllers for i in range(min(count, len(samples)))]
-    simulate(setups[0])  # the compiled kernel loaded
     start = time.perf_counter()
     for setup in setups:
         simulate(setup)
@@ -60,27 +59,33 @@ def _sequential_baseline(spec: CampaignSpec, count: int) -> float:
 
 
 def monte_carlo_figures(quick: bool) -> list[dict]:
+    """The campaign and the baseline measured alternately, twice each, the best of each kept (the machine is
+    shared: alternating keeps a busy moment from favouring one side)."""
     spec = _preset(MONTE_CARLO)
     if quick:
         spec = CampaignSpec.parse({**spec.normalised(), "samples": 100})
-    run_campaign(spec.model_copy(update={"samples": 1}))  # the compiled ensemble loaded
-    first = run_campaign(spec)
-    second = run_campaign(spec)
-    elapsed = min(first.elapsed, second.elapsed)
-    per_run = _sequential_baseline(spec, 10 if quick else BASELINE_SAMPLES)
-    baseline = per_run * first.evaluations
+    count = 10 if quick else BASELINE_SAMPLES
+    run_campaign(spec.model_copy(update={"samples": 1}))  # the compiled kernels loaded
+    simulate(spec.controllers[0].scenario.to_setup())
+    results, per_run = [], []
+    for _ in range(2):
+        per_run.append(_sequential_baseline(spec, count))
+        results.append(run_campaign(spec))
+    first, second = results
+    elapsed = min(r.elapsed for r in results)
+    baseline = min(per_run) * first.evaluations
     same = first.summary() == second.summary() and (first.table.metrics == second.table.metrics).all()
-    worst = {c["label"]: c["statistics"]["rms_epose"]["p95"] for c in first.summary()["controllers"]}
+    p95 = {c["label"]: c["statistics"]["rms_epose"]["p95"] for c in first.summary()["controllers"]}
     return [
         {"name": f"campaign: Monte Carlo, {spec.sample_count} samples × {len(spec.controllers)} controllers",
          "value": elapsed, "unit": "s", "baseline": baseline, "ratio": baseline / elapsed,
          "note": f"{first.evaluations} runs of {spec.base.duration:g} s at dt {spec.base.dt:g} s (initial pose box, "
-                 f"plant ±10 %); target ≤ 20 s on 2 cores; baseline: sequential simulate() of "
-                 f"{10 if quick else BASELINE_SAMPLES} samples per controller, extrapolated"},
+                 f"plant ±10 %), best of 2; target ≤ 20 s on 2 cores; baseline: sequential simulate() of {count} "
+                 f"samples per controller (best of 2), extrapolated to {first.evaluations} runs"},
         {"name": "campaign: Monte Carlo, same seed twice", "value": "same samples and summary" if same else "DIFFERENT",
          "unit": "", "note": f"seed {first.seed}"},
-        {"name": "campaign: Monte Carlo, 95th percentile of RMS e_pose", "value": worst.get("BSC+NPID"), "unit": "m",
-         "note": ", ".join(f"{label} {value:.4f}" for label, value in worst.items())},
+        {"name": "campaign: Monte Carlo, 95th percentile of RMS e_pose", "value": p95.get("BSC+NPID"), "unit": "m",
+         "note": ", ".join(f"{label} {value:.4f}" for label, value in p95.items())},
     ]
 
 
