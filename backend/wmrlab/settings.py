@@ -28,7 +28,7 @@ class Settings(BaseSettings):
     port: int = Field(8000, ge=0, le=65535)
     # Pool processes of the embedded dispatcher; 0 runs the API only (jobs wait for `wmrlab worker`).
     workers: int = Field(default_factory=lambda: os.cpu_count() or 1, ge=0, le=256)
-    # "local" (process pool on this machine); further executors are named by URL.
+    # "local" (process pool on this machine) or "dask://HOST:PORT[?options]" (wmrlab.jobs.cluster_address)
     executor: str = "local"
     lease_seconds: float = Field(30.0, gt=1, le=3600)
     heartbeat_seconds: float = Field(1.0, gt=0, le=600)
@@ -39,6 +39,14 @@ class Settings(BaseSettings):
     max_tuning_work: float = Field(2e10, gt=0)
     sqlite_busy_timeout: float = Field(60.0, gt=0)
     log_level: str = "info"
+
+    @field_validator("executor")
+    @classmethod
+    def _known_executor(cls, value: str) -> str:
+        from wmrlab.jobs.cluster_address import parse_executor
+
+        parse_executor(value)
+        return value
 
     @field_validator("heartbeat_seconds")
     @classmethod

@@ -1,4 +1,4 @@
-"""The executor behind the dispatcher: where claimed jobs run. The local process pool is the first one.
+"""The executor behind the dispatcher: where claimed jobs run — a local process pool, or a Dask cluster.
 
 An executor only runs `execute(invocation)` somewhere and reports through a future; the database stays the
 record of jobs and leases, so an executor need not be durable.
@@ -42,9 +42,16 @@ class Executor(ABC):
 
 
 def make_executor(name: str, workers: int, numba_threads: int) -> Executor:
-    """The executor named by the `executor` setting."""
-    if name == "local":
+    """The executor named by the `executor` setting: `local`, or `dask://HOST:PORT` (see cluster_address)."""
+    from wmrlab.jobs.cluster_address import parse_executor
+
+    address = parse_executor(name)
+    if address is None:
         from wmrlab.jobs.local_pool import LocalPoolExecutor
 
         return LocalPoolExecutor(workers, numba_threads)
-    raise WmrlabError(f"executor: got {name!r}; allowed: 'local'")
+    try:
+        from wmrlab.jobs.dask_executor import DaskExecutor
+    except ImportError as exc:
+        raise WmrlabError(f"executor: {name!r} needs Dask distributed ({exc}); install wmrlab[dask]") from None
+    return DaskExecutor(address)
