@@ -18,9 +18,11 @@ class LeaseLost(Exception):
 
 
 class TaskContext:
-    def __init__(self, db: Database, lease: Lease):
+    def __init__(self, db: Database, lease: Lease, fan_out=None):
         self.db = db
         self.lease = lease
+        # where a tuning's large population batches are evaluated (a cluster's workers); None: in this process
+        self.fan_out = fan_out
         self.jobs = JobStore(db)
         self.runs = RunStore(db)
         self.tunings = TuningStore(db)

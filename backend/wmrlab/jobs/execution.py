@@ -26,12 +26,13 @@ class Invocation:
     busy_timeout: float = 60.0
 
 
-def execute(invocation: Invocation) -> str:
-    """Run one attempt; returns "succeeded", "failed", "cancelled" or "fenced" (the lease was lost)."""
+def execute(invocation: Invocation, fan_out=None) -> str:
+    """Run one attempt; returns "succeeded", "failed", "cancelled" or "fenced" (the lease was lost).
+    `fan_out` (a `wmrlab.tuning.evaluation.BatchFanOut`) sends a tuning's large batches elsewhere."""
     from wmrlab.jobs.context import LeaseLost, TaskContext
     from wmrlab.jobs.tasks import TASKS
 
-    ctx = TaskContext(connect(invocation.database_url, invocation.busy_timeout), invocation.lease)
+    ctx = TaskContext(connect(invocation.database_url, invocation.busy_timeout), invocation.lease, fan_out)
     try:
         return TASKS[invocation.task].run(invocation.payload, ctx)
     except LeaseLost:

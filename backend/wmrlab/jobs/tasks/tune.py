@@ -13,8 +13,12 @@ from wmrlab.jobs.tasks.runs import new_run
 
 def tune_task(payload: dict[str, Any], ctx: TaskContext) -> str:
     from wmrlab.tuning import TuningSpec, run_tuning
+    from wmrlab.tuning.objective import PopulationObjective
 
     spec = TuningSpec.parse(payload["spec"])
+    objective = None  # the spec's own, evaluated here
+    if ctx.fan_out is not None:
+        objective = ctx.fan_out.wrap(PopulationObjective(spec.controller, spec.scenarios, spec.objective))
     tuning_id = ctx.write(lambda s: ctx.tunings.start(s, ctx.job_id, spec.controller, spec.normalised(),
                                                       spec.seed))
     total = spec.total_generations + 1
@@ -30,7 +34,7 @@ def tune_task(payload: dict[str, Any], ctx: TaskContext) -> str:
 
         ctx.write(store)
 
-    result = run_tuning(spec, on_generation=on_generation, should_stop=ctx.should_stop)
+    result = run_tuning(spec, on_generation=on_generation, should_stop=ctx.should_stop, objective=objective)
     summary = {k: v for k, v in result.as_dict().items() if k not in ("history", "spec")}
 
     def finish_tuning(session) -> None:
