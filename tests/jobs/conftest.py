@@ -36,3 +36,18 @@ def stores(db_url) -> Stores:
 @pytest.fixture
 def settings(db_url) -> Settings:
     return Settings(database_url=db_url, workers=1, lease_seconds=5, heartbeat_seconds=0.2, poll_seconds=0.1)
+
+
+@pytest.fixture(params=["local", pytest.param("dask", marks=pytest.mark.dask)])
+def executor(request):
+    """Where the dispatcher runs jobs: a local pool of one process, or the session's Dask LocalCluster."""
+    from wmrlab.jobs.executor import make_executor
+
+    name = "local"
+    if request.param == "dask":
+        from tests.cluster import executor_url
+
+        name = executor_url(request.getfixturevalue("cluster"))
+    executor = make_executor(name, workers=1, numba_threads=1)
+    yield executor
+    executor.shutdown()

@@ -1,4 +1,5 @@
-"""The dispatcher with a real process pool: results against the core called directly, dedupe, failures."""
+"""The dispatcher on a real process pool and on a Dask cluster: results against the core called directly, dedupe,
+failures."""
 
 from __future__ import annotations
 
@@ -8,7 +9,6 @@ import pytest
 from wmrlab.core import simulate
 from wmrlab.core.gains import gain_names
 from wmrlab.jobs.dispatcher import Dispatcher
-from wmrlab.jobs.local_pool import LocalPoolExecutor
 from wmrlab.spec import ScenarioSpec
 from tests.jobs.helpers import small_tuning, submit_simulation, submit_tuning, wait_for
 
@@ -16,8 +16,8 @@ EIGHT = {"duration": 3.0, "initial_pose": [0.5, -0.2, 0.3], "trajectory": {"type
 
 
 @pytest.fixture
-def dispatcher(stores, settings):
-    d = Dispatcher(stores.db, LocalPoolExecutor(1, 1), settings).start()
+def dispatcher(stores, settings, executor):
+    d = Dispatcher(stores.db, executor, settings).start()
     yield d
     d.stop(grace=0)
 

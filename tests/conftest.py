@@ -1,0 +1,21 @@
+"""Fixtures shared by the test areas: a Dask LocalCluster with real worker processes (one per session)."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.cluster import start_cluster, wait_for_workers
+
+
+@pytest.fixture(scope="session")
+def dask_cluster():
+    cluster = start_cluster()
+    yield cluster
+    cluster.close(timeout=30)
+
+
+@pytest.fixture
+def cluster(dask_cluster):
+    """The session's cluster with all its workers back (a test may have killed one)."""
+    wait_for_workers(dask_cluster)
+    return dask_cluster
