@@ -113,7 +113,7 @@ def test_a_monte_carlo_worst_case_opens_as_its_full_run(page, server, screenshot
         pytest.approx((stats["p50"], stats["p5"], stats["p95"]))
     screenshot(page, "campaign-monte-carlo")
     worst = campaign["summary"]["controllers"][2]["worst"][0]
-    page.click(f"[data-table=campaign-worst] tr[data-slot='2'][data-rank='0'] [data-action=open-run]")
+    page.click("[data-table=campaign-worst] tr[data-slot='2'][data-rank='0'] [data-action=open-run]")
     page.wait_for_url(re.compile(r".*/compare\?runs=\d+$"), timeout=60_000)
     page.wait_for_selector("[data-ready=true]", timeout=60_000)
     run = server.http.get(f"/api/runs/{int(page.url.split('runs=')[1])}").json()

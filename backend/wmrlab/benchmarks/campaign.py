@@ -10,8 +10,8 @@ from __future__ import annotations
 import time
 
 from wmrlab.campaigns import CampaignSpec, load_campaign, run_campaign
-from wmrlab.campaigns.quantities import apply_to_setup
 from wmrlab.campaigns.expansion import expand
+from wmrlab.campaigns.quantities import apply_to_setup
 from wmrlab.core import simulate
 from wmrlab.paths import experiments_dir
 
