@@ -13,7 +13,6 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
-from wmrlab.core.robot import RobotParams
 from wmrlab.core.setup import Disturbance, SimulationSetup
 
 
@@ -35,8 +34,6 @@ class Quantity:
         return f"{self.low:g} {'<' if self.low_open else '<='} {self.name} <= {self.high:g}" + \
             (f" {self.unit}" if self.unit else "")
 
-
-_PLANT = ("mass", "inertia", "com_offset", "wheel_radius", "half_track", "torque_limit")
 
 QUANTITIES: dict[str, Quantity] = {q.name: q for q in (
     Quantity("disturbance.amplitude", "N·m", -1e4, 1e4),
@@ -105,11 +102,3 @@ def apply_to_scenario(scenario: Mapping, values: Mapping[str, float]) -> dict:
         base = dict(scenario.get("plant") or scenario["robot"])
         out["plant"] = {**base, **plant}
     return out
-
-
-def plant_of(scenario: Mapping) -> RobotParams:
-    """The simulated robot of a normalised scenario."""
-    return RobotParams(**(scenario.get("plant") or scenario["robot"]))
-
-
-PLANT_KEYS = _PLANT
