@@ -122,7 +122,7 @@ def test_a_monte_carlo_worst_case_opens_as_its_full_run(page, server, screenshot
 
 
 def test_progress_grows_while_the_campaign_runs_then_the_results_appear(page, server):
-    body = submit(server, {**MONTE_CARLO, "name": "watched", "samples": 1500, "seed": 12})
+    body = submit(server, {**MONTE_CARLO, "name": "watched", "samples": 3000, "seed": 12})
     page.goto(server.url(f"/campaigns/{body['campaign_id']}"))
     seen: list[int] = []
     lines: list[str] = []
@@ -137,7 +137,7 @@ def test_progress_grows_while_the_campaign_runs_then_the_results_appear(page, se
         time.sleep(0.1)
     page.wait_for_selector("[data-results=ready]")
     assert len(seen) >= 2 and seen == sorted(seen), seen  # it moved during the run, not only at the end
-    assert any(re.match(r"\d+ of 4500 simulations · elapsed", text) for text in lines), lines
+    assert any(re.match(r"\d+ of 9000 simulations · elapsed", text) for text in lines), lines
     assert page.locator(".view-head [data-status=succeeded]").count() == 1
 
 
