@@ -84,3 +84,19 @@ def test_diverging_samples_are_counted_and_ranked_worst():
     assert summary["diverged"] == 0.5 and summary["diverged_count"] == 1
     assert summary["worst"][0]["sample"] == 0 and summary["worst"][0]["diverged"]
     assert summary["statistics"]["rms_epose"]["mean"] == result.table.sample_metrics(0, 1)["rms_epose"]
+
+
+def test_torque_limits_frequencies_and_plant_offsets_reach_the_simulation():
+    campaign = {"base": {"duration": 1.0, "disturbance": {"amplitude": 6.0}}, "samples": 3, "seed": 2,
+                "controllers": [{"controller": "bsc_pid"}],
+                "vary": {"plant": {"torque_limit": {"values": [20.45, 400.0]},
+                                   "com_offset": {"normal": {"mean": 0.1, "std": 0.02}}},
+                         "disturbance": {"frequency": {"uniform": [0.5, 5.0]}}}}
+    result = run_campaign(CampaignSpec.parse(campaign))
+    peak = [result.table.sample_metrics(0, i)["peak_torque"] for i in range(result.table.samples)]
+    assert max(peak[:3]) <= 20.45 < max(peak[3:])  # Table 3.1's τ_max clips the commanded torque
+    for sample in range(result.table.samples):
+        scenario = result.scenario(sample, 0)
+        assert scenario["plant"]["torque_limit"] in (20.45, 400.0)
+        single = simulate(ScenarioSpec.parse(scenario).to_setup()).metrics
+        assert result.table.sample_metrics(0, sample) == single.as_dict()
