@@ -142,3 +142,17 @@ def test_campaign_jobs_list_by_kind_with_their_controllers(client, finished):
     listed = client.get("/api/jobs", params={"kind": "campaign", "limit": 500}).json()["items"]
     mine = next(j for j in listed if j["id"] == job["id"])
     assert mine["kind"] == "campaign" and mine["controllers"] == ["bsc", "bsc_pid", "bsc_npid"]
+
+
+def test_the_presets_are_served_resolved_and_submit_as_they_are(client):
+    presets = {p["key"]: p for p in client.get("/api/campaigns/presets").json()}
+    assert {"disturbance-linear", "disturbance-eight", "monte-carlo-linear"} <= set(presets)
+    mc = presets["monte-carlo-linear"]
+    assert (mc["samples"], mc["simulations"], mc["tunable"]) == (1000, 3000, False)
+    assert presets["robust-npid-linear"]["tunable"]
+    sweep = presets["disturbance-linear"]
+    assert sweep["spec"]["base"]["trajectory"]["type"] == "linear" and sweep["simulations"] == 75
+    response = client.post("/api/campaigns", json={"spec": {**sweep["spec"], "base": {**sweep["spec"]["base"],
+                                                                                      "duration": 0.5}}})
+    assert response.status_code == 202, response.text
+    wait_job(client, response.json()["job"]["id"])

@@ -8,8 +8,8 @@ from typing import Annotated, Any, Literal
 from fastapi import APIRouter, Body, Header, HTTPException, Path, Query, Response
 
 from wmrlab.api.deps import ServicesDep
-from wmrlab.api.schemas.campaigns import (CampaignBrief, CampaignCreate, CampaignPage, CampaignPublic,
-                                          CampaignSubmitted, SamplePage, SampleRow, SampleRunsCreate)
+from wmrlab.api.schemas.campaigns import (CampaignBrief, CampaignCreate, CampaignPage, CampaignPreset,
+                                          CampaignPublic, CampaignSubmitted, SamplePage, SampleRow, SampleRunsCreate)
 from wmrlab.api.schemas.common import ERRORS
 from wmrlab.api.schemas.jobs import JobPublic
 from wmrlab.core.metrics import METRIC_NAMES
@@ -96,6 +96,25 @@ def create_campaign(
         response.headers["Idempotent-Replayed"] = "true"
     response.headers["Location"] = f"/api/campaigns/{campaign_id}"
     return CampaignSubmitted(campaign_id=campaign_id, job=JobPublic.of(job))
+
+
+@router.get("/presets", response_model=list[CampaignPreset])
+def campaign_presets(services: ServicesDep) -> list[CampaignPreset]:
+    """The campaign presets shipped in experiments/campaigns/, each with its spec resolved and its size."""
+    return services.cached("campaign-presets", _presets)
+
+
+def _presets() -> list[CampaignPreset]:
+    from wmrlab.campaigns import load_campaign
+    from wmrlab.paths import experiments_dir
+
+    out = []
+    for path in sorted((experiments_dir() / "campaigns").glob("*.toml")):
+        spec = load_campaign(path)
+        out.append(CampaignPreset(key=path.stem, name=spec.name or path.stem, description=spec.description,
+                                  spec=spec.normalised(), samples=spec.sample_count, simulations=spec.evaluations,
+                                  tunable=spec.tuning is not None))
+    return out
 
 
 @router.get("", response_model=CampaignPage, responses={422: ERRORS[422]})

@@ -77,3 +77,15 @@ class SampleRunsCreate(BaseModel):
 
     slots: list[int] | None = Field(None, min_length=1, max_length=12,
                                     description="Controller slots (default: every controller of the campaign)")
+
+
+class CampaignPreset(BaseModel):
+    """A campaign shipped in experiments/campaigns/ (`key` is its file name without .toml)."""
+
+    key: str
+    name: str
+    description: str | None
+    spec: dict[str, Any]
+    samples: int
+    simulations: int
+    tunable: bool = Field(description="It has a `tuning` table: it can be submitted with `tune`")
