@@ -165,3 +165,19 @@ def test_the_job_of_a_campaign_links_to_it(page, server, sweep):
     page.click("[data-action=open-campaign]")
     page.wait_for_url(f"**/campaigns/{sweep['id']}")
     page.wait_for_selector("[data-results=ready]")
+
+
+def test_the_campaigns_list_runs_a_preset_and_lists_the_stored_ones(page, server, sweep):
+    page.goto(server.url("/campaigns"))
+    page.wait_for_selector("[data-table=campaign-presets] tbody tr")
+    assert page.locator(".mainnav a.active").inner_text() == "Campaigns"
+    assert page.locator(f"[data-table=campaigns] tr[data-campaign='{sweep['id']}']").count() == 1
+    keys = page.eval_on_selector_all("[data-table=campaign-presets] tbody tr", "rows => rows.map(r => r.dataset.preset)")
+    assert {"disturbance-linear", "disturbance-eight", "monte-carlo-linear", "robust-npid-linear"} <= set(keys)
+    page.click("tr[data-preset=disturbance-linear] [data-action=run-preset]")
+    page.wait_for_url(re.compile(r".*/campaigns/\d+$"))
+    page.wait_for_selector("[data-results=ready]", timeout=120_000)
+    rows = page.eval_on_selector_all("[data-table=campaign-band] tbody tr", "rows => rows.map(r => r.dataset.leavesAt)")
+    campaign_id = int(page.url.rsplit("/", 1)[1])
+    band = server.http.get(f"/api/campaigns/{campaign_id}", params={"samples": "false"}).json()["summary"]["band"]
+    assert rows == ["none" if c["leaves_at"] is None else f"{c['leaves_at']:g}" for c in band["controllers"]]
