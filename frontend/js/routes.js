@@ -9,8 +9,9 @@ export const ROUTES = [
   { pattern: /^\/jobs\/(?<id>\d+)\/?$/, section: "new", load: () => import("./views/job.js") },
   { pattern: /^\/tunings\/(?<id>\d+)\/?$/, section: "new", load: () => import("./views/tuning.js") },
   { pattern: /^\/thesis\/?$/, section: "thesis", load: () => import("./views/thesis.js") },
-  // Robustness campaigns (sweeps, Monte Carlo) get their view here.
-  { pattern: /^\/campaigns\/(?<id>\d+)\/?$/, section: "new", load: () => import("./views/campaign.js") },
+  // Robustness campaigns (sweeps, Monte Carlo): the list with the presets, and one campaign.
+  { pattern: /^\/campaigns\/?$/, section: "campaigns", load: () => import("./views/campaigns.js") },
+  { pattern: /^\/campaigns\/(?<id>\d+)\/?$/, section: "campaigns", load: () => import("./views/campaign.js") },
 ];
 
 export function match(pathname) {
