@@ -16,7 +16,9 @@ def serve_command(
                                                         "[default: the number of cores, WMRLAB_WORKERS]."),
     db: str = typer.Option(None, "--db", help="Database URL [default: sqlite:///db/wmrlab.sqlite, "
                                               "WMRLAB_DATABASE_URL]."),
-    executor: str = typer.Option(None, "--executor", help="Where jobs run [default: local, WMRLAB_EXECUTOR]."),
+    executor: str = typer.Option(None, "--executor", help="Where jobs run: local (a process pool of --workers) "
+                                                          "or dask://HOST:PORT, a Dask scheduler "
+                                                          "[default: local, WMRLAB_EXECUTOR]."),
     log_level: str = typer.Option(None, "--log-level", help="debug, info, warning, error [default: info]."),
 ) -> None:
     """Serve the API and dashboard; a new database is created, an outdated one must be upgraded first."""
@@ -31,8 +33,10 @@ def serve_command(
     configure_logging(settings.log_level)
     database = connect(settings.database_url, settings.sqlite_busy_timeout)
     revision = ensure_schema(database)
+    runs = (f"{settings.workers} worker process(es)" if settings.executor == "local" or not settings.workers
+            else f"jobs on {settings.executor.partition('?')[0]}")
     typer.echo(f"wmrlab on http://{settings.host}:{settings.port}  database {database.describe()} "
-               f"(schema {revision}), {settings.workers} worker process(es)", err=True)
+               f"(schema {revision}), {runs}", err=True)
     uvicorn.run(create_app(settings), host=settings.host, port=settings.port, log_level=settings.log_level,
                 timeout_graceful_shutdown=5)
 

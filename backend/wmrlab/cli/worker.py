@@ -11,7 +11,8 @@ from wmrlab.settings import Settings
 def worker_command(
     workers: int = typer.Option(None, "--workers", help="Pool processes [default: the number of cores]."),
     db: str = typer.Option(None, "--db", help="Database URL [default: WMRLAB_DATABASE_URL or the local file]."),
-    executor: str = typer.Option(None, "--executor", help="Where jobs run [default: local]."),
+    executor: str = typer.Option(None, "--executor", help="Where jobs run: local (a process pool of --workers) "
+                                                          "or dask://HOST:PORT [default: local, WMRLAB_EXECUTOR]."),
     burst: bool = typer.Option(False, "--burst", help="Exit once the queue is empty."),
     log_level: str = typer.Option(None, "--log-level", help="debug, info, warning, error [default: info]."),
 ) -> None:
