@@ -38,6 +38,11 @@ class PostgresServer:
         self._admin = create_engine(self.url, isolation_level="AUTOCOMMIT", poolclass=NullPool)
         with self._admin.connect() as connection:
             self.version = connection.execute(text("SHOW server_version")).scalar()
+            names = connection.execute(text("SELECT datname FROM pg_database WHERE datname LIKE 'wmrlab_test_%'"))
+            stale = [n for (n,) in names if not _process_alive(n.split("_")[2])]
+        for name in stale:  # left by a test process that was killed
+            with self._admin.connect() as connection:
+                connection.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
 
     def create(self) -> str:
         name = f"wmrlab_test_{os.getpid()}_{uuid.uuid4().hex[:12]}"
@@ -56,6 +61,18 @@ class PostgresServer:
 
     def close(self) -> None:
         self._admin.dispose()
+
+
+def _process_alive(pid: str) -> bool:
+    if not pid.isdigit():
+        return True  # not one of ours: leave it
+    try:
+        os.kill(int(pid), 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        pass
+    return True
 
 
 _server: PostgresServer | None = None
