@@ -150,7 +150,7 @@ def test_robust_tuning_settings_are_validated_against_the_campaign():
     assert "tuning.population" in errors
 
 
-@pytest.mark.parametrize("name", ["disturbance-linear", "disturbance-eight", "monte-carlo-linear",
+@pytest.mark.parametrize("name", ["disturbance-linear", "disturbance-eight", "monte-carlo-linear", "torque-limit-linear",
                                   "disturbance-grid-linear", "robust-npid-linear"])
 def test_the_presets_parse(name):
     spec = load_campaign(experiments_dir() / "campaigns" / f"{name}.toml")
