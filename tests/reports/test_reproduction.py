@@ -53,6 +53,6 @@ def test_cli_formats(compile_latex):
     assert markdown.exit_code == 0 and markdown.output == runner.invoke(app, ["reproduce", "--format", "markdown"]).output
     assert markdown.output.startswith("Table: RMS tracking errors of Tables 5.3–5.15")
     as_json = runner.invoke(app, ["reproduce", "--json"])
-    assert as_json.exit_code == 0 and len(json.loads(as_json.output)["rows"]) == 18
+    assert as_json.exit_code == 0 and len(json.loads(as_json.output)) == 18
     text = runner.invoke(app, ["reproduce"])
     assert text.exit_code == 0 and "Headline improvements" in text.output
