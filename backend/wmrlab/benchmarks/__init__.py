@@ -8,13 +8,15 @@ from __future__ import annotations
 
 import importlib
 
-MODULES = ("core", "tuning", "service", "campaign")
+MODULES = ("core", "tuning", "service", "campaign", "scaleout")
+# slow modules that run only when named (`wmrlab bench --only scaleout`)
+ON_REQUEST = ("scaleout",)
 
 
 def run_benchmarks(quick: bool = False, only: tuple[str, ...] = ()) -> dict:
     figures = []
     for name in MODULES:
-        if only and name not in only:
+        if (only and name not in only) or (not only and name in ON_REQUEST):
             continue
         try:
             module = importlib.import_module(f"wmrlab.benchmarks.{name}")
