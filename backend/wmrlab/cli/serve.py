@@ -33,6 +33,12 @@ def serve_command(
     configure_logging(settings.log_level)
     database = connect(settings.database_url, settings.sqlite_busy_timeout)
     revision = ensure_schema(database)
+    if settings.workers and settings.executor != "local":  # a cluster that does not answer: one error line
+        from wmrlab.jobs.executor import make_executor
+
+        probe = make_executor(settings.executor, settings.workers, settings.numba_threads())
+        probe.warm()
+        probe.shutdown()
     runs = (f"{settings.workers} worker process(es)" if settings.executor == "local" or not settings.workers
             else f"jobs on {settings.executor.partition('?')[0]}")
     typer.echo(f"wmrlab on http://{settings.host}:{settings.port}  database {database.describe()} "
