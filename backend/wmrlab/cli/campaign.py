@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import sys
 import time
 from pathlib import Path
 
@@ -13,6 +12,7 @@ from wmrlab.campaigns import CampaignResult, CampaignSpec, run_campaign
 from wmrlab.campaigns.quantities import QUANTITIES
 from wmrlab.campaigns.runner import fresh_seed
 from wmrlab.cli.output import format_table, print_json
+from wmrlab.cli.progress import StatusLine, bar
 from wmrlab.core.metrics import METRIC_NAMES
 from wmrlab.errors import SpecError
 from wmrlab.spec import load_document
@@ -20,16 +20,13 @@ from wmrlab.spec import load_document
 _BAR_WIDTH = 24
 
 
-class ProgressBar:
+class ProgressBar(StatusLine):
     """Simulations done of the total, rate and time left: redrawn in place on a terminal, a line per
     update (at most one a second) otherwise."""
 
     def __init__(self, label: str = "", stream=None, enabled: bool = True):
+        super().__init__(stream, enabled)
         self.label = label
-        self.stream = stream or sys.stderr
-        self.enabled = enabled
-        self.tty = self.stream.isatty()
-        self._drawn = False
         self._last = -1.0
 
     def __call__(self, done: int, total: int, elapsed: float) -> None:
@@ -37,23 +34,10 @@ class ProgressBar:
             return
         self._last = time.monotonic()
         fraction = done / total if total else 1.0
-        filled = round(fraction * _BAR_WIDTH)
         rate = done / elapsed if elapsed > 0 else 0.0
         left = (total - done) / rate if rate > 0 else None
-        line = (f"{self.label}[{'#' * filled}{'.' * (_BAR_WIDTH - filled)}] {done}/{total} simulations "
-                f"{100 * fraction:5.1f} %  {rate:,.0f}/s  " + ("eta -" if left is None else f"eta {left:.1f} s"))
-        if self.tty:
-            self.stream.write("\r\x1b[2K" + line)
-            self._drawn = True
-        else:
-            self.stream.write(line + "\n")
-        self.stream.flush()
-
-    def close(self) -> None:
-        if self._drawn:
-            self.stream.write("\n")
-            self.stream.flush()
-            self._drawn = False
+        self.draw(f"{self.label}{bar(fraction, _BAR_WIDTH)} {done}/{total} simulations "
+                  f"{100 * fraction:5.1f} %  {rate:,.0f}/s  " + ("eta -" if left is None else f"eta {left:.1f} s"))
 
 
 def campaign_command(

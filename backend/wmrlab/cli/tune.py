@@ -6,12 +6,12 @@ Also renders `wmrlab reproduce --tune` (the thesis's three GA runs and its RMS t
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 
 import typer
 
 from wmrlab.cli.output import format_table, print_json
+from wmrlab.cli.progress import StatusLine, bar
 from wmrlab.cli.reproduce import _pose
 from wmrlab.core.gains import CONTROLLER_LABELS, gains_dict, thesis_gains
 from wmrlab.spec import load_document
@@ -23,40 +23,24 @@ _SHOWN_METRICS = ("rms_ex", "rms_ey", "rms_eth", "rms_epose", "itae", "iae", "is
                   "settling_time", "peak_torque", "control_energy")
 
 
-class ProgressLine:
+class ProgressLine(StatusLine):
     """One line on stderr per generation: redrawn in place on a terminal, appended otherwise."""
 
     def __init__(self, total: int, label: str = "", stream=None, enabled: bool = True):
+        super().__init__(stream, enabled)
         self.total = total
         self.label = label
-        self.stream = stream or sys.stderr
-        self.enabled = enabled
-        self.tty = self.stream.isatty()
-        self._drawn = False
 
     def __call__(self, report: GenerationReport) -> None:
         if not self.enabled:
             return
         done = min(report.generation / self.total, 1.0) if self.total else 1.0
-        filled = round(done * _BAR_WIDTH)
         eta = "-" if report.eta is None else f"{report.eta:.1f} s"
         line = (f"{self.label}generation {report.generation:>{len(str(self.total))}}/{self.total} "
-                f"[{'#' * filled}{'.' * (_BAR_WIDTH - filled)}] best {report.best:.6g}  eta {eta}")
+                f"{bar(done, _BAR_WIDTH)} best {report.best:.6g}  eta {eta}")
         if report.diverged:
             line += f"  diverged {report.diverged}"
-        if self.tty:
-            self.stream.write("\r\x1b[2K" + line)
-            self._drawn = True
-        else:
-            self.stream.write(line + "\n")
-        self.stream.flush()
-
-    def close(self) -> None:
-        """End the redrawn line (once)."""
-        if self._drawn:
-            self.stream.write("\n")
-            self.stream.flush()
-            self._drawn = False
+        self.draw(line)
 
 
 def tune_command(
