@@ -134,8 +134,8 @@ def reproduce_tuned_report(fmt: str, quiet: bool = False) -> str:
     try:
         result = reproduce_tuned(on_generation=progress)
     finally:
-        for bar in bars.values():
-            bar.close()
+        for line in bars.values():
+            line.close()
     if fmt == "json":
         return json.dumps(result.as_dict(), indent=2)
     objective_rows = [[CONTROLLER_LABELS[c], r.spec.objective, r.best_objective, result.thesis_objectives[c],
