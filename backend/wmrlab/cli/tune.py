@@ -125,8 +125,8 @@ def reproduce_tuned_report(fmt: str, quiet: bool = False) -> str:
 
     def progress(spec: TuningSpec, report: GenerationReport) -> None:
         if spec.controller not in bars:
-            for bar in bars.values():
-                bar.close()
+            for line in bars.values():
+                line.close()
             label = f"{CONTROLLER_LABELS[spec.controller]:<9} "
             bars[spec.controller] = ProgressLine(spec.total_generations, label=label, enabled=not quiet)
         bars[spec.controller](report)
