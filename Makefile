@@ -1,4 +1,5 @@
-# Two entry points on a fresh clone: `make serve` and `make test`. Each creates .venv when it is missing.
+# Two entry points on a fresh clone: `make serve` and `make test`. Each creates .venv when it is missing;
+# `make test` also installs the Debian packages and starts the PostgreSQL server the tests need.
 PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
@@ -16,7 +17,7 @@ serve: $(STAMP)
 	$(BIN)/wmrlab serve
 
 test: $(STAMP)
-	$(BIN)/python -m pytest
+	bash scripts/test-environment.sh $(BIN)/python -m pytest
 
 bench: $(STAMP)
 	$(BIN)/wmrlab bench

@@ -5,9 +5,11 @@ from __future__ import annotations
 import sys
 
 import typer
+from pydantic import ValidationError
 
 from wmrlab.cli import bench, campaign, db, export, reproduce, serve, simulate, tune, worker
 from wmrlab.errors import WmrlabError
+from wmrlab.spec.errors import describe_errors
 
 app = typer.Typer(
     name="wmrlab",
@@ -33,4 +35,8 @@ def main() -> None:
         app()
     except WmrlabError as exc:
         typer.echo(f"error: {exc}", err=True)
+        sys.exit(2)
+    except ValidationError as exc:  # settings from the environment (WMRLAB_*)
+        for entry in describe_errors(exc, prefix="settings"):
+            typer.echo(f"error: {entry['field']}: got {entry.get('value')!r}; {entry['message']}", err=True)
         sys.exit(2)
