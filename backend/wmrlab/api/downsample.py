@@ -2,9 +2,10 @@
 
 The samples are cut into equal buckets; in each bucket the indices of the minimum and the maximum of every
 requested channel are kept (plus the first and last sample). Peaks and troughs therefore survive in every
-channel, and all channels stay on the same time stamps. Channels often peak at the same samples, so the
-bucket count is searched (doubling, then bisection) for the finest grid whose union of kept samples stays
-within the budget: `max_points` bounds the samples returned, shared by all channels.
+channel, and all channels stay on the same time stamps. `max_points` bounds the samples returned, shared by
+all channels. The extrema are found once on the finest grid of 2^L buckets; every coarser grid merges pairs
+of buckets, whose extrema are the better of the two children's, so the finest grid within the budget is
+found without rescanning the samples. It keeps between half of the budget and the whole of it.
 """
 
 from __future__ import annotations
@@ -14,46 +15,52 @@ import numpy as np
 
 def minmax_indices(columns: np.ndarray, max_points: int) -> np.ndarray:
     """Sorted sample indices (at most `max_points`) of a (samples, channels) array."""
-    samples, channels = columns.shape
+    samples = columns.shape[0]
     if samples <= max_points:
         return np.arange(samples)
-    low = np.where(np.isnan(columns), np.inf, columns)
-    high = np.where(np.isnan(columns), -np.inf, columns)
-    fits = max(1, (max_points - 2) // (2 * max(1, channels)))  # always within the budget
-    best = _bucket_extrema(low, high, fits)
-    too_many = None
-    while too_many is None and fits * 2 <= samples // 2:
-        finer = _bucket_extrema(low, high, fits * 2)
-        if finer.size > max_points:
-            too_many = fits * 2
-        else:
-            best, fits = finer, fits * 2
-    for _ in range(_BISECTIONS):
-        if too_many is None or too_many - fits <= 1:
+    levels = _extrema_pyramid(columns)
+    best = np.array([0, samples - 1])
+    for lowest, highest in levels:  # coarsest first
+        mask = np.zeros(samples, dtype=bool)
+        mask[lowest.ravel()] = True
+        mask[highest.ravel()] = True
+        mask[[0, samples - 1]] = True
+        if mask.sum() > max_points:
             break
-        middle = (fits + too_many) // 2
-        picked = _bucket_extrema(low, high, middle)
-        if picked.size > max_points:
-            too_many = middle
-        else:
-            best, fits = picked, middle
+        best = np.flatnonzero(mask)
     return best
 
 
-_BISECTIONS = 4
-
-
-def _bucket_extrema(low: np.ndarray, high: np.ndarray, buckets: int) -> np.ndarray:
-    """Indices of each bucket's minimum and maximum per channel (buckets of equal width; the last one is
-    padded with the final sample, which leaves its extrema unchanged)."""
-    samples, channels = low.shape
+def _extrema_pyramid(columns: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+    """(argmin, argmax) sample indices per bucket and channel for 1, 2, 4, … buckets, coarsest first."""
+    samples, channels = columns.shape
+    low = np.where(np.isnan(columns), np.inf, columns)
+    high = np.where(np.isnan(columns), -np.inf, columns)
+    buckets = 1 << max(0, int(np.log2(samples // 2)))  # buckets of at least two samples
     width = -(-samples // buckets)
     pad = width * buckets - samples
-    if pad:
+    if pad:  # padding with the final sample leaves the last bucket's extrema unchanged
         low = np.concatenate([low, np.repeat(low[-1:], pad, axis=0)])
         high = np.concatenate([high, np.repeat(high[-1:], pad, axis=0)])
     starts = (np.arange(buckets) * width)[:, None]
-    lowest = low.reshape(buckets, width, channels).argmin(axis=1) + starts
-    highest = high.reshape(buckets, width, channels).argmax(axis=1) + starts
-    picked = np.concatenate([lowest.ravel(), highest.ravel(), [0, samples - 1]])
-    return np.unique(np.minimum(picked, samples - 1))
+    lo_idx = low.reshape(buckets, width, channels).argmin(axis=1) + starts
+    hi_idx = high.reshape(buckets, width, channels).argmax(axis=1) + starts
+    lo_val = np.take_along_axis(low, lo_idx, axis=0)
+    hi_val = np.take_along_axis(high, hi_idx, axis=0)
+    levels = []
+    while True:
+        levels.append((np.minimum(lo_idx, samples - 1), np.minimum(hi_idx, samples - 1)))
+        if lo_idx.shape[0] == 1:
+            break
+        lo_idx, lo_val = _merge_pairs(lo_idx, lo_val, np.argmin)
+        hi_idx, hi_val = _merge_pairs(hi_idx, hi_val, np.argmax)
+    return levels[::-1]
+
+
+def _merge_pairs(idx: np.ndarray, val: np.ndarray, pick) -> tuple[np.ndarray, np.ndarray]:
+    """Extrema of buckets merged in pairs: the better of each pair's two children."""
+    half, channels = idx.shape[0] // 2, idx.shape[1]
+    val2 = val.reshape(half, 2, channels)
+    choice = pick(val2, axis=1)[:, None, :]
+    return (np.take_along_axis(idx.reshape(half, 2, channels), choice, axis=1)[:, 0, :],
+            np.take_along_axis(val2, choice, axis=1)[:, 0, :])
