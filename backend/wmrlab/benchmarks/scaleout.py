@@ -23,24 +23,11 @@ import uuid
 from contextlib import contextmanager
 from pathlib import Path
 
+from wmrlab.benchmarks.service import simulate_and_pack_seconds
+
 SCENARIO = {"controller": "bsc_npid", "duration": 5.0}
 WARM_UP = 20
 SLOTS = 2  # pool processes, and Dask workers of one thread each
-
-
-def _computation_seconds(repeats: int = 20) -> float:
-    from wmrlab.core import simulate
-    from wmrlab.db import series
-    from wmrlab.spec import ScenarioSpec
-
-    setup = ScenarioSpec.parse(SCENARIO).to_setup()
-    simulate(setup)
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        series.pack(simulate(setup).series)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
 
 
 def _queue(jobs, runs, first: int, count: int) -> list[int]:
@@ -170,7 +157,7 @@ def _fresh(url: str) -> None:
 
 def figures(quick: bool = False) -> list[dict]:
     count = 200 if quick else 1000
-    compute = _computation_seconds()
+    compute = simulate_and_pack_seconds(SCENARIO, 20)
     out = []
     with tempfile.TemporaryDirectory(prefix="wmrlab-scaleout-") as directory, \
             _databases(Path(directory)) as databases, _dask_cluster() as cluster:

@@ -78,12 +78,15 @@ def _percentile(values: list[float], q: float) -> float:
     return float(np.percentile(values, q))
 
 
-def _direct_simulation_seconds(repeats: int) -> float:
+def simulate_and_pack_seconds(scenario: dict, repeats: int) -> float:
+    """Median in-process time to simulate `scenario` and pack its series for storage (after a warm-up):
+    the computation a simulation job does, without queue or database."""
     from wmrlab.core import simulate
     from wmrlab.db import series
     from wmrlab.spec import ScenarioSpec
 
-    setup = ScenarioSpec.parse(SIMULATION).to_setup()
+    setup = ScenarioSpec.parse(scenario).to_setup()
+    simulate(setup)
     times = []
     for _ in range(repeats):
         start = time.perf_counter()
@@ -146,7 +149,7 @@ def figures(quick: bool = False) -> list[dict]:
                     _submit_and_wait(client, {**SIMULATION, "initial_pose": [0.0, 0.0, 0.01 * i]})
                 latencies = [_submit_and_wait(client, {**SIMULATION, "initial_pose": [0.001 * (i + 1), 0.0, 0.0]})[0]
                              for i in range(jobs)]
-                direct = _direct_simulation_seconds(5)
+                direct = simulate_and_pack_seconds(SIMULATION, 5)
                 p50, p95 = _percentile(latencies, 50), _percentile(latencies, 95)
                 out.append({"name": f"service: 10-s simulation over HTTP to stored run, p50 of {jobs} jobs",
                             "value": p50 * 1e3, "unit": "ms", "baseline": direct * 1e3, "ratio": p50 / direct,
