@@ -5,10 +5,11 @@ from __future__ import annotations
 import re
 import time
 
-# Long enough to watch (a few seconds on two cores), small enough for the suite.
+# Long enough to watch while the page loads and polls (about 9 s on two quiet cores, longer under load),
+# small enough for the suite.
 WATCHED_SPEC = {
-    "controller": "bsc_npid", "population": 20, "generations": 60, "seed": 11,
-    "scenario": {"duration": 10.0, "trajectory": {"type": "linear", "vx": 1.0, "vy": 2.0}},
+    "controller": "bsc_npid", "population": 20, "generations": 100, "seed": 11,
+    "scenario": {"duration": 20.0, "trajectory": {"type": "linear", "vx": 1.0, "vy": 2.0}},
 }
 
 POINTS = "() => { const d = document.querySelector('[data-figure=convergence]'); return d && d.data ? d.data[0].x.length : -1; }"
@@ -34,7 +35,7 @@ def test_the_convergence_plot_gains_points_while_the_job_runs(page, server, scre
     assert status == "succeeded"
     assert len(set(seen_while_running)) >= 2, seen_while_running  # grew during the run, not only at its end
     assert seen_while_running == sorted(seen_while_running)
-    # Every generation ends up on the plot: 0 (the initial population) … 60.
+    # Every generation ends up on the plot: 0 (the initial population) … the last.
     page.wait_for_function(f"() => ({POINTS})() === {WATCHED_SPEC['generations'] + 1}")
     page.wait_for_selector("[data-table=best-gains]")
     screenshot(page, "tuning-done")

@@ -104,6 +104,7 @@ def test_a_run_is_renamed_tagged_and_deleted_from_the_table(page, server):
     assert (stored["name"], stored["tags"], stored["notes"]) == ("renamed in the table", ["alpha", "beta"], "a note")
 
     page.goto(server.url("/runs?tag=beta"))
+    page.wait_for_selector(f"tr[data-run='{run}']")  # the table is filled after the page loads
     assert page.locator("[data-table=runs] tbody tr").count() == 1
     page.once("dialog", lambda dialog: dialog.accept())
     page.locator(f"tr[data-run='{run}'] [data-action=delete]").click()
