@@ -50,6 +50,8 @@ DO $$BEGIN
         CREATE ROLE wmrlab_test LOGIN CREATEDB PASSWORD 'wmrlab_test';
     END IF;
 END$$;
+-- Dropping a test database WITH (FORCE) ends every session still connected to it.
+GRANT pg_signal_backend TO wmrlab_test;
 SELECT 'CREATE DATABASE wmrlab_test OWNER wmrlab_test'
     WHERE NOT EXISTS (SELECT FROM pg_database WHERE datname = 'wmrlab_test') \gexec
 SQL
