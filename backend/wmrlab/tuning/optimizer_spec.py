@@ -56,11 +56,12 @@ class CMAESSettings(_Settings):
 
 
 class TPESettings(_Settings):
-    """optuna's Tree-structured Parzen Estimator, `population` trials asked at a time (constant liar)."""
+    """optuna's Tree-structured Parzen Estimator, `population` trials proposed at a time from one model."""
 
     type: Literal["tpe"]
     startup_trials: int = Field(30, ge=1, le=100_000)  # random trials before the model takes over
     multivariate: bool = True
+    candidates: int = Field(24, ge=1, le=10_000)     # draws from l(x) per trial (optuna's n_ei_candidates)
 
 
 class RandomSettings(_Settings):
