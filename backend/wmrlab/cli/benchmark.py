@@ -45,9 +45,12 @@ def benchmark_command(
                               "all."),
     precision: int = typer.Option(4, "--precision", help="Decimals of the values."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress line."),
+    workers: int | None = typer.Option(None, "--workers", "-w", help="Processes tuning cells side by side, "
+                                       "one numba thread each (default: one per core; 1: in this process)."),
 ) -> None:
     """Tune every controller with every optimizer at the same budget over seeds, and compare them."""
-    from wmrlab.fairbench import BenchmarkSpec, benchmark_report, run_benchmark
+    from wmrlab.fairbench import BenchmarkSpec, benchmark_report
+    from wmrlab.fairbench.pool import run_on_workers
     from wmrlab.fairbench.tables import BENCHMARK_TABLES, render_benchmark
     from wmrlab.reports.render import check_table_format
     from wmrlab.spec import load_document
@@ -55,11 +58,13 @@ def benchmark_command(
     check_table_format(fmt)
     if table not in BENCHMARK_TABLES:
         raise SpecError("--table", table, f"allowed: {', '.join(BENCHMARK_TABLES)}")
+    if workers is not None and workers < 1:
+        raise SpecError("--workers", workers, "at least 1")
     spec = BenchmarkSpec.parse(load_document(spec_file))
     progress = CellProgress(enabled=not quiet)
     start = time.perf_counter()
     try:
-        results, cancelled = run_benchmark(spec, on_cell=progress)
+        results, cancelled = run_on_workers(spec, workers, on_cell=progress)
     finally:
         progress.close()
     report = benchmark_report(spec, results, cancelled, elapsed=time.perf_counter() - start)

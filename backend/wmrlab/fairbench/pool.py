@@ -1,0 +1,100 @@
+"""Cells tuned side by side: a pool of processes, each simulating on one numba thread.
+
+Cells are independent tunings, so on W cores W processes of one thread keep every core busy: while one
+process runs an optimizer's own Python (TPE's model, CMA-ES's update, pygad's generation), the others
+simulate, where one process of W numba threads would leave W − 1 cores idle meanwhile.
+
+    results, cancelled = run_on_workers(spec, workers=2, on_cell=print)
+
+`CellPool(workers)(spec, cells)` yields each cell's CellResult as it finishes (in any order);
+`run_benchmark` puts them back in the spec's order.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import time
+from collections.abc import Iterator
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+from wmrlab.fairbench.result import CellResult
+from wmrlab.fairbench.runner import Cell, run_benchmark, run_cell
+from wmrlab.fairbench.spec import BenchmarkSpec
+
+WAVE_PER_WORKER = 64  # cells handed out between two polls of should_stop, per process
+
+
+def default_workers() -> int:
+    """The cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+class CellPool:
+    """`cpu_seconds`: the CPU time its processes spent tuning the cells yielded so far."""
+
+    def __init__(self, workers: int | None = None):
+        self.workers = default_workers() if workers is None else workers
+        if self.workers < 1:
+            raise ValueError(f"workers: got {self.workers}; at least 1")
+        methods = multiprocessing.get_all_start_methods()
+        context = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+        self._executor = ProcessPoolExecutor(self.workers, mp_context=context, initializer=_prepare)
+        self.cpu_seconds = 0.0
+
+    @property
+    def wave(self) -> int:
+        return WAVE_PER_WORKER * self.workers
+
+    def __call__(self, spec: BenchmarkSpec, cells: list[Cell]) -> Iterator[CellResult]:
+        pending = {self._executor.submit(_tune, spec, cell) for cell in cells}
+        try:
+            while pending:
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for future in finished:
+                    result, cpu = future.result()
+                    self.cpu_seconds += cpu
+                    yield CellResult.from_dict(result)
+        finally:
+            for future in pending:
+                future.cancel()
+
+    def close(self) -> None:
+        self._executor.shutdown(wait=True, cancel_futures=True)
+
+    def __enter__(self) -> CellPool:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def run_on_workers(spec: BenchmarkSpec, workers: int | None = None,
+                   **options) -> tuple[list[CellResult], bool]:
+    """`run_benchmark` on a CellPool of `workers` processes (default: one per core); with one worker, or one
+    cell to tune, in this process."""
+    workers = default_workers() if workers is None else workers
+    if workers == 1 or spec.cell_count == 1:
+        return run_benchmark(spec, **options)
+    with CellPool(workers) as pool:
+        return run_benchmark(spec, map_chunk=pool, chunk_size=pool.wave, **options)
+
+
+def _prepare() -> None:
+    """A pool process: one numba thread, every controller's compiled loops loaded before its first cell."""
+    import numba
+
+    from wmrlab.core.specialise import warm_kernels
+
+    numba.set_num_threads(1)
+    warm_kernels()
+
+
+def _tune(spec: BenchmarkSpec, cell: Cell) -> tuple[dict, float]:
+    """The cell's result and the CPU seconds this process spent on it (its only work meanwhile)."""
+    start = time.process_time()
+    result = run_cell(spec, cell).as_dict()
+    return result, time.process_time() - start
