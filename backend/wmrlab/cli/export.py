@@ -1,5 +1,5 @@
-"""`wmrlab export tables|gains|timeseries|history|campaign|figure`: stored results as CSV, Markdown, LaTeX,
-JSON, .mat, and figures as SVG, PDF, PNG.
+"""`wmrlab export tables|gains|timeseries|history|campaign|benchmark|figure`: stored results as CSV, Markdown,
+LaTeX, JSON, .mat, and figures as SVG, PDF, PNG.
 
 Reads the local database (`--db URL`, default the service's `WMRLAB_DATABASE_URL` or `db/wmrlab.sqlite`) or
 asks a running service (`--server URL`, over its REST API); writes to stdout or `-o FILE`. Without
@@ -254,6 +254,33 @@ def campaign_command(
     else:
         export = export_campaign(database, campaign, table=table, fmt=fmt, precision=precision, metric=metric,
                                  statistic=statistic)
+    _emit(export, output)
+
+
+@app.command("benchmark")
+def benchmark_command(
+    benchmark: str = typer.Argument(..., metavar="ID|FILE", help="A stored benchmark's id, or a result file "
+                                    "written by `wmrlab benchmark SPEC -o FILE`."),
+    table: str = typer.Option("all", "--table", "-t", help="leaderboard, optimizers (their significance tests), "
+                              "controllers (theirs, per scenario) or all (default)."),
+    fmt: str | None = typer.Option(None, "--format", "-f", help="csv, md (markdown, the default), latex, json."),
+    precision: int = PRECISION, output: Path | None = OUTPUT, db: str | None = DB, server: str | None = SERVER,
+    token: str | None = TOKEN,
+) -> None:
+    """A fair benchmark's leaderboard and significance tests (Friedman, Wilcoxon with Holm) as thesis tables."""
+    from wmrlab.cli.benchmark_export import export_benchmark_file, export_stored_benchmark, table_format
+
+    fmt = table_format(_format(fmt, output, "markdown"))
+    path = Path(benchmark)
+    if path.is_file():
+        export = export_benchmark_file(path, table, fmt, precision)
+    elif not benchmark.isdigit():
+        raise SpecError("ID|FILE", benchmark, "a stored benchmark's id (digits) or an existing result file")
+    elif (database := _source(db, server)) is None:
+        export = _remote(server, token, f"/api/benchmarks/{benchmark}/export",
+                         {"table": table, "format": fmt, "precision": precision})
+    else:
+        export = export_stored_benchmark(database, int(benchmark), table, fmt, precision)
     _emit(export, output)
 
 

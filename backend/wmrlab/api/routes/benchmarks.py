@@ -16,6 +16,7 @@ from wmrlab.api.schemas.common import ERRORS
 from wmrlab.api.schemas.jobs import JobPublic
 from wmrlab.db.errors import ConflictError
 from wmrlab.db.repositories.benchmarks import BenchmarkRecord, BenchmarkStore
+from wmrlab.jobs.benchmark_results import stored_report
 from wmrlab.jobs.benchmark_submission import benchmark_payload, benchmark_spec, submit_benchmark
 from wmrlab.db.job_states import JobKind
 from wmrlab.jobs.submission import Labels, request_hash, simulate_payload, submit
@@ -33,23 +34,6 @@ def _store(services) -> BenchmarkStore:
 
 def _status(services, record: BenchmarkRecord) -> tuple[str, str | None]:
     return job_state(services, record.job_id, record.status)
-
-
-def _report(store: BenchmarkStore, record: BenchmarkRecord) -> dict | None:
-    """The stored report of a finished benchmark, else one of the cells finished so far (None before any)."""
-    if record.report is not None:
-        return record.report
-    if not record.done:
-        return None
-    from wmrlab.fairbench import BenchmarkSpec, CellResult, benchmark_report
-
-    spec = BenchmarkSpec.parse(record.spec)
-    cells = [CellResult.from_dict(c) for c in store.cells(record.id)]
-    order = {key: i for i, key in enumerate("|".join(map(str, cell)) for cell in spec.cells())}
-    cells.sort(key=lambda c: order.get(c.key, len(order)))
-    report = benchmark_report(spec, cells, cancelled=False, elapsed=None)
-    report.pop("cells")
-    return report
 
 
 @router.post("", status_code=202, response_model=BenchmarkSubmitted,
@@ -80,7 +64,7 @@ def get_benchmark(services: ServicesDep, benchmark_id: BenchmarkId) -> Benchmark
     status, error = _status(services, record)
     return BenchmarkPublic(id=record.id, job_id=record.job_id, name=record.name, status=status, error=error,
                            done=record.done, total=record.total, spec=record.spec, elapsed=record.elapsed,
-                           report=_report(store, record), created_at=record.created_at,
+                           report=stored_report(store, record), created_at=record.created_at,
                            finished_at=record.finished_at)
 
 
@@ -95,7 +79,7 @@ def export_benchmark(services: ServicesDep, benchmark_id: BenchmarkId,
 
     store = _store(services)
     record = store.get(benchmark_id)
-    report = _report(store, record)
+    report = stored_report(store, record)
     if report is None:
         raise ConflictError(f"benchmark {benchmark_id} has no finished cell yet")
     filename = f"benchmark-{benchmark_id}-{table}{SUFFIXES[format]}"
@@ -113,7 +97,7 @@ def best_run(services: ServicesDep, response: Response, benchmark_id: BenchmarkI
 
     store = _store(services)
     record = store.get(benchmark_id)
-    report = _report(store, record) or {"summaries": []}
+    report = stored_report(store, record) or {"summaries": []}
     summary = next((s for s in report["summaries"] if (s["controller"], s["scenario"], s["optimizer"]) ==
                     (body.controller, body.scenario, body.optimizer)), None)
     if summary is None:
