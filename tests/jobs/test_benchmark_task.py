@@ -1,5 +1,6 @@
-"""The benchmark task on a real process pool (and the Dask cluster): stored cells against the benchmark run
-directly, a progress event per cell, resumption that keeps the cells an earlier attempt stored, cancellation."""
+"""The benchmark task on a real process pool and on the Dask cluster (the job's task tuning the cells, or handing
+them to the workers as tasks of their own): stored cells against the benchmark run directly, a progress event
+per cell, resumption that keeps the cells an earlier attempt stored, cancellation."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import pytest
 
 from tests.jobs.helpers import wait_for
 from wmrlab.db.repositories.benchmarks import BenchmarkStore
-from wmrlab.fairbench import BenchmarkSpec, run_benchmark
+from wmrlab.fairbench import BenchmarkSpec, CellResult, run_benchmark
 from wmrlab.fairbench.runner import run_cell
 from wmrlab.jobs.benchmark_submission import benchmark_payload, benchmark_spec, submit_benchmark
 from wmrlab.jobs.dispatcher import Dispatcher
@@ -16,6 +17,24 @@ from wmrlab.spec import SpecValidationError
 
 BENCHMARK = {"controllers": ["bsc"], "scenarios": ["linear-origin", "circle"], "optimizers": ["de", "random"],
              "budget": 20, "population": 10, "seeds": 2}
+
+
+@pytest.fixture(params=["local", pytest.param("dask", marks=pytest.mark.dask),
+                        pytest.param("dask-cells", marks=pytest.mark.dask)])
+def executor(request):
+    """A local pool of one process; the Dask cluster running each job as one task; the cluster with the
+    benchmark's cells fanned out to its workers (`batch_rows` set), CLUSTER_WAVE at a time."""
+    from wmrlab.jobs.executor import make_executor
+
+    name = "local"
+    if request.param != "local":
+        from tests.cluster import executor_url
+
+        options = {"batch_rows": 10, "chunk_rows": 5} if request.param == "dask-cells" else {}
+        name = executor_url(request.getfixturevalue("cluster"), **options)
+    executor = make_executor(name, workers=1, numba_threads=1)
+    yield executor
+    executor.shutdown()
 
 
 @pytest.fixture
@@ -54,16 +73,14 @@ def test_a_benchmark_stores_what_running_it_directly_computes(stores, dispatcher
     assert [p["done"] for p in progress] == list(range(1, 9)) and progress[-1]["total"] == 8
 
 
-def test_a_new_attempt_keeps_the_cells_stored_and_tunes_only_the_others(stores, settings):
+def test_a_new_attempt_keeps_the_cells_stored_and_tunes_only_the_others(stores, settings, executor):
     spec, job, benchmark_id = _submit(stores, BENCHMARK)
     store = BenchmarkStore(stores.db)
     earlier = [run_cell(spec, cell) for cell in spec.cells()[:3]]
     marked = [{**r.as_dict(), "elapsed": 1234.5} for r in earlier]  # as an attempt that was killed left them
     with stores.db.write() as session:
         store.add_cells(session, benchmark_id, marked)
-    from wmrlab.jobs.local_pool import LocalPoolExecutor
-
-    d = Dispatcher(stores.db, LocalPoolExecutor(1, 1), settings).start()
+    d = Dispatcher(stores.db, executor, settings).start()
     try:
         done = wait_for(stores, job.id, timeout=120)
     finally:
@@ -98,21 +115,44 @@ def test_a_killed_pool_process_resumes_the_benchmark_without_tuning_a_cell_twice
     assert record.done == spec.cell_count and record.report["complete"]
 
 
-def test_cancel_stops_between_cells_and_keeps_the_finished_ones(stores, settings):
-    from wmrlab.jobs.local_pool import LocalPoolExecutor
-
+def test_cancel_stops_between_cells_and_keeps_the_finished_ones(stores, dispatcher):
     spec, job, benchmark_id = _submit(stores, {**BENCHMARK, "budget": 200, "seeds": 20})
-    d = Dispatcher(stores.db, LocalPoolExecutor(1, 1), settings).start()
-    try:
-        wait_for(stores, job.id, timeout=120, until=lambda j: j.progress > 0)
-        stores.jobs.request_cancel(job.id)
-        done = wait_for(stores, job.id, timeout=120)
-    finally:
-        d.stop(grace=0)
+    wait_for(stores, job.id, timeout=120, until=lambda j: j.progress > 0)
+    stores.jobs.request_cancel(job.id)
+    done = wait_for(stores, job.id, timeout=120)
     assert done.status == "cancelled"
     record = BenchmarkStore(stores.db).get(benchmark_id)
     assert record.status == "cancelled" and 0 < record.done < 80
     assert record.report["cells_done"] == record.done and not record.report["complete"]
+    tuned = [e.data["cell"] for e in stores.jobs.events_after(job.id, limit=1000) if e.event == "progress"]
+    stored = [CellResult.from_dict(c).key for c in BenchmarkStore(stores.db).cells(benchmark_id)]
+    assert sorted(tuned) == sorted(stored)  # every finished cell stored and reported, none twice
+
+
+@pytest.mark.dask
+@pytest.mark.parametrize("options", [{}, {"batch_rows": 10, "chunk_rows": 5}], ids=["job-task", "cells"])
+def test_a_killed_dask_worker_resumes_the_benchmark_without_storing_a_cell_twice(stores, settings, cluster,
+                                                                                 options):
+    from tests.cluster import executor_url, kill_worker_running, wait_for_workers
+    from wmrlab.jobs.executor import make_executor
+
+    spec, job, benchmark_id = _submit(stores, {**BENCHMARK, "budget": 60, "seeds": 8})
+    executor = make_executor(executor_url(cluster, **options), workers=1, numba_threads=1)
+    d = Dispatcher(stores.db, executor, settings).start()
+    try:
+        wait_for(stores, job.id, timeout=120,
+                 until=lambda j: BenchmarkStore(stores.db).get(benchmark_id).done >= 2)
+        kill_worker_running(cluster, f"wmrlab-job-{job.id}-")
+        done = wait_for(stores, job.id, timeout=240)
+    finally:
+        d.stop(grace=0)
+        executor.shutdown()
+    assert done.status == "succeeded", done.error
+    tuned = [e.data["cell"] for e in stores.jobs.events_after(job.id, limit=1000) if e.event == "progress"]
+    assert len(tuned) == len(set(tuned)) == spec.cell_count  # each cell stored and reported once
+    record = BenchmarkStore(stores.db).get(benchmark_id)
+    assert record.done == spec.cell_count and record.report["complete"]
+    wait_for_workers(cluster)
 
 
 def test_a_bad_spec_is_refused_with_its_field():
