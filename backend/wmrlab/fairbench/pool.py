@@ -42,8 +42,12 @@ class CellPool:
             raise ValueError(f"workers: got {self.workers}; at least 1")
         methods = multiprocessing.get_all_start_methods()
         context = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
-        self._executor = ProcessPoolExecutor(self.workers, mp_context=context, initializer=_prepare)
+        self._executor = ProcessPoolExecutor(self.workers, mp_context=context, initializer=prepare_process)
         self.cpu_seconds = 0.0
+
+    def warm(self) -> None:
+        """Start every process now (each loads the compiled loops) rather than with the first cells."""
+        wait([self._executor.submit(os.getpid) for _ in range(self.workers)])
 
     @property
     def wave(self) -> int:
@@ -83,14 +87,19 @@ def run_on_workers(spec: BenchmarkSpec, workers: int | None = None,
         return run_benchmark(spec, map_chunk=pool, chunk_size=pool.wave, **options)
 
 
-def _prepare() -> None:
-    """A pool process: one numba thread, every controller's compiled loops loaded before its first cell."""
+def prepare_process(numba_threads: int = 1) -> None:
+    """A process that tunes cells: `numba_threads` in this thread, every controller's compiled loops and every
+    optimizer's library loaded before its first cell."""
+    import importlib
+
     import numba
 
     from wmrlab.core.specialise import warm_kernels
 
-    numba.set_num_threads(1)
+    numba.set_num_threads(numba_threads)
     warm_kernels()
+    for module in ("ga", "de", "cmaes", "tpe", "random_search"):
+        importlib.import_module(f"wmrlab.tuning.optimizers.{module}")
 
 
 def _tune(spec: BenchmarkSpec, cell: Cell) -> tuple[dict, float]:
