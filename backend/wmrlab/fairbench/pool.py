@@ -78,10 +78,10 @@ class CellPool:
 
 def run_on_workers(spec: BenchmarkSpec, workers: int | None = None,
                    **options) -> tuple[list[CellResult], bool]:
-    """`run_benchmark` on a CellPool of `workers` processes (default: one per core); with one worker, or one
-    cell to tune, in this process."""
-    workers = default_workers() if workers is None else workers
-    if workers == 1 or spec.cell_count == 1:
+    """`run_benchmark` on a CellPool of `workers` processes (default: one per core, at most one per cell);
+    with one, in this process."""
+    workers = min(default_workers() if workers is None else workers, spec.cell_count)
+    if workers == 1:
         return run_benchmark(spec, **options)
     with CellPool(workers) as pool:
         return run_benchmark(spec, map_chunk=pool, chunk_size=pool.wave, **options)
