@@ -22,11 +22,11 @@ router = APIRouter(prefix="/api/compare", tags=["runs"])
 MAX_RUNS = 50
 
 
-def parse_ids(text: str, field: str = "runs") -> list[int]:
+def parse_ids(text: str, field: str = "runs", most: int = MAX_RUNS) -> list[int]:
     parts = [p.strip() for p in text.split(",") if p.strip()]
-    if not parts or not all(p.isascii() and p.isdigit() and 0 < int(p) < 2**62 for p in parts) or len(parts) > MAX_RUNS:
+    if not parts or not all(p.isascii() and p.isdigit() and 0 < int(p) < 2**62 for p in parts) or len(parts) > most:
         raise SpecValidationError([{"field": field, "value": text,
-                                    "message": f"allowed: 1 to {MAX_RUNS} run ids separated by commas"}])
+                                    "message": f"allowed: 1 to {most} run ids separated by commas"}])
     return list(dict.fromkeys(int(p) for p in parts))
 
 

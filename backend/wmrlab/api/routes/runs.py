@@ -12,11 +12,14 @@ from wmrlab.api.deps import ServicesDep
 from wmrlab.reports.figures.downsample import minmax_indices
 from wmrlab.api.routes import exports
 from wmrlab.api.schemas.common import ERRORS
+from wmrlab.api.routes.compare import parse_ids
+from wmrlab.api.schemas.run_ranges import MAX_RANGES, RANGE_HELP, parse_ranges
 from wmrlab.api.schemas.runs import RunPage, RunPublic, RunSummary, RunUpdate
 from wmrlab.core import trajectories
 from wmrlab.core.realistic_kernel import EXTRA_CHANNELS
 from wmrlab.core.simulate import CHANNELS
 from wmrlab.db.repositories import SORTABLE, RunFilter
+from wmrlab.db.repositories.deletions import MAX_BULK_RUNS
 from wmrlab.spec import SpecValidationError
 from wmrlab.spec.controller_name import ControllerName
 
@@ -45,12 +48,16 @@ def list_runs(
     tuning: Annotated[int | None, Query(ge=1, le=2**62)] = None,
     scenario_hash: Hash = None,
     content_hash: Hash = None,
+    q: Annotated[str | None, Query(max_length=200, description="Words found in the name, a tag or the notes")] = None,
+    ranges: Annotated[list[str] | None, Query(alias="range", max_length=MAX_RANGES, description=RANGE_HELP)] = None,
+    ids: Annotated[str | None, Query(max_length=MAX_BULK_RUNS * 20, description="Only these run ids")] = None,
     sort: Annotated[SortKey, Query(description="A metric or column; '-' first for descending")] = "-id",
     limit: Annotated[int, Query(ge=1, le=500)] = 50,
     offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
 ) -> RunPage:
     where = RunFilter(controller=controller, trajectory=trajectory, tag=tag, job_id=job, tuning_id=tuning,
-                      scenario_hash=scenario_hash, content_hash=content_hash)
+                      scenario_hash=scenario_hash, content_hash=content_hash, text=q, ranges=parse_ranges(ranges),
+                      ids=parse_ids(ids, "ids", most=MAX_BULK_RUNS) if ids is not None else None)
     items, total = services.runs.list(where, sort=sort, limit=limit, offset=offset, full=True)
     return RunPage(items=[RunSummary.of(r) for r in items], total=total, limit=limit, offset=offset, sort=sort)
 

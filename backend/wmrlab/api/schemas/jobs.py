@@ -61,6 +61,8 @@ class JobPublic(BaseModel):
     run_ids: list[int]
     reused_run_ids: list[int]
     tuning_id: int | None
+    campaign_id: int | None = Field(None, description="The campaign a campaign job ran")
+    benchmark_id: int | None = Field(None, description="The benchmark a benchmark job ran")
     name: str | None
     tags: list[str]
     controllers: list[str]
@@ -83,7 +85,8 @@ class JobPublic(BaseModel):
             id=job.id, kind=job.kind, status=str(job.status), progress=job.progress, attempts=job.attempts,
             max_attempts=job.max_attempts, cancel_requested=job.cancel_requested, error=job.error,
             run_ids=result.get("run_ids", []), reused_run_ids=result.get("reused_run_ids", []),
-            tuning_id=result.get("tuning_id"), name=payload.get("name"), tags=payload.get("tags") or [],
+            tuning_id=result.get("tuning_id"), campaign_id=result.get("campaign_id"),
+            benchmark_id=result.get("benchmark_id"), name=payload.get("name"), tags=payload.get("tags") or [],
             controllers=[c for c in controllers if c], created_at=job.created_at, started_at=job.started_at,
             finished_at=job.finished_at, updated_at=job.updated_at,
         )

@@ -9,6 +9,7 @@ from pydantic import BaseModel, Field
 
 from wmrlab.api.schemas.common import Strict
 from wmrlab.api.schemas.jobs import Tag
+from wmrlab.api.schemas.run_layers import RunLayers
 from wmrlab.core.gains import CONTROLLER_LABELS
 from wmrlab.core.limits import LOST_TRACKING_RULE, actuator_torque_limit, exceeds_torque_limit, lost_tracking
 from wmrlab.db.records import RunRecord
@@ -56,6 +57,7 @@ class RunSummary(BaseModel):
     samples: int
     created_at: datetime
     verdict: RunVerdict | None = Field(None, description="Actuator limit and tracking at the end")
+    layers: RunLayers | None = Field(None, description="Control rate, sensors and actuator it was simulated with")
 
     @classmethod
     def of(cls, run: RunRecord) -> RunSummary:
@@ -63,7 +65,9 @@ class RunSummary(BaseModel):
         scenario = data.pop("scenario")
         data.pop("provenance"), data.pop("scenario_id")
         verdict = RunVerdict.of(run, scenario) if scenario is not None else None
-        return cls(**data, label=CONTROLLER_LABELS.get(run.controller, run.controller), verdict=verdict)
+        layers = RunLayers.of(scenario) if scenario is not None else None
+        return cls(**data, label=CONTROLLER_LABELS.get(run.controller, run.controller), verdict=verdict,
+                   layers=layers)
 
 
 class RunPublic(RunSummary):

@@ -5,9 +5,11 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any
 
-from pydantic import BaseModel
+from pydantic import BaseModel, Field
 
+from wmrlab.api.schemas.common import JobStatusName
 from wmrlab.db.records import TuningRecord
+from wmrlab.db.repositories.tunings import TuningBriefRecord
 from wmrlab.tuning.result import GenerationReport
 
 
@@ -28,3 +30,31 @@ class TuningPublic(BaseModel):
     @classmethod
     def of(cls, tuning: TuningRecord) -> TuningPublic:
         return cls(**tuning.__dict__)
+
+
+class TuningBrief(BaseModel):
+    """A tuning as the index lists it; `status` is its job's (null once that job was deleted)."""
+
+    id: int
+    job_id: int | None
+    status: JobStatusName | None
+    controller: str
+    objective: str | None
+    best_objective: float | None
+    stopped_by: str | None
+    generations: int
+    runs: int = Field(description="Stored runs of its tuned gains")
+    created_at: datetime
+    finished_at: datetime | None
+
+    @classmethod
+    def of(cls, record: TuningBriefRecord) -> TuningBrief:
+        data = {k: v for k, v in record.__dict__.items() if k != "job_status"}
+        return cls(**data, status=record.job_status)
+
+
+class TuningPage(BaseModel):
+    items: list[TuningBrief]
+    total: int
+    limit: int
+    offset: int

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -17,22 +16,11 @@ from wmrlab.db.engine import Database
 from wmrlab.db.errors import NotFoundError
 from wmrlab.db.models import Run, RunDocument, RunSeries, RunTag, Scenario, utcnow
 from wmrlab.db.records import RUN_METRICS, RUN_REALISM_METRICS, NewRun, RunRecord
+from wmrlab.db.repositories.run_filter import RunFilter, filtered
 
 SORTABLE: tuple[str, ...] = RUN_METRICS + RUN_REALISM_METRICS + (
     "id", "created_at", "name", "controller", "trajectory", "disturbance_amplitude", "duration", "job_id",
 )
-
-
-@dataclass(frozen=True)
-class RunFilter:
-    controller: str | None = None
-    trajectory: str | None = None
-    tag: str | None = None
-    job_id: int | None = None
-    tuning_id: int | None = None
-    scenario_hash: str | None = None
-    content_hash: str | None = None
-    ids: Sequence[int] | None = None
 
 
 def finite_or_none(value: Any) -> Any:
@@ -180,29 +168,17 @@ class RunStore:
         order = column.desc() if descending else column.asc()
         # NULLs (non-finite metrics) last either way, then id for a stable order. The page's ids are sorted
         # first and its rows fetched after: sorting whole rows of a large table costs far more than the ids.
-        page = (self._filtered(select(Run.id), where)
+        page = (filtered(select(Run.id), where)
                 .order_by(column.is_(None), order, Run.id.desc() if descending else Run.id.asc())
                 .limit(limit).offset(offset))
         with self.db.read() as session:
-            total = session.scalar(self._filtered(select(func.count(Run.id)), where))
+            total = session.scalar(filtered(select(func.count(Run.id)), where))
             ids = session.scalars(page).all()
             query = select(Run).where(Run.id.in_(ids))
             if full:
                 query = query.options(selectinload(Run.document))
             rows = {r.id: r for r in session.scalars(query)} if ids else {}
             return [run_record(rows[i], full=full) for i in ids], int(total or 0)
-
-    @staticmethod
-    def _filtered(query, where: RunFilter):
-        for name in ("controller", "trajectory", "job_id", "tuning_id", "scenario_hash", "content_hash"):
-            value = getattr(where, name)
-            if value is not None:
-                query = query.where(getattr(Run, name) == value)
-        if where.tag is not None:
-            query = query.where(Run.id.in_(select(RunTag.run_id).where(RunTag.tag == where.tag)))
-        if where.ids is not None:
-            query = query.where(Run.id.in_(list(where.ids)))
-        return query
 
     def series(self, run_id: int) -> tuple[list[str], np.ndarray]:
         """(channel names, (samples, channels) array) of a run."""

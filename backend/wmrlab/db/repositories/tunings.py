@@ -2,14 +2,16 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from datetime import datetime
 from typing import Any
 
-from sqlalchemy import delete, select
+from sqlalchemy import delete, func, select
 from sqlalchemy.orm import Session
 
 from wmrlab.db.engine import Database
 from wmrlab.db.errors import NotFoundError
-from wmrlab.db.models import Tuning, TuningGeneration, utcnow
+from wmrlab.db.models import Job, Run, Tuning, TuningGeneration, utcnow
 from wmrlab.db.records import TuningRecord
 from wmrlab.db.repositories.runs import finite_or_none
 from wmrlab.tuning.result import GenerationReport
@@ -19,6 +21,23 @@ def generation_report(row: TuningGeneration) -> GenerationReport:
     return GenerationReport(generation=row.generation, best=row.best, mean=row.mean, worst=row.worst,
                             best_gains=row.best_gains, evaluations=row.evaluations, elapsed=row.elapsed,
                             eta=row.eta, diverged=row.diverged)
+
+
+@dataclass(frozen=True)
+class TuningBriefRecord:
+    """A tuning as an index lists it: no history, its job's status and how many runs carry its gains."""
+
+    id: int
+    job_id: int | None
+    job_status: str | None
+    controller: str
+    objective: str | None
+    best_objective: float | None
+    stopped_by: str | None
+    generations: int
+    runs: int
+    created_at: datetime
+    finished_at: datetime | None
 
 
 class TuningStore:
@@ -79,7 +98,18 @@ class TuningStore:
                 finished_at=tuning.finished_at, history=[generation_report(g) for g in history],
             )
 
-    def list(self, limit: int = 50, offset: int = 0) -> list[TuningRecord]:
+    def briefs(self, limit: int = 50, offset: int = 0) -> tuple[list[TuningBriefRecord], int]:
+        """A page of tunings, newest first, and how many are stored."""
+        generations = (select(func.count()).select_from(TuningGeneration)
+                       .where(TuningGeneration.tuning_id == Tuning.id).scalar_subquery())
+        runs = select(func.count(Run.id)).where(Run.tuning_id == Tuning.id).scalar_subquery()
+        query = (select(Tuning, Job.status, generations, runs).outerjoin(Job, Job.id == Tuning.job_id)
+                 .order_by(Tuning.id.desc()).limit(limit).offset(offset))
         with self.db.read() as session:
-            ids = session.scalars(select(Tuning.id).order_by(Tuning.id.desc()).limit(limit).offset(offset)).all()
-        return [self.get(i) for i in ids]
+            total = int(session.scalar(select(func.count(Tuning.id))) or 0)
+            rows = session.execute(query).all()
+        return [TuningBriefRecord(
+            id=t.id, job_id=t.job_id, job_status=status, controller=t.controller,
+            objective=(t.spec or {}).get("objective"), best_objective=t.best_objective, stopped_by=t.stopped_by,
+            generations=int(n_generations), runs=int(n_runs), created_at=t.created_at, finished_at=t.finished_at)
+            for t, status, n_generations, n_runs in rows], total
