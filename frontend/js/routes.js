@@ -6,8 +6,11 @@ export const ROUTES = [
   { pattern: /^\/runs\/?$/, section: "runs", load: () => import("./views/runs.js") },
   { pattern: /^\/new\/?$/, section: "new", load: () => import("./views/new_experiment.js") },
   { pattern: /^\/compare\/?$/, section: "runs", load: () => import("./views/compare.js") },
-  { pattern: /^\/jobs\/(?<id>\d+)\/?$/, section: "new", load: () => import("./views/job.js") },
-  { pattern: /^\/tunings\/(?<id>\d+)\/?$/, section: "new", load: () => import("./views/tuning.js") },
+  // The indexes of every job and tuning, and one of each (a campaign's job marks the campaigns instead).
+  { pattern: /^\/jobs\/?$/, section: "jobs", load: () => import("./views/jobs_index.js") },
+  { pattern: /^\/jobs\/(?<id>\d+)\/?$/, section: "jobs", load: () => import("./views/job.js") },
+  { pattern: /^\/tunings\/?$/, section: "tunings", load: () => import("./views/tunings_index.js") },
+  { pattern: /^\/tunings\/(?<id>\d+)\/?$/, section: "tunings", load: () => import("./views/tuning.js") },
   { pattern: /^\/thesis\/?$/, section: "thesis", load: () => import("./views/thesis.js") },
   // Robustness campaigns (sweeps, Monte Carlo): the list with the presets, and one campaign.
   { pattern: /^\/campaigns\/?$/, section: "campaigns", load: () => import("./views/campaigns.js") },

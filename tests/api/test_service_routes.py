@@ -33,7 +33,8 @@ def test_thesis_reproduction_pairs_every_table_row_with_the_printed_values(clien
 
 
 def test_every_view_url_serves_the_dashboard_and_plotly_comes_from_the_package(client):
-    for url in ("/", "/runs", "/new", "/compare?runs=1,2", "/thesis", "/jobs/7", "/tunings/3", "/campaigns/2"):
+    for url in ("/", "/runs", "/new", "/compare?runs=1,2", "/thesis", "/jobs", "/jobs/7", "/tunings", "/tunings/3",
+                "/campaigns/2"):
         response = client.get(url)
         assert response.status_code == 200 and response.headers["content-type"].startswith("text/html"), url
     plotly = client.get("/static/vendor/plotly.min.js")

@@ -45,5 +45,5 @@ def test_a_skip_link_and_the_current_section(page, server):
     assert tabbable == 0 and page.locator(".modebar-btn").count() > 0
     page.goto(server.url(f"/jobs/{job}"))
     page.wait_for_selector("[data-table=job-runs]", timeout=60_000)
-    assert page.evaluate(CURRENT) == ["new"]
+    assert page.evaluate(CURRENT) == ["jobs"]
     assert re.search(r"/jobs/\d+$", page.url)

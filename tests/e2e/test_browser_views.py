@@ -106,7 +106,7 @@ def test_a_run_is_renamed_tagged_and_deleted_from_the_table(page, server):
     page.goto(server.url("/runs?tag=beta"))
     page.wait_for_selector(f"tr[data-run='{run}']")  # the table is filled after the page loads
     assert page.locator("[data-table=runs] tbody tr").count() == 1
-    page.once("dialog", lambda dialog: dialog.accept())
     page.locator(f"tr[data-run='{run}'] [data-action=delete]").click()
+    page.locator("dialog.deletion-dialog [data-action=confirm-delete]:not([disabled])").click()
     page.wait_for_selector("main .notice-info")  # no run carries the tag any more
     assert server.http.get(f"/api/runs/{run}").status_code == 404

@@ -1,12 +1,10 @@
 // Robustness campaigns: /campaigns — the stored campaigns, newest first, and the presets of experiments/campaigns/
 // one click from running (a preset with a `tuning` table may be tuned robustly first).
 
-import { get, post, query } from "../api.js";
-import { h, link, notice, replace, section } from "../dom.js";
-import { num, timestamp } from "../format.js";
-import { statusBadge } from "../jobs.js";
-
-const PAGE = 20;
+import { get, post } from "../api.js";
+import { h, replace, section } from "../dom.js";
+import { num } from "../format.js";
+import { storedCampaigns } from "./campaigns_index.js";
 
 export async function render(root, { query: search, navigate }) {
   document.title = "wmrlab · campaigns";
@@ -17,28 +15,9 @@ export async function render(root, { query: search, navigate }) {
     h("p", { class: "lede muted" }, "Every controller on every sample of a grid or of random draws — disturbance, initial pose, plant "
       + "parameters, torque limit — summarised as distributions and worst cases. Run a preset here, or submit a spec to POST /api/campaigns."),
     section("Presets", presets), section("Stored campaigns", list));
-  const [page, shipped] = await Promise.all([get(`/campaigns${query({ limit: PAGE, offset })}`), get("/campaigns/presets")]);
-  replace(list, page.items.length ? campaignTable(page) : notice("info", "No campaign is stored yet: run a preset above."),
-    pager(page, offset));
+  const [, shipped] = await Promise.all([storedCampaigns(list, offset, navigate), get("/campaigns/presets")]);
   replace(presets, presetTable(shipped, navigate));
   return undefined;
-}
-
-function campaignTable(page) {
-  return h("div", { class: "table-wrap" }, h("table", { class: "data compact", "data-table": "campaigns" },
-    h("thead", {}, h("tr", {}, ["id", "name", "status", "simulations", "controllers", "created", "finished"].map((t) => h("th", {}, t)))),
-    h("tbody", {}, page.items.map((c) => h("tr", { "data-campaign": c.id },
-      h("td", { class: "num" }, link(`/campaigns/${c.id}`, String(c.id))), h("td", {}, link(`/campaigns/${c.id}`, c.name || `campaign ${c.id}`)),
-      h("td", {}, statusBadge(c.status)), h("td", { class: "num" }, `${c.done} / ${c.total}`), h("td", {}, (c.labels || []).join(", ")),
-      h("td", {}, timestamp(c.created_at)), h("td", {}, timestamp(c.finished_at)))))));
-}
-
-function pager(page, offset) {
-  if (page.total <= PAGE) return null;
-  return h("div", { class: "pager" },
-    offset > 0 ? link(`/campaigns${query({ offset: Math.max(0, offset - PAGE) || null })}`, "← newer") : null,
-    h("span", { class: "muted" }, `${offset + 1}–${Math.min(offset + PAGE, page.total)} of ${page.total}`),
-    offset + PAGE < page.total ? link(`/campaigns${query({ offset: offset + PAGE })}`, "older →") : null);
 }
 
 function presetTable(presets, navigate) {

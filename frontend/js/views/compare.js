@@ -5,6 +5,7 @@ import { controllerLabel, runStyles } from "../controllers.js";
 import { h, link, notice, replace, section } from "../dom.js";
 import { annotateMetricHeadings } from "../metric_info.js";
 import { verdictNotice } from "../verdicts.js";
+import { deletedNotice, storedRuns } from "../run_presence.js";
 import { differencesTable } from "./differences_table.js";
 import { seriesDownloads, tableDownloads } from "./downloads.js";
 import { figureExport } from "./figure_export.js";
@@ -28,10 +29,14 @@ export function parseRunIds(query) {
 
 export async function render(root, { query: search }) {
   const started = performance.now();
-  const { ids, bad } = parseRunIds(search);
+  const parsed = parseRunIds(search);
+  const { bad } = parsed;
+  const { missing } = await storedRuns(parsed.ids);
+  const ids = parsed.ids.filter((id) => !missing.includes(id));
   document.title = `wmrlab · compare ${ids.join(", ")}`;
   root.append(h("h1", {}, "Compare runs"));
   if (bad.length) root.append(notice("error", `Not a run id: ${bad.join(", ")}. The address takes ?runs=12,13,14.`));
+  if (missing.length) root.append(deletedNotice(missing));
   if (ids.length < 1) {
     root.append(notice("info", "Pick two or more runs in the ", link("/runs", "runs table"), " and press Compare."));
     return undefined;

@@ -4,6 +4,7 @@
 import { ApiError, get, post, query } from "../api.js";
 import { controllerColour, controllerLabel } from "../controllers.js";
 import { runTitle } from "../runs_data.js";
+import { deletedNotice, storedRuns } from "../run_presence.js";
 import { h, link, notice, replace, section } from "../dom.js";
 import { disturbanceLabel, num, pose, timestamp } from "../format.js";
 import { etaText, isTerminal, jobLine, pollJob, progressBar, progressFraction, setProgress, statusBadge, streamJob } from "../jobs.js";
@@ -48,8 +49,8 @@ export async function render(root, { params, query: search, navigate, markSectio
     root.append(panel.node);
     stops.push(panel.stop);
   }
-  // A campaign's job belongs to the campaigns; simulations and tunings to the experiments started in /new.
-  markSection(job.kind === "campaign" ? "campaigns" : "new");
+  // A campaign's job belongs to the campaigns; every other job to the jobs.
+  markSection(job.kind === "campaign" ? "campaigns" : "jobs");
   const body = job.kind === "tune" ? tuneBody(job, navigate) : job.kind === "campaign" ? campaignJobBody(job) : simulateBody(job);
   root.append(body.node);
   if (body.start) body.start();  // figures are drawn once they are in the page, at its width
@@ -114,8 +115,8 @@ function groupPanel(ids, navigate) {
 
 /** The runs a finished simulation stored (or found stored already), and the other runs of its scenario. */
 async function simulationResults(job) {
-  const ids = runIdsOf(job);
-  const runs = await Promise.all(ids.map((rid) => get(`/runs/${rid}`)));
+  const { runs, missing } = await storedRuns(runIdsOf(job));
+  const ids = runs.map((r) => r.id);
   const hashes = [...new Set(runs.map((r) => r.scenario_hash))];
   const siblings = hashes.length === 1
     ? (await get(`/runs${query({ scenario_hash: hashes[0], limit: 50 })}`)).items.filter((r) => !ids.includes(r.id))
@@ -133,6 +134,7 @@ async function simulationResults(job) {
       h("td", { class: "muted small" }, reused.has(r.id) ? "stored before (same hash), not recomputed" : "")))));
   const all = [...ids, ...siblings.map((r) => r.id)];
   return h("div", {},
+    deletedNotice(missing),
     verdictNotice(runs),
     h("p", { class: "small" }, "Download ", tableDownloads({ job: job.id })),
     h("ul", { class: "run-links" }, ids.map((rid) => h("li", { "data-run": rid }, link(`/runs?job=${job.id}`, `run ${rid}`)))),

@@ -1,23 +1,39 @@
-// Editing a run's name, tags and notes in place (PATCH /api/runs/{id}); validation messages sit by their field.
+// Editing a run's name, tags and notes in a side panel beside the table (PATCH /api/runs/{id}); validation
+// messages sit by their field. One panel at a time: opening another run's replaces it; Escape closes it.
 
 import { ApiError, patch } from "../api.js";
 import { h } from "../dom.js";
 import { runTitle, tagsOf } from "../runs_data.js";
 import { clearFieldErrors, showFieldErrors } from "./field_errors.js";
 
-export function editRow(run, columns, onSaved) {
-  const name = h("input", { type: "text", name: "name", value: run.name ?? runTitle(run), maxlength: 200, size: 40 });
-  const tags = h("input", { type: "text", name: "tags", value: tagsOf(run).join(", "), size: 30, placeholder: "comma-separated" });
-  const notes = h("textarea", { name: "notes", rows: 2, cols: 50 });
+let open = null;
+
+export function closeEditPanel() {
+  if (open) open.remove();
+  open = null;
+}
+
+/** Open the side panel for `run`; `onSaved()` after a successful save (the panel closes). */
+export function openEditPanel(run, onSaved) {
+  closeEditPanel();
+  const name = h("input", { type: "text", name: "name", value: run.name ?? runTitle(run), maxlength: 200 });
+  const tags = h("input", { type: "text", name: "tags", value: tagsOf(run).join(", "), placeholder: "comma-separated" });
+  const notes = h("textarea", { name: "notes", rows: 6 });
   notes.value = run.notes ?? "";
   const status = h("span", { class: "muted" });
   const form = h("form", { class: "edit-form", "data-run": run.id },
     h("div", { class: "field", "data-field": "name" }, h("label", {}, "Name ", name)),
     h("div", { class: "field", "data-field": "tags" }, h("label", {}, "Tags ", tags)),
     h("div", { class: "field", "data-field": "notes" }, h("label", {}, "Notes ", notes)),
-    h("div", {}, h("button", { type: "submit", class: "primary" }, "Save"), " ",
-      h("button", { type: "button", onclick: () => row.remove() }, "Cancel"), " ", status));
-  const row = h("tr", { class: "edit-row" }, h("td", { colspan: columns }, form));
+    h("div", { class: "form-actions" }, h("button", { type: "submit", class: "primary" }, "Save"),
+      h("button", { type: "button", onclick: closeEditPanel }, "Cancel"), status));
+  const panel = h("aside", { class: "side-panel", "aria-label": `Edit run ${run.id}`, "data-panel": "edit" },
+    h("div", { class: "view-head" }, h("h2", {}, `Run ${run.id}`),
+      h("button", { type: "button", class: "link", "aria-label": "Close", onclick: closeEditPanel }, "✕")),
+    form);
+  panel.addEventListener("keydown", (event) => {
+    if (event.key === "Escape") closeEditPanel();
+  });
   form.addEventListener("submit", async (event) => {
     event.preventDefault();
     clearFieldErrors(form);
@@ -29,6 +45,7 @@ export function editRow(run, columns, onSaved) {
     status.textContent = "saving…";
     try {
       await patch(`/runs/${run.id}`, body);
+      closeEditPanel();
       onSaved();
     } catch (err) {
       status.textContent = "";
@@ -36,5 +53,8 @@ export function editRow(run, columns, onSaved) {
       else status.textContent = err.message;
     }
   });
-  return row;
+  document.body.append(panel);
+  open = panel;
+  name.focus();
+  return panel;
 }

@@ -1,31 +1,31 @@
-// The runs table: /runs?controller=&trajectory=&tag=&job=&sort=&order=&limit=&offset= — sorting, filtering
-// and paging happen in the API; the address keeps the state so a listing can be bookmarked.
+// The runs table: /runs?q=&controller=&trajectory=&tag=&job=&range=&sort=&order=&limit=&offset= — search,
+// filtering, sorting and paging happen in the API; the address keeps the state so a listing can be bookmarked.
+// The table scrolls inside the window with its header and leading columns (tick, run, name) kept in view;
+// ticked runs stay ticked across pages; the column chooser and the side panel for edits sit beside it.
 
-import { ApiError, del, get, query } from "../api.js";
+import { ApiError, get, query } from "../api.js";
 import { trajectoryCatalog } from "../catalog.js";
-import { controllerColour, controllerLabel, controllerNames } from "../controllers.js";
+import { confirmDeletion } from "../deletion.js";
 import { h, link, notice, replace } from "../dom.js";
-import { disturbanceLabel, METRICS, metricHeader, num, pose, timestamp, trajectoryLabel } from "../format.js";
-import { disturbanceOf, initialPoseOf, metricsOf, runTitle, tagsOf, trajectoryOf } from "../runs_data.js";
 import { annotateMetricHeadings } from "../metric_info.js";
-import { stateBadge, torqueFlag } from "../verdicts.js";
-import { editRow } from "./run_edit.js";
-
-const PAGE_SIZES = [25, 50, 100, 200];
-const FILTERS = ["controller", "trajectory", "tag", "job"];
+import { runTitle } from "../runs_data.js";
+import { bulkBar } from "./runs_bulk.js";
+import { columnChooser, leadingCells, visibleColumns } from "./runs_columns.js";
+import { FILTERS, filterForm, PAGE_SIZES } from "./runs_filters.js";
+import { RunSelection } from "./runs_selection.js";
+import { closeEditPanel, openEditPanel } from "./run_edit.js";
 
 function stateFrom(search) {
   const limit = Number(search.get("limit")) || 50;
-  return {
-    controller: search.get("controller") || "",
-    trajectory: search.get("trajectory") || "",
-    tag: search.get("tag") || "",
-    job: search.get("job") || "",
+  const state = {
+    range: search.get("range") || "",
     sort: search.get("sort") || "",
     order: search.get("order") === "desc" ? "desc" : search.get("order") === "asc" ? "asc" : "",
     limit: PAGE_SIZES.includes(limit) ? limit : 50,
     offset: Math.max(0, Number(search.get("offset")) || 0),
   };
+  for (const name of [...FILTERS, "tuning"]) state[name] = search.get(name) || "";  // a tuning's runs: its index links here
+  return state;
 }
 
 function addressOf(state) {
@@ -35,36 +35,26 @@ function addressOf(state) {
   return `/runs${query(q)}`;
 }
 
-/** GET /api/runs answers a page: {items, total, …} (or a bare list). */
+/** GET /api/runs answers a page: {items, total, …}. */
 function pageOf(data) {
-  if (Array.isArray(data)) return { items: data, total: null };
-  const items = data.items ?? data.runs ?? data.results ?? [];
-  return { items, total: data.total ?? data.count ?? null };
+  return { items: data.items || [], total: data.total ?? null };
 }
 
 export async function render(root, { query: search, navigate }) {
   document.title = "wmrlab · runs";
   const state = stateFrom(search);
   const trajectoryTypes = (await trajectoryCatalog()).map((t) => t.type);
-  const selected = new Set((search.get("selected") || "").split(",").filter((s) => /^\d+$/.test(s)).map(Number));
+  const selection = new RunSelection();
   const go = (changes) => navigate(addressOf({ ...state, ...changes }));
+  const reload = () => navigate(addressOf(state), { replace: true });
 
-  const compareButton = h("button", { type: "button", class: "primary", disabled: true, "data-action": "compare" }, "Compare selected");
-  const selectionText = h("span", { class: "muted" });
-  const updateSelection = () => {
-    compareButton.disabled = selected.size < 1;
-    compareButton.textContent = `Compare selected (${selected.size})`;
-    selectionText.textContent = selected.size ? ` runs ${[...selected].sort((a, b) => a - b).join(", ")}` : " select runs to plot and compare";
-  };
-  compareButton.addEventListener("click", () => navigate(`/compare?runs=${[...selected].join(",")}`));
-
-  root.append(
-    h("div", { class: "view-head" }, h("h1", {}, "Runs"), h("div", { class: "actions" }, compareButton, selectionText, " ", link("/new", "New experiment"))),
-    filterForm(state, go, trajectoryTypes),
-  );
   const body = h("div", { class: "runs-body" }, h("p", { class: "muted" }, "Loading…"));
-  root.append(body);
-  updateSelection();
+  const chooserSlot = h("div", { class: "runs-tools" });
+  root.append(
+    h("div", { class: "view-head" }, h("h1", {}, "Runs"), h("div", { class: "actions" }, link("/new", "New experiment"))),
+    filterForm(state, go, trajectoryTypes),
+    h("div", { class: "runs-bar" }, bulkBar(selection, navigate, reload), chooserSlot),
+    body);
 
   // The API takes one sort key, "-" first for descending.
   const params = { ...state, sort: state.sort ? `${state.order === "desc" ? "-" : ""}${state.sort}` : "", order: "" };
@@ -73,16 +63,22 @@ export async function render(root, { query: search, navigate }) {
     page = pageOf(await get(`/runs${query(params)}`));
   } catch (err) {
     replace(body, errorNotice(err));
-    return undefined;
+    return closeEditPanel;
   }
   if (!page.items.length) {
     replace(body, notice("info", state.offset ? "No runs on this page." : "No runs match. ", link("/new", "Start an experiment"), "."));
-    return undefined;
+    return closeEditPanel;
   }
-  const reload = () => navigate(addressOf(state), { replace: true });
-  replace(body, table(page.items, state, go, selected, updateSelection, reload), pager(page, state, go));
-  annotateMetricHeadings(body).catch(() => {});
-  return undefined;
+  const draw = () => {
+    replace(body, table(page.items, state, go, selection, reload), pager(page, state, go));
+    annotateMetricHeadings(body).catch(() => {});
+  };
+  replace(chooserSlot, columnChooser(draw));
+  selection.onChange(() => {
+    for (const box of body.querySelectorAll("tr[data-run] input[type=checkbox]")) box.checked = selection.has(Number(box.dataset.id));
+  });
+  draw();
+  return closeEditPanel;
 }
 
 function errorNotice(err) {
@@ -92,94 +88,51 @@ function errorNotice(err) {
   return notice("error", err.message);
 }
 
-function filterForm(state, go, trajectoryTypes) {
-  const controller = h("select", { name: "controller" }, h("option", { value: "" }, "all"),
-    controllerNames().map((c) => h("option", { value: c, selected: state.controller === c }, controllerLabel(c))));
-  const trajectory = h("select", { name: "trajectory" }, h("option", { value: "" }, "all"),
-    trajectoryTypes.map((t) => h("option", { value: t, selected: state.trajectory === t }, t)));
-  const tag = h("input", { name: "tag", type: "text", value: state.tag, placeholder: "tag", size: 12 });
-  const job = h("input", { name: "job", type: "number", min: 1, value: state.job, placeholder: "job id", style: { width: "7em" } });
-  const limit = h("select", { name: "limit" }, PAGE_SIZES.map((n) => h("option", { value: n, selected: state.limit === n }, `${n} per page`)));
-  const form = h("form", { class: "filters", role: "search" },
-    h("label", {}, "Controller ", controller), h("label", {}, "Trajectory ", trajectory),
-    h("label", {}, "Tag ", tag), h("label", {}, "Job ", job), limit,
-    h("button", { type: "submit" }, "Filter"),
-    h("button", { type: "button", class: "link", onclick: () => go({ controller: "", trajectory: "", tag: "", job: "", offset: 0 }) }, "clear"));
-  form.addEventListener("submit", (event) => {
-    event.preventDefault();
-    const changes = { offset: 0, limit: Number(limit.value) };
-    for (const name of FILTERS) changes[name] = form.elements[name].value.trim();
-    go(changes);
-  });
-  return form;
-}
-
-function sortHeader(key, label, state, go, numeric = true) {
+function sortHeader(key, label, state, go, { numeric = true, title } = {}) {
   const active = state.sort === key;
   const order = active ? state.order || "asc" : null;
   const next = active && order === "asc" ? "desc" : "asc";
   const arrow = order === "asc" ? " ▲" : order === "desc" ? " ▼" : "";
-  return h("th", { class: numeric ? "num sortable" : "sortable", "data-metric": key, "aria-sort": order ? (order === "asc" ? "ascending" : "descending") : "none" },
+  return h("th", { class: numeric ? "num sortable" : "sortable", "data-metric": key, "data-column": key, title, "aria-sort": order ? (order === "asc" ? "ascending" : "descending") : "none" },
     h("button", { type: "button", class: "sort", "data-sort": key, onclick: () => go({ sort: key, order: next, offset: 0 }) }, label + arrow));
 }
 
-function table(runs, state, go, selected, updateSelection, reload) {
+function header(column, state, go) {
+  if (column.sort) return sortHeader(column.sort, column.label, state, go, { numeric: column.numeric, title: column.title });
+  return h("th", { "data-column": column.key, title: column.title }, column.label);
+}
+
+function table(runs, state, go, selection, reload) {
+  const columns = visibleColumns();
   const head = h("tr", {},
-    h("th", {}, h("span", { class: "sr-only" }, "select")),
-    sortHeader("id", "run", state, go),
-    h("th", {}, "name"), h("th", {}, "controller"), h("th", {}, "trajectory"), h("th", {}, "initial pose"), h("th", {}, "τ_d [N·m]"),
-    h("th", {}, "tags"), h("th", {}, "job"),
-    METRICS.map((m) => sortHeader(m.key, metricHeader(m.key), state, go)),
-    h("th", { title: "diverged; lost tracking (not diverged, but far off at the end); or tracks" }, "state"),
-    sortHeader("created_at", "created", state, go, false), h("th", {}, ""));
+    h("th", { class: "sticky sticky-tick" }, h("span", { class: "sr-only" }, "select")),
+    (() => {
+      const th = sortHeader("id", "run", state, go);
+      th.classList.add("sticky", "sticky-id");
+      return th;
+    })(),
+    h("th", { class: "sticky sticky-name", "data-column": "name" }, "name"),
+    columns.map((c) => header(c, state, go)),
+    h("th", {}, ""));
   const tbody = h("tbody", {});
   for (const run of runs) {
-    const metrics = metricsOf(run);
-    const box = h("input", { type: "checkbox", checked: selected.has(run.id), "aria-label": `select run ${run.id}` });
-    box.addEventListener("change", () => {
-      if (box.checked) selected.add(run.id);
-      else selected.delete(run.id);
-      updateSelection();
-    });
-    const row = h("tr", { "data-run": run.id },
-      h("td", {}, box),
-      h("td", { class: "num" }, String(run.id)),
-      h("td", { class: "name" }, h("span", { class: ["run-name", !run.name && "muted"] }, runTitle(run)),
-        run.notes ? h("div", { class: "muted small run-notes" }, run.notes) : null),
-      h("td", {}, h("span", { class: "swatch", style: { background: controllerColour(run.controller) } }), " ", controllerLabel(run.controller)),
-      h("td", {}, trajectoryLabel(trajectoryOf(run))),
-      h("td", { class: "nowrap" }, pose(initialPoseOf(run))),
-      h("td", { class: "nowrap" }, run.disturbance_amplitude !== undefined ? num(run.disturbance_amplitude, 3) : disturbanceLabel(disturbanceOf(run))),
-      h("td", { class: "tags" }, tagsOf(run).map((t) => h("span", { class: "tag" }, t))),
-      h("td", {}, run.job_id ? link(`/jobs/${run.job_id}`, String(run.job_id)) : "—"),
-      METRICS.map((m) => h("td", { class: "num" }, num(metrics[m.key]), m.key === "peak_torque" ? [" ", torqueFlag(run)] : null)),
-      h("td", {}, stateBadge(run)),
-      h("td", { class: "nowrap muted" }, timestamp(run.created_at)),
+    const box = h("input", { type: "checkbox", checked: selection.has(run.id), "aria-label": `select run ${run.id}`, dataset: { id: run.id } });
+    box.addEventListener("change", () => selection.set(run.id, box.checked));
+    tbody.append(h("tr", { "data-run": run.id },
+      leadingCells(run, box),
+      columns.map((c) => c.cell(run)),
       h("td", { class: "nowrap" },
-        h("button", { type: "button", class: "link", "data-action": "edit", onclick: () => toggleEdit(row, run, reload) }, "edit"),
-        h("button", { type: "button", class: "link danger", "data-action": "delete", onclick: () => remove(run, reload) }, "delete")));
-    tbody.append(row);
+        h("button", { type: "button", class: "link", "data-action": "edit", onclick: () => openEditPanel(run, reload) }, "edit"),
+        h("button", { type: "button", class: "link danger", "data-action": "delete", onclick: () => remove(run, selection, reload) }, "delete"))));
   }
-  return h("div", { class: "table-wrap" }, h("table", { class: "data runs", "data-table": "runs" }, h("thead", {}, head), tbody));
+  return h("div", { class: "table-wrap runs-wrap" }, h("table", { class: "data runs", "data-table": "runs" }, h("thead", {}, head), tbody));
 }
 
-function toggleEdit(row, run, reload) {
-  const next = row.nextElementSibling;
-  if (next && next.classList.contains("edit-row")) {
-    next.remove();
-    return;
-  }
-  row.after(editRow(run, row.children.length, reload));
-}
-
-async function remove(run, reload) {
-  if (!window.confirm(`Delete run ${run.id} (${runTitle(run)}) and its time series?`)) return;
-  try {
-    await del(`/runs/${run.id}`);
-    reload();
-  } catch (err) {
-    window.alert(err.message);
-  }
+async function remove(run, selection, reload) {
+  const answer = await confirmDeletion("/runs", { params: { ids: [run.id] }, title: `Delete run ${run.id} (${runTitle(run)})?` });
+  if (!answer) return;
+  selection.drop([run.id]);
+  reload();
 }
 
 function pager(page, state, go) {
@@ -188,7 +141,7 @@ function pager(page, state, go) {
   const total = page.total;
   const hasNext = total === null ? page.items.length === state.limit : to < total;
   return h("div", { class: "pager" },
-    h("button", { type: "button", disabled: state.offset === 0, onclick: () => go({ offset: Math.max(0, state.offset - state.limit) }) }, "← previous"),
+    h("button", { type: "button", "data-action": "previous-page", disabled: state.offset === 0, onclick: () => go({ offset: Math.max(0, state.offset - state.limit) }) }, "← previous"),
     h("span", { class: "muted" }, ` runs ${from}–${to}${total === null ? "" : ` of ${total}`} `),
-    h("button", { type: "button", disabled: !hasNext, onclick: () => go({ offset: state.offset + state.limit }) }, "next →"));
+    h("button", { type: "button", "data-action": "next-page", disabled: !hasNext, onclick: () => go({ offset: state.offset + state.limit }) }, "next →"));
 }

@@ -10,6 +10,7 @@ from wmrlab.db.repositories.deletions import DeletionPlan
 class DeletionPart(BaseModel):
     what: str = Field(description='"runs", "time series", "job", "job events", "tuning", "campaign samples", …')
     count: int
+    text: str = Field(description='The count and its kind: "1 run", "3 job events"')
     ids: list[int] = Field(description="The ids of runs, jobs, tunings, campaigns and benchmarks")
 
 
@@ -22,6 +23,6 @@ class DeletionPublic(BaseModel):
     @classmethod
     def of(cls, plan: DeletionPlan) -> DeletionPublic:
         def parts(items) -> list[DeletionPart]:
-            return [DeletionPart(what=p.what, count=p.count, ids=list(p.ids)) for p in items if p.count]
+            return [DeletionPart(what=p.what, count=p.count, text=p.counted(), ids=list(p.ids)) for p in items if p.count]
 
         return cls(target=plan.target, removes=parts(plan.removes), keeps=parts(plan.keeps), summary=plan.summary())
