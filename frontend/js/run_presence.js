@@ -1,14 +1,17 @@
-// Which of a list of run ids are still stored (one GET /api/runs?ids=…): a job's page and a bookmarked compare
-// link name runs that may have been deleted since; those are left out and said to be gone.
+// Which of a list of run ids are still stored (GET /api/runs?ids=…): a job's page, a bookmarked compare link and
+// the ticks kept from earlier pages name runs that may have been deleted since; those are left out and said gone.
 
 import { get, query } from "./api.js";
 import { notice } from "./dom.js";
 
+const CHUNK = 500;  // the most runs one page of GET /api/runs answers
+
 /** {runs: the stored runs' summaries in the order of `ids`, missing: the ids not stored}. */
 export async function storedRuns(ids) {
-  if (!ids.length) return { runs: [], missing: [] };
-  const page = await get(`/runs${query({ ids, limit: 500 })}`);
-  const byId = new Map(page.items.map((run) => [run.id, run]));
+  const chunks = [];
+  for (let i = 0; i < ids.length; i += CHUNK) chunks.push(ids.slice(i, i + CHUNK));
+  const pages = await Promise.all(chunks.map((chunk) => get(`/runs${query({ ids: chunk, limit: CHUNK })}`)));
+  const byId = new Map(pages.flatMap((page) => page.items).map((run) => [run.id, run]));
   return { runs: ids.filter((id) => byId.has(id)).map((id) => byId.get(id)), missing: ids.filter((id) => !byId.has(id)) };
 }
 

@@ -37,6 +37,10 @@ def test_ticks_survive_paging(page, server, many, screenshot):
     page.wait_for_function("n => document.querySelectorAll(\"[data-table=runs] tbody tr[data-run]\").length === n", arg=2)
     second_page = row_ids(page)
     assert not set(second_page) & set(first_page) and set(second_page) <= set(many)
+    page.check("[data-action=select-page]")  # every run of this page
+    assert page.inner_text("[data-role=selected-count]") == f"{1 + len(second_page)} selected"
+    page.uncheck("[data-action=select-page]")
+    assert page.inner_text("[data-role=selected-count]") == "1 selected"
     page.check(f"tr[data-run='{second_page[0]}'] input[type=checkbox]")
     assert page.inner_text("[data-role=selected-count]") == "2 selected"
     page.click("[data-action=previous-page]")

@@ -8,6 +8,7 @@ import { trajectoryCatalog } from "../catalog.js";
 import { confirmDeletion } from "../deletion.js";
 import { h, link, notice, replace } from "../dom.js";
 import { annotateMetricHeadings } from "../metric_info.js";
+import { storedRuns } from "../run_presence.js";
 import { runTitle } from "../runs_data.js";
 import { bulkBar } from "./runs_bulk.js";
 import { columnChooser, leadingCells, visibleColumns } from "./runs_columns.js";
@@ -75,9 +76,14 @@ export async function render(root, { query: search, navigate }) {
   };
   replace(chooserSlot, columnChooser(draw));
   selection.onChange(() => {
-    for (const box of body.querySelectorAll("tr[data-run] input[type=checkbox]")) box.checked = selection.has(Number(box.dataset.id));
+    const boxes = [...body.querySelectorAll("tr[data-run] input[type=checkbox]")];
+    for (const box of boxes) box.checked = selection.has(Number(box.dataset.id));
+    const pageBox = body.querySelector("[data-action=select-page]");
+    if (pageBox) pageBox.checked = boxes.every((box) => box.checked);
   });
   draw();
+  // Ticks kept from earlier pages may name runs deleted since (elsewhere): they are dropped.
+  if (selection.size) storedRuns(selection.sorted()).then(({ missing }) => missing.length && selection.drop(missing)).catch(() => {});
   return closeEditPanel;
 }
 
@@ -104,8 +110,11 @@ function header(column, state, go) {
 
 function table(runs, state, go, selection, reload) {
   const columns = visibleColumns();
+  const pageBox = h("input", { type: "checkbox", "data-action": "select-page", "aria-label": "select every run on this page",
+    checked: runs.every((run) => selection.has(run.id)) });
+  pageBox.addEventListener("change", () => selection.setMany(runs.map((run) => run.id), pageBox.checked));
   const head = h("tr", {},
-    h("th", { class: "sticky sticky-tick" }, h("span", { class: "sr-only" }, "select")),
+    h("th", { class: "sticky sticky-tick" }, pageBox),
     (() => {
       const th = sortHeader("id", "run", state, go);
       th.classList.add("sticky", "sticky-id");

@@ -29,14 +29,19 @@ export class RunSelection {
   }
 
   set(id, ticked) {
-    if (ticked) this.ids.add(id);
-    else this.ids.delete(id);
+    this.setMany([id], ticked);
+  }
+
+  setMany(ids, ticked) {
+    for (const id of ids) {
+      if (ticked) this.ids.add(id);
+      else this.ids.delete(id);
+    }
     this.changed();
   }
 
   drop(ids) {
-    for (const id of ids) this.ids.delete(id);
-    this.changed();
+    this.setMany(ids, false);
   }
 
   clear() {
