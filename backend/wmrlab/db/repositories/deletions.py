@@ -25,8 +25,8 @@ from sqlalchemy.orm import Session
 from wmrlab.db.engine import Database
 from wmrlab.db.errors import ConflictError, NotFoundError
 from wmrlab.db.job_states import FINISHED
-from wmrlab.db.models import (Benchmark, BenchmarkCell, Campaign, CampaignMetrics, CampaignSample, Job, JobEvent, Run,
-                              RunDocument, RunSeries, RunTag, Tuning, TuningGeneration)
+from wmrlab.db.models import (Benchmark, BenchmarkCell, Campaign, CampaignMetrics, CampaignSample, Job, JobEvent,
+                              Run, RunDocument, RunSeries, RunTag, Tuning, TuningGeneration)
 
 MAX_BULK_RUNS = 1000
 
@@ -132,9 +132,9 @@ class DeletionStore:
         missing = [i for i in run_ids if i not in stored]
         if missing:
             raise NotFoundError("run", missing[0], field="ids")
-        jobs = _ids(session, select(Run.job_id).where(Run.id.in_(list(run_ids)), Run.job_id.is_not(None)).distinct())
-        tunings = _ids(session, select(Run.tuning_id).where(Run.id.in_(list(run_ids)),
-                                                            Run.tuning_id.is_not(None)).distinct())
+        named = Run.id.in_(list(run_ids))
+        jobs = _ids(session, select(Run.job_id).where(named, Run.job_id.is_not(None)).distinct())
+        tunings = _ids(session, select(Run.tuning_id).where(named, Run.tuning_id.is_not(None)).distinct())
         return DeletionPlan(target=f"run{'s' if len(run_ids) > 1 else ''} {', '.join(map(str, run_ids))}",
                             removes=tuple(_run_parts(session, run_ids)),
                             keeps=(Part("jobs", len(jobs), jobs), Part("tunings", len(tunings), tunings)),
@@ -158,13 +158,14 @@ class DeletionStore:
         campaigns = _ids(session, select(Campaign.id).where(Campaign.job_id == job_id))
         benchmarks = _ids(session, select(Benchmark.id).where(Benchmark.job_id == job_id))
         runs = _ids(session, select(Run.id).where((Run.job_id == job_id) | Run.tuning_id.in_(tunings)))
-        removes = [Part("jobs", 1, (job_id,)), Part("job events", _count(session, JobEvent, JobEvent.job_id == job_id)),
-                   Part("tunings", len(tunings), tunings),
-                   Part("tuning generations", _count(session, TuningGeneration, TuningGeneration.tuning_id.in_(tunings))),
-                   Part("campaigns", len(campaigns), campaigns),
-                   Part("campaign samples", _count(session, CampaignSample, CampaignSample.campaign_id.in_(campaigns))),
-                   Part("benchmarks", len(benchmarks), benchmarks),
-                   Part("benchmark cells", _count(session, BenchmarkCell, BenchmarkCell.benchmark_id.in_(benchmarks)))]
+        removes = [
+            Part("jobs", 1, (job_id,)), Part("job events", _count(session, JobEvent, JobEvent.job_id == job_id)),
+            Part("tunings", len(tunings), tunings),
+            Part("tuning generations", _count(session, TuningGeneration, TuningGeneration.tuning_id.in_(tunings))),
+            Part("campaigns", len(campaigns), campaigns),
+            Part("campaign samples", _count(session, CampaignSample, CampaignSample.campaign_id.in_(campaigns))),
+            Part("benchmarks", len(benchmarks), benchmarks),
+            Part("benchmark cells", _count(session, BenchmarkCell, BenchmarkCell.benchmark_id.in_(benchmarks)))]
         return _plan(session, f"job {job_id}", removes, (), runs, with_runs,
                      "The runs kept stay in the runs table, no longer linked to the job.")
 
@@ -178,12 +179,11 @@ class DeletionStore:
             session.execute(update(Run).where(Run.id.in_(runs)).values(job_id=None, job_slot=None))
             session.execute(update(Run).where(Run.tuning_id.in_(parts["tunings"])).values(tuning_id=None))
         session.execute(update(Campaign).where(Campaign.tuning_id.in_(parts["tunings"])).values(tuning_id=None))
-        for model, key, ids in ((TuningGeneration, "tuning_id", parts["tunings"]), (Tuning, "id", parts["tunings"]),
-                                (CampaignMetrics, "campaign_id", parts["campaigns"]),
-                                (CampaignSample, "campaign_id", parts["campaigns"]), (Campaign, "id", parts["campaigns"]),
-                                (BenchmarkCell, "benchmark_id", parts["benchmarks"]),
-                                (Benchmark, "id", parts["benchmarks"]), (JobEvent, "job_id", (job_id,)),
-                                (Job, "id", (job_id,))):
+        tunings, campaigns, benchmarks = parts["tunings"], parts["campaigns"], parts["benchmarks"]
+        for model, key, ids in ((TuningGeneration, "tuning_id", tunings), (Tuning, "id", tunings),
+                                (CampaignMetrics, "campaign_id", campaigns), (CampaignSample, "campaign_id", campaigns),
+                                (Campaign, "id", campaigns), (BenchmarkCell, "benchmark_id", benchmarks),
+                                (Benchmark, "id", benchmarks), (JobEvent, "job_id", (job_id,)), (Job, "id", (job_id,))):
             session.execute(delete(model).where(getattr(model, key).in_(list(ids))))
 
     # -- a tuning -----------------------------------------------------------------------------------------
@@ -210,8 +210,8 @@ class DeletionStore:
         if tuning.job_id is not None:
             _finished_job(session, tuning.job_id, f"tuning {tuning_id}")
         runs = _ids(session, select(Run.id).where(Run.tuning_id == tuning_id))
-        removes = [Part("tunings", 1, (tuning_id,)),
-                   Part("tuning generations", _count(session, TuningGeneration, TuningGeneration.tuning_id == tuning_id))]
+        generations = _count(session, TuningGeneration, TuningGeneration.tuning_id == tuning_id)
+        removes = [Part("tunings", 1, (tuning_id,)), Part("tuning generations", generations)]
         job = (Part("jobs", 1, (tuning.job_id,)),) if tuning.job_id is not None else ()
         campaigns = _ids(session, select(Campaign.id).where(Campaign.tuning_id == tuning_id))
         keeps = job + (Part("campaigns", len(campaigns), campaigns),)
@@ -243,10 +243,11 @@ class DeletionStore:
     def _plan_campaign(session: Session, campaign_id: int, with_runs: bool) -> DeletionPlan:
         campaign = _stored(session, Campaign, "campaign", campaign_id)
         job = _finished_job(session, campaign.job_id, f"campaign {campaign_id}") if campaign.job_id else None
-        removes = [Part("campaigns", 1, (campaign_id,)),
-                   Part("campaign samples", _count(session, CampaignSample, CampaignSample.campaign_id == campaign_id))]
+        samples = _count(session, CampaignSample, CampaignSample.campaign_id == campaign_id)
+        removes = [Part("campaigns", 1, (campaign_id,)), Part("campaign samples", samples)]
         if job is not None:
-            removes += [Part("jobs", 1, (job.id,)), Part("job events", _count(session, JobEvent, JobEvent.job_id == job.id))]
+            events = _count(session, JobEvent, JobEvent.job_id == job.id)
+            removes += [Part("jobs", 1, (job.id,)), Part("job events", events)]
         tagged = select(RunTag.run_id).where(RunTag.tag == f"campaign-{campaign_id}")
         linked = Run.id.in_(tagged)
         if campaign.job_id is not None:

@@ -28,9 +28,10 @@ def retag(db: Database, run_ids: Sequence[int], add: Sequence[str] = (), remove:
             if run is None:
                 raise NotFoundError("run", run_id, field="ids")
             before = run.tags
-            after = list(dict.fromkeys([t for t in before if t not in dropped] + [t for t in add if t not in dropped]))
+            after = list(dict.fromkeys(t for t in [*before, *add] if t not in dropped))
             if len(after) > MAX_TAGS_PER_RUN:
-                raise ConflictError(f"run {run_id} would carry {len(after)} tags; at most {MAX_TAGS_PER_RUN} are allowed")
+                raise ConflictError(f"run {run_id} would carry {len(after)} tags; "
+                                    f"at most {MAX_TAGS_PER_RUN} are allowed")
             if after == before:
                 continue
             changed += 1
