@@ -60,6 +60,26 @@ def test_the_tunings_index_deletes_a_tuning_with_its_runs_when_asked(page, serve
     assert server.http.get(f"/api/tunings/{tuning}").status_code == 404
     assert all(server.http.get(f"/api/runs/{r['id']}").status_code == 404 for r in tuned_runs)
     assert server.http.get(f"/api/jobs/{job['id']}").status_code == 200  # the job that ran it is kept
+    page.goto(server.url(f"/jobs/{job['id']}"))
+    page.wait_for_selector("main .notice-warn")
+    assert f"tuning {tuning} was deleted" in page.inner_text("main .notice-warn")
+
+
+def test_the_jobs_index_pages_newest_first(page, server):
+    total = server.http.get("/api/jobs", params={"limit": 1}).json()["total"]
+    for i in range(max(0, 26 - total)):  # more than one page of 25
+        server.submit({"kind": "simulate", "scenario": {"controller": "bsc", "duration": 0.05 + 0.01 * i,
+                                                         "trajectory": {"type": "linear"}}})
+    newest = server.http.get("/api/jobs", params={"limit": 50}).json()["items"]
+    page.goto(server.url("/jobs"))
+    page.wait_for_selector("[data-table=jobs] tr[data-job]")
+    shown = page.eval_on_selector_all("[data-table=jobs] tr[data-job]", "rows => rows.map(r => Number(r.dataset.job))")
+    assert shown == [j["id"] for j in newest[:25]]
+    page.click("[data-role=pager] a:has-text('older')")
+    page.wait_for_url("**/jobs?offset=25")
+    page.wait_for_function("first => !document.querySelector(`[data-table=jobs] tr[data-job='${first}']`)", arg=shown[0])
+    older = page.eval_on_selector_all("[data-table=jobs] tr[data-job]", "rows => rows.map(r => Number(r.dataset.job))")
+    assert older and older[0] == newest[25]["id"] and not set(older) & set(shown)
 
 
 def test_the_campaigns_index_deletes_a_campaign_and_its_job(page, server):

@@ -98,6 +98,22 @@ def test_bulk_tag_tags_every_ticked_run(page, server, many):
     assert sorted(r["id"] for r in tagged) == sorted(chosen)
 
 
+def test_edits_open_in_a_side_panel_beside_the_table(page, server, many, screenshot):
+    page.goto(server.url(f"/runs?q={WORD}"))
+    page.wait_for_selector(TABLE_ROWS)
+    run = row_ids(page)[0]
+    page.click(f"tr[data-run='{run}'] [data-action=edit]")
+    panel = page.locator("aside.side-panel[data-panel=edit]")
+    panel.wait_for()
+    box = panel.bounding_box()
+    assert box["x"] + box["width"] == pytest.approx(page.viewport_size["width"], abs=2)  # at the right edge
+    assert page.locator(TABLE_ROWS).first.is_visible()
+    assert panel.locator(f"form.edit-form[data-run='{run}'] input[name=name]").input_value().startswith(WORD)
+    screenshot(page, "runs-edit-panel", full_page=False)
+    page.keyboard.press("Escape")
+    assert page.locator("aside.side-panel").count() == 0
+
+
 def test_the_column_chooser_hides_a_column_and_remembers_it(page, server, many, screenshot):
     page.goto(server.url(f"/runs?q={WORD}"))
     page.wait_for_selector(TABLE_ROWS)

@@ -236,7 +236,8 @@ function tuneBody(job, navigate) {
     try {
       item = await tunedItem(j);
     } catch (err) {
-      replace(done, notice("error", err.message));
+      const deleted = err instanceof ApiError && err.status === 404 && err.path.startsWith("/tunings/");
+      replace(done, deleted ? notice("warn", `Its tuning ${tuningIdOf(j)} was deleted; this job's record stays.`) : notice("error", err.message));
       return;
     }
     await convergence.add(item.tuning.history.map(generationOf).filter(Boolean));
