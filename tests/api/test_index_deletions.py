@@ -68,8 +68,8 @@ def test_a_tuning_is_listed_and_deleted_with_its_history_its_job_kept(client):
     (brief,) = [t for t in page["items"] if t["id"] == job["tuning_id"]]
     assert page["total"] >= 1 and "history" not in brief
     history = client.get(f"/api/tunings/{job['tuning_id']}").json()["history"]
-    assert (brief["job_id"], brief["status"], brief["controller"], brief["generations"]) == (
-        job["id"], "succeeded", "bsc", len(history))
+    assert (brief["job_id"], brief["status"], brief["controller"], brief["optimizer"], brief["generations"]) == (
+        job["id"], "succeeded", "bsc", "ga", len(history))
     tuned = client.get("/api/runs", params={"tuning": job["tuning_id"]}).json()
     assert brief["runs"] == tuned["total"] >= 1
     plan = client.get(f"/api/tunings/{job['tuning_id']}/deletion").json()
@@ -87,6 +87,8 @@ def test_deleting_a_campaign_removes_its_job_and_samples(client):
     assert submitted.status_code == 202, submitted.text
     campaign_id, job_id = submitted.json()["campaign_id"], submitted.json()["job"]["id"]
     assert wait_job(client, job_id)["status"] == "succeeded"
+    (brief,) = [c for c in client.get("/api/campaigns").json()["items"] if c["id"] == campaign_id]
+    assert (brief["kind"], brief["status"], brief["job_id"]) == ("sweep", "succeeded", job_id)
     plan = client.get(f"/api/campaigns/{campaign_id}/deletion", params={"with_runs": True}).json()
     removed = parts(plan, "removes")
     worst = client.get("/api/runs", params={"tag": f"campaign-{campaign_id}"}).json()["total"]

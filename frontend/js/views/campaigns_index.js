@@ -1,4 +1,4 @@
-// The stored campaigns on /campaigns?offset=: newest first, state, simulations done, controllers, delete.
+// The stored campaigns on /campaigns?offset=: newest first, kind, state, simulations done, controllers, delete.
 
 import { h, link } from "../dom.js";
 import { timestamp } from "../format.js";
@@ -13,6 +13,7 @@ export function storedCampaigns(box, offset, navigate) {
     columns: [
       ["id", (c) => link(`/campaigns/${c.id}`, String(c.id))],
       ["name", (c) => link(`/campaigns/${c.id}`, c.name || `campaign ${c.id}`)],
+      ["kind", (c) => c.kind],
       ["state", (c) => statusBadge(c.status)],
       ["simulations", (c) => h("span", { class: "num" }, `${c.done} / ${c.total}`)],
       ["controllers", (c) => (c.labels || []).join(", ")],

@@ -1,4 +1,5 @@
-// Every tuning: /tunings?offset= — newest first, its controller, state, objective, best value, its runs, delete.
+// Every tuning: /tunings?offset= — newest first, its controller, optimizer, state, objective, best value, its
+// runs, delete.
 
 import { link, h } from "../dom.js";
 import { controllerLabel } from "../controllers.js";
@@ -17,6 +18,7 @@ export async function render(root, { query: search, navigate }) {
     columns: [
       ["tuning", (t) => link(`/tunings/${t.id}`, String(t.id))],
       ["controller", (t) => controllerLabel(t.controller)],
+      ["optimizer", (t) => t.optimizer],
       ["state", (t) => (t.status ? statusBadge(t.status) : h("span", { class: "muted" }, "its job was deleted"))],
       ["objective", (t) => (t.objective || "—").toUpperCase()],
       ["best", (t) => num(t.best_objective)],

@@ -9,6 +9,7 @@ from pydantic import BaseModel, Field
 
 from wmrlab.api.schemas.common import JobStatusName
 from wmrlab.api.schemas.jobs import JobPublic, Labelled
+from wmrlab.campaigns.kind import campaign_kind
 from wmrlab.db.repositories.campaigns import CampaignRecord
 
 
@@ -39,6 +40,7 @@ class CampaignBrief(BaseModel):
     job_id: int | None
     name: str | None
     status: JobStatusName
+    kind: str = Field(description='"sweep", "2-D grid", "Monte Carlo" or "sweep × Monte Carlo"')
     done: int
     total: int
     labels: list[str]
@@ -48,7 +50,8 @@ class CampaignBrief(BaseModel):
     @classmethod
     def of(cls, record: CampaignRecord, status: str) -> CampaignBrief:
         """`status` is its job's (`CampaignStore.state`)."""
-        return cls(id=record.id, job_id=record.job_id, name=record.name, status=str(status), done=record.done,
+        return cls(id=record.id, job_id=record.job_id, name=record.name, status=str(status),
+                   kind=campaign_kind(record.spec), done=record.done,
                    total=record.total, labels=record.labels, created_at=record.created_at,
                    finished_at=record.finished_at)
 

@@ -39,6 +39,7 @@ class TuningBrief(BaseModel):
     job_id: int | None
     status: JobStatusName | None
     controller: str
+    optimizer: str = Field(description='"ga", "de", "cmaes", "tpe", "random", …')
     objective: str | None
     best_objective: float | None
     stopped_by: str | None

@@ -31,6 +31,7 @@ class TuningBriefRecord:
     job_id: int | None
     job_status: str | None
     controller: str
+    optimizer: str
     objective: str | None
     best_objective: float | None
     stopped_by: str | None
@@ -110,6 +111,7 @@ class TuningStore:
             rows = session.execute(query).all()
         return [TuningBriefRecord(
             id=t.id, job_id=t.job_id, job_status=status, controller=t.controller,
+            optimizer=((t.spec or {}).get("optimizer") or {}).get("type", "ga"),  # the GA's spec names none
             objective=(t.spec or {}).get("objective"), best_objective=t.best_objective, stopped_by=t.stopped_by,
             generations=int(n_generations), runs=int(n_runs), created_at=t.created_at, finished_at=t.finished_at)
             for t, status, n_generations, n_runs in rows], total
