@@ -76,6 +76,8 @@ def test_bulk_delete_is_all_or_nothing(client):
     refused = client.delete("/api/runs", params={"ids": f"{runs[0]},999999,{runs[1]}"})
     assert refused.status_code == 404 and refused.json()["detail"][0]["field"] == "ids"
     assert all(client.get(f"/api/runs/{r}").status_code == 200 for r in runs)
+    huge = client.get("/api/runs/deletion", params={"ids": "9" * 5000})  # more digits than int() converts
+    assert huge.status_code == 422 and huge.json()["detail"][0]["field"] == "ids"
     bad = client.delete("/api/runs", params={"ids": "1,x"})
     assert bad.status_code == 422 and bad.json()["detail"][0] == {
         "field": "ids", "value": "1,x", "message": "allowed: 1 to 1000 run ids separated by commas"}

@@ -24,7 +24,9 @@ MAX_RUNS = 50
 
 def parse_ids(text: str, field: str = "runs", most: int = MAX_RUNS) -> list[int]:
     parts = [p.strip() for p in text.split(",") if p.strip()]
-    if not parts or not all(p.isascii() and p.isdigit() and 0 < int(p) < 2**62 for p in parts) or len(parts) > most:
+    # 19 digits at most before int(): 2**62 has 19, and Python refuses to convert more than 4300
+    valid = all(p.isascii() and p.isdigit() and len(p) <= 19 and 0 < int(p) < 2**62 for p in parts)
+    if not parts or not valid or len(parts) > most:
         raise SpecValidationError([{"field": field, "value": text,
                                     "message": f"allowed: 1 to {most} run ids separated by commas"}])
     return list(dict.fromkeys(int(p) for p in parts))
