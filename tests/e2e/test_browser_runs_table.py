@@ -112,6 +112,8 @@ def test_edits_open_in_a_side_panel_beside_the_table(page, server, many, screens
     screenshot(page, "runs-edit-panel", full_page=False)
     page.keyboard.press("Escape")
     assert page.locator("aside.side-panel").count() == 0
+    assert page.evaluate("() => [document.activeElement.dataset.action,"
+                         " document.activeElement.closest('tr')?.dataset.run]") == ["edit", str(run)]
 
 
 def test_the_column_chooser_hides_a_column_and_remembers_it(page, server, many, screenshot):

@@ -7,15 +7,20 @@ import { runTitle, tagsOf } from "../runs_data.js";
 import { clearFieldErrors, showFieldErrors } from "./field_errors.js";
 
 let open = null;
+let opener = null;  // what had the focus before the panel opened gets it back
 
 export function closeEditPanel() {
-  if (open) open.remove();
+  if (!open) return;
+  open.remove();
   open = null;
+  if (opener && opener.isConnected) opener.focus();
+  opener = null;
 }
 
 /** Open the side panel for `run`; `onSaved()` after a successful save (the panel closes). */
 export function openEditPanel(run, onSaved) {
   closeEditPanel();
+  opener = document.activeElement;
   const name = h("input", { type: "text", name: "name", value: run.name ?? runTitle(run), maxlength: 200 });
   const tags = h("input", { type: "text", name: "tags", value: tagsOf(run).join(", "), placeholder: "comma-separated" });
   const notes = h("textarea", { name: "notes", rows: 6 });
