@@ -50,6 +50,12 @@ def test_the_tunings_index_deletes_a_tuning_with_its_runs_when_asked(page, serve
     row.wait_for()
     assert page.evaluate(CURRENT) == ["tunings"]
     assert "BSC+PID" in row.inner_text() and "succeeded" in row.inner_text()
+    row.locator(f"a[href='/runs?tuning={tuning}']").click()  # its runs, in the runs table
+    page.wait_for_selector("[data-table=runs] tbody tr[data-run]")
+    shown = page.eval_on_selector_all("[data-table=runs] tbody tr[data-run]", "rows => rows.map(r => Number(r.dataset.run))")
+    assert sorted(shown) == sorted(r["id"] for r in tuned_runs) and f"tuning {tuning}" in page.inner_text("main .notice-info")
+    page.go_back()
+    row.wait_for()
     row.locator("[data-action=delete]").click()
     page.locator("dialog.deletion-dialog [data-role=summary]").wait_for()
     assert "Keeps 1 job" in page.inner_text("dialog.deletion-dialog [data-role=summary]")

@@ -54,6 +54,8 @@ export async function render(root, { query: search, navigate }) {
   root.append(
     h("div", { class: "view-head" }, h("h1", {}, "Runs"), h("div", { class: "actions" }, link("/new", "New experiment"))),
     filterForm(state, go, trajectoryTypes),
+    state.tuning ? notice("info", `Only the runs of tuning ${state.tuning}'s gains. `,
+      h("button", { type: "button", class: "link", onclick: () => go({ tuning: "", offset: 0 }) }, "show all runs")) : null,
     h("div", { class: "runs-bar" }, bulkBar(selection, navigate, reload), chooserSlot),
     body);
 
