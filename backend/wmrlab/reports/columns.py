@@ -7,10 +7,16 @@ errors in different units (m, rad, m/s, rad/s; eq. 4.70, Appendix B1), so they c
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
+
+from wmrlab.core.metrics import REALISM_METRIC_NAMES
 from wmrlab.errors import SpecError
-from wmrlab.reports.table_model import Column
+from wmrlab.reports.table_model import Column, is_number
 
 RMS_METRICS = ("rms_ex", "rms_ey", "rms_eth", "rms_epose")
+# The costs of a run with the realism layers (`wmrlab.core.metrics.MachineMetrics`): shown, not ranked — a
+# lower peak current or energy is not by itself a better controller, and a thesis run has none of them.
+REALISM_METRICS = REALISM_METRIC_NAMES
 
 _METRICS: dict[str, Column] = {
     column.key: column for column in (
@@ -27,7 +33,23 @@ _METRICS: dict[str, Column] = {
         Column("peak_torque", "peak torque", "N·m", best="min", latex_unit=r"N\,m"),
         Column("control_energy", "control energy", "N²·m²·s", best="min", latex_unit=r"N$^2$\,m$^2$\,s"),
         Column("final_epose", "final e_pose", "m", best="min", latex_title=r"final $e_\mathrm{pose}$"),
+        Column("peak_current", "peak current", "A", latex_title="peak $|i|$"),
+        Column("peak_voltage", "peak voltage", "V", latex_title="peak $|u|$"),
+        Column("electrical_energy", "electrical energy", "J"),
+        Column("torque_limit_time", "τ_max active", "fraction", latex_title=r"$\tau_\mathrm{max}$ active"),
+        Column("current_limit_time", "I_max active", "fraction", latex_title=r"$I_\mathrm{max}$ active"),
+        Column("voltage_limit_time", "V_max active", "fraction", latex_title=r"$V_\mathrm{max}$ active"),
     )
+}
+
+# What the realism columns mean, written under a table that has them (the core's definitions cover the rest).
+REALISM_DEFINITIONS = {
+    "peak_current": "peak current (A): max |i_R|, |i_L| of the armature currents",
+    "peak_voltage": "peak voltage (V): max |u_R|, |u_L| applied to the motors",
+    "electrical_energy": "electrical energy (J): ∫ (u_R i_R + u_L i_L) dt",
+    "torque_limit_time": "τ_max active: the fraction of the samples at which the torque limit clips the command",
+    "current_limit_time": "I_max active: the fraction of the samples at which the drive's current limit clips",
+    "voltage_limit_time": "V_max active: the fraction of the samples at which the supply voltage clips",
 }
 
 # Names accepted by `--metrics` besides the keys: the thesis's symbols and short forms.
@@ -36,6 +58,7 @@ _ALIASES = {
     "e_theta": "rms_eth", "e_θ": "rms_eth", "eth": "rms_eth", "etheta": "rms_eth", "rms_etheta": "rms_eth",
     "e_pose": "rms_epose", "epose": "rms_epose", "peak": "peak_epose", "peak_error": "peak_epose",
     "settling": "settling_time", "torque": "peak_torque", "energy": "control_energy", "final": "final_epose",
+    "current": "peak_current", "voltage": "peak_voltage", "electrical": "electrical_energy",
 }
 
 
@@ -60,11 +83,24 @@ def resolve_metrics(names: str | list[str] | tuple[str, ...] | None) -> tuple[st
         if not name:
             continue
         key = _ALIASES.get(name, name)
-        expanded = RMS_METRICS if key == "rms" else (key,)
+        expanded = {"rms": RMS_METRICS, "realism": REALISM_METRICS}.get(key, (key,))
         for k in expanded:
             if k not in _METRICS:
-                allowed = ", ".join(("rms", "e_x", "e_y", "e_theta", "e_pose") + tuple(_METRICS))
+                allowed = ", ".join(("rms", "e_x", "e_y", "e_theta", "e_pose", "realism") + tuple(_METRICS))
                 raise SpecError("metrics", raw.strip(), f"allowed: {allowed}")
             if k not in keys:
                 keys.append(k)
     return tuple(keys) or RMS_METRICS
+
+
+def has_realism(metrics: Mapping[str, object]) -> bool:
+    """A run with the realism layers: its peak current is a number (None or absent for a thesis run)."""
+    return is_number(metrics.get("peak_current"))
+
+
+def with_realism(keys: tuple[str, ...], runs_metrics: Iterable[Mapping[str, object]]) -> tuple[str, ...]:
+    """`keys` and, when any run has the realism layers and `keys` names none of their metrics, all of them:
+    a comparison of machines shows what each costs, a comparison of thesis runs stays as it was."""
+    if any(k in REALISM_METRICS for k in keys) or not any(has_realism(m) for m in runs_metrics):
+        return keys
+    return keys + REALISM_METRICS

@@ -21,7 +21,7 @@ from typing import Literal
 from wmrlab.core.gains import CONTROLLER_LABELS
 from wmrlab.core.metric_definitions import METRIC_DEFINITIONS, ranked_metrics
 from wmrlab.errors import SpecError
-from wmrlab.reports.columns import RMS_METRICS, metric_column, resolve_metrics
+from wmrlab.reports.columns import REALISM_DEFINITIONS, RMS_METRICS, metric_column, resolve_metrics, with_realism
 from wmrlab.reports.describe import describe_scenario, label_key
 from wmrlab.reports.reduction import reduction as reduce_by
 from wmrlab.reports.table_model import Column, Row, Table, is_number
@@ -87,7 +87,7 @@ def comparison_table(runs: Sequence[RunSummary], metrics: str | Sequence[str] | 
         raise SpecError("runs", [], "a comparison needs at least one run")
     if reduction not in REDUCTION_MODES:
         raise SpecError("reduction", reduction, f"allowed: {', '.join(REDUCTION_MODES)}")
-    keys = resolve_metrics(metrics)
+    keys = with_realism(resolve_metrics(metrics), (run.metrics for run in runs))
     labels = run_labels(runs, label_by)
     columns = (Column("run", "Run", kind="text"),) + tuple(metric_column(k) for k in keys)
     rows = [Row((label,) + tuple(_value(run, k) for k in keys), meta=_meta(run))
@@ -168,6 +168,8 @@ def definition_notes(keys: Sequence[str]) -> tuple[str, ...]:
         d = METRIC_DEFINITIONS.get(key)
         if d is not None:
             parts.append(f"{d.label}{f' ({d.unit})' if d.unit else ''}: {d.definition}")
+        elif key in REALISM_DEFINITIONS:
+            parts.append(REALISM_DEFINITIONS[key])
     return ("Definitions: " + "; ".join(parts) + ".",) if parts else ()
 
 
