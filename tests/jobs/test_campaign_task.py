@@ -145,3 +145,19 @@ def test_a_seedless_request_is_given_a_seed_that_the_payload_keeps(stores):
     assert (sample.arrays.metrics == again.arrays.metrics).all()
     scenario = ScenarioSpec.parse(sample.scenario(0, 0))
     assert simulate(scenario.to_setup()).metrics.as_dict() == sample.arrays.sample_metrics(0, 0)
+
+
+def test_a_campaign_on_the_machine_stores_its_realism_metrics(stores, dispatcher):
+    machine = {"name": "machine", "base": {"duration": 0.5, "trajectory": {"type": "linear", "vx": 0.3, "vy": 0.4},
+                                           "robot": "thesis", "actuator": {"type": "dc_motor"},
+                                           "control": {"rate": 100.0}},
+               "controllers": [{"controller": "bsc_npid"}], "vary": {"control": {"rate": {"values": [50.0, 200.0]}}}}
+    job, campaign_id = _submit(stores, machine)
+    done = wait_for(stores, job.id)
+    assert done.status == "succeeded", done.error
+    direct = run_campaign(CampaignSpec.parse(machine))
+    stored = _stored_arrays(stores, campaign_id)
+    assert stored.realistic and (stored.metrics == direct.arrays.metrics).all()
+    assert stored.sample_metrics(0, 1)["peak_current"] == direct.arrays.sample_metrics(0, 1)["peak_current"] > 0
+    summary = CampaignStore(stores.db).get(campaign_id).summary
+    assert summary == direct.summary() and "electrical_energy" in summary["controllers"][0]["statistics"]

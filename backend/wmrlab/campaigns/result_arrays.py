@@ -12,9 +12,13 @@ from typing import Any
 
 import numpy as np
 
-from wmrlab.core.kernel import M_NAMES
+from wmrlab.core.kernel import M_NAMES, N_METRICS
 from wmrlab.core.limits import LOST_TRACKING_EPOSE
-from wmrlab.core.metrics import Metrics
+from wmrlab.core.metrics import REALISM_METRIC_NAMES, Metrics
+
+# The layout of a campaign whose samples have the realism layers: the kernel's metrics, then theirs
+# (`realistic_kernel.REALISTIC_M_NAMES`); a sample without them holds NaN there.
+REALISTIC_NAMES = M_NAMES + REALISM_METRIC_NAMES
 
 
 @dataclass(frozen=True)
@@ -41,8 +45,17 @@ class ResultArrays:
     def grid_shape(self) -> tuple[int, ...]:
         return tuple(len(v) for v in self.grid_values)
 
+    @property
+    def realistic(self) -> bool:
+        return self.metrics.shape[2] > N_METRICS
+
+    @property
+    def metric_names(self) -> tuple[str, ...]:
+        """The metrics every sample has a column for: the thesis's, and the realism ones when `realistic`."""
+        return REALISTIC_NAMES if self.realistic else M_NAMES
+
     def metric(self, slot: int, name: str) -> np.ndarray:
-        return self.metrics[slot, :, M_NAMES.index(name)]
+        return self.metrics[slot, :, self.metric_names.index(name)]
 
     def diverged(self, slot: int) -> np.ndarray:
         return self.metric(slot, "diverged") > 0
@@ -56,7 +69,11 @@ class ResultArrays:
         return {name: float(v) for name, v in zip(self.names, self.parameters[index])}
 
     def sample_metrics(self, slot: int, index: int) -> dict[str, Any]:
-        return Metrics.from_vector(self.metrics[slot, index]).as_dict()
+        """The sample's metrics; with the realism ones when that sample had the layers."""
+        row = self.metrics[slot, index]
+        if self.realistic and np.isfinite(row[N_METRICS]):
+            return Metrics.from_vector(row).as_dict()
+        return Metrics.from_vector(row[:N_METRICS]).as_dict()
 
     def rows(self) -> Iterator[dict[str, Any]]:
         """One record per sample and controller: sample, slot, label, parameters, grid index, metrics."""
@@ -89,18 +106,21 @@ class ResultArrays:
     def from_records(cls, layout: Mapping[str, Any], samples: Sequence[Mapping[str, Any]],
                      metrics: Iterable[Mapping[str, Any]]) -> ResultArrays:
         """The table of stored records (`layout()`, `sample_records()`, `metric_records()`); missing metric
-        values (stored as NULL) read as NaN."""
+        values (stored as NULL) read as NaN. The realism metrics are columns when any record has them."""
         names = tuple(layout["names"])
         count = len(samples)
         labels = tuple(layout["labels"])
-        values = np.full((len(labels), count, len(M_NAMES)), np.nan)
+        metrics = list(metrics)
+        realistic = any(r["metrics"].get(REALISM_METRIC_NAMES[0]) is not None for r in metrics)
+        columns = REALISTIC_NAMES if realistic else M_NAMES
+        values = np.full((len(labels), count, len(columns)), np.nan)
         position = {int(s["sample"]): i for i, s in enumerate(samples)}
         for record in metrics:
             i = position.get(int(record["sample"]))
             if i is None:
                 continue
             m = record["metrics"]
-            row = [np.nan if m.get(name) is None else float(m[name]) for name in M_NAMES]
+            row = [np.nan if m.get(name) is None else float(m[name]) for name in columns]
             row[M_NAMES.index("diverged")] = float(bool(m.get("diverged")))
             row[M_NAMES.index("diverged_at")] = -1.0 if m.get("diverged_at") is None else float(m["diverged_at"])
             values[int(record["slot"]), i] = row

@@ -16,7 +16,7 @@ import numpy as np
 from wmrlab.campaigns.expansion import SampleSet, expand
 from wmrlab.campaigns.quantities import apply_to_setup
 from wmrlab.campaigns.result import CampaignResult
-from wmrlab.campaigns.result_arrays import ResultArrays
+from wmrlab.campaigns.result_arrays import REALISTIC_NAMES, ResultArrays
 from wmrlab.campaigns.spec import CampaignSpec
 from wmrlab.core.ensemble import simulate_ensemble
 from wmrlab.core.kernel import N_METRICS
@@ -50,7 +50,7 @@ def run_campaign(spec: CampaignSpec, on_progress: Progress | None = None,
     n, c = len(samples), len(setups)
     total = n * c
     per_chunk = max(1, (chunk or chunk_size(spec)) // c)
-    metrics = np.empty((c, n, N_METRICS))
+    metrics = np.full((c, n, len(REALISTIC_NAMES)), np.nan)  # the realism columns stay NaN without the layers
     done_samples, stopped_by = 0, "completed"
     while done_samples < n:
         if done_samples and should_stop is not None and should_stop():
@@ -58,8 +58,8 @@ def run_campaign(spec: CampaignSpec, on_progress: Progress | None = None,
             break
         block = range(done_samples, min(done_samples + per_chunk, n))
         batch = [apply_to_setup(base, samples.parameters(i)) for base in setups for i in block]
-        values = simulate_ensemble(batch).values[:, :N_METRICS].reshape(c, len(block), N_METRICS)
-        metrics[:, block.start:block.stop] = values
+        values = simulate_ensemble(batch).values
+        metrics[:, block.start:block.stop, :values.shape[1]] = values.reshape(c, len(block), values.shape[1])
         done_samples = block.stop
         if on_progress is not None:
             on_progress(done_samples * c, total, time.monotonic() - start)
@@ -69,6 +69,8 @@ def run_campaign(spec: CampaignSpec, on_progress: Progress | None = None,
 
 
 def _arrays(spec: CampaignSpec, samples: SampleSet, metrics: np.ndarray, done: int) -> ResultArrays:
+    if np.isnan(metrics[:, :done, N_METRICS:]).all():  # no sample had the layers: the thesis's layout
+        metrics = metrics[:, :, :N_METRICS]
     return ResultArrays(
         labels=tuple(e.label for e in spec.controllers), controllers=tuple(e.controller for e in spec.controllers),
         names=samples.names, parameters=samples.values[:done], grid_names=samples.grid_names,

@@ -18,7 +18,7 @@ from wmrlab.campaigns.band import BandSpec
 from wmrlab.campaigns.quantities import QUANTITIES
 from wmrlab.campaigns.result_arrays import ResultArrays
 from wmrlab.core.limits import LOST_TRACKING_RULE
-from wmrlab.core.metrics import METRIC_NAMES
+from wmrlab.core.metrics import METRIC_NAMES, REALISM_METRIC_NAMES
 from wmrlab.errors import SpecError
 
 PERCENTILES = (5, 25, 50, 75, 95)
@@ -63,9 +63,14 @@ def controller_summary(arrays: ResultArrays, slot: int, metric: str) -> dict[str
         "label": arrays.labels[slot], "controller": arrays.controllers[slot], "count": count,
         "diverged": float(diverged.mean()) if count else 0.0, "diverged_count": int(diverged.sum()),
         "lost_tracking": float(lost.mean()) if count else 0.0, "lost_tracking_count": int(lost.sum()),
-        "statistics": {name: describe(arrays.metric(slot, name)[converged]) for name in METRIC_NAMES},
+        "statistics": {name: describe(arrays.metric(slot, name)[converged]) for name in summary_metrics(arrays)},
         "worst": worst_cases(arrays, slot, metric),
     }
+
+
+def summary_metrics(arrays: ResultArrays) -> tuple[str, ...]:
+    """The metrics a summary describes: the thesis's, and the realism ones when the samples have the layers."""
+    return METRIC_NAMES + REALISM_METRIC_NAMES if arrays.realistic else METRIC_NAMES
 
 
 def point_statistics(arrays: ResultArrays, slot: int, metric: str) -> dict[str, list]:
@@ -127,8 +132,8 @@ def band_crossing(arrays: ResultArrays, slot: int, band: BandSpec,
 def summarise(arrays: ResultArrays, metric: str = "rms_epose", band: BandSpec | None = None) -> dict[str, Any]:
     """The whole summary: quantities, per-controller distributions and worst cases of `metric`, per-point
     statistics on a grid, and, for a 1-D sweep with a band, where each controller leaves it."""
-    if metric not in METRIC_NAMES:
-        raise SpecError("metric", metric, f"allowed: {', '.join(METRIC_NAMES)}")
+    if metric not in summary_metrics(arrays):
+        raise SpecError("metric", metric, f"allowed: {', '.join(summary_metrics(arrays))}")
     grid = None
     if arrays.grid_names:
         grid = {"names": list(arrays.grid_names), "values": [list(v) for v in arrays.grid_values],

@@ -4,6 +4,8 @@ Built from plain data — a summary (`statistics.summarise`) and sample rows (`R
 campaign just run, one read from a result file and one stored by the service print the same.
 
 - `summary`: per controller, the metric's mean, std, percentiles and worst case, and the fraction diverged;
+  with the realism layers also the largest peak current and voltage, the mean electrical energy and the mean
+  fractions of the time the current and voltage limits are active;
 - `band`: per controller, the swept value at which the metric leaves the band (1-D sweeps);
 - `points`: per grid point, the metric's statistic for each controller (sweeps and grids);
 - `samples`: every sample's parameters and every controller's metrics on it.
@@ -17,13 +19,16 @@ from typing import Any
 from wmrlab.campaigns.quantities import QUANTITIES
 from wmrlab.core.limits import LOST_TRACKING_RULE
 from wmrlab.errors import SpecError
-from wmrlab.reports.columns import metric_column, metric_keys
+from wmrlab.reports.columns import metric_column, metric_keys, with_realism
 from wmrlab.reports.describe import label_key
 from wmrlab.reports.table_model import Column, Row, Table
 
 TABLES = ("summary", "band", "points", "samples")
 _STATS = (("mean", "mean"), ("std", "std"), ("p5", "5 %"), ("p25", "25 %"), ("p50", "median"), ("p75", "75 %"),
           ("p95", "95 %"), ("max", "max"))
+# With the realism layers the summary also shows what the machine costs (over the runs that did not diverge).
+_COSTS = (("peak_current", "max", "max"), ("peak_voltage", "max", "max"), ("electrical_energy", "mean", "mean"),
+          ("current_limit_time", "mean", "mean"), ("voltage_limit_time", "mean", "mean"))
 _POINT_STATISTICS = ("mean", "std", "min", "p5", "p25", "p50", "p75", "p95", "max")
 
 
@@ -44,11 +49,16 @@ def summary_table(summary: Mapping[str, Any], name: str | None = None) -> Table:
                Column("lost_tracking", "lost tracking", kind="percent")]
     columns += [Column(key, f"{heading} {title}", unit, best="min" if key != "std" else None)
                 for key, heading in _STATS]
+    costs = _COSTS if any("peak_current" in e["statistics"] for e in summary["controllers"]) else ()
+    columns += [Column(f"{stat}_{key}", f"{heading} {metric_column(key).title}", metric_column(key).unit)
+                for key, stat, heading in costs]
     rows = []
     for entry in summary["controllers"]:
         stats = entry["statistics"].get(metric) or {}
+        cost_cells = tuple((entry["statistics"].get(key) or {}).get(stat) for key, stat, _ in costs)
         rows.append(Row((entry["label"], entry["count"], 100.0 * entry["diverged"],
-                         100.0 * entry.get("lost_tracking", 0.0), *(stats.get(key) for key, _ in _STATS)), meta={"controller": entry["controller"]}))
+                         100.0 * entry.get("lost_tracking", 0.0), *(stats.get(key) for key, _ in _STATS),
+                         *cost_cells), meta={"controller": entry["controller"]}))
     caption = f"{name + ': ' if name else ''}{title} over {summary['samples']} samples per controller " \
               f"(statistics of the runs that did not diverge; {LOST_TRACKING_RULE})"
     key = label_key(f"campaign-{name or 'summary'}-{metric}")
@@ -93,7 +103,8 @@ def points_table(summary: Mapping[str, Any], statistic: str = "mean", name: str 
 
 def samples_table(rows: Iterable[Mapping[str, Any]], names: Sequence[str], metrics: Sequence[str] | None = None,
                   name: str | None = None) -> Table:
-    metrics = tuple(metrics or metric_keys())
+    rows = list(rows)
+    metrics = tuple(metrics or with_realism(metric_keys(include_realism=False), (r["metrics"] for r in rows)))
     columns = [Column("sample", "sample", kind="integer"), Column("controller", "controller", kind="text")]
     columns += [_quantity_column(n) for n in names]
     columns += [Column(m, metric_column(m).title, metric_column(m).unit) for m in metrics]

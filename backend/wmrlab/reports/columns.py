@@ -62,8 +62,8 @@ _ALIASES = {
 }
 
 
-def metric_keys() -> tuple[str, ...]:
-    return tuple(_METRICS)
+def metric_keys(include_realism: bool = True) -> tuple[str, ...]:
+    return tuple(k for k in _METRICS if include_realism or k not in REALISM_METRICS)
 
 
 def metric_column(key: str) -> Column:

@@ -14,7 +14,7 @@ from wmrlab.db.engine import Database
 from wmrlab.db.errors import NotFoundError
 from wmrlab.db.job_states import JobStatus
 from wmrlab.db.models import Campaign, CampaignMetrics, CampaignSample, Job, utcnow
-from wmrlab.db.records import RUN_METRICS
+from wmrlab.db.records import RUN_METRICS, RUN_REALISM_METRICS
 from wmrlab.db.repositories.runs import finite_or_none
 
 
@@ -56,8 +56,9 @@ def _record(row: Campaign) -> CampaignRecord:
 
 
 def metrics_row(values: Mapping[str, Any]) -> dict[str, Any]:
-    """The metric columns of one result (a `Metrics.as_dict()`), non-finite values as NULL."""
-    row = {m: finite_or_none(values.get(m)) for m in RUN_METRICS}
+    """The metric columns of one result (a `Metrics.as_dict()`, the realism ones NULL when it has none),
+    non-finite values as NULL."""
+    row = {m: finite_or_none(values.get(m)) for m in RUN_METRICS + RUN_REALISM_METRICS}
     row["diverged"] = bool(values.get("diverged", False))
     row["diverged_at"] = finite_or_none(values.get("diverged_at"))
     row["samples"] = int(values.get("samples", 0))
@@ -157,6 +158,8 @@ class CampaignStore:
             out = []
             for m in session.scalars(query):
                 values = {name: getattr(m, name) for name in RUN_METRICS}
+                if m.peak_current is not None:  # a sample with the realism layers
+                    values.update({name: getattr(m, name) for name in RUN_REALISM_METRICS})
                 values.update(diverged=m.diverged, diverged_at=m.diverged_at, samples=m.samples)
                 out.append({"sample": m.sample, "slot": m.slot, "metrics": values})
             return out
