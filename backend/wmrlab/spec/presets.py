@@ -34,6 +34,8 @@ class Preset:
 def _kind(document: dict) -> str | None:
     """campaign (a base and what varies), benchmark (optimizers over seeds), tuning (GA settings or scenarios
     to tune on), scenario, or None."""
+    if "best_gains" in document:
+        return None  # a tuning's result (`wmrlab tune --out`), read by the campaigns that name it
     if "base" in document or "vary" in document:
         return "campaign"
     if "seeds" in document or "optimizers" in document:
