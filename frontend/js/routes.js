@@ -9,6 +9,8 @@ export const ROUTES = [
   { pattern: /^\/jobs\/(?<id>\d+)\/?$/, section: "new", load: () => import("./views/job.js") },
   { pattern: /^\/tunings\/(?<id>\d+)\/?$/, section: "new", load: () => import("./views/tuning.js") },
   { pattern: /^\/thesis\/?$/, section: "thesis", load: () => import("./views/thesis.js") },
+  // Tables 5.10–5.15 on the machine (DC motors, a sampled controller), thesis and machine-tuned gains.
+  { pattern: /^\/thesis\/realistic\/?$/, section: "realistic", load: () => import("./views/thesis_realistic.js") },
   // Robustness campaigns (sweeps, Monte Carlo): the list with the presets, and one campaign.
   { pattern: /^\/campaigns\/?$/, section: "campaigns", load: () => import("./views/campaigns.js") },
   { pattern: /^\/campaigns\/(?<id>\d+)\/?$/, section: "campaigns", load: () => import("./views/campaign.js") },

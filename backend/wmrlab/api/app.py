@@ -16,7 +16,7 @@ from wmrlab.api.errors import install_error_handlers
 from wmrlab.api.lone_surrogates import LoneSurrogateMiddleware
 from wmrlab.api.request_guard import RequestGuardMiddleware
 from wmrlab.api.routes import (benchmarks, campaigns, compare, controllers, docs, exports, figures, frontend, jobs,
-                               login, runs, service, trajectories, tunings)
+                               login, runs, service, thesis_realistic, trajectories, tunings)
 from wmrlab.api.security_headers import SecurityHeadersMiddleware
 from wmrlab.api.services import Services
 from wmrlab.db.engine import connect
@@ -50,6 +50,7 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
         finally:
             if services.dispatcher is not None:
                 services.dispatcher.stop()
+            services.close_cached()
 
     app = FastAPI(
         title="wmrlab",
@@ -60,8 +61,8 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
         redoc_url=None,
     )
     install_error_handlers(app)
-    for module in (jobs, runs, compare, tunings, campaigns, benchmarks, service, controllers, trajectories, exports,
-                   figures):
+    for module in (jobs, runs, compare, tunings, campaigns, benchmarks, service, thesis_realistic, controllers,
+                   trajectories, exports, figures):
         app.include_router(module.router)
     app.include_router(login.router)
     app.include_router(login.api)

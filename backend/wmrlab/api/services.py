@@ -37,6 +37,14 @@ class Services:
                 self._cache[key] = compute()
             return self._cache[key]
 
+    def close_cached(self) -> None:
+        """When the server stops: close what the cache holds that has a `close()` (background workers)."""
+        with self._cache_lock:
+            for value in self._cache.values():
+                close = getattr(value, "close", None)
+                if callable(close):
+                    close()
+
     def job_queued(self) -> None:
         if self.dispatcher is not None:
             self.dispatcher.wake()

@@ -1,4 +1,5 @@
-"""The text of `wmrlab reproduce --realistic`: Tables 5.10–5.15 on the machine, thesis and tuned gains."""
+"""The text of `wmrlab reproduce --realistic`: Tables 5.10–5.15 on the machine, thesis and tuned gains; Markdown
+and LaTeX are the tables of `wmrlab.thesis.realistic_tables` (the dashboard's downloads)."""
 
 from __future__ import annotations
 
@@ -7,24 +8,35 @@ import json
 from wmrlab.cli.output import format_table
 
 
-def realistic_report(rate: float, as_json: bool = False) -> str:
+def _status(row) -> str:
+    if row.diverged:
+        return f"diverged at {row.diverged_at:g} s"
+    return f"{row.rms_epose:.4f}" + (" (lost tracking)" if row.lost_tracking else "")
+
+
+def realistic_report(rate: float, fmt: str = "text") -> str:
+    """The report in `fmt`: text, json, markdown or latex."""
     from wmrlab.thesis.realistic import COMPARISON_TABLES, reproduce_realistic
 
     result = reproduce_realistic(rate)
-    if as_json:
+    if fmt == "json":
         return json.dumps(result.as_dict(), indent=2)
-    rows = [[r.table, r.label, r.trajectory, str([round(v, 4) for v in r.initial_pose]), r.gains,
-             f"diverged at {r.diverged_at:g} s" if r.diverged else f"{r.rms_epose:.4f}", f"{r.peak_current:.2f}",
-             f"{r.electrical_energy:.1f}", f"{100 * r.torque_limit_time:.0f} %",
+    if fmt in ("markdown", "latex"):
+        from wmrlab.reports import render
+        from wmrlab.thesis.realistic_tables import realistic_tables
+
+        return render(realistic_tables(result), fmt)
+    rows = [[r.table, r.label, r.trajectory, str([round(v, 4) for v in r.initial_pose]), r.gains, _status(r),
+             f"{r.peak_current:.2f}", f"{r.electrical_energy:.1f}", f"{100 * r.torque_limit_time:.0f} %",
              f"{100 * r.current_limit_time:.0f} %"] for r in result.rows]
     lines = [f"Tables 5.10–5.15 on the thesis robot with Table 3.1's DC motors (I_max 4 A, V_max 24 V, "
              f"N_g ≈ 22.75) and the controller at {rate:g} Hz",
              format_table(["table", "controller", "trajectory", "initial pose", "gains", "e_pose RMS [m]",
                            "peak i [A]", "energy [J]", "τ_max clips", "I_max clips"], rows, align_left=5), "",
-             "Ranking by RMS e_pose of the controllers that track:"]
-    ranking = [[t, " < ".join(result.ranking(t, "thesis")) or "none", " < ".join(result.ranking(t, "tuned")) or "none"]
-               for t in COMPARISON_TABLES]
-    lines.append(format_table(["table", "thesis gains", "tuned gains"], ranking, align_left=3))
+             "Ranking by RMS e_pose of the controllers that track (neither diverged nor lost tracking):"]
+    ranking = [[t, " < ".join(result.printed_rankings.get(t, [])), " < ".join(result.ranking(t, "thesis")) or "none",
+                " < ".join(result.ranking(t, "tuned")) or "none"] for t in COMPARISON_TABLES]
+    lines.append(format_table(["table", "thesis (printed)", "thesis gains", "tuned gains"], ranking, align_left=4))
     lines.append("")
     lines.append("Gains tuned for the machine (900 simulations each):")
     for controller, gains in result.tuned_gains.items():

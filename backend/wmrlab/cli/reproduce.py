@@ -47,9 +47,7 @@ def reproduce_command(
     if realistic:
         from wmrlab.cli.realistic_report import realistic_report
 
-        if fmt not in (ReportFormat.text, ReportFormat.json):
-            raise SpecError("format", fmt.value, "with --realistic: text or json")
-        emit(realistic_report(rate, as_json=fmt is ReportFormat.json), output)
+        emit(realistic_report(rate, fmt.value), output)
         return
     from wmrlab.reports import render
     from wmrlab.thesis import reproduce, reproduction_tables, tuned_tables

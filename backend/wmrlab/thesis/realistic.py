@@ -8,11 +8,12 @@ Which controllers survive, which ranking of RMS e_pose holds, and what each cost
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from wmrlab.core import simulate
 from wmrlab.core.gains import CONTROLLER_LABELS
+from wmrlab.core.limits import LOST_TRACKING_EPOSE
 from wmrlab.paths import experiments_dir
 from wmrlab.spec import ScenarioSpec, load_document, load_scenario
 from wmrlab.tuning.runner import run_tuning
@@ -22,6 +23,8 @@ from wmrlab.tuning.spec import TuningSpec
 
 COMPARISON_TABLES = ("5.10", "5.11", "5.12", "5.13", "5.14", "5.15")
 DEFAULT_RATE = 100.0  # Hz
+# The rates the dashboard offers: from a TurtleBot-like 25 Hz to 1 kHz, each dividing the thesis's dt = 1 ms.
+STATED_RATES = (25.0, 50.0, 100.0, 200.0, 500.0, 1000.0)
 
 
 @dataclass(frozen=True)
@@ -35,29 +38,61 @@ class RealisticRow:
     rms_epose: float
     diverged: bool
     diverged_at: float | None
-    peak_current: float
-    electrical_energy: float
+    peak_current: float  # A
+    electrical_energy: float  # J
     torque_limit_time: float  # fraction of the run at τ_max (the torque command is clipped before the drive)
     current_limit_time: float
+    rms_ex: float = 0.0  # m
+    rms_ey: float = 0.0  # m
+    rms_eth: float = 0.0  # rad
+    peak_voltage: float = 0.0  # V
+    voltage_limit_time: float = 0.0
+    scenario: str = ""  # the file under experiments/thesis/
+    final_epose: float = 0.0  # m, the largest e_pose over the last 10 % of the run
+
+    @property
+    def lost_tracking(self) -> bool:
+        """Did not diverge but ends far off the reference (`wmrlab.core.limits.LOST_TRACKING_RULE`)."""
+        return not self.diverged and self.final_epose > LOST_TRACKING_EPOSE
+
+    @property
+    def tracks(self) -> bool:
+        """Survives on the machine: neither diverged nor lost tracking."""
+        return not self.diverged and not self.lost_tracking
 
     def as_dict(self) -> dict:
-        return asdict(self)
+        return {**asdict(self), "lost_tracking": self.lost_tracking, "tracks": self.tracks}
 
 
 @dataclass(frozen=True)
 class RealisticReproduction:
+    """rows: every run of Tables 5.10–5.15 with each gain set; printed_rankings: each table's controllers by
+    the thesis's printed e_pose (its continuous, unlimited model)."""
+
     rate: float
     rows: list[RealisticRow]
     tuned_gains: dict[str, dict[str, float]]
+    printed_rankings: dict[str, list[str]] = field(default_factory=dict)
 
     def ranking(self, table: str, gains: str) -> list[str]:
-        """The controllers of a table that track, best RMS e_pose first."""
-        rows = [r for r in self.rows if r.table == table and r.gains == gains and not r.diverged]
+        """The controllers of a table that track (neither diverged nor lost tracking), best RMS e_pose first."""
+        rows = [r for r in self.rows if r.table == table and r.gains == gains and r.tracks]
         return [r.label for r in sorted(rows, key=lambda r: r.rms_epose)]
 
+    def holds(self, table: str, gains: str) -> bool | None:
+        """Whether the thesis's ranking of the table holds on the machine: every controller tracks, in the
+        printed order. None without the printed ranking or without rows of these gains."""
+        printed = self.printed_rankings.get(table)
+        if not printed or not any(r.table == table and r.gains == gains for r in self.rows):
+            return None
+        return self.ranking(table, gains) == printed
+
     def as_dict(self) -> dict:
+        sources = ("thesis", "tuned")
         return {"rate": self.rate, "rows": [r.as_dict() for r in self.rows], "tuned_gains": self.tuned_gains,
-                "rankings": {t: {g: self.ranking(t, g) for g in ("thesis", "tuned")} for t in COMPARISON_TABLES}}
+                "printed_rankings": self.printed_rankings,
+                "rankings": {t: {g: self.ranking(t, g) for g in sources} for t in COMPARISON_TABLES},
+                "holds": {t: {g: self.holds(t, g) for g in sources} for t in COMPARISON_TABLES}}
 
 
 def on_the_machine(spec: ScenarioSpec, rate: float, gains: dict[str, float] | None = None) -> ScenarioSpec:
@@ -77,6 +112,12 @@ def tune_for_the_machine(controller: str, rate: float, directory: Path | None = 
     return dict(run_tuning(TuningSpec.parse(data, base_dir=directory)).best_gains)
 
 
+def printed_ranking(entries: list[dict], specs: dict[str, ScenarioSpec]) -> list[str]:
+    """The controllers of one printed table, best printed RMS e_pose (its 4th value) first."""
+    ordered = sorted(entries, key=lambda e: e["thesis"][3])
+    return [CONTROLLER_LABELS[specs[e["scenario"]].controller] for e in ordered]
+
+
 def reproduce_realistic(rate: float = DEFAULT_RATE, tune: bool = True,
                         directory: Path | None = None) -> RealisticReproduction:
     """Every run of Tables 5.10–5.15 on the machine, with the thesis's gains and (when `tune`) tuned ones."""
@@ -85,6 +126,7 @@ def reproduce_realistic(rate: float = DEFAULT_RATE, tune: bool = True,
     specs = {e["scenario"]: load_scenario(directory / e["scenario"]) for e in entries}
     controllers = sorted({s.controller for s in specs.values()})
     tuned = {c: tune_for_the_machine(c, rate) for c in controllers} if tune else {}
+    printed = {t: printed_ranking([e for e in entries if e["table"] == t], specs) for t in COMPARISON_TABLES}
     rows = []
     for entry in entries:
         spec = specs[entry["scenario"]]
@@ -97,5 +139,8 @@ def reproduce_realistic(rate: float = DEFAULT_RATE, tune: bool = True,
                 trajectory=spec.trajectory.type, initial_pose=list(spec.initial_pose), gains=source,
                 rms_epose=metrics.rms_epose, diverged=metrics.diverged, diverged_at=metrics.diverged_at,
                 peak_current=metrics.peak_current, electrical_energy=metrics.electrical_energy,
-                torque_limit_time=metrics.torque_limit_time, current_limit_time=metrics.current_limit_time))
-    return RealisticReproduction(rate=rate, rows=rows, tuned_gains=tuned)
+                torque_limit_time=metrics.torque_limit_time, current_limit_time=metrics.current_limit_time,
+                rms_ex=metrics.rms_ex, rms_ey=metrics.rms_ey, rms_eth=metrics.rms_eth,
+                peak_voltage=metrics.peak_voltage, voltage_limit_time=metrics.voltage_limit_time,
+                scenario=entry["scenario"], final_epose=metrics.final_epose))
+    return RealisticReproduction(rate=rate, rows=rows, tuned_gains=tuned, printed_rankings=printed)

@@ -3,7 +3,7 @@
 
 import { get, post, query } from "../api.js";
 import { controllerColour, controllerLabel } from "../controllers.js";
-import { h, notice, replace, section } from "../dom.js";
+import { h, link, notice, replace, section } from "../dom.js";
 import { num, pose } from "../format.js";
 import { waitForJob } from "../jobs.js";
 
@@ -16,7 +16,8 @@ function deviationCell(value) {
   return h("td", { class: ["num", "deviation", size <= 5 ? "dev-small" : size <= 25 ? "dev-medium" : "dev-large"] }, `${pct >= 0 ? "+" : ""}${pct.toFixed(1)} %`);
 }
 
-function groupByTable(rows) {
+/** Rows of the thesis's tables grouped by their table number, in order of first appearance. */
+export function groupByTable(rows) {
   const tables = new Map();
   for (const row of rows) {
     if (!tables.has(row.table)) tables.set(row.table, []);
@@ -84,7 +85,8 @@ function runButton(rows, presets, navigate) {
 export async function render(root, { navigate }) {
   document.title = "wmrlab · thesis";
   root.append(h("h1", {}, "The thesis, reproduced"),
-    h("p", { class: "lede" }, "RMS errors of the thesis's scenarios simulated by wmrlab with the thesis's GA gains (Tables 5.1, 5.2, 5.9), beside the values printed in chapter 5."));
+    h("p", { class: "lede" }, "RMS errors of the thesis's scenarios simulated by wmrlab with the thesis's GA gains (Tables 5.1, 5.2, 5.9), beside the values printed in chapter 5."),
+    h("p", { "data-link": "realistic" }, "The same comparisons on the robot as it is built — DC motors, a sampled controller: ", link("/thesis/realistic", "the thesis on the machine"), "."));
   const body = h("div", {}, h("p", { class: "muted" }, "Simulating the thesis's scenarios…"));
   root.append(body);
   let data;

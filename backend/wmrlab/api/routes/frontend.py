@@ -11,7 +11,7 @@ from fastapi.staticfiles import StaticFiles
 
 from wmrlab.paths import frontend_dir
 
-VIEWS = ("/", "/runs", "/new", "/compare", "/thesis", "/jobs/{job_id}", "/tunings/{tuning_id}",
+VIEWS = ("/", "/runs", "/new", "/compare", "/thesis", "/thesis/realistic", "/jobs/{job_id}", "/tunings/{tuning_id}",
          "/campaigns", "/campaigns/{campaign_id}", "/benchmarks/{benchmark_id}")
 
 router = APIRouter(include_in_schema=False)

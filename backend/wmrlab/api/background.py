@@ -1,0 +1,57 @@
+"""Results computed once per key in a separate process: a computation of minutes (numba simulations and GA
+tunings) neither blocks the event loop nor holds the server's interpreter lock, and a request for it answers
+at once with its state — computing, ready with the value, or failed with the reason (the next request retries).
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import threading
+from collections.abc import Callable, Hashable
+from concurrent.futures import Future, ProcessPoolExecutor
+from dataclasses import dataclass
+from typing import Any, Literal
+
+State = Literal["computing", "ready", "failed"]
+
+
+@dataclass(frozen=True)
+class Outcome:
+    state: State
+    value: Any = None
+    error: str | None = None
+
+
+class BackgroundResults:
+    """One worker process, started on the first request; `compute` must be a module-level function (it is
+    pickled by name) and its arguments and result picklable. Computations run one after the other."""
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._pool: ProcessPoolExecutor | None = None
+        self._futures: dict[Hashable, Future] = {}
+
+    def get(self, key: Hashable, compute: Callable[..., Any], *args: Any) -> Outcome:
+        with self._lock:
+            future = self._futures.get(key)
+            if future is None:
+                if self._pool is None:
+                    methods = multiprocessing.get_all_start_methods()
+                    context = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+                    self._pool = ProcessPoolExecutor(1, mp_context=context)
+                future = self._futures[key] = self._pool.submit(compute, *args)
+            if not future.done():
+                return Outcome("computing")
+            error = future.exception()
+            if error is None:
+                return Outcome("ready", future.result())
+            del self._futures[key]  # computed afresh on the next request
+            return Outcome("failed", error=f"{type(error).__name__}: {error}")
+
+    def close(self) -> None:
+        """Stop the worker; computations not finished are abandoned."""
+        with self._lock:
+            if self._pool is not None:
+                self._pool.shutdown(wait=False, cancel_futures=True)
+                self._pool = None
+            self._futures.clear()
