@@ -179,3 +179,18 @@ def test_campaign_csv_downloads_neutralise_labels_a_spreadsheet_would_evaluate(c
                 assert cell[0] not in "=+-@\t\r", cell
         if table == "samples":
             assert any(cell.startswith("-") and float(cell) < 0 for cell in cells if cell[1:2].isdigit())
+
+
+def test_a_campaign_on_the_machine_summarises_its_realism_metrics(client, finished):
+    machine = {"name": "API machine", "base": {"duration": 0.5, "robot": "thesis", "actuator": {"type": "dc_motor"},
+                                               "control": {"rate": 100.0},
+                                               "trajectory": {"type": "linear", "vx": 0.3, "vy": 0.4}},
+               "controllers": [{"controller": "bsc_npid"}], "vary": {"control": {"rate": {"values": [50.0, 200.0]}}}}
+    body = client.post("/api/campaigns", json={"spec": machine}).json()
+    assert wait_job(client, body["job"]["id"])["status"] == "succeeded"
+    direct = run_campaign(CampaignSpec.parse(machine))
+    read = client.get(f"/api/campaigns/{body['campaign_id']}", params={"metric": "peak_current"}).json()
+    assert read["summary"] == direct.summary("peak_current")
+    assert read["summary"]["controllers"][0]["statistics"]["electrical_energy"] is not None
+    thesis_only = client.get(f"/api/campaigns/{finished[0]}", params={"metric": "peak_current"})
+    assert thesis_only.status_code == 422 and "rms_epose" in thesis_only.json()["detail"][0]["message"]

@@ -160,3 +160,16 @@ def test_tune_adds_the_robustly_tuned_controller(tmp_path):
     assert [c["label"] for c in data["controllers"]] == ["BSC", "BSC (robust worst)"]
     assert data["controllers"][1]["gains"] == data["tuning"]["best_gains"]
     assert len(data["tuning"]["history"]) == 3 and "robust tuning generation 2/2" in result.stderr
+
+
+def test_a_machine_campaign_summarises_a_realism_metric(tmp_path):
+    path = tmp_path / "machine.json"
+    path.write_text(json.dumps({
+        "base": {"duration": 0.5, "robot": "thesis", "actuator": {"type": "dc_motor"}, "control": {"rate": 100.0},
+                 "trajectory": {"type": "linear", "vx": 0.3, "vy": 0.4}},
+        "controllers": [{"controller": "bsc"}], "vary": {"control": {"rate": {"values": [50.0, 100.0]}}}}))
+    result = cli_runner().invoke(app, ["campaign", str(path), "-q", "-m", "electrical_energy"])
+    assert result.exit_code == 0, result.output
+    assert "electrical_energy (runs that did not diverge)" in result.stdout
+    bad = cli_runner().invoke(app, ["campaign", str(path), "-q", "-m", "amps"])
+    assert bad.exit_code != 0 and "voltage_limit_time" in str(bad.exception)

@@ -83,3 +83,16 @@ def test_the_tables_in_the_thesis_layout_leave_a_diverged_runs_rms_empty():
     assert [c.key for c in gains.columns] == ["gain", "bsc_pid_tuned", "bsc_pid_thesis"]
     text = render([comparison, ranking, gains], "markdown")
     assert "Table 5.13 on the machine" in text and "50 Hz" in text
+
+
+def test_reproduce_realistic_prints_the_dashboards_tables(monkeypatch):
+    from tests.cli_runner import cli_runner
+    from wmrlab.cli.main import app
+
+    monkeypatch.setattr(realistic, "tune_for_the_machine", lambda controller, rate: MODERATE[controller])
+    expected = render(realistic_tables(realistic.reproduce_realistic(rate=50.0)), "latex")
+    result = cli_runner().invoke(app, ["reproduce", "--realistic", "--rate", "50", "--format", "latex"])
+    assert result.exit_code == 0, result.output
+    assert result.stdout.strip() == expected.strip()
+    text = cli_runner().invoke(app, ["reproduce", "--realistic", "--rate", "50"]).stdout
+    assert "thesis (printed)" in text and "Ranking by RMS e_pose of the controllers that track" in text

@@ -56,13 +56,14 @@ def campaign_command(
     """Run a robustness campaign: every controller on every sample of a grid or random draws."""
     from wmrlab.campaigns import CampaignSpec, run_campaign
     from wmrlab.campaigns.runner import fresh_seed
-    from wmrlab.core.metrics import METRIC_NAMES
+    from wmrlab.core.metrics import METRIC_NAMES, REALISM_METRIC_NAMES
     from wmrlab.spec import load_document
     from wmrlab.spec.presets import resolve
 
     spec_file = resolve(spec_file)
-    if metric is not None and metric not in METRIC_NAMES:
-        raise SpecError("--metric", metric, f"allowed: {', '.join(METRIC_NAMES)}")
+    allowed = METRIC_NAMES + REALISM_METRIC_NAMES  # the realism ones for campaigns on the machine
+    if metric is not None and metric not in allowed:
+        raise SpecError("--metric", metric, f"allowed: {', '.join(allowed)}")
     data = load_document(spec_file)
     if seed is not None:
         data["seed"] = seed

@@ -115,7 +115,9 @@ def tables_command(
     runs: str | None = RUNS, job: int | None = JOB, tag: str | None = TAG, scenario: str | None = SCENARIO,
     metrics: str | None = typer.Option(None, "--metrics", "-m", help="Columns, comma-separated: rms (e_x, e_y, "
                                        "e_theta, e_pose; the default), itae, iae, ise, peak_epose, "
-                                       "settling_time, peak_torque, control_energy, …"),
+                                       "settling_time, peak_torque, control_energy, …, realism (peak "
+                                       "current and voltage, electrical energy, limit-active fractions: "
+                                       "added by default when a run has the realism layers)"),
     group_by: str | None = typer.Option(None, "--group-by", help="`scenario`: one table per scenario."),
     reduction: str = typer.Option("auto", "--reduction", help="Reduction rows: auto (first over second for "
                                   "two runs, best over each other run for more), first, best, none."),

@@ -11,7 +11,6 @@ from typing import TYPE_CHECKING
 import typer
 
 from wmrlab.cli.output import emit, format_table
-from wmrlab.errors import SpecError
 
 if TYPE_CHECKING:  # the thesis's runs (numba, scipy) are imported when the command runs, not at start-up
     from wmrlab.thesis import Reproduction, TunedReproduction

@@ -14,7 +14,7 @@ from wmrlab.api.schemas.campaigns import (CampaignBrief, CampaignCreate, Campaig
                                           CampaignPublic, CampaignSubmitted, SamplePage, SampleRunsCreate)
 from wmrlab.api.schemas.common import ERRORS
 from wmrlab.api.schemas.jobs import JobPublic
-from wmrlab.core.metrics import METRIC_NAMES
+from wmrlab.core.metrics import METRIC_NAMES, REALISM_METRIC_NAMES
 from wmrlab.db.job_states import JobKind
 from wmrlab.db.repositories.campaigns import CampaignRecord
 from wmrlab.jobs.campaign_samples import sample_scenarios
@@ -28,7 +28,7 @@ router = APIRouter(prefix="/api/campaigns", tags=["campaigns"])
 
 CampaignId = Annotated[int, Path(ge=1, le=2**62)]
 SampleIndex = Annotated[int, Path(ge=0, le=2**31)]
-Metric = Literal[METRIC_NAMES]  # type: ignore[valid-type]
+Metric = Literal[METRIC_NAMES + REALISM_METRIC_NAMES]  # type: ignore[valid-type]  # realism: on the machine
 
 
 def _brief(services, record: CampaignRecord) -> CampaignBrief:
