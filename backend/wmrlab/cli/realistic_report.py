@@ -38,7 +38,7 @@ def realistic_report(rate: float, fmt: str = "text") -> str:
                 " < ".join(result.ranking(t, "tuned")) or "none"] for t in COMPARISON_TABLES]
     lines.append(format_table(["table", "thesis (printed)", "thesis gains", "tuned gains"], ranking, align_left=4))
     lines.append("")
-    lines.append("Gains tuned for the machine (900 simulations each):")
+    lines.append("Gains tuned for the machine (population 30 × 30 generations, the thesis's GA budget):")
     for controller, gains in result.tuned_gains.items():
         lines.append(f"  {controller}: " + ", ".join(f"{k} = {v:.4g}" for k, v in gains.items()))
     return "\n".join(lines)
