@@ -15,8 +15,8 @@ from wmrlab.api.body_limit import BodyLimitMiddleware
 from wmrlab.api.errors import install_error_handlers
 from wmrlab.api.lone_surrogates import LoneSurrogateMiddleware
 from wmrlab.api.request_guard import RequestGuardMiddleware
-from wmrlab.api.routes import (benchmarks, campaigns, compare, controllers, docs, exports, figures, frontend, jobs,
-                               login, runs, service, trajectories, tunings)
+from wmrlab.api.routes import (benchmarks, campaigns, compare, controllers, docs, exports, figures, frontend, home,
+                               jobs, login, runs, service, thesis_exports, trajectories, tunings)
 from wmrlab.api.security_headers import SecurityHeadersMiddleware
 from wmrlab.api.services import Services
 from wmrlab.db.engine import connect
@@ -61,7 +61,7 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
     )
     install_error_handlers(app)
     for module in (jobs, runs, compare, tunings, campaigns, benchmarks, service, controllers, trajectories, exports,
-                   figures):
+                   figures, home, thesis_exports):
         app.include_router(module.router)
     app.include_router(login.router)
     app.include_router(login.api)

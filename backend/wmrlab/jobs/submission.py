@@ -13,6 +13,7 @@ from typing import Any
 from wmrlab.db.job_states import JobKind
 from wmrlab.db.records import JobRecord
 from wmrlab.db.repositories import JobStore, RunStore
+from wmrlab.jobs.run_names import run_name
 from wmrlab.spec import ScenarioSpec, SpecValidationError
 
 
@@ -34,7 +35,8 @@ def request_hash(body: Any) -> str:
 
 def simulation_specs(scenario: Any, controllers: list[str] | None = None,
                      gains: dict[str, dict[str, float]] | None = None) -> list[ScenarioSpec]:
-    """One ScenarioSpec per controller; errors name `scenario.…` or `gains.<controller>.…`."""
+    """One ScenarioSpec per controller, each named for its controller (`run_name`); errors name `scenario.…`
+    or `gains.<controller>.…`."""
     if not isinstance(scenario, dict):
         raise SpecValidationError([{"field": "scenario", "value": scenario, "message": "expected an object"}])
     gains = gains or {}
@@ -56,6 +58,8 @@ def simulation_specs(scenario: Any, controllers: list[str] | None = None,
     specs = []
     for name in controllers:
         data = {**scenario, "controller": name}
+        if isinstance(scenario.get("name"), str):
+            data["name"] = run_name(scenario["name"], scenario.get("controller"), name, len(controllers))
         if name in gains:
             data["gains"] = gains[name]
         elif scenario.get("controller") != name:

@@ -30,6 +30,8 @@ Tag = Annotated[str | None, Query(min_length=1, max_length=64)]
 ScenarioHash = Annotated[str | None, Query(min_length=6, max_length=64, pattern="^[0-9a-f]+$",
                                            description="A scenario hash or its first 6+ hex digits")]
 Metrics = Annotated[str | None, Query(max_length=1000, description="rms (default), itae, iae, ise, …")]
+Grouping = Annotated[Literal["controller", "scenario"] | None, Query(
+    description="Time figures as each group's mean ± 1σ: a controller's runs on one reference, or on one scenario")]
 Precision = Annotated[int, Query(ge=0, le=12, description="Decimals of the values")]
 _RESPONSES = {404: ERRORS[404], 422: ERRORS[422], 200: {"content": {
     "text/csv": {}, "text/markdown": {}, "application/x-latex": {}, "application/json": {}}}}
@@ -117,10 +119,11 @@ def figure(
     dpi: Annotated[int, Query(ge=50, le=1200, description="PNG resolution")] = 300,
     t0: Annotated[float | None, Query(ge=0, le=1e9, description="Time window from [s]")] = None,
     t1: Annotated[float | None, Query(ge=0, le=1e9, description="Time window until [s]")] = None,
+    group: Grouping = None,
 ) -> Response:
     """A figure as the dashboard draws it, rendered server-side (Chromium) at a printed size."""
     selection = _selection(runs, job, tag, scenario)
     if tuning is None and selection.empty:
         raise SelectionError("selection", None, "name runs by runs, job, tag or scenario, or a tuning")
     return download(export_figure(services.db, selection, kinds=kind, tuning=tuning, fmt=format,
-                                  size=FigureSize(width, height, dpi), window=TimeWindow(t0, t1)))
+                                  size=FigureSize(width, height, dpi), window=TimeWindow(t0, t1), group=group))

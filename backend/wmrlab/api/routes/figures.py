@@ -10,6 +10,7 @@ from pydantic_core import to_json
 
 from wmrlab.api.deps import ServicesDep
 from wmrlab.api.routes.compare import parse_ids
+from wmrlab.api.routes.exports import Grouping
 from wmrlab.api.schemas.common import ERRORS
 from wmrlab.reports.figures.catalog import RUN_KINDS, run_figures, tuning_figure
 from wmrlab.reports.figures.window import TimeWindow
@@ -27,10 +28,11 @@ def figures(
     kinds: Annotated[str, Query(max_length=200, description=f"{', '.join(RUN_KINDS)} or all")] = "all",
     t0: Time = None, t1: Time = None,
     max_points: Annotated[int, Query(ge=10, le=100_000, description="Samples per trace")] = 3000,
+    group: Grouping = None,
 ) -> Response:
     """`{"figures": {kind: {"data": [...], "layout": {...}}}}` for the runs, in the order given."""
     selection = RunSelection(runs=tuple(parse_ids(runs)))
-    built = run_figures(services.db, selection, kinds.split(","), TimeWindow(t0, t1), max_points)
+    built = run_figures(services.db, selection, kinds.split(","), TimeWindow(t0, t1), max_points, group=group)
     return Response(to_json({"figures": built}, inf_nan_mode="null"), media_type="application/json")
 
 

@@ -12,6 +12,7 @@ from wmrlab.errors import SpecError
 from wmrlab.reports.differences import ComparedRun, run_labels
 from wmrlab.reports.figures.compare import RUN_FIGURES, Figure
 from wmrlab.reports.figures.convergence import convergence_figure
+from wmrlab.reports.figures.groups import GROUPED_KINDS, check_grouping, group_runs, grouped_figure
 from wmrlab.reports.figures.loading import MAX_POINTS, load_runs
 from wmrlab.reports.figures.runs import styled
 from wmrlab.reports.figures.window import TimeWindow
@@ -20,6 +21,7 @@ from wmrlab.reports.selection import RunSelection, select_records
 RUN_KINDS = tuple(RUN_FIGURES)
 KINDS = (*RUN_KINDS, "convergence")
 TIME_KINDS = ("errors", "velocities", "torques", "machine")
+FULL_RESOLUTION = 2**62  # samples per trace: every stored sample (group statistics are taken on them)
 
 
 def check_kinds(kinds: Sequence[str] | str, allowed: Sequence[str] = KINDS) -> list[str]:
@@ -34,14 +36,22 @@ def check_kinds(kinds: Sequence[str] | str, allowed: Sequence[str] = KINDS) -> l
 
 
 def run_figures(db: Database, selection: RunSelection, kinds: Sequence[str] = RUN_KINDS,
-                window: TimeWindow = TimeWindow(), max_points: int = MAX_POINTS) -> dict[str, Figure]:
-    """The figures of the selected runs (in the selection's order), each cut to `window`."""
+                window: TimeWindow = TimeWindow(), max_points: int = MAX_POINTS,
+                group: str | None = None) -> dict[str, Figure]:
+    """The figures of the selected runs (in the selection's order), each cut to `window`; with `group`
+    (controller or scenario) the time figures draw each group's mean ± 1σ instead of every run."""
     kinds = check_kinds(kinds, RUN_KINDS)
+    if group is not None:
+        check_grouping(group)
     ids = [r.id for r in select_records(db, selection)]
     loaded = load_runs(db, ids, window, max_points)
     labels = run_labels([ComparedRun(r.id, r.controller, r.scenario, r.gains, r.tuning_id) for r in loaded])
     runs = styled(loaded, [labels[r.id] for r in loaded])
-    return {kind: windowed(RUN_FIGURES[kind](runs), kind, window) for kind in kinds}
+    groups = None
+    if group is not None and any(k in GROUPED_KINDS for k in kinds):
+        groups = group_runs(load_runs(db, ids, window, FULL_RESOLUTION), group, max_points)
+    return {kind: windowed(grouped_figure(kind, groups) if groups is not None and kind in GROUPED_KINDS
+                           else RUN_FIGURES[kind](runs), kind, window) for kind in kinds}
 
 
 def tuning_figure(db: Database, tuning_id: int, log: bool = True) -> Figure:

@@ -130,21 +130,27 @@ def stacked(runs: Sequence[FigureRun], panels: Sequence[Panel], heading: str,
     return {"data": traces, "layout": layout}
 
 
+ERROR_PANELS = (
+    Panel("e_x [m]", (Series("e_x"),)),
+    Panel("e_y [m]", (Series("e_y"),)),
+    Panel("e_θ [rad]", (Series("e_theta"),)),
+    Panel("e_pose [m]", (Series("e_pose"),)),
+)
+ERROR_HEADING = "Pose errors against time (eq. 4.24)"
+_COMMAND = {"dash": "dot", "width": 1.2}
+VELOCITY_PANELS = (
+    Panel("v [m/s]", (Series("v"), Series("v_c", "v_c", _COMMAND, 0.8, "command"))),
+    Panel("ω [rad/s]", (Series("omega"), Series("omega_c", "ω_c", _COMMAND, 0.8, "command"))),
+)
+VELOCITY_HEADING = "Velocities v, ω (solid) against their commands v_c, ω_c (dotted)"
+
+
 def error_figure(runs: Sequence[FigureRun]) -> Figure:
-    return stacked(runs, [
-        Panel("e_x [m]", (Series("e_x"),)),
-        Panel("e_y [m]", (Series("e_y"),)),
-        Panel("e_θ [rad]", (Series("e_theta"),)),
-        Panel("e_pose [m]", (Series("e_pose"),)),
-    ], "Pose errors against time (eq. 4.24)")
+    return stacked(runs, ERROR_PANELS, ERROR_HEADING)
 
 
 def velocity_figure(runs: Sequence[FigureRun]) -> Figure:
-    command = {"dash": "dot", "width": 1.2}
-    return stacked(runs, [
-        Panel("v [m/s]", (Series("v"), Series("v_c", "v_c", command, 0.8, "command"))),
-        Panel("ω [rad/s]", (Series("omega"), Series("omega_c", "ω_c", command, 0.8, "command"))),
-    ], "Velocities v, ω (solid) against their commands v_c, ω_c (dotted)")
+    return stacked(runs, VELOCITY_PANELS, VELOCITY_HEADING)
 
 
 def _disturbance_traces(runs: Sequence[FigureRun]) -> list[tuple[int, dict[str, Any]]]:
@@ -190,20 +196,36 @@ def _limit_traces(runs: Sequence[FigureRun]) -> list[tuple[int, dict[str, Any]]]
     return traces
 
 
+TORQUE_PANELS = (Panel("τ_r [N·m]", (Series("tau_r"),)), Panel("τ_l [N·m]", (Series("tau_l"),)))
+MACHINE_PANELS = (
+    Panel("i_r [A]", (Series("i_r"),)), Panel("i_l [A]", (Series("i_l"),)),
+    Panel("u_r [V]", (Series("u_r"),)), Panel("u_l [V]", (Series("u_l"),)),
+)
+MACHINE_HEADING = "Wheel currents and motor voltages (runs with DC motors)"
+
+
+def torque_extras(runs: Sequence[FigureRun]) -> list[tuple[int, dict[str, Any]]]:
+    return _disturbance_traces(runs) + _limit_traces(runs)
+
+
+def torque_heading(extra: Sequence[tuple[int, dict[str, Any]]]) -> str:
+    if any(t["meta"]["role"] == "disturbance" for _, t in extra):
+        return "Wheel torques τ_r, τ_l, the disturbance τ_d and the actuator limit"
+    return "Wheel torques τ_r, τ_l and the actuator limit"
+
+
 def torque_figure(runs: Sequence[FigureRun]) -> Figure:
-    extra = _disturbance_traces(runs) + _limit_traces(runs)
-    heading = ("Wheel torques τ_r, τ_l, the disturbance τ_d and the actuator limit" if any(
-        t["meta"]["role"] == "disturbance" for _, t in extra) else "Wheel torques τ_r, τ_l and the actuator limit")
-    return stacked(runs, [Panel("τ_r [N·m]", (Series("tau_r"),)), Panel("τ_l [N·m]", (Series("tau_l"),))],
-                   heading, extra)
+    extra = torque_extras(runs)
+    return stacked(runs, TORQUE_PANELS, torque_heading(extra), extra)
 
 
 def machine_figure(runs: Sequence[FigureRun]) -> Figure:
     """Wheel currents and motor voltages of the runs driven by DC motors (no traces when none is)."""
-    return stacked([r for r in runs if "i_r" in r.series], [
-        Panel("i_r [A]", (Series("i_r"),)), Panel("i_l [A]", (Series("i_l"),)),
-        Panel("u_r [V]", (Series("u_r"),)), Panel("u_l [V]", (Series("u_l"),)),
-    ], "Wheel currents and motor voltages (runs with DC motors)")
+    return stacked(motor_runs(runs), MACHINE_PANELS, MACHINE_HEADING)
+
+
+def motor_runs(runs: Sequence[FigureRun]) -> list[FigureRun]:
+    return [r for r in runs if "i_r" in r.series]
 
 
 RUN_FIGURES: dict[str, Callable[[Sequence[FigureRun]], Figure]] = {

@@ -16,8 +16,9 @@ from wmrlab.reports.selection import RunSelection
 
 def export_figure(db: Database, selection: RunSelection, *, kinds: Sequence[str] | str = "path",
                   tuning: int | None = None, fmt: str = "svg", size: FigureSize = FigureSize(),
-                  window: TimeWindow = TimeWindow()) -> Export:
-    """One figure as one file; several kinds (or `all`) as a .zip of one file per kind."""
+                  window: TimeWindow = TimeWindow(), group: str | None = None) -> Export:
+    """One figure as one file; several kinds (or `all`) as a .zip of one file per kind; `group` as in
+    `run_figures` (the time figures as group mean ± 1σ)."""
     check_figure_format(fmt)
     wanted = check_kinds(kinds, KINDS)
     if tuning is not None:
@@ -28,7 +29,7 @@ def export_figure(db: Database, selection: RunSelection, *, kinds: Sequence[str]
     else:
         if "convergence" in wanted and wanted != list(KINDS):
             raise SpecError("kind", "convergence", "the convergence figure is a tuning's: name it with tuning")
-        figures = run_figures(db, selection, [k for k in wanted if k in RUN_KINDS], window)
+        figures = run_figures(db, selection, [k for k in wanted if k in RUN_KINDS], window, group=group)
         if kinds == "all":  # every figure of the view: the motors' one only when a run has DC motors
             figures = {k: f for k, f in figures.items() if k != "machine" or f["data"]}
         stem = selection_stem(selection)
