@@ -90,7 +90,6 @@ async function health() {
   }
 }
 
-if (location.pathname === "/") history.replaceState(null, "", "/runs" + location.search);
 show();
 health();
 setInterval(health, 5000);

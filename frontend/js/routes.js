@@ -2,7 +2,7 @@
 // exports `render(root, {params, query})` and may return a function that stops its timers and streams.
 
 export const ROUTES = [
-  { pattern: /^\/$/, section: "runs", load: () => import("./views/runs.js") },
+  { pattern: /^\/$/, section: "runs", load: () => import("./views/home.js") },
   { pattern: /^\/runs\/?$/, section: "runs", load: () => import("./views/runs.js") },
   { pattern: /^\/new\/?$/, section: "new", load: () => import("./views/new_experiment.js") },
   { pattern: /^\/compare\/?$/, section: "runs", load: () => import("./views/compare.js") },

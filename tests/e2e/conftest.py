@@ -12,6 +12,7 @@ import subprocess
 import sys
 import time
 from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import httpx
@@ -68,9 +69,9 @@ class Server:
         return list(job["run_ids"])
 
 
-@pytest.fixture(scope="session")
-def server(tmp_path_factory) -> Iterator[Server]:
-    workdir = tmp_path_factory.mktemp("wmrlab-e2e")
+@contextmanager
+def running_server(workdir: Path) -> Iterator[Server]:
+    """`wmrlab serve` on a fresh SQLite database in `workdir`, until the block ends."""
     env = {**os.environ, "WMRLAB_DATABASE_URL": f"sqlite:///{workdir / 'e2e.sqlite'}", "PYTHONUNBUFFERED": "1"}
     upgrade = subprocess.run([*_wmrlab(), "db", "upgrade"], env=env, capture_output=True, text=True, timeout=120)
     assert upgrade.returncode == 0, upgrade.stderr
@@ -101,6 +102,12 @@ def server(tmp_path_factory) -> Iterator[Server]:
         except subprocess.TimeoutExpired:
             process.kill()
             process.wait(timeout=10)
+
+
+@pytest.fixture(scope="session")
+def server(tmp_path_factory) -> Iterator[Server]:
+    with running_server(tmp_path_factory.mktemp("wmrlab-e2e")) as running:
+        yield running
 
 
 @pytest.fixture(scope="session")

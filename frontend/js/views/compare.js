@@ -12,6 +12,7 @@ import { disturbanceLabel, num, pose, trajectoryLabel } from "../format.js";
 import { plot, plotly, purge, TimeAxisGroup } from "../plots.js";
 import { disturbanceOf, initialPoseOf, runTitle, trajectoryOf } from "../runs_data.js";
 import { gainsTable, improvementTable, metricTable } from "./compare_tables.js";
+import { groupingControls } from "./compare_groups.js";
 
 // The figures are defined once, server-side (GET /api/figures), and drawn here as served; the same definitions
 // are rendered to SVG, PDF and PNG by GET /api/export/figure. The API cuts a series into buckets and keeps each
@@ -40,11 +41,13 @@ export async function render(root, { query: search }) {
   const status = h("p", { class: "muted" }, `Loading runs ${ids.join(", ")}…`);
   root.append(status);
 
+  const grouping = ["controller", "scenario"].includes(search.get("group")) && ids.length >= 3 ? search.get("group") : null;
+  const figuresOf = (group, kinds = "all") => get(`/figures${query({ runs: ids, kinds, max_points: MAX_POINTS, group })}`);
   const [, compare, runs, served] = await Promise.all([
     plotly(),
     get(`/compare${query({ runs: ids })}`),
     Promise.all(ids.map((id) => get(`/runs/${id}`))),
-    get(`/figures${query({ runs: ids, kinds: "all", max_points: MAX_POINTS })}`),
+    figuresOf(grouping),
   ]);
   const styles = runStyles(runs);
   const items = runs.map((run, i) => ({ run, style: styles[i] }));
@@ -79,8 +82,20 @@ export async function render(root, { query: search }) {
     h("span", { class: "muted small" }, "Zooming any time axis zooms all of them and fits each panel's y axis to what is in view; double-click resets.")));
   // The motors' figure only when a compared run has DC motors.
   const shown = FIGURES.filter(([name]) => served.figures[name] && served.figures[name].data.length);
-  root.append(figureExport({ runs: ids, kinds: shown.map(([name]) => name), timeAxes: group }));
-  const figures = h("div", { class: "figures" });
+  // Many runs: each group's mean ± 1σ instead of every run, in the time figures (and their export).
+  const lines = ids.length >= 3 ? groupingControls(grouping, async (value) => {
+    history.replaceState(null, "", `/compare${query({ runs: ids, group: value })}`);
+    const fresh = await figuresOf(value, shown.filter(([name]) => name !== "path").map(([name]) => name).join(","));
+    for (const div of divs.filter((d) => d.dataset.figure !== "path")) {
+      const { data: traces, layout } = fresh.figures[div.dataset.figure];
+      await plot(div, traces, layout);
+    }
+    await group.apply(group.range);
+    figures.dataset.grouping = value || "none";
+  }) : null;
+  if (lines) root.append(lines.node);
+  root.append(figureExport({ runs: ids, kinds: shown.map(([name]) => name), timeAxes: group, group: lines ? lines.value : null }));
+  const figures = h("div", { class: "figures", "data-grouping": grouping || "none" });
   root.append(figures);
   const divs = [];
   for (const [name, height] of shown) {
@@ -115,6 +130,7 @@ function runChips(items, labels) {
     h("span", { class: "muted" },
       ` · #${run.id} · ${trajectoryLabel(trajectoryOf(run))} · from ${pose(initialPoseOf(run))} · τ_d ${disturbanceLabel(disturbanceOf(run))}`),
     run.scenario && run.scenario.duration ? h("span", { class: "muted" }, ` · ${num(run.scenario.duration, 4)} s`) : null,
+    run.tuning_id ? h("span", { class: "muted", "data-run-tuning": run.tuning_id }, " · gains of ", link(`/tunings/${run.tuning_id}`, `tuning ${run.tuning_id}`)) : null,
     h("span", { class: "sr-only" }, controllerLabel(run.controller)),
   )));
 }

@@ -1,5 +1,5 @@
 // Export the figures of a view for a paper: SVG, PDF or PNG at a journal column width, rendered server-side
-// from the same definitions the page draws (GET /api/export/figure); the view's time window goes along.
+// from the same definitions the page draws (GET /api/export/figure); the view's time window and grouping go along.
 
 import { query } from "../api.js";
 import { h } from "../dom.js";
@@ -15,8 +15,8 @@ function choice(name, label, options, selected) {
 }
 
 /** The export bar: which figure (or all of the view as a .zip), format and width; `timeAxes` (a TimeAxisGroup)
- * gives the time window in view. */
-export function figureExport({ runs = null, tuning = null, kinds, timeAxes = null }) {
+ * gives the time window in view, `group()` the compare view's grouping (null: every run). */
+export function figureExport({ runs = null, tuning = null, kinds, timeAxes = null, group = null }) {
   const window = () => (timeAxes ? timeAxes.range : null);
   const kindOptions = [...kinds.map((k) => [k, KIND_LABELS[k] || k]), ...(kinds.length > 1 ? [["all", "all figures of this view (.zip)"]] : [])];
   const form = h("form", { class: "figure-export", "data-export": "figure" },
@@ -32,6 +32,7 @@ export function figureExport({ runs = null, tuning = null, kinds, timeAxes = nul
     const params = { kind: data.get("kind"), format: data.get("format"), width: data.get("width") };
     if (runs) params.runs = runs;
     if (tuning) params.tuning = tuning;
+    if (group && group()) params.group = group();
     if (range) {
       params.t0 = Math.max(0, Number(range[0]));
       params.t1 = Number(range[1]);

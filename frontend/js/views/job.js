@@ -242,7 +242,10 @@ function tuneBody(job, navigate) {
     current.remove();
     replace(done, section("Tuned gains",
       h("p", {}, `Best ${objective.toUpperCase()} ${num(item.tuning.best_objective)} · stopped by ${item.tuning.stopped_by ?? "—"} · `,
-        link(`/tunings/${item.tuning.id}`, `tuning ${item.tuning.id}`)),
+        link(`/tunings/${item.tuning.id}`, `tuning ${item.tuning.id}`),
+        // The runs the tuning produced: its best gains simulated on each of its scenarios.
+        runIdsOf(j).length ? [" · produced ", runIdsOf(j).map((rid, i) => [i ? ", " : "",
+          h("span", { "data-tuned-run": rid }, link(`/compare${query({ runs: [rid] })}`, `run ${rid}`))])] : null),
       await gainsVersusThesis(item.controller, item.gains, request.spec.bounds),
       compareButton(async () => [item], navigate, `Run ${controllerLabel(item.controller)} with tuned and thesis gains, then compare`)));
   };

@@ -1,5 +1,6 @@
 // New experiment: /new — a preset or a hand-written scenario, one controller or all registered, optionally
-// GA-tuned first. Validation messages from the API appear next to the field they name.
+// GA-tuned first. A scenario preset leaves the controller choice alone; runs are named per controller.
+// Validation messages from the API appear next to the field they name.
 
 import { get, query } from "../api.js";
 import { controllerCatalog, orderedControllers, trajectoryCatalog } from "../catalog.js";
@@ -79,9 +80,11 @@ export async function render(root, { navigate, query: search }) {
     // A tuning file may name its scenario by path; its normalised form has every scenario inline.
     const spec = isTuning ? preset.normalised || {} : {};
     const sc = isTuning ? ((spec.scenarios || [])[0] || {}).scenario || {} : preset.document || {};
-    scenario.load(sc);
     const controller = preset.controller || (isTuning ? spec.controller : sc.controller);
-    if (controller && boxes[controller]) only([controller])();
+    // A scenario preset sets the scenario only: the controllers stay as chosen, and its name loses its own
+    // controller's label (each run's name starts with its controller's, see wmrlab.jobs.run_names).
+    scenario.load({ ...sc, name: scenarioName(sc.name, controller) });
+    if (isTuning && controller && boxes[controller]) only([controller])();
     if (controller && catalog[controller]) {
       gains.load(controller, isTuning ? {} : sc.gains || {}, isTuning ? (preset.document || {}).bounds || {} : {});
     }
@@ -99,6 +102,13 @@ export async function render(root, { navigate, query: search }) {
       h("div", { class: "main-column" }, section(null, form))));
   refresh();
   return recent.stop;
+}
+
+/** A preset's name without its controller's label in front ("BSC, eight, [1, 2, π/2]" → "eight, [1, 2, π/2]"). */
+export function scenarioName(name, controller) {
+  if (!name) return name;
+  const label = controller ? controllerLabel(controller) : null;
+  return label && name.startsWith(`${label}, `) ? name.slice(label.length + 2) : name;
 }
 
 /** The latest jobs with their state, refreshed while any of them is still queued or running. */

@@ -46,7 +46,7 @@ export class ScenarioForm {
     };
     this.dynamics = h("select", { name: "dynamics" }, h("option", { value: "appendix" }, "appendix (A1, default)"), h("option", { value: "text" }, "text (eq. 3.88)"));
     this.node = h("div", { class: "scenario-form" },
-      h("div", { class: "field-row" }, add("name", "Name", "optional", null, { size: 36, inputmode: "text", maxlength: 200 })),
+      h("div", { class: "field-row" }, add("name", "Name", "optional", "each run's name starts with its controller's", { size: 36, inputmode: "text", maxlength: 200 })),
       h("fieldset", {}, h("legend", {}, "Reference trajectory"),
         h("div", { class: "field-row" }, field("trajectory.type", "type", this.trajectoryType)), this.trajectoryBox, this.trajectoryNote),
       h("fieldset", {}, h("legend", {}, "Horizon and start"),

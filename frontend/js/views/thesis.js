@@ -99,6 +99,8 @@ export async function render(root, { navigate }) {
   const rows = data.rows || [];
   const tables = groupByTable(rows);
   replace(body,
+    h("p", { class: "small" }, "Download the tables: ", [["csv", "CSV"], ["latex", "LaTeX"], ["markdown", "Markdown"]].map(([format, text], i) => [i ? " · " : "",
+      h("a", { href: `/api/thesis/export${query({ format })}`, download: "", class: "download", "data-download": `thesis-${format}` }, text)])),
     headlines(data.headlines),
     section("Reproduction tables",
       h("p", { class: "muted small" }, "Deviation = (wmrlab − thesis)/thesis. The thesis prints 4 decimals, so values near 0.0001 m deviate coarsely."),

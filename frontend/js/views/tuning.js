@@ -2,7 +2,7 @@
 
 import { ApiError, get, query } from "../api.js";
 import { controllerColour, controllerLabel } from "../controllers.js";
-import { h, link, notice, section } from "../dom.js";
+import { h, link, notice, replace, section } from "../dom.js";
 import { num, timestamp } from "../format.js";
 import { plot, purge } from "../plots.js";
 import { generationOf } from "./convergence.js";
@@ -28,6 +28,13 @@ export async function render(root, { params, navigate }) {
   }
   const spec = tuning.spec || {};
   const controller = tuning.controller || spec.controller;
+  const producedRuns = h("span", { "data-produced": "runs" });
+  if (tuning.job_id) {  // the runs its job stored: the best gains on each of the tuning's scenarios
+    get(`/jobs/${tuning.job_id}`).then((job) => {
+      const ids = job.run_ids || [];
+      if (ids.length) replace(producedRuns, " · produced ", ids.map((rid, i) => [i ? ", " : "", link(`/compare${query({ runs: [rid] })}`, `run ${rid}`)]));
+    }).catch(() => {});
+  }
   const history = (tuning.history || []).map(generationOf).filter(Boolean);
   const figure = h("div", { class: "figure fig-medium", "data-figure": "convergence" });
   const status = h("span", { class: "muted" });
@@ -48,7 +55,7 @@ export async function render(root, { params, navigate }) {
     h("p", { class: "muted small" },
       `objective ${(spec.objective || "itae").toUpperCase()} · population ${spec.population ?? "—"} · generation ${history.length ? history[history.length - 1].generation : "—"}${spec.generations ? ` of ${spec.generations}` : ""}`
       + ` · seed ${spec.seed ?? tuning.seed ?? "—"} · stopped by ${tuning.stopped_by ?? "—"} · finished ${timestamp(tuning.finished_at)}`,
-      tuning.job_id ? [" · ", link(`/jobs/${tuning.job_id}`, `job ${tuning.job_id}`)] : null),
+      tuning.job_id ? [" · ", link(`/jobs/${tuning.job_id}`, `job ${tuning.job_id}`)] : null, producedRuns),
     section("Convergence", figureExport({ tuning: id, kinds: ["convergence"] }), figure),
     section(`Best gains (${(spec.objective || "itae").toUpperCase()} ${num(tuning.best_objective)})`, await gainsVersusThesis(controller, tuning.best_gains, spec.bounds),
       h("div", { class: "form-actions" }, button, status)),
