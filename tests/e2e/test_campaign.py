@@ -137,7 +137,7 @@ def test_progress_grows_while_the_campaign_runs_then_the_results_appear(page, se
         time.sleep(0.1)
     page.wait_for_selector("[data-results=ready]")
     assert len(seen) >= 2 and seen == sorted(seen), seen  # it moved during the run, not only at the end
-    assert any(re.match(r"\d+ of 9000 simulations · elapsed", text) for text in lines), lines
+    assert any(re.match(r"\d+ of 3000 samples \(\d+ of 9000 simulations\) · elapsed", text) for text in lines), lines
     assert page.locator(".view-head [data-status=succeeded]").count() == 1
 
 

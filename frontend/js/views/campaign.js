@@ -4,11 +4,13 @@
 
 import { ApiError, get, post, query } from "../api.js";
 import { append, h, link, notice, replace, section } from "../dom.js";
-import { METRICS, duration, num, timestamp } from "../format.js";
-import { cancelJob, isTerminal, pollJob, progressBar, runThenCompare, setProgress, statusBadge, streamJob } from "../jobs.js";
+import { METRICS, duration, timestamp } from "../format.js";
+import { cancelJob, isTerminal, pollJob, progressBar, runThenCompare, setProgress, statusBadge } from "../jobs.js";
 import { purge } from "../plots.js";
 import { drawBoxes, drawHeatmaps, drawSweep, slotStyles } from "./campaign_figures.js";
 import { bandTable, summaryTable, worstTable } from "./campaign_tables.js";
+import { followCampaign } from "./campaign_progress.js";
+import { drawnQuantities, drawScatter, logAxisToggle, sampleRows } from "./campaign_scatter.js";
 
 export async function render(root, { params, query: search, navigate }) {
   const id = Number(params.id);
@@ -76,18 +78,11 @@ export async function render(root, { params, query: search, navigate }) {
 
   if (!isTerminal(campaign) && campaign.job_id) {
     line.textContent = campaign.status === "queued" ? "queued: waiting for a worker" : "running…";
-    const stream = streamJob(campaign.job_id, (type, data) => {
-      if (type === "progress" && data && data.total) {
-        setProgress(bar, data.done / data.total);
-        line.textContent = `${data.done} of ${data.total} simulations · elapsed ${duration(data.elapsed)} · remaining ${duration(data.eta)}`;
-      } else if (type === "generation" && data) {
-        line.textContent = `robust tuning: generation ${data.generation} · best ${num(data.best)}`;
-      }
-    });
-    stops.push(() => stream.close());
+    const stopStream = followCampaign(campaign.job_id, (campaign.labels || []).length, line, bar);
+    stops.push(stopStream);
     stops.push(pollJob(campaign.job_id, async (job) => {
       if (!isTerminal(job)) return;
-      stream.close();
+      stopStream();
       line.textContent = "";
       await show(await get(`/campaigns/${id}${query({ samples: false, metric })}`));
     }, { interval: 1000 }));
@@ -121,7 +116,7 @@ async function showResults(root, campaign, figures, { metric, onMetric, onOpen }
     METRICS.map((m) => h("option", { value: m.key, selected: m.key === metric }, m.label)));
   const downloads = h("p", { class: "small" }, "Download: ",
     ["summary", summary.band ? "band" : null, summary.grid ? "points" : null, "samples"].filter(Boolean).flatMap((table) =>
-      ["csv", "latex"].map((fmt) => h("a", { href: `/api/campaigns/${campaign.id}/export${query({ table, format: fmt, metric })}`, download: "", class: "download", "data-download": `${table}-${fmt}` }, `${table} (${fmt === "latex" ? "LaTeX" : "CSV"})`)))
+      [["csv", "CSV"], ["latex", "LaTeX"], ["markdown", "Markdown"]].map(([fmt, text]) => h("a", { href: `/api/campaigns/${campaign.id}/export${query({ table, format: fmt, metric })}`, download: "", class: "download", "data-download": `${table}-${fmt}` }, `${table} (${text})`)))
       .flatMap((a, i) => (i ? [" · ", a] : [a])));
   const body = [h("div", { class: "figure-tools" }, h("label", { class: "inline" }, "Metric ", select)), downloads,
     section("Per controller", summaryTable(summary, styles))];
@@ -130,13 +125,21 @@ async function showResults(root, campaign, figures, { metric, onMetric, onOpen }
   const drawn = [];
   if (grid && grid.names.length === 1) {
     const div = h("div", { class: "figure fig-medium", "data-figure": "campaign-sweep" });
-    let relative = false;
+    const look = { relative: false, log: false };
     const toggle = h("button", { type: "button", class: "link", "data-action": "relative", onclick: () => {
-      relative = !relative;
-      toggle.textContent = relative ? "absolute values" : "relative to the first swept value";
-      drawSweep(div, summary, styles, { relative });
+      look.relative = !look.relative;
+      toggle.textContent = look.relative ? "absolute values" : "relative to the first swept value";
+      drawSweep(div, summary, styles, look);
     } }, "relative to the first swept value");
-    body.push(section(`Against ${grid.names[0]}`, div, h("p", { class: "small" }, "Show: ", toggle)));
+    // A sweep over positive values (a torque limit, a rate, a mass) may span decades: a log axis on request.
+    const positive = grid.values[0].every((v) => v > 0);
+    const logToggle = positive ? h("button", { type: "button", class: "link", "data-action": "log-x", "aria-pressed": "false", onclick: () => {
+      look.log = !look.log;
+      logToggle.setAttribute("aria-pressed", String(look.log));
+      logToggle.textContent = look.log ? "linear axis" : `log axis for ${grid.names[0]}`;
+      drawSweep(div, summary, styles, look);
+    } }, `log axis for ${grid.names[0]}`) : null;
+    body.push(section(`Against ${grid.names[0]}`, div, h("p", { class: "small" }, "Show: ", toggle, logToggle ? [" · ", logToggle] : null)));
     drawn.push(() => drawSweep(div, summary, styles));
     figures.push(div);
   } else if (grid && grid.names.length === 2) {
@@ -158,6 +161,17 @@ async function showResults(root, campaign, figures, { metric, onMetric, onOpen }
     drawn.push(() => drawBoxes(div, summary, styles));
     figures.push(div);
   }
+  const drawnNames = drawnQuantities(summary);
+  if (drawnNames.length) {  // Monte Carlo: the metric against each drawn parameter, from the sample rows
+    const div = h("div", { class: "figure", "data-figure": "campaign-scatter" });
+    const rows = (await sampleRows(campaign.id)).items;
+    const positive = rows.length > 0 && rows.every((r) => drawnNames.every((n) => r.parameters[n] > 0));
+    const logToggle = logAxisToggle(div, positive);
+    body.push(section("Against each drawn parameter", div, logToggle ? h("p", { class: "small" }, "Show: ", logToggle) : null,
+      rows.length < summary.samples ? h("p", { class: "muted small" }, `The first ${rows.length} of ${summary.samples} samples.`) : null));
+    drawn.push(() => drawScatter(div, summary, rows, styles));
+    figures.push(div);
+  }
   body.push(section("Worst cases", worstTable(summary, styles, onOpen)));
   replace(root, body);
   await Promise.all(drawn.map((draw) => draw()));  // in the page first: figures take its width
@@ -169,14 +183,17 @@ function openSample(id, sample, slots, button, navigate) {
   return runThenCompare(button, () => post(`/campaigns/${id}/samples/${sample}/runs`, slots ? { slots } : {}), navigate);
 }
 
-/** The body of a campaign job's view (/jobs/{id}): where its campaign is. */
+/** The body of a campaign job's view (/jobs/{id}): where its campaign is, and while it runs how far it got. */
 export function campaignJobBody(job) {
   const box = h("p", { class: "muted" }, "Looking up the campaign…");
-  const node = section("Robustness campaign", h("p", {}, `Controllers: ${(job.controllers || []).join(", ") || "—"}`), box);
+  const line = h("p", { class: "muted small campaign-progress" });
+  const node = section("Robustness campaign", h("p", {}, `Controllers: ${(job.controllers || []).join(", ") || "—"}`), box, line);
+  let stop = null;
   get(`/campaigns${query({ job: job.id })}`).then((page) => {
     const campaign = (page.items || [])[0];
     replace(box, campaign ? [link(`/campaigns/${campaign.id}`, h("span", { class: "button primary", "data-action": "open-campaign" }, `Open campaign ${campaign.id}`)),
       ` ${campaign.done} of ${campaign.total} simulations`] : "No campaign is stored for this job.");
+    if (campaign && !isTerminal(job)) stop = followCampaign(job.id, (campaign.labels || []).length, line);
   }).catch((err) => replace(box, notice("error", err.message)));
-  return { node, update: () => {} };
+  return { node, update: () => {}, stop: () => stop && stop() };
 }

@@ -41,9 +41,10 @@ const STAT_NAMES = { mean: "mean", p5: "5th percentile", p25: "25th percentile",
 /**
  * Lines with percentile bands along the one grid axis: the band's statistic (median without a band) with the
  * 25–75 % and 5–95 % ranges of the draws; the band's limit and where each controller leaves it. `relative`
- * divides each controller's values by its own line's value at the first swept point.
+ * divides each controller's values by its own line's value at the first swept point; `log` draws the swept
+ * quantity on a log axis (for a sweep over positive values).
  */
-export async function drawSweep(div, summary, styles, { relative = false } = {}) {
+export async function drawSweep(div, summary, styles, { relative = false, log = false } = {}) {
   const x = summary.grid.values[0];
   const band = summary.band && summary.band.metric === summary.metric ? summary.band : null;
   const centre = band ? band.statistic : "p50";
@@ -85,7 +86,7 @@ export async function drawSweep(div, summary, styles, { relative = false } = {})
   await plot(div, traces, baseLayout({
     title: { text: title, x: 0.02, font: { size: 13 } },
     hovermode: "x unified",
-    xaxis: axis(quantityTitle(summary.grid.names[0], summary.quantities)),
+    xaxis: axis(quantityTitle(summary.grid.names[0], summary.quantities), log ? { type: "log" } : {}),
     yaxis: axis(relative ? `${METRIC_BY_KEY[summary.metric]?.label || summary.metric} / value at ${x[0]}` : metricTitle(summary.metric)),
     margin: { l: 70, r: 16, t: 60, b: 48 },
   }));

@@ -1,10 +1,11 @@
 // Robustness campaigns: /campaigns — the stored campaigns, newest first, and the presets of experiments/campaigns/
-// one click from running (a preset with a `tuning` table may be tuned robustly first).
+// one click from running (a preset with a `tuning` table may be tuned robustly first), or edited first.
 
 import { get, post, query } from "../api.js";
 import { h, link, notice, replace, section } from "../dom.js";
 import { num, timestamp } from "../format.js";
 import { statusBadge } from "../jobs.js";
+import { presetEditor } from "./campaign_preset_editor.js";
 
 const PAGE = 20;
 
@@ -54,11 +55,19 @@ function presetTable(presets, navigate) {
         event.target.disabled = false;
       }
     };
-    return h("tr", { "data-preset": p.key },
+    // Samples, seed and the varied values editable before the run, in a row under the preset's.
+    const editorRow = h("tr", { class: "editor-row", hidden: true }, h("td", { colspan: 4 }));
+    const edit = h("button", { type: "button", class: "link", "data-action": "edit-preset", "aria-expanded": "false", onclick: () => {
+      if (!editorRow.firstChild.firstChild) editorRow.firstChild.append(presetEditor(p, (body) => navigate(`/campaigns/${body.campaign_id}`)));
+      editorRow.hidden = !editorRow.hidden;
+      edit.setAttribute("aria-expanded", String(!editorRow.hidden));
+    } }, "Edit before running");
+    return [h("tr", { "data-preset": p.key },
       h("td", {}, h("strong", {}, p.name), p.description ? h("div", { class: "muted small" }, p.description) : null),
       h("td", { class: "num" }, num(p.samples)), h("td", { class: "num" }, num(p.simulations)),
       h("td", { class: "nowrap" }, h("button", { type: "button", class: "primary", "data-action": "run-preset", onclick: start(false) }, "Run"),
-        p.tunable ? [" ", h("button", { type: "button", "data-action": "tune-preset", onclick: start(true) }, "Tune robustly, then run")] : null, status));
+        p.tunable ? [" ", h("button", { type: "button", "data-action": "tune-preset", onclick: start(true) }, "Tune robustly, then run")] : null,
+        " ", edit, status)), editorRow];
   });
   return h("div", { class: "table-wrap" }, h("table", { class: "data compact", "data-table": "campaign-presets" },
     h("thead", {}, h("tr", {}, h("th", {}, "preset (experiments/campaigns/)"), h("th", { class: "num" }, "samples"), h("th", { class: "num" }, "simulations"), h("th", {}, ""))),
