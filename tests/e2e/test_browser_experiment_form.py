@@ -76,4 +76,5 @@ def test_a_preset_fills_the_form(page, server):
     assert page.input_value("[data-field='initial_pose.1'] input") == "2"
     assert float(page.input_value("[data-field='duration'] input")) > 62.8
     checked = page.eval_on_selector_all("input[name=controllers]:checked", "boxes => boxes.map(b => b.value)")
-    assert checked == ["bsc"]
+    registered = [c["name"] for c in server.http.get("/api/controllers").json()]
+    assert sorted(checked) == sorted(registered)  # a scenario preset leaves the controllers as chosen (all)
