@@ -93,3 +93,17 @@ def test_all_figures_of_a_view_come_as_one_zip(stored, service):
     assert [n.split("-")[1] for n in names] == ["path", "errors", "velocities", "torques"]
     for name in names:
         assert zipfile.ZipFile(io.BytesIO(response.content)).read(name).startswith(b"%PDF-")
+
+
+def test_a_grouped_figure_is_the_same_from_the_command_the_route_and_the_page(stored, service):
+    runs = ",".join(map(str, stored.linear_runs + stored.eight_runs))
+    local = cli("--db", stored.url, "--runs", runs, "--kind", "errors", "--format", "json", "--group", "controller")
+    remote = service.get("/api/export/figure", params={"runs": runs, "kind": "errors", "format": "json",
+                                                       "group": "controller"})
+    assert local == remote.content
+    page = service.get("/api/figures", params={"runs": runs, "kinds": "errors", "group": "controller"}).json()
+    assert page["figures"]["errors"]["data"] == json.loads(local)["data"]
+    assert any(t["meta"]["role"] == "band" for t in json.loads(local)["data"])
+    refused = CliRunner().invoke(app, ["export", "figure", "--db", stored.url, "--runs", runs, "--kind", "errors",
+                                       "--group", "colour"])
+    assert refused.exit_code != 0 and "controller, scenario" in str(refused.exception or refused.output)

@@ -269,6 +269,8 @@ def figure_command(
     dpi: int = typer.Option(300, "--dpi", help="Resolution of a PNG."),
     t0: float | None = typer.Option(None, "--from", help="Time window: from t0 [s] (e.g. after the transient)."),
     t1: float | None = typer.Option(None, "--to", help="Time window: until t1 [s]."),
+    group: str | None = typer.Option(None, "--group", help="Time figures as each group's mean ± 1σ: controller "
+                                     "(a controller's runs on one reference) or scenario (on one scenario)."),
     output: Path | None = OUTPUT, db: str | None = DB, server: str | None = SERVER, token: str | None = TOKEN,
 ) -> None:
     """Figures of stored runs as drawn by the dashboard, rendered server-side (Chromium) at journal widths."""
@@ -289,7 +291,8 @@ def figure_command(
     if database is None:
         export = _remote(server, token, "/api/export/figure", {
             "runs": runs, "job": job, "tag": tag, "scenario": scenario, "tuning": tuning, "kind": kind,
-            "format": fmt, "width": width, "height": height, "dpi": dpi, "t0": t0, "t1": t1})
+            "format": fmt, "width": width, "height": height, "dpi": dpi, "t0": t0, "t1": t1, "group": group})
     else:
-        export = export_figure(database, selection, kinds=kind, tuning=tuning, fmt=fmt, size=size, window=window)
+        export = export_figure(database, selection, kinds=kind, tuning=tuning, fmt=fmt, size=size, window=window,
+                               group=group)
     _emit(export, output)
