@@ -41,9 +41,9 @@ def _reference_key(run: FigureRun) -> str:
 
 
 def _reference_text(run: FigureRun) -> str:
-    trajectory = run.scenario.get("trajectory") or {}
+    kind = (run.scenario.get("trajectory") or {}).get("type", "?")
     duration = run.scenario.get("duration")
-    return f"{trajectory.get('type', '?')}, {duration:g} s" if isinstance(duration, (int, float)) else str(trajectory.get("type"))
+    return f"{kind}, {duration:g} s" if isinstance(duration, (int, float)) else str(kind)
 
 
 @dataclass(frozen=True)
@@ -60,19 +60,23 @@ class RunGroup:
 def group_runs(runs: Sequence[FigureRun], by: str = "controller", max_points: int = 3000) -> list[RunGroup]:
     """The groups of full-resolution `runs`, in the order their first run appears."""
     check_grouping(by)
-    keyed: dict[str, list[FigureRun]] = {}
+    keyed: dict[tuple[str, str], list[FigureRun]] = {}
     for run in runs:
-        inner = _reference_key(run) if by == "controller" else scenario_key(run)
-        keyed.setdefault(f"{run.controller}|{inner}", []).append(run)
-    inners = list(dict.fromkeys(k.split("|", 1)[1] for k in keyed))
-    per_controller: dict[str, int] = {}
-    for key in keyed:
-        per_controller[key.split("|", 1)[0]] = per_controller.get(key.split("|", 1)[0], 0) + 1
-    return [_group(key, members, inners.index(key.split("|", 1)[1]), per_controller[members[0].controller] > 1,
-                   by, max_points) for key, members in keyed.items()]
+        keyed.setdefault((run.controller, _reference_key(run) if by == "controller" else scenario_key(run)),
+                         []).append(run)
+    conditions = list(dict.fromkeys(condition for _, condition in keyed))  # the dash: one per condition
+    controllers = [controller for controller, _ in keyed]
+    groups = []
+    for (controller, condition), members in keyed.items():
+        qualifier = ""
+        if controllers.count(controller) > 1:  # say which of the controller's groups this is
+            qualifier = f", {_reference_text(members[0])}" if by == "controller" else f", scenario of #{members[0].id}"
+        groups.append(_group(f"{controller}|{condition}", members, conditions.index(condition), qualifier,
+                             max_points))
+    return groups
 
 
-def _group(key: str, members: list[FigureRun], index: int, qualify: bool, by: str, max_points: int) -> RunGroup:
+def _group(key: str, members: list[FigureRun], index: int, qualifier: str, max_points: int) -> RunGroup:
     first = members[0]
     t = np.asarray(first.series["t"], dtype=float)
     channels = [c for c in first.series if c != "t" and all(c in m.series for m in members)]
@@ -81,18 +85,22 @@ def _group(key: str, members: list[FigureRun], index: int, qualify: bool, by: st
     with warnings.catch_warnings():  # an instant where every member is non-finite stays a gap
         warnings.simplefilter("ignore", RuntimeWarning)
         mean = {c: np.nanmean(v, axis=0) for c, v in stack.items()}
-        spread = {c: (np.nanstd(v, axis=0, ddof=1) if len(members) > 1 else np.zeros_like(t)) for c, v in stack.items()}
-    columns = np.column_stack([mean[c] + s * spread[c] for c in channels for s in (-1, 1)]) if channels else t[:, None]
-    rows = minmax_indices(np.nan_to_num(columns), max_points) if t.size else np.arange(0)
-    qualifier = (f", {_reference_text(first)}" if by == "controller" else f", scenario of #{first.id}") if qualify else ""
-    label = f"{controller_label(first.controller)}{qualifier}: mean ± σ of {len(members)} run{'s' if len(members) > 1 else ''}"
-    look = {"colour": controller_colour(first.controller), "dash": DASHES[index % len(DASHES)]}
-    mean_run = FigureRun(id=first.id, controller=first.controller, series={"t": t[rows], **{c: mean[c][rows] for c in channels}},
-                         scenario=first.scenario, gains=first.gains, label=label, **look)
-    sampled = tuple(FigureRun(id=m.id, controller=m.controller, scenario=m.scenario, gains=m.gains,
-                              series={"t": t[rows], **{c: stack[c][i][rows] for c in channels}}, label=label, **look)
-                    for i, m in enumerate(members))
-    return RunGroup(key=key, mean=mean_run, spread={c: spread[c][rows] for c in channels}, members=sampled)
+        spread = {c: np.nanstd(v, axis=0, ddof=1) if len(members) > 1 else np.zeros_like(t)
+                  for c, v in stack.items()}
+    # Sampled for plotting so that the band's edges keep their extrema.
+    edges = [mean[c] + sign * spread[c] for c in channels for sign in (-1, 1)]
+    rows = minmax_indices(np.nan_to_num(np.column_stack(edges or [t])), max_points) if t.size else np.arange(0)
+    runs = f"{len(members)} run{'s' if len(members) > 1 else ''}"
+    look = {"label": f"{controller_label(first.controller)}{qualifier}: mean ± σ of {runs}",
+            "colour": controller_colour(first.controller), "dash": DASHES[index % len(DASHES)]}
+
+    def sampled(run: FigureRun, series: dict[str, np.ndarray]) -> FigureRun:
+        return FigureRun(id=run.id, controller=run.controller, scenario=run.scenario, gains=run.gains,
+                         series={"t": t[rows], **{c: series[c][rows] for c in channels}}, **look)
+
+    members_sampled = tuple(sampled(m, {c: stack[c][i] for c in channels}) for i, m in enumerate(members))
+    return RunGroup(key=key, mean=sampled(first, mean), spread={c: spread[c][rows] for c in channels},
+                    members=members_sampled)
 
 
 def _on_grid(t: np.ndarray, run: FigureRun, channel: str) -> np.ndarray:
@@ -121,11 +129,14 @@ def _bands(groups: Sequence[RunGroup], panels: Sequence[Panel]) -> list[tuple[in
                 if series.role != "run" or series.value not in group.spread:
                     continue
                 t, mean, sigma = run.series["t"], run.series[series.value], group.spread[series.value]
-                meta = {"role": "band", "run": run.id, "panel": panel.title, "members": [m.id for m in group.members]}
-                edge = {"type": "scatter", "mode": "lines", "name": f"{run.label} ± σ", "x": values(t), "line": {"width": 0, "color": run.colour},
-                        "legendgroup": f"run{run.id}", "showlegend": False, "hoverinfo": "skip", "meta": meta}
+                edge = {"type": "scatter", "mode": "lines", "name": f"{run.label} ± σ", "x": values(t),
+                        "line": {"width": 0, "color": run.colour}, "legendgroup": f"run{run.id}",
+                        "showlegend": False, "hoverinfo": "skip",
+                        "meta": {"role": "band", "run": run.id, "panel": panel.title,
+                                 "members": [m.id for m in group.members]}}
                 out.append((p, {**edge, "y": values(mean - sigma)}))
-                out.append((p, {**edge, "y": values(mean + sigma), "fill": "tonexty", "fillcolor": _rgba(run.colour, 0.18)}))
+                out.append((p, {**edge, "y": values(mean + sigma), "fill": "tonexty",
+                                "fillcolor": _rgba(run.colour, 0.18)}))
     return out
 
 
