@@ -19,6 +19,12 @@ export function parseList(text) {
   return parts.length && numbers.every(Number.isFinite) ? numbers : String(text);
 }
 
+/** A number as typed; anything else goes to the service as typed, to be refused. */
+function parseScalar(text) {
+  const s = String(text).trim();
+  return s !== "" && Number.isFinite(Number(s)) ? Number(s) : s;
+}
+
 /** A whole number as typed; blank is null (for the seed: one is drawn), anything else goes as typed. */
 function parseNumber(text, blank) {
   const s = String(text).trim();
@@ -51,7 +57,7 @@ export function presetEditor(preset, onSubmitted) {
   const inputs = axes(spec).map((a) => {
     const editable = LIST_FORMS.has(a.form) || a.form === "within_percent";
     const text = Array.isArray(a.value) ? a.value.join(", ") : editable ? String(a.value) : JSON.stringify(a.value);
-    const input = h("input", { type: "text", name: `${a.group}.${a.key}`, size: 40, value: text, disabled: !editable });
+    const input = h("input", { type: "text", name: `${a.group}.${a.key}`, size: 24, value: text, disabled: !editable });
     return { ...a, input, editable };
   });
   const status = h("div", { class: "submit-status" });
@@ -59,8 +65,8 @@ export function presetEditor(preset, onSubmitted) {
     h("div", { class: "field-row" },
       field("spec.samples", "samples", samples, "random draws per grid point"),
       field("spec.seed", "seed", seed, "blank: one is drawn and stored")),
-    inputs.map((a) => field(`spec.vary.${a.group}.${a.key}.${a.form}`, `${a.group}.${a.key} (${a.form})`, a.input,
-      a.editable ? FORM_HINTS[a.form] : "edit this form in the preset file")),
+    h("div", { class: "field-row" }, inputs.map((a) => field(`spec.vary.${a.group}.${a.key}.${a.form}`, `${a.group}.${a.key} (${a.form})`, a.input,
+      a.editable ? FORM_HINTS[a.form] : "edit this form in the preset file"))),
     h("div", { class: "form-actions" },
       h("button", { type: "submit", class: "primary", "data-action": "run-edited", value: "run" }, "Run as edited"),
       preset.tunable ? h("button", { type: "submit", "data-action": "tune-edited", value: "tune" }, "Tune robustly, then run") : null,
@@ -69,7 +75,7 @@ export function presetEditor(preset, onSubmitted) {
   const edited = () => {
     const vary = JSON.parse(JSON.stringify(spec.vary || {}));
     for (const a of inputs.filter((x) => x.editable)) {
-      vary[a.group][a.key] = { [a.form]: a.form === "within_percent" ? (Number.isFinite(Number(a.input.value)) && a.input.value.trim() !== "" ? Number(a.input.value) : a.input.value) : parseList(a.input.value) };
+      vary[a.group][a.key] = { [a.form]: a.form === "within_percent" ? parseScalar(a.input.value) : parseList(a.input.value) };
     }
     return { ...spec, samples: parseNumber(samples.value, 1), seed: parseNumber(seed.value, null), vary };
   };
