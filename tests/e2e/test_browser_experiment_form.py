@@ -70,7 +70,7 @@ def test_validation_messages_appear_next_to_their_fields(page, server, screensho
 
 def test_a_preset_fills_the_form(page, server):
     page.goto(server.url("/new"))
-    page.click("[data-preset$='eight-p1_2_90-bsc.toml']")
+    page.click("[data-paths~='thesis/eight-p1_2_90-bsc.toml']")
     assert page.input_value("select[name='trajectory.type']") == "eight"
     assert page.input_value("[data-field='initial_pose.0'] input") == "1"
     assert page.input_value("[data-field='initial_pose.1'] input") == "2"

@@ -25,7 +25,12 @@ def test_a_scenario_preset_keeps_the_controllers_chosen_and_names_each_run_for_i
     page.wait_for_selector("form.experiment-form")
     page.get_by_role("button", name="only BSC+NPID", exact=True).click()
     page.check("input[name=controllers][value=sliding_mode]")
-    page.click(f"button[data-preset='{PRESET}']")
+    # The scenario is listed once, whichever controllers' files hold it.
+    entry = page.locator(f"button[data-paths~='{PRESET}']")
+    assert entry.inner_text() == "eight, [1, 2, π/2]"
+    assert page.get_by_role("button", name="eight, [1, 2, π/2]", exact=True).count() == 1
+    assert "baselines/eight-p1_2_90-sliding_mode.toml" in entry.get_attribute("data-paths").split()
+    entry.click()
     chosen = page.eval_on_selector_all("input[name=controllers]:checked", "boxes => boxes.map(b => b.value)")
     assert sorted(chosen) == ["bsc_npid", "sliding_mode"]  # the preset is BSC's, the choice stays
     assert page.input_value("[data-field='name'] input") == "eight, [1, 2, π/2]"

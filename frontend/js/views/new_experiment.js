@@ -10,7 +10,7 @@ import { isTerminal, jobLine } from "../jobs.js";
 import { submitExperiment } from "./experiment_submit.js";
 import { clearFieldErrors } from "./field_errors.js";
 import { GainsForm } from "./gains_form.js";
-import { presetPicker } from "./presets.js";
+import { presetPicker, scenarioName } from "./presets.js";
 import { ScenarioForm } from "./scenario_form.js";
 import { TuningForm } from "./tuning_form.js";
 
@@ -85,13 +85,14 @@ export async function render(root, { navigate, query: search }) {
     // controller's label (each run's name starts with its controller's, see wmrlab.jobs.run_names).
     scenario.load({ ...sc, name: scenarioName(sc.name, controller) });
     if (isTuning && controller && boxes[controller]) only([controller])();
-    if (controller && catalog[controller]) {
+    // Gains only from a file that sets them (a tuning's bounds, a scenario's own gains): typed ones stay.
+    if (controller && catalog[controller] && (isTuning || sc.gains)) {
       gains.load(controller, isTuning ? {} : sc.gains || {}, isTuning ? (preset.document || {}).bounds || {} : {});
     }
     tune.checked = isTuning;
     if (isTuning) tuning.load(spec);
     refresh();
-    replace(status, h("span", { class: "muted" }, "loaded preset ", preset.path));
+    replace(status, h("span", { class: "muted" }, isTuning ? `loaded tuning ${preset.path}` : `loaded scenario ${scenarioName(sc.name, controller) || preset.path}`));
   };
 
   const recent = recentJobs();
@@ -102,13 +103,6 @@ export async function render(root, { navigate, query: search }) {
       h("div", { class: "main-column" }, section(null, form))));
   refresh();
   return recent.stop;
-}
-
-/** A preset's name without its controller's label in front ("BSC, eight, [1, 2, π/2]" → "eight, [1, 2, π/2]"). */
-export function scenarioName(name, controller) {
-  if (!name) return name;
-  const label = controller ? controllerLabel(controller) : null;
-  return label && name.startsWith(`${label}, `) ? name.slice(label.length + 2) : name;
 }
 
 /** The latest jobs with their state, refreshed while any of them is still queued or running. */
