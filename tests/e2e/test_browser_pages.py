@@ -119,3 +119,25 @@ def test_many_runs_draw_as_group_mean_and_band_on_request(page, server, many_run
     page.click("[data-group=none]")
     page.wait_for_selector(".figures[data-grouping=none]")
     assert len([t for t in page.evaluate(TRACES, "errors") if t["role"] == "run" and t["panel"] == "e_x [m]"]) == 6
+
+
+def test_tuning_several_controllers_from_new_names_each_tuned_run_for_its_own(page, server):
+    labels = _labels(server)
+    page.goto(server.url("/new"))
+    page.wait_for_selector("form.experiment-form")
+    page.get_by_role("button", name="only BSC", exact=True).click()
+    page.check("input[name=controllers][value=bsc_pid]")
+    page.fill("[data-field='name'] input", "short tune")
+    page.fill("[data-field='duration'] input", "1")
+    page.check("input[name=tune]")
+    page.fill("[data-field='population'] input", "4")
+    page.fill("[data-field='generations'] input", "1")
+    page.fill("[data-field='seed'] input", "3")
+    page.click("button[data-action=submit]")
+    page.wait_for_url(re.compile(r".*/jobs/\d+\?group=\d+,\d+$"))
+    ids = [int(i) for i in page.url.split("group=")[1].split(",")]
+    for job_id in ids:
+        job = server.wait(job_id)
+        assert job["status"] == "succeeded", job
+        (run,) = [server.http.get(f"/api/runs/{r}").json() for r in job["run_ids"]]
+        assert run["name"] == f"{labels[run['controller']]}, short tune" and run["tuning_id"] == job["tuning_id"]

@@ -2,6 +2,7 @@
 // typed in for each, {controller: {gain: value}}), or one tune job per controller.
 
 import { ApiError, post } from "../api.js";
+import { controllerLabel } from "../controllers.js";
 import { showFieldErrors } from "./field_errors.js";
 
 const PREFIXES = ["body.scenario.", "scenario.", "body.spec.scenario.", "spec.scenario.", "spec.scenarios.0.", "body.spec.", "spec.", "body."];
@@ -56,7 +57,9 @@ export async function submitExperiment({ scenario, gains, tuning, controllers, t
     const settings = tuning.value();
     const jobs = [];
     for (const controller of controllers) {
-      const spec = { controller, ...settings, bounds: gains.bounds(controller), scenario: { ...base, controller } };
+      // Several controllers: each tuned run named for its own, as wmrlab.jobs.run_names names simulations.
+      const name = base.name && controllers.length > 1 ? `${controllerLabel(controller)}, ${base.name}`.slice(0, 200) : base.name;
+      const spec = { controller, ...settings, bounds: gains.bounds(controller), scenario: { ...base, controller, name } };
       const job = await submit({ kind: "tune", spec }, controller, ctx);
       if (!job) return { jobs, rejected: true };
       jobs.push(job);
