@@ -78,3 +78,11 @@ def test_an_unknown_grouping_is_refused_naming_the_field(runs):
     with pytest.raises(SpecError) as caught:
         run_figures(db, RunSelection(runs=tuple(ids)), kinds=["errors"], group="colour")
     assert caught.value.field == "group" and "controller, scenario" in str(caught.value)
+
+
+def test_the_path_drawn_beside_the_groups_is_the_ungrouped_path_sample_for_sample(runs):
+    db, ids = runs
+    selection = RunSelection(runs=tuple(ids))
+    grouped = run_figures(db, selection, kinds=["path", "errors"], group="controller", max_points=300)["path"]
+    plain = run_figures(db, selection, kinds=["path"], max_points=300)["path"]
+    assert grouped == plain

@@ -13,7 +13,7 @@ from wmrlab.reports.differences import ComparedRun, run_labels
 from wmrlab.reports.figures.compare import RUN_FIGURES, Figure
 from wmrlab.reports.figures.convergence import convergence_figure
 from wmrlab.reports.figures.groups import GROUPED_KINDS, check_grouping, group_runs, grouped_figure
-from wmrlab.reports.figures.loading import MAX_POINTS, load_runs
+from wmrlab.reports.figures.loading import MAX_POINTS, downsampled, load_runs
 from wmrlab.reports.figures.runs import styled
 from wmrlab.reports.figures.window import TimeWindow
 from wmrlab.reports.selection import RunSelection, select_records
@@ -44,12 +44,15 @@ def run_figures(db: Database, selection: RunSelection, kinds: Sequence[str] = RU
     if group is not None:
         check_grouping(group)
     ids = [r.id for r in select_records(db, selection)]
-    loaded = load_runs(db, ids, window, max_points)
-    labels = run_labels([ComparedRun(r.id, r.controller, r.scenario, r.gains, r.tuning_id) for r in loaded])
-    runs = styled(loaded, [labels[r.id] for r in loaded])
     groups = None
     if group is not None and any(k in GROUPED_KINDS for k in kinds):
-        groups = group_runs(load_runs(db, ids, window, FULL_RESOLUTION), group, max_points)
+        full = load_runs(db, ids, window, FULL_RESOLUTION)  # group statistics on every stored sample
+        groups = group_runs(full, group, max_points)
+        loaded = [downsampled(r, max_points) for r in full]
+    else:
+        loaded = load_runs(db, ids, window, max_points)
+    labels = run_labels([ComparedRun(r.id, r.controller, r.scenario, r.gains, r.tuning_id) for r in loaded])
+    runs = styled(loaded, [labels[r.id] for r in loaded])
     return {kind: windowed(grouped_figure(kind, groups) if groups is not None and kind in GROUPED_KINDS
                            else RUN_FIGURES[kind](runs), kind, window) for kind in kinds}
 

@@ -4,6 +4,7 @@ sampled for plotting (every bucket's minimum and maximum of every channel kept, 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 
 import numpy as np
 
@@ -30,6 +31,15 @@ def figure_run(record: RunRecord, series: RunSeries, window: TimeWindow = TimeWi
     data = {"t": t[rows], **{c: columns[rows, i] for i, c in enumerate(available)}}
     return FigureRun(id=record.id, controller=record.controller, series=data, scenario=record.scenario or {},
                      gains=dict(record.gains), tuning_id=record.tuning_id)
+
+
+def downsampled(run: FigureRun, max_points: int = MAX_POINTS) -> FigureRun:
+    """A run loaded at full resolution, sampled for plotting as `figure_run` samples it (the same rows)."""
+    channels = [c for c in run.series if c != "t"]
+    if not channels or len(run.series["t"]) <= max_points:
+        return run
+    rows = minmax_indices(np.column_stack([run.series[c] for c in channels]), max_points)
+    return replace(run, series={"t": run.series["t"][rows], **{c: run.series[c][rows] for c in channels}})
 
 
 def load_runs(db: Database, run_ids: Sequence[int], window: TimeWindow = TimeWindow(),
