@@ -41,7 +41,8 @@ def test_tables_and_series_download_from_the_compare_and_job_pages(page, server)
     text = open(info.value.path(), encoding="utf-8").read()
     lines = text.splitlines()
     assert lines[0].startswith("Run,e_x (m)") and "final e_pose (m)" in lines[0]
-    assert len(lines) == 4 and lines[3].startswith("reduced by %")  # two runs (named as stored) and the reduction
+    # Two runs (named as stored) and the reduction, quoted when a name holds a comma ("BSC, downloads").
+    assert len(lines) == 4 and lines[3].lstrip('"').startswith("reduced by %")
     with page.expect_download() as info:
         page.click("[data-download=table-latex]")
     assert "\\begin{tabular}" in open(info.value.path(), encoding="utf-8").read()
