@@ -58,6 +58,8 @@ def test_a_campaign_stores_what_running_it_directly_computes(stores, dispatcher)
     events = stores.jobs.events_after(job.id)
     progress = [e.data for e in events if e.event == "progress"]
     assert progress and progress[-1]["done"] == progress[-1]["total"] == 36
+    slots = len(record.layout["labels"])  # every controller on every sample
+    assert progress[-1]["samples"] == progress[-1]["total_samples"] == 36 // slots == stored.samples
     assert all(p["campaign_id"] == campaign_id for p in progress) and events[-1].event == "end"
 
 

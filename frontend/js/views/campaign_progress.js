@@ -5,7 +5,8 @@ import { h, replace } from "../dom.js";
 import { duration } from "../format.js";
 import { setProgress, streamJob } from "../jobs.js";
 
-/** { samples, totalSamples, left } from an event; `slots` controllers run on every sample. */
+/** { samples, totalSamples, left } from an event; `slots` controllers run on every sample (for an event
+ * without its own sample counts). */
 export function campaignProgress(event, slots) {
   const per = Math.max(1, slots || 1);
   const done = Number(event.done) || 0;
@@ -13,7 +14,10 @@ export function campaignProgress(event, slots) {
   const elapsed = Number(event.elapsed);
   // Time left = elapsed · (remaining / done): the rate so far held for the rest.
   const left = done > 0 && Number.isFinite(elapsed) ? elapsed * (total - done) / done : null;
-  return { samples: Math.floor(done / per), totalSamples: Math.round(total / per), done, total, elapsed, left };
+  // The task counts samples itself (its controllers as they run, a robustly tuned one included).
+  const samples = Number.isFinite(event.samples) ? event.samples : Math.floor(done / per);
+  const totalSamples = Number.isFinite(event.total_samples) ? event.total_samples : Math.round(total / per);
+  return { samples, totalSamples, done, total, elapsed, left };
 }
 
 export function campaignProgressText(event, slots) {

@@ -36,7 +36,7 @@ def campaign_task(payload: dict[str, Any], ctx: TaskContext) -> str:
         spec = _tune(spec, ctx, store, campaign_id)
         if spec is None:
             return "cancelled"
-    progress = _Progress(ctx, store, campaign_id, start=tuning_phase)
+    progress = _Progress(ctx, store, campaign_id, start=tuning_phase, slots=len(spec.controllers))
     result = run_campaign(spec, on_progress=progress, should_stop=ctx.should_stop)
     extra = {"campaign_id": campaign_id}
     if not result.complete:  # a cancel request, or the lease was lost (then this write fails)
@@ -56,11 +56,14 @@ def campaign_task(payload: dict[str, Any], ctx: TaskContext) -> str:
 
 
 class _Progress:
-    """`on_progress` of the run: the job's progress and a `progress` event, the campaign's done count."""
+    """`on_progress` of the run: the job's progress and a `progress` event, the campaign's done count. The event
+    counts simulations (`done` of `total`) and samples (`samples` of `total_samples`: `slots` controllers each)."""
 
-    def __init__(self, ctx: TaskContext, store: CampaignStore, campaign_id: int, start: float = 0.0):
+    def __init__(self, ctx: TaskContext, store: CampaignStore, campaign_id: int, start: float = 0.0,
+                 slots: int = 1):
         self.ctx, self.store, self.campaign_id = ctx, store, campaign_id
         self.start = start
+        self.slots = max(1, slots)
         self._last = 0.0
 
     def __call__(self, done: int, total: int, elapsed: float) -> None:
@@ -70,7 +73,8 @@ class _Progress:
         self._last = now
         rate = done / elapsed if elapsed > 0 else None
         data = {"campaign_id": self.campaign_id, "done": done, "total": total, "elapsed": elapsed,
-                "eta": (total - done) / rate if rate else None}
+                "eta": (total - done) / rate if rate else None,
+                "samples": done // self.slots, "total_samples": total // self.slots}
 
         def write(session) -> None:
             self.store.progress(session, self.campaign_id, done)
