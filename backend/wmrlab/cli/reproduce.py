@@ -11,7 +11,6 @@ from typing import TYPE_CHECKING
 import typer
 
 from wmrlab.cli.output import emit, format_table
-from wmrlab.errors import SpecError
 
 if TYPE_CHECKING:  # the thesis's runs (numba, scipy) are imported when the command runs, not at start-up
     from wmrlab.thesis import Reproduction, TunedReproduction
@@ -47,9 +46,7 @@ def reproduce_command(
     if realistic:
         from wmrlab.cli.realistic_report import realistic_report
 
-        if fmt not in (ReportFormat.text, ReportFormat.json):
-            raise SpecError("format", fmt.value, "with --realistic: text or json")
-        emit(realistic_report(rate, as_json=fmt is ReportFormat.json), output)
+        emit(realistic_report(rate, fmt.value), output)
         return
     from wmrlab.reports import render
     from wmrlab.thesis import reproduce, reproduction_tables, tuned_tables
