@@ -108,7 +108,8 @@ def test_edits_open_in_a_side_panel_beside_the_table(page, server, many, screens
     box = panel.bounding_box()
     assert box["x"] + box["width"] == pytest.approx(page.viewport_size["width"], abs=2)  # at the right edge
     assert page.locator(TABLE_ROWS).first.is_visible()
-    assert panel.locator(f"form.edit-form[data-run='{run}'] input[name=name]").input_value().startswith(WORD)
+    # "BSC+NPID, pagingfixture 8": each run of a named scenario is named for its controller.
+    assert WORD in panel.locator(f"form.edit-form[data-run='{run}'] input[name=name]").input_value()
     screenshot(page, "runs-edit-panel", full_page=False)
     page.keyboard.press("Escape")
     assert page.locator("aside.side-panel").count() == 0
