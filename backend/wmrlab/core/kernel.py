@@ -76,6 +76,51 @@ def _finish_metrics(M, count, dt, sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, pe
     M[13], M[14], M[15] = diverged, diverged_at, count
 
 
+# The metrics' running sums, carried through a loop as one tuple that the compiler keeps in registers:
+# Σe_x², Σe_y², Σe_θ², ITAE, IAE, ISE, ∫(τ_r² + τ_l²), the previous sample's integrands of those four, the
+# peak e_pose, its time and the peak |τ|. Shared by `run` and the realistic loop (`realistic_kernel`).
+TRACKING_START = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+@njit(cache=True, inline="always")
+def trapezoid(total, previous, value, k, dt):
+    """`total` plus the trapezoid between the previous sample's integrand and this one's (Appendix B1); the
+    first sample (k = 0) adds nothing."""
+    if k > 0:
+        total += 0.5 * dt * (previous + value)
+    return total
+
+
+@njit(cache=True, inline="always")
+def track_sample(acc, k, t, dt, ex, ey, eth, ev, ew, tau_r, tau_l, ep):
+    """The running sums `acc` (layout TRACKING_START) after sample k at time t (interpretation 11)."""
+    sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, energy, g_itae, g_iae, g_ise, g_energy, peak, peak_t, peak_tau = acc
+    sum_ex2 += ex * ex
+    sum_ey2 += ey * ey
+    sum_eth2 += eth * eth
+    abs_sum = abs(ex) + abs(ey) + abs(eth) + abs(ev) + abs(ew)
+    sq_sum = ex * ex + ey * ey + eth * eth + ev * ev + ew * ew
+    tau_sq = tau_r * tau_r + tau_l * tau_l
+    weighted = t * abs_sum  # eq. 4.70: the ITAE integrand
+    itae = trapezoid(itae, g_itae, weighted, k, dt)
+    iae = trapezoid(iae, g_iae, abs_sum, k, dt)
+    ise = trapezoid(ise, g_ise, sq_sum, k, dt)
+    energy = trapezoid(energy, g_energy, tau_sq, k, dt)
+    if ep > peak:
+        peak, peak_t = ep, t
+    peak_tau = max(peak_tau, abs(tau_r), abs(tau_l))
+    return (sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, energy, weighted, abs_sum, sq_sum, tau_sq, peak, peak_t,
+            peak_tau)
+
+
+@njit(cache=True, inline="always")
+def finish_tracking(M, count, dt, acc, diverged, diverged_at, epose, P):
+    """Write the metric vector M from the running sums `acc` over `count` samples."""
+    sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, energy, _, _, _, _, peak, peak_t, peak_tau = acc
+    _finish_metrics(M, count, dt, sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, peak, peak_t, peak_tau, energy,
+                    diverged, diverged_at, epose, P)
+
+
 # ---------------------------------------------------------------------------------------------------------------
 # The loop. Everything below LOOP_START is the source that `wmrlab.core.specialise` copies into one generated
 # module per controller, with `law` bound to that controller's control law (inlined by numba), so that each
@@ -152,10 +197,7 @@ def run(s0, ref, G, P, series, record, epose, metrics):
     """
     dt, n = P[P_DT], int(P[P_STEPS])
     x, y, th, v, w, c0, c1, c2, c3 = s0[0], s0[1], s0[2], s0[3], s0[4], s0[5], s0[6], s0[7], s0[8]
-    sum_ex2 = sum_ey2 = sum_eth2 = 0.0
-    itae = iae = ise = energy = 0.0
-    g_itae = g_iae = g_ise = g_energy = 0.0
-    peak, peak_t, peak_tau = 0.0, 0.0, 0.0
+    acc = TRACKING_START
     diverged, diverged_at, count = 0.0, -1.0, 0
     bound = P[P_BOUND] + math.hypot(ref[0, 0] - s0[0], ref[0, 1] - s0[1])
     for k in range(n + 1):
@@ -177,21 +219,7 @@ def run(s0, ref, G, P, series, record, epose, metrics):
             row[11], row[12], row[13], row[14], row[15] = ex, ey, eth, ev, ew
             row[16], row[17] = tau_r, tau_l
         # Metrics over the samples (interpretation 11); trapezoidal integrals as in Appendix B1
-        sum_ex2 += ex * ex
-        sum_ey2 += ey * ey
-        sum_eth2 += eth * eth
-        abs_sum = abs(ex) + abs(ey) + abs(eth) + abs(ev) + abs(ew)
-        sq_sum = ex * ex + ey * ey + eth * eth + ev * ev + ew * ew
-        tau_sq = tau_r * tau_r + tau_l * tau_l
-        if k > 0:
-            itae += 0.5 * dt * (g_itae + t * abs_sum)
-            iae += 0.5 * dt * (g_iae + abs_sum)
-            ise += 0.5 * dt * (g_ise + sq_sum)
-            energy += 0.5 * dt * (g_energy + tau_sq)
-        g_itae, g_iae, g_ise, g_energy = t * abs_sum, abs_sum, sq_sum, tau_sq
-        if ep > peak:
-            peak, peak_t = ep, t
-        peak_tau = max(peak_tau, abs(tau_r), abs(tau_l))
+        acc = track_sample(acc, k, t, dt, ex, ey, eth, ev, ew, tau_r, tau_l, ep)
         epose[k] = ep
         count += 1
         if k == n:
@@ -217,8 +245,7 @@ def run(s0, ref, G, P, series, record, epose, metrics):
         c1 += q * (k1[6] + 2.0 * k2[6] + 2.0 * k3[6] + k4[6])
         c2 += q * (k1[7] + 2.0 * k2[7] + 2.0 * k3[7] + k4[7])
         c3 += q * (k1[8] + 2.0 * k2[8] + 2.0 * k3[8] + k4[8])
-    _finish_metrics(metrics, count, dt, sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, peak, peak_t,
-                    peak_tau, energy, diverged, diverged_at, epose, P)
+    finish_tracking(metrics, count, dt, acc, diverged, diverged_at, epose, P)
     return count
 
 

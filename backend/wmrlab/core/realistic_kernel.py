@@ -184,10 +184,8 @@ def run_realistic(s0, ref, G, P, R, noise, series, record, epose, metrics):
     limit = P[P_TORQUE_LIMIT]
     motor = R[R_MOTOR] != 0.0
 
-    sum_ex2 = sum_ey2 = sum_eth2 = 0.0
-    itae = iae = ise = energy = electric = 0.0
-    g_itae = g_iae = g_ise = g_energy = g_electric = 0.0
-    peak, peak_t, peak_tau, peak_i, peak_u = 0.0, 0.0, 0.0, 0.0, 0.0
+    acc = TRACKING_START
+    electric = g_electric = peak_i = peak_u = 0.0
     n_torque = n_current = n_voltage = 0.0
     diverged, diverged_at, count = 0.0, -1.0, 0
     bound = P[P_BOUND] + math.hypot(ref[0, 0] - s0[0], ref[0, 1] - s0[1])
@@ -266,23 +264,9 @@ def run_realistic(s0, ref, G, P, R, noise, series, record, epose, metrics):
             row[16], row[17] = wheel_r, wheel_l
             row[18], row[19], row[20], row[21] = i_r, i_l, u_r, u_l
             row[22], row[23], row[24], row[25] = v_m, w_m, tau_cr, tau_cl
-        sum_ex2 += ex * ex
-        sum_ey2 += ey * ey
-        sum_eth2 += eth * eth
-        abs_sum = abs(ex) + abs(ey) + abs(eth) + abs(ev) + abs(ew)
-        sq_sum = ex * ex + ey * ey + eth * eth + ev * ev + ew * ew
-        tau_sq = wheel_r * wheel_r + wheel_l * wheel_l
+        acc = track_sample(acc, k, t, dt, ex, ey, eth, ev, ew, wheel_r, wheel_l, ep)
         power = u_r * i_r + u_l * i_l
-        if k > 0:
-            itae += 0.5 * dt * (g_itae + t * abs_sum)
-            iae += 0.5 * dt * (g_iae + abs_sum)
-            ise += 0.5 * dt * (g_ise + sq_sum)
-            energy += 0.5 * dt * (g_energy + tau_sq)
-            electric += 0.5 * dt * (g_electric + power)
-        g_itae, g_iae, g_ise, g_energy, g_electric = t * abs_sum, abs_sum, sq_sum, tau_sq, power
-        if ep > peak:
-            peak, peak_t = ep, t
-        peak_tau = max(peak_tau, abs(wheel_r), abs(wheel_l))
+        electric, g_electric = trapezoid(electric, g_electric, power, k, dt), power  # ∫ Σ u_j i_j dt
         peak_i = max(peak_i, abs(i_r), abs(i_l))
         peak_u = max(peak_u, abs(u_r), abs(u_l))
         n_torque += torque_lim
@@ -317,8 +301,7 @@ def run_realistic(s0, ref, G, P, R, noise, series, record, epose, metrics):
         i_l += q * (k1[10] + 2.0 * k2[10] + 2.0 * k3[10] + k4[10])
         p_r += q * (k1[11] + 2.0 * k2[11] + 2.0 * k3[11] + k4[11])
         p_l += q * (k1[12] + 2.0 * k2[12] + 2.0 * k3[12] + k4[12])
-    _finish_metrics(metrics, count, dt, sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, peak, peak_t,
-                    peak_tau, energy, diverged, diverged_at, epose, P)
+    finish_tracking(metrics, count, dt, acc, diverged, diverged_at, epose, P)
     c = max(count, 1)
     e0 = R_FIRST_EXTRA_METRIC
     metrics[e0], metrics[e0 + 1], metrics[e0 + 2] = peak_i, peak_u, electric

@@ -117,7 +117,8 @@ def generated_source(controller: Controller) -> str:
         sampled_module, sampled_qualname = sampled.__module__, sampled.__qualname__
         sampled_header = _SAMPLED.format(module=sampled_module, qualname=sampled_qualname)
     header = _HEADER.format(name=controller.name, module=module, qualname=qualname,
-                            kernel_names=", ".join(kernel_names + ["_finish_metrics", "wrap_angle"]),
+                            kernel_names=", ".join(kernel_names + ["finish_tracking", "track_sample", "trapezoid",
+                                                                         "wrap_angle"]),
                             realistic_names=", ".join(realistic_names),
                             sampled=sampled_header if sampled is not None else "")
     fingerprint = "".join(f"# source {name}: {digest}\n" for name, digest in _law_fingerprint(law))
