@@ -89,17 +89,32 @@ def kernel_for(controller: str | Controller) -> ModuleType:
 
 def warm_kernels(names: tuple[str, ...] | None = None) -> None:
     """Compile (or load from the cache) the loops of the named controllers (default: every registered one) by
-    running each entry point once on a two-step setup, e.g. in a worker before its first job."""
+    running each entry point once on a short setup, e.g. in a worker before its first job: the thesis's loop
+    and the realistic one (sampled control, sensors and DC motors on, which every realistic run shares)."""
     from wmrlab.core.ensemble import simulate_ensemble
     from wmrlab.core.gains import gains_vector
-    from wmrlab.core.setup import SimulationSetup
     from wmrlab.core.simulate import simulate, simulate_batch
 
     for name in names or controllers.names():
-        setup = SimulationSetup(name, duration=2e-3)
-        simulate(setup)
-        simulate_batch(setup, gains_vector(setup.gains)[None, :])
-        simulate_ensemble([setup])
+        for setup in warm_setups(name):
+            simulate(setup)
+            simulate_batch(setup, gains_vector(setup.gains)[None, :])
+            simulate_ensemble([setup])
+
+
+def warm_setups(name: str) -> tuple:
+    """Short setups of controller `name` that reach every compiled entry point: the thesis's loop and the
+    realistic loop with every layer on (the layers are run-time switches of one compiled loop)."""
+    from wmrlab.core.control_rate import SampledControl
+    from wmrlab.core.motor import Actuator
+    from wmrlab.core.sensors import Sensors
+    from wmrlab.core.setup import SimulationSetup
+
+    plain = SimulationSetup(name, duration=2e-3)
+    machine = SimulationSetup(name, duration=4e-3, control=SampledControl(500.0, delay=1),
+                              sensors=Sensors(encoder_ticks=4096, pose_noise=(1e-3, 1e-3, 1e-3)),
+                              actuator=Actuator("dc_motor"))
+    return plain, machine
 
 
 def generated_source(controller: Controller) -> str:
