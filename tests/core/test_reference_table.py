@@ -40,3 +40,20 @@ def test_non_finite_reference_names_its_first_time():
     with pytest.raises(SpecError, match=r"t = 1 s") as caught:
         reference_table(Formula("log(1 - t)", "0"), 0.001, 2000)
     assert caught.value.field == "trajectory"
+
+
+@pytest.mark.parametrize("trajectory", [t for t in TRAJECTORIES if hasattr(t, "compiled_derivatives")],
+                         ids=lambda tr: str(tr.as_dict()))
+def test_compiled_derivatives_equal_numpy_bit_for_bit_and_fill_only_their_count(trajectory):
+    fill, coefficients = trajectory.compiled_derivatives()
+    D = np.full((4, 2, 5000), np.nan)
+    fill(coefficients, 0.0005, 123_457, 4000, D)
+    np.testing.assert_array_equal(D[:, :, :4000], trajectory.derivatives(np.arange(123_457, 127_457) * 0.0005))
+    assert np.isnan(D[:, :, 4000:]).all()
+
+
+def test_every_closed_form_trajectory_has_its_compiled_path():
+    from wmrlab.core import trajectories
+
+    closed_forms = [kind for kind in trajectories.all() if kind.cls is not Formula]
+    assert closed_forms and all(hasattr(kind.cls, "compiled_derivatives") for kind in closed_forms)

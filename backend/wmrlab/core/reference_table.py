@@ -1,10 +1,12 @@
 """The reference table in compiled code and in chunks: memory bounded, cost linear in the duration.
 
-The trajectory's derivatives are taken a chunk of samples at a time (a formula's derivative tree then holds
-one chunk-sized array per node, never one of the run's length), and the profile of eqs. 4.1–4.4 — heading,
+The trajectory's derivatives are taken a chunk of samples at a time: in compiled code, into one reused chunk
+buffer, for a trajectory with `compiled_derivatives` (the closed forms); through numpy for a formula, whose
+derivative tree then holds one chunk-sized array per node, never one of the run's length. The profile of eqs. 4.1–4.4 — heading,
 speed, turn rate and their rates — is computed by a numba loop that carries the heading's unwrapping and the
 held heading of a standing reference across chunks. The numbers are `trajectories.reference_profile`'s, bit
-for bit: the same operations in the same order (numpy's `unwrap`, `mod` and `cumsum` written out).
+for bit: the same operations in the same order (numpy's `unwrap`, `mod` and `cumsum` written out); the
+heading alone is numpy's arctan2 of each chunk, since libm's atan2 differs from it in the last bit.
 """
 
 from __future__ import annotations
@@ -18,9 +20,10 @@ from wmrlab.core.formula import distinct_nodes
 from wmrlab.core.trajectories import Formula, Trajectory
 from wmrlab.core.trajectories.profile import _MIN_SPEED_SQ
 
-# Samples per chunk for the closed-form trajectories; a formula's chunk shrinks with its derivative tree so
-# that its node arrays together stay near _FORMULA_FLOATS floats (32 MB).
-_CHUNK = 8192
+# Samples per chunk for the closed-form trajectories (their derivative buffer, 8 floats a sample, stays in
+# cache); a formula's chunk shrinks with its derivative tree so that its node arrays together stay near
+# _FORMULA_FLOATS floats (32 MB).
+_CHUNK = 4096
 _FORMULA_FLOATS = 1 << 22
 _MIN_CHUNK = 256
 
@@ -39,14 +42,15 @@ def _numpy_mod(a, b):
 
 
 @njit(cache=True)
-def _profile_chunk(D, heading, start, out, carry):
-    """Rows start … start+n−1 of the table from the derivatives D (4, 2, n) and atan2(ẏ_r, ẋ_r) (eqs. 4.1–4.4).
+def _profile_chunk(D, heading, start, count, out, carry):
+    """Rows start … start+count−1 of the table from the derivatives D[:, :, :count] (4, 2, ≥ count) and
+    atan2(ẏ_r, ẋ_r) (eqs. 4.1–4.4); returns the first of those rows with a non-finite entry, or −1.
 
     The heading comes from numpy's arctan2, whose last bit differs from libm's at some points.
     """
     period, half = 2.0 * math.pi, math.pi
-    n = D.shape[2]
-    for i in range(n):
+    first_bad = -1
+    for i in range(count):
         j = start + i
         x, y = D[0, 0, i], D[0, 1, i]
         dx, dy = D[1, 0, i], D[1, 1, i]
@@ -82,21 +86,17 @@ def _profile_chunk(D, heading, start, out, carry):
         cross = ddy * dx - ddx * dy
         dot = dx * ddx + dy * ddy
         cross_dot = dddy * dx - dddx * dy  # d/dt (ÿẋ − ẍẏ)
-        out[j, 0], out[j, 1], out[j, 2] = x, y, theta
-        out[j, 3] = math.sqrt(speed_sq)  # eq. 4.1
-        out[j, 4] = cross / safe_sq if moving else 0.0  # eq. 4.3
-        out[j, 5] = dot / math.sqrt(safe_sq) if moving else 0.0
-        out[j, 6] = (cross_dot * speed_sq - 2.0 * cross * dot) / (safe_sq * safe_sq) if moving else 0.0
-
-
-@njit(cache=True)
-def _first_non_finite(out):
-    """Index of the first row with a non-finite entry, or −1."""
-    for j in range(out.shape[0]):
-        for c in range(out.shape[1]):
-            if not math.isfinite(out[j, c]):
-                return j
-    return -1
+        row = out[j]
+        row[0], row[1], row[2] = x, y, theta
+        row[3] = math.sqrt(speed_sq)  # eq. 4.1
+        row[4] = cross / safe_sq if moving else 0.0  # eq. 4.3
+        row[5] = dot / math.sqrt(safe_sq) if moving else 0.0
+        row[6] = (cross_dot * speed_sq - 2.0 * cross * dot) / (safe_sq * safe_sq) if moving else 0.0
+        if first_bad < 0 and not (math.isfinite(row[0]) and math.isfinite(row[1]) and math.isfinite(row[2])
+                                  and math.isfinite(row[3]) and math.isfinite(row[4]) and math.isfinite(row[5])
+                                  and math.isfinite(row[6])):
+            first_bad = j
+    return first_bad
 
 
 def chunk_samples(trajectory: Trajectory) -> int:
@@ -109,12 +109,28 @@ def chunk_samples(trajectory: Trajectory) -> int:
 
 def build_reference_table(trajectory: Trajectory, spacing: float, count: int) -> tuple[np.ndarray, int]:
     """The reference at t = j·spacing, j = 0..count−1: (table (count, 7) of x_r, y_r, θ_r, v_r, ω_r, v̇_r, ω̇_r,
-    index of its first non-finite row or −1)."""
+    index of its first non-finite row or −1).
+
+    A trajectory with `compiled_derivatives` fills one chunk buffer in compiled code; the others (a formula)
+    give their derivatives chunk by chunk through numpy.
+    """
     out = np.empty((count, 7))
     carry = np.array([0.0, 0.0, 0.0, -1.0])
-    step = chunk_samples(trajectory)
+    step = min(chunk_samples(trajectory), max(count, 1))
+    compiled = getattr(trajectory, "compiled_derivatives", None)
+    if compiled is not None:
+        fill, coefficients = compiled()
+        D = np.empty((4, 2, step))
+    heading = np.empty(step)
+    first_bad = -1
     for start in range(0, count, step):
-        times = np.arange(start, min(start + step, count)) * spacing
-        D = np.ascontiguousarray(trajectory.derivatives(times))
-        _profile_chunk(D, np.arctan2(D[1, 1], D[1, 0]), start, out, carry)
-    return out, int(_first_non_finite(out))
+        n = min(step, count - start)
+        if compiled is not None:
+            fill(coefficients, spacing, start, n, D)
+        else:
+            D = np.ascontiguousarray(trajectory.derivatives(np.arange(start, start + n) * spacing))
+        np.arctan2(D[1, 1, :n], D[1, 0, :n], out=heading[:n])
+        bad = _profile_chunk(D, heading, start, n, out, carry)
+        if first_bad < 0 <= bad:
+            first_bad = bad
+    return out, int(first_bad)

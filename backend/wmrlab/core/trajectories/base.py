@@ -24,6 +24,10 @@ class Trajectory(Protocol):
 
     def as_dict(self) -> dict: ...
 
+    # Optionally, `compiled_derivatives() -> (fill, coefficients)`: a numba function
+    # fill(coefficients, spacing, start, count, D) writing the derivatives at t = (start + i)·spacing into
+    # D[:, :, i] for i < count, bit for bit what `derivatives` gives (`wmrlab.core.reference_table`).
+
 
 @dataclass(frozen=True)
 class Parameter:

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
+from numba import njit
 
 from wmrlab.core.trajectories.base import Parameter, TrajectoryType
 
@@ -29,8 +31,28 @@ class Circle:
         out[3] = [-R * W**3 * c, -R * W**3 * s]
         return out
 
+    def compiled_derivatives(self):
+        """`derivatives` in compiled code: (fill_circle, its coefficients), the same numbers bit for bit."""
+        R, W = self.radius, self.omega
+        return fill_circle, np.array([R, W, R * W, -R * W**2, R * W**2, -R * W**3])
+
     def as_dict(self):
         return {"type": self.kind, "radius": self.radius, "omega": self.omega}
+
+
+@njit(cache=True)
+def fill_circle(coefficients, spacing, start, count, D):
+    """D[order, axis, i] at t = (start + i)·spacing, i < count; coefficients R, Ω, RΩ, −RΩ², RΩ², −RΩ³ (in the
+    operation order of `Circle.derivatives`)."""
+    R, W, rw, m_rw2, rw2, m_rw3 = (coefficients[0], coefficients[1], coefficients[2], coefficients[3],
+                                   coefficients[4], coefficients[5])
+    for i in range(count):
+        phase = W * (float(start + i) * spacing)
+        s, c = math.sin(phase), math.cos(phase)
+        D[0, 0, i], D[0, 1, i] = R * s, R * (1.0 - c)
+        D[1, 0, i], D[1, 1, i] = rw * c, rw * s
+        D[2, 0, i], D[2, 1, i] = m_rw2 * s, rw2 * c
+        D[3, 0, i], D[3, 1, i] = m_rw3 * c, m_rw3 * s
 
 
 TRAJECTORY = TrajectoryType(

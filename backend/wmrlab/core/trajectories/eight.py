@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
+from numba import njit
 
 from wmrlab.core.trajectories.base import Parameter, TrajectoryType
 
@@ -33,8 +35,31 @@ class Eight:
             out[3, axis] = -a * c / period**3
         return out
 
+    def compiled_derivatives(self):
+        """`derivatives` in compiled code: (fill_eight, its coefficients), the same numbers bit for bit."""
+        coefficients = []
+        for amp, period, sign in ((self.ax, self.tx, -1.0), (self.ay, self.ty, 1.0)):
+            coefficients += [sign * amp, period, period**2, period**3]
+        return fill_eight, np.array(coefficients)
+
     def as_dict(self):
         return {"type": self.kind, "ax": self.ax, "ay": self.ay, "tx": self.tx, "ty": self.ty}
+
+
+@njit(cache=True)
+def fill_eight(coefficients, spacing, start, count, D):
+    """D[order, axis, i] at t = (start + i)·spacing, i < count; coefficients per axis: a, period, period², period³
+    (eq. 5.2 and its derivatives, in the operation order of `Eight.derivatives`)."""
+    for axis in range(2):
+        a, period, period2, period3 = (coefficients[4 * axis], coefficients[4 * axis + 1],
+                                       coefficients[4 * axis + 2], coefficients[4 * axis + 3])
+        for i in range(count):
+            phase = float(start + i) * spacing / period
+            s, c = math.sin(phase), math.cos(phase)
+            D[0, axis, i] = a * s
+            D[1, axis, i] = a * c / period
+            D[2, axis, i] = -a * s / period2
+            D[3, axis, i] = -a * c / period3
 
 
 TRAJECTORY = TrajectoryType(

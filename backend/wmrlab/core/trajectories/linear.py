@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
+from numba import njit
 
 from wmrlab.core.trajectories.base import Parameter, TrajectoryType
 
@@ -25,8 +26,24 @@ class Linear:
         out[1, 0], out[1, 1] = self.vx, self.vy
         return out
 
+    def compiled_derivatives(self):
+        """`derivatives` in compiled code: (fill_linear, its coefficients), the same numbers bit for bit."""
+        return fill_linear, np.array([self.vx, self.vy])
+
     def as_dict(self):
         return {"type": self.kind, "vx": self.vx, "vy": self.vy}
+
+
+@njit(cache=True)
+def fill_linear(coefficients, spacing, start, count, D):
+    """D[order, axis, i] at t = (start + i)·spacing, i < count (eq. 5.1: constant velocity)."""
+    for axis in range(2):
+        velocity = coefficients[axis]
+        for i in range(count):
+            D[0, axis, i] = velocity * (float(start + i) * spacing)
+            D[1, axis, i] = velocity
+            D[2, axis, i] = 0.0
+            D[3, axis, i] = 0.0
 
 
 TRAJECTORY = TrajectoryType(
