@@ -1,8 +1,9 @@
 """Speed of the realism layers and of the compiled reference, each figure beside a baseline of this run.
 
 - A whole single simulation — the reference table built afresh (cache cleared), the loop, the series — against
-  the loop alone on a prebuilt table, BSC+NPID on the eight shape, at durations from 1 s to 2,000 s (target:
-  within 1.3x); the note gives what the NumPy profile over the whole horizon (`reference_profile`) costs.
+  the loop alone on a prebuilt table, BSC+NPID on the eight and the linear shape, at durations from 1 s to
+  2,000 s (target: within 1.3x); the note gives what the compiled table alone and the NumPy profile over the
+  whole horizon (`reference_profile`) cost.
 - The RK4 step with every realism layer on (200 Hz control with a one-sample delay, 4096-tick encoders, pose
   noise, DC motors) and with continuous control driving DC motors, against the plain model (target: within 2x).
 """
@@ -21,7 +22,7 @@ from wmrlab.core.gains import gains_vector
 from wmrlab.core.motor import Actuator
 from wmrlab.core.sensors import Sensors
 from wmrlab.core.specialise import kernel_for
-from wmrlab.core.trajectories import Eight, reference_profile
+from wmrlab.core.trajectories import Eight, Linear, reference_profile
 
 NPID = bsc_npid.CONTROLLER.name  # the thesis's headline controller
 _DURATIONS = (1.0, 10.0, 100.0, 1000.0, 2000.0)
@@ -41,36 +42,45 @@ def _simulate_module():
 def _whole_simulation(quick: bool) -> list[dict]:
     module = _simulate_module()
     out = []
-    for duration in _QUICK_DURATIONS if quick else _DURATIONS:
-        setup = SimulationSetup(NPID, trajectory=Eight(), duration=duration)
-        n = setup.steps
-        repeats = 1 if duration >= 1000 else max(2, int((20 if quick else 60) / duration))
-        ref = module._build_reference_table(setup.trajectory, setup.dt, n)
-        s0, G, P = module._initial_state(setup), gains_vector(setup.gains), module._parameters(setup)
-        series, epose, metrics = np.empty((n + 1, kernel.N_CHANNELS)), np.empty(n + 1), np.empty(kernel.N_METRICS)
-        loop_module = kernel_for(setup.controller)
-        loop_module.run(s0, ref, G, P, series, True, epose, metrics)  # warm
-        loop = whole = np.inf
-        for _ in range(repeats):  # interleaved, so both see the same machine load
-            start = time.perf_counter()
-            loop_module.run(s0, ref, G, P, series, True, epose, metrics)
-            loop = min(loop, time.perf_counter() - start)
-            module._cached_reference_table.cache_clear()
-            start = time.perf_counter()
-            simulate(setup)
-            whole = min(whole, time.perf_counter() - start)
-        times = np.arange(2 * n + 1) * (0.5 * setup.dt)
-        start = time.perf_counter()
-        reference_profile(setup.trajectory, times)
-        numpy_reference = time.perf_counter() - start
-        del series, times
-        out.append({"name": f"whole simulation, BSC+NPID eight, {duration:g} s (reference, loop, series)",
-                    "value": 1e9 * whole / n, "unit": "ns/step", "baseline": 1e9 * loop / n,
-                    "ratio": whole / loop,
-                    "note": f"target <= 1.3x; baseline: the loop alone on a prebuilt table; the NumPy profile "
-                            f"over the whole horizon costs {1e9 * numpy_reference / n:.0f} ns/step, the compiled "
-                            f"chunked one {1e9 * max(whole - loop, 0.0) / n:.0f} ns/step with the series"})
+    for shape in (Eight(), Linear()):
+        for duration in _QUICK_DURATIONS if quick else _DURATIONS:
+            out.append(_whole_against_loop(module, SimulationSetup(NPID, trajectory=shape, duration=duration),
+                                           quick))
     return out
+
+
+def _whole_against_loop(module, setup: SimulationSetup, quick: bool) -> dict:
+    """simulate() with the reference built afresh against the loop alone on a prebuilt table, interleaved."""
+    n, duration = setup.steps, setup.duration
+    repeats = 1 if duration >= 1000 else max(3, int((20 if quick else 60) / duration))
+    ref = module._build_reference_table(setup.trajectory, setup.dt, n)
+    s0, G, P = module._initial_state(setup), gains_vector(setup.gains), module._parameters(setup)
+    series, epose, metrics = np.empty((n + 1, kernel.N_CHANNELS)), np.empty(n + 1), np.empty(kernel.N_METRICS)
+    loop_module = kernel_for(setup.controller)
+    loop_module.run(s0, ref, G, P, series, True, epose, metrics)  # warm
+    loop = whole = table = np.inf
+    for _ in range(repeats):  # interleaved, so all see the same machine load
+        start = time.perf_counter()
+        loop_module.run(s0, ref, G, P, series, True, epose, metrics)
+        loop = min(loop, time.perf_counter() - start)
+        module._cached_reference_table.cache_clear()
+        start = time.perf_counter()
+        simulate(setup)
+        whole = min(whole, time.perf_counter() - start)
+        start = time.perf_counter()
+        module._build_reference_table(setup.trajectory, setup.dt, n)
+        table = min(table, time.perf_counter() - start)
+    del series, ref
+    times = np.arange(2 * n + 1) * (0.5 * setup.dt)
+    start = time.perf_counter()
+    reference_profile(setup.trajectory, times)
+    numpy_reference = time.perf_counter() - start
+    shape = setup.trajectory.kind
+    return {"name": f"whole simulation, BSC+NPID {shape}, {duration:g} s (reference, loop, series)",
+            "value": 1e9 * whole / n, "unit": "ns/step", "baseline": 1e9 * loop / n, "ratio": whole / loop,
+            "note": f"target <= 1.3x; baseline: the loop alone on a prebuilt table; the compiled reference "
+                    f"table alone costs {1e9 * table / n:.0f} ns/step, the NumPy profile over the whole "
+                    f"horizon (reference_profile) {1e9 * numpy_reference / n:.0f} ns/step"}
 
 
 def _layer_cost(quick: bool) -> list[dict]:
