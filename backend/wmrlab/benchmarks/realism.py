@@ -58,7 +58,7 @@ def _whole_against_loop(module, setup: SimulationSetup, quick: bool) -> dict:
     series, epose, metrics = np.empty((n + 1, kernel.N_CHANNELS)), np.empty(n + 1), np.empty(kernel.N_METRICS)
     loop_module = kernel_for(setup.controller)
     loop_module.run(s0, ref, G, P, series, True, epose, metrics)  # warm
-    loop = whole = table = np.inf
+    loop = whole = table = touch = np.inf
     for _ in range(repeats):  # interleaved, so all see the same machine load
         start = time.perf_counter()
         loop_module.run(s0, ref, G, P, series, True, epose, metrics)
@@ -70,6 +70,9 @@ def _whole_against_loop(module, setup: SimulationSetup, quick: bool) -> dict:
         start = time.perf_counter()
         module._build_reference_table(setup.trajectory, setup.dt, n)
         table = min(table, time.perf_counter() - start)
+        start = time.perf_counter()
+        _touch_fresh_memory(n)
+        touch = min(touch, time.perf_counter() - start)
     del series, ref
     times = np.arange(2 * n + 1) * (0.5 * setup.dt)
     start = time.perf_counter()
@@ -80,7 +83,15 @@ def _whole_against_loop(module, setup: SimulationSetup, quick: bool) -> dict:
             "value": 1e9 * whole / n, "unit": "ns/step", "baseline": 1e9 * loop / n, "ratio": whole / loop,
             "note": f"target <= 1.3x; baseline: the loop alone on a prebuilt table; the compiled reference "
                     f"table alone costs {1e9 * table / n:.0f} ns/step, the NumPy profile over the whole "
-                    f"horizon (reference_profile) {1e9 * numpy_reference / n:.0f} ns/step"}
+                    f"horizon (reference_profile) {1e9 * numpy_reference / n:.0f} ns/step; writing once "
+                    f"into fresh memory of the table's and the series' size costs {1e9 * touch / n:.0f} "
+                    f"ns/step on this machine"}
+
+
+def _touch_fresh_memory(n: int) -> None:
+    """Allocate and fill arrays the size of a run's reference table and series: the first-touch cost."""
+    np.empty((2 * n + 1, 7)).fill(0.0)
+    np.empty((n + 1, kernel.N_CHANNELS)).fill(0.0)
 
 
 def _layer_cost(quick: bool) -> list[dict]:
