@@ -22,4 +22,4 @@ echo "lowest versions:" $(cat "$VENV/lowest-constraints.txt")
 exec "$VENV/bin/python" -m pytest -x -q -p no:cacheprovider \
     tests/cli/test_simulate.py tests/cli/test_reproduce.py tests/cli/test_tune.py tests/cli/test_conventions.py \
     tests/cli/test_presets.py tests/db/test_migrate.py tests/api/test_jobs_routes.py tests/api/test_docs_routes.py \
-    tests/lab -k 'not postgresql'
+    tests/lab tests/tuning/test_tpe_batch.py -k 'not postgresql'

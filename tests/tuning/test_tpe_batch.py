@@ -9,6 +9,7 @@ import numpy as np
 import optuna
 import pytest
 
+from wmrlab.tuning.optimizers import tpe_batch
 from wmrlab.tuning.optimizers.tpe_batch import BatchTPESampler
 
 DISTRIBUTIONS = {f"x{i}": optuna.distributions.FloatDistribution(0.0, 1.0) for i in range(3)}
@@ -49,6 +50,7 @@ class _Counting(BatchTPESampler):
         return super()._build_parzen_estimator(*args, **kwargs)
 
 
+@pytest.mark.skipif(not tpe_batch._BATCHED, reason="this optuna's TPE internals differ: it samples as optuna does")
 def test_a_batch_is_proposed_from_one_fit_and_spreads_out():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")

@@ -15,6 +15,7 @@ sampler's own behaviour.
 
 from __future__ import annotations
 
+import inspect
 from typing import Any
 
 import numpy as np
@@ -25,6 +26,25 @@ try:
     from optuna.samplers._tpe.sampler import _split_trials, default_gamma
 except ImportError:  # an optuna whose TPE internals differ: one model per trial, as optuna does
     _split_trials = default_gamma = None
+
+
+def _internals_match() -> bool:
+    """Whether this optuna has the TPE internals `_propose` calls, with the signatures it calls them with
+    (optuna 5: `_split_trials(study, trials, n_below)`, `_build_parzen_estimator(..., handle_below)`)."""
+    if _split_trials is None:
+        return False
+    build = getattr(TPESampler, "_build_parzen_estimator", None)
+    if build is None or not hasattr(TPESampler, "_compute_acquisition_func"):
+        return False
+    try:
+        split_parameters = inspect.signature(_split_trials).parameters
+        build_parameters = inspect.signature(build).parameters
+    except (TypeError, ValueError):
+        return False
+    return len(split_parameters) == 3 and "handle_below" in build_parameters
+
+
+_BATCHED = _internals_match()
 
 
 class BatchTPESampler(TPESampler):
@@ -44,7 +64,7 @@ class BatchTPESampler(TPESampler):
         self._queue = []
 
     def sample_relative(self, study, trial, search_space) -> dict[str, Any]:
-        if _split_trials is None or self._constant_liar or self._group or not search_space:
+        if not _BATCHED or self._constant_liar or self._group or not search_space:
             return super().sample_relative(study, trial, search_space)
         completed = study._get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.PRUNED),
                                       use_cache=True)
