@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import signal
+import time
 from concurrent.futures import Future
 
 from wmrlab.db.records import Lease
@@ -115,5 +116,30 @@ def test_jobs_of_a_dead_process_on_this_host_are_requeued_at_start(stores, setti
     try:
         assert wait_for(stores, orphan.id).status == "succeeded"
         assert stores.jobs.get(alive.id).status == "running" and stores.jobs.get(elsewhere.id).status == "running"
+    finally:
+        dispatcher.stop(grace=0)
+
+
+def test_a_cancelled_running_simulation_frees_its_pool_process_for_the_next_job_within_seconds(stores, settings):
+    executor = LocalPoolExecutor(1, 1)
+    dispatcher = Dispatcher(stores.db, executor, settings).start()
+    try:
+        assert wait_for(stores, submit_simulation(stores, {"controller": "bsc"}).id, timeout=120).status == "succeeded"
+        # three controllers over 1000 s each: several seconds of computation in one pool process
+        long = submit_simulation(stores, {"controller": "bsc", "duration": 1000.0},
+                                 controllers=["bsc", "bsc_pid", "bsc_npid"])
+        following = submit_simulation(stores, {"controller": "bsc", "duration": 1.0, "initial_pose": [0.5, 0, 0]})
+        wait_for(stores, long.id, until=lambda j: j.status == "running")
+        (busy,) = executor.pids()
+        cancelled_at = time.monotonic()
+        stores.jobs.request_cancel(long.id)
+        assert wait_for(stores, long.id, timeout=10).status == "cancelled"
+        wait_for(stores, following.id, timeout=10, until=lambda j: j.status != "queued")
+        freed = time.monotonic() - cancelled_at
+        done = wait_for(stores, following.id, timeout=60)
+        assert done.status == "succeeded" and done.attempts == 1, done.error
+        assert busy not in executor.pids()  # the process computing the cancelled job was stopped
+        assert freed < 3.0, f"the next job started {freed:.2f} s after the cancel"
+        assert stores.runs.list()[1] == 2  # the warm-up run and the next job's; the cancelled job stored none
     finally:
         dispatcher.stop(grace=0)

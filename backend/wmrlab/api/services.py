@@ -40,3 +40,7 @@ class Services:
     def job_queued(self) -> None:
         if self.dispatcher is not None:
             self.dispatcher.wake()
+
+    def cancel_requested(self) -> None:
+        if self.dispatcher is not None:
+            self.dispatcher.cancel_requested()

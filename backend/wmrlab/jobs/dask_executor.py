@@ -2,7 +2,8 @@
 
 The database stays the record of jobs and leases. Dask's scheduler keeps nothing across a restart and its
 cancel cannot stop a running task, so the dispatcher keeps renewing the lease of each job it sent, and
-cancellation stays cooperative (the task polls the database). A worker lost mid-task makes the scheduler run
+cancellation is cooperative (the task polls the database); a cancelled simulation's future is cancelled on
+the cluster, which frees the dispatcher's slot at once. A worker lost mid-task makes the scheduler run
 the task again elsewhere under the same lease; a task the cluster gives up on (KilledWorker) or drops
 (scheduler restart, lost connection) is requeued in the database like a broken pool process. Every result is
 written in one fenced transaction, so however often a task runs, its job is stored once.
@@ -109,6 +110,18 @@ class DaskExecutor(Executor):
 
     def is_lost(self, exc: BaseException) -> bool:
         return isinstance(exc, (ExecutionLost, KilledWorker, CancelledError, asyncio.CancelledError))
+
+    def abort(self, job_id: int, future: Future) -> bool:
+        """Cancel the job's future on the cluster: the scheduler releases the task (a worker thread already
+        running it finishes it, its writes fenced out) and the dispatcher's slot takes the next job."""
+        prefix = f"wmrlab-job-{job_id}-"
+        with self._lock:
+            client = self._client
+            remote = [f for key, f in self._remote.items() if key.startswith(prefix)]
+        if client is None or not remote or future.done():
+            return False
+        client.cancel(remote)
+        return True
 
     def running_keys(self) -> list[str]:
         with self._lock:

@@ -2,7 +2,8 @@
 
 Three duties, two threads: the claim loop fills the executor's free slots (woken at once by a submission in
 the same process, else polling), and the heartbeat renews the leases of running jobs, ends cancelled
-non-cooperative jobs and reaps the expired leases of dispatchers that died. Execution is at least once;
+non-cooperative jobs (and has the executor stop their execution, freeing the slot) and reaps the expired
+leases of dispatchers that died. Execution is at least once;
 every result write is fenced by the lease, so a second execution never stores a second result.
 """
 
@@ -66,6 +67,7 @@ class Dispatcher:
         self._running: dict[int, _Running] = {}
         self._lock = threading.Lock()
         self._wake = threading.Event()
+        self._beat_now = threading.Event()
         self._stop = threading.Event()
         self._threads: list[threading.Thread] = []
         self.executed = 0
@@ -86,10 +88,15 @@ class Dispatcher:
         """A job was queued: claim now instead of at the next poll."""
         self._wake.set()
 
+    def cancel_requested(self) -> None:
+        """A cancel was requested in this process: end the job and free its slot now, not at the next beat."""
+        self._beat_now.set()
+
     def stop(self, grace: float = 5.0) -> None:
         """Stop claiming, let running jobs finish for `grace` seconds, hand the rest back to the queue."""
         self._stop.set()
         self._wake.set()
+        self._beat_now.set()
         deadline = time.monotonic() + grace
         while self.busy and time.monotonic() < deadline:
             time.sleep(0.05)
@@ -176,9 +183,23 @@ class Dispatcher:
         with self._lock:
             return self._running.pop(job_id, None)
 
+    def _abort(self, entry: _Running) -> None:
+        """Stop the execution of a job whose end is recorded; its entry goes when its future settles."""
+        if entry.future is None:
+            return
+        try:
+            if self.executor.abort(entry.lease.job_id, entry.future):
+                log.info("job %s: its execution was stopped", entry.lease.job_id)
+        except Exception:
+            log.exception("stopping the execution of job %s failed", entry.lease.job_id)
+
     # -- heartbeat, cancellation, reaping -----------------------------------------------------------------
     def _heartbeat_loop(self) -> None:
-        while not self._stop.wait(self.settings.heartbeat_seconds):
+        while not self._stop.is_set():
+            self._beat_now.wait(self.settings.heartbeat_seconds)
+            self._beat_now.clear()
+            if self._stop.is_set():
+                break
             try:
                 self.beat()
             except Exception:
@@ -197,10 +218,13 @@ class Dispatcher:
                                     error=f"ran longer than the wall-time limit of {limit:g} s "
                                           "(WMRLAB_MAX_JOB_SECONDS)"):
                     log.warning("job %s: wall-time limit of %g s exceeded; failed", entry.lease.job_id, limit)
+                    self._abort(entry)
                 continue
             if entry.lease.job_id in cancel and not TASKS[entry.kind].cooperative_cancel:
-                # the computation cannot be interrupted; ending the job fences out its result
-                self.jobs.finish(entry.lease, JobStatus.CANCELLED)
+                # the computation cannot be interrupted: ending the job fences out its result, and the executor
+                # stops the execution so that its slot takes the next job
+                if self.jobs.finish(entry.lease, JobStatus.CANCELLED):
+                    self._abort(entry)
         requeued, failed = self.jobs.reap()
         if requeued or failed:
             log.warning("expired leases: requeued %s, failed %s", requeued, failed)

@@ -32,6 +32,12 @@ class Executor(ABC):
         is charged) rather than along with another job's (requeued without charging one)."""
         return True
 
+    def abort(self, job_id: int, future: Future) -> bool:
+        """Stop the execution of `job_id` now (a cancelled or overdue job whose end is recorded already), so
+        that its slot takes the next job; False when this executor cannot. Its late writes are fenced out
+        either way."""
+        return False
+
     def warm(self) -> None:
         """Get ready for the first job (start processes, connect to a cluster)."""
 

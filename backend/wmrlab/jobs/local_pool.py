@@ -70,6 +70,14 @@ class LocalPoolExecutor(Executor):
         process = processes.get(pid)
         return process is None or process.exitcode is not None
 
+    def abort(self, job_id: int, future: Future) -> bool:
+        """Kill the process running `job_id`: the pool breaks, its neighbours are handed back to the queue
+        without an attempt charged (`lost_by_itself`), and the pool is rebuilt (`recover`)."""
+        running, _ = getattr(future, "wmrlab_pool", (None, {}))
+        if running is None or future.done():
+            return False
+        return running.kill(job_id)
+
     def recover(self) -> None:
         with self._lock:
             if getattr(self._pool, "_broken", False):

@@ -7,7 +7,8 @@ preload: imported there, in a direct child of the server that named itself in PA
 signal for the forkserver (imported anywhere else it does nothing).
 
 When one pool process dies, Python's pool breaks and fails every job it holds; `RunningJobs` tells the job
-whose own process died (charged an attempt) from its neighbours (requeued free).
+whose own process died (charged an attempt) from its neighbours (requeued free), and kills the process of a
+job that was cancelled while it ran (the computation cannot be interrupted otherwise).
 """
 
 from __future__ import annotations
@@ -50,6 +51,20 @@ class RunningJobs:
                 mine = next(i for i in slots if table[i] == 0)
                 table[mine] = pid
             table[mine + 1] = job_id
+
+    def kill(self, job_id: int) -> bool:
+        """In the server: SIGKILL the process running `job_id`, if one still is. Under the table's lock, so the
+        process cannot have moved on to another job meanwhile (it marks the end of each job under that lock)."""
+        table = self._table
+        with table.get_lock():
+            pid = next((table[i] for i in range(0, len(table), 2) if table[i + 1] == job_id), None)
+            if pid is None:
+                return False
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                return False
+            return True
 
     def process_of(self, job_id: int) -> int | None:
         """In the server: the process running `job_id`, if one is."""

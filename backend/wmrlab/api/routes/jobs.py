@@ -78,8 +78,10 @@ def get_job(services: ServicesDep, job_id: JobId) -> JobDetail:
              responses={404: ERRORS[404], 409: ERRORS[409]})
 def cancel_job(services: ServicesDep, job_id: JobId) -> JobPublic:
     """A queued job is cancelled at once; a running tuning stops at its next generation, a running simulation
-    at the next heartbeat (about a second). 409 for a job that has finished."""
-    return JobPublic.of(services.jobs.request_cancel(job_id))
+    at once (its pool process is stopped and its slot takes the next job). 409 for a job that has finished."""
+    job = services.jobs.request_cancel(job_id)
+    services.cancel_requested()
+    return JobPublic.of(job)
 
 
 @router.get("/{job_id}/events", responses={404: ERRORS[404], 200: {"content": {"text/event-stream": {}}}})
