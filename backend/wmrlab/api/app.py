@@ -13,6 +13,7 @@ from wmrlab.api.admission import SubmissionRate
 from wmrlab.api.auth import Authenticator, AuthMiddleware, OneTimeLogins
 from wmrlab.api.body_limit import BodyLimitMiddleware
 from wmrlab.api.errors import install_error_handlers
+from wmrlab.api.event_notifier import EventNotifier
 from wmrlab.api.lone_surrogates import LoneSurrogateMiddleware
 from wmrlab.api.request_guard import RequestGuardMiddleware
 from wmrlab.api.routes import (benchmarks, campaigns, compare, controllers, docs, exports, figures, frontend, jobs,
@@ -44,10 +45,12 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
             executor = make_executor(settings.executor, settings.workers, settings.numba_threads())
             services.dispatcher = Dispatcher(db, executor, settings).start()
             log.info("dispatcher %s: %s", services.dispatcher.owner, executor.describe())
+        services.notifier = await EventNotifier(services.jobs).start()
         app.state.services = services
         try:
             yield
         finally:
+            await services.notifier.stop()
             if services.dispatcher is not None:
                 services.dispatcher.stop()
 

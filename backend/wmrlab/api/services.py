@@ -6,6 +6,7 @@ import threading
 from dataclasses import dataclass, field
 from typing import Any
 
+from wmrlab.api.event_notifier import EventNotifier
 from wmrlab.db.engine import Database
 from wmrlab.db.repositories import CampaignStore, JobStore, RunStore, TuningStore
 from wmrlab.jobs.dispatcher import Dispatcher
@@ -21,6 +22,7 @@ class Services:
     tunings: TuningStore
     campaigns: CampaignStore
     dispatcher: Dispatcher | None = None
+    notifier: EventNotifier | None = None  # feeds every /events stream (started with the app)
     schema_revision: str | None = None
     _cache: dict[str, Any] = field(default_factory=dict)
     _cache_lock: threading.Lock = field(default_factory=threading.Lock)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import asyncio
 import json
 from typing import Annotated
 
@@ -23,7 +22,7 @@ from wmrlab.jobs.submission import (Labels, check_series_budget, request_hash, s
 router = APIRouter(prefix="/api/jobs", tags=["jobs"])
 
 JobId = Annotated[int, Path(ge=1, le=2**62)]
-EVENT_POLL_SECONDS = 0.25
+STREAM_CHECK_SECONDS = 1.0  # how often a quiet stream checks that its client is still there
 
 
 @router.post("", status_code=202, response_model=JobPublic, responses={k: ERRORS[k] for k in (409, 413, 422)})
@@ -93,25 +92,35 @@ async def job_events(
     after: Annotated[int | None, Query(ge=0, le=2**62, description="Resume after this event id")] = None,
 ) -> EventSourceResponse:
     """Server-Sent Events read from the database: `status`, `progress`, `generation` (a GA generation's best,
-    mean, worst and best gains) and a final `end`. Each event's id resumes the stream (Last-Event-ID)."""
+    mean, worst and best gains) and a final `end`. Each event's id resumes the stream (Last-Event-ID). Every
+    open stream is fed by the service's one notifier (wmrlab.api.event_notifier)."""
     await run_in_threadpool(services.jobs.get, job_id)  # 404 before the stream starts
     start = last_event_id if last_event_id is not None else (after or 0)
 
+    def sent(event) -> dict:
+        return {"id": str(event.id), "event": event.event,
+                "data": to_json({"job_id": job_id, **event.data}, inf_nan_mode="null").decode()}
+
     async def stream():
-        last = start
-        while not await request.is_disconnected():
-            events = await run_in_threadpool(services.jobs.events_after, job_id, last)
-            for event in events:
-                last = event.id
-                yield {"id": str(event.id), "event": event.event,
-                       "data": to_json({"job_id": job_id, **event.data}, inf_nan_mode="null").decode()}
-                if event.event == "end":
-                    return
-            if not events:
-                job = await run_in_threadpool(services.jobs.get, job_id)
-                if job.status in FINISHED and not await run_in_threadpool(services.jobs.events_after, job_id, last):
-                    yield {"event": "end", "data": json.dumps({"job_id": job_id, "status": job.status})}
-                    return
-                await asyncio.sleep(EVENT_POLL_SECONDS)
+        with services.notifier.subscribe(job_id, start) as subscription:
+            while True:  # the backlog, read once, in pages
+                backlog = subscription.fresh(await run_in_threadpool(services.jobs.events_after, job_id,
+                                                                     subscription.last))
+                for event in backlog:
+                    yield sent(event)
+                    if event.event == "end":
+                        return
+                if not backlog:
+                    break
+            job = await run_in_threadpool(services.jobs.get, job_id)
+            if job.status in FINISHED:  # finished without an `end` event of its own (older records)
+                yield {"event": "end", "data": json.dumps({"job_id": job_id, "status": job.status})}
+                return
+            while not await request.is_disconnected():
+                event = await subscription.next(timeout=STREAM_CHECK_SECONDS)
+                if event is not None:
+                    yield sent(event)
+                    if event.event == "end":
+                        return
 
     return EventSourceResponse(stream())

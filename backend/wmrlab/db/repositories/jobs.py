@@ -141,6 +141,22 @@ class JobStore:
                                    .order_by(JobEvent.id).limit(limit)).all()
             return [EventRecord(e.id, e.job_id, e.event, e.data, e.created_at) for e in rows]
 
+    def newest_event_id(self) -> int:
+        with self.db.read() as session:
+            return int(session.scalar(select(func.max(JobEvent.id))) or 0)
+
+    def events_since(self, after_id: int, job_ids: list[int], limit: int = 1000) -> tuple[int, list[EventRecord]]:
+        """(the newest event id looked at, the events of `job_ids` after `after_id` up to it): one read for every
+        stream open, whatever their number (wmrlab.api.event_notifier)."""
+        with self.db.read() as session:
+            newest = int(session.scalar(select(func.max(JobEvent.id))) or 0)
+            rows = session.scalars(select(JobEvent).where(JobEvent.id > after_id, JobEvent.id <= newest,
+                                                          JobEvent.job_id.in_(job_ids))
+                                   .order_by(JobEvent.id).limit(limit)).all()
+            if len(rows) == limit:  # the rest at the next look
+                newest = rows[-1].id
+            return newest, [EventRecord(e.id, e.job_id, e.event, e.data, e.created_at) for e in rows]
+
     # -- the dispatcher's side ----------------------------------------------------------------------------
     def claim(self, owner: str, limit: int, lease_seconds: float) -> list[ClaimedJob]:
         """Atomically move up to `limit` queued jobs to running under `owner`'s lease, round-robin across
