@@ -8,11 +8,11 @@ from __future__ import annotations
 import os
 import sqlite3
 import threading
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 
-from sqlalchemy import Engine, create_engine, event
+from sqlalchemy import Engine, create_engine, event, func, select
 from sqlalchemy.engine import make_url
 from sqlalchemy.exc import DBAPIError
 from sqlalchemy.orm import Session, sessionmaker
@@ -71,6 +71,24 @@ class Database:
                 return None
             return database_error_message(exc)
         return None
+
+    def read_ranges(self, column, key_column, key: int, ranges: Sequence[tuple[int, int]]) -> list[bytes]:
+        """Parts, (offset, length) each, of the binary `column` (an ORM attribute) in the row whose integer
+        primary key `key_column` is `key`, without reading the rest of the value: SQLite's incremental blob
+        I/O, elsewhere substr(). A part beyond the value's end comes back short."""
+        if self.is_sqlite:
+            with self.engine.connect() as connection:
+                raw = connection.connection.driver_connection
+                with raw.blobopen(column.table.name, column.key, key, readonly=True) as blob:
+                    out = []
+                    for offset, length in ranges:
+                        blob.seek(min(offset, len(blob)))
+                        out.append(blob.read(length))
+                    return out
+        with self.read() as session:
+            parts = [func.substr(column, offset + 1, length) for offset, length in ranges]
+            row = session.execute(select(*parts).where(key_column == key)).one()
+            return [bytes(part) for part in row]
 
     def dispose(self) -> None:
         self.engine.dispose()

@@ -13,7 +13,7 @@ import zlib
 import numpy as np
 
 ENCODING = "f8-planes5-zlib1"
-_RAW_PLANES = 5  # little-endian bytes 0..4: low mantissa, stored uncompressed
+RAW_PLANES = 5  # little-endian bytes 0..4: low mantissa, stored uncompressed
 _LEVEL = 1
 
 
@@ -21,8 +21,8 @@ def pack(series: np.ndarray) -> bytes:
     """(samples, channels) float array -> bytes."""
     columns = np.ascontiguousarray(np.asarray(series, dtype="<f8").T)
     planes = columns.view(np.uint8).reshape(-1, 8).T  # (8, samples·channels)
-    raw = np.ascontiguousarray(planes[:_RAW_PLANES]).tobytes()
-    return raw + zlib.compress(np.ascontiguousarray(planes[_RAW_PLANES:]).tobytes(), _LEVEL)
+    raw = np.ascontiguousarray(planes[:RAW_PLANES]).tobytes()
+    return raw + zlib.compress(np.ascontiguousarray(planes[RAW_PLANES:]).tobytes(), _LEVEL)
 
 
 def unpack(data: bytes, samples: int, channels: int, encoding: str = ENCODING) -> np.ndarray:
@@ -30,11 +30,11 @@ def unpack(data: bytes, samples: int, channels: int, encoding: str = ENCODING) -
     if encoding != ENCODING:
         raise ValueError(f"unknown series encoding {encoding!r}")
     count = samples * channels
-    split = _RAW_PLANES * count
+    split = RAW_PLANES * count
     high = zlib.decompress(data[split:])
-    if len(data) < split or len(high) != (8 - _RAW_PLANES) * count:
+    if len(data) < split or len(high) != (8 - RAW_PLANES) * count:
         raise ValueError(f"series: stored bytes do not hold {samples}×{channels} values")
     planes = np.empty((8, count), dtype=np.uint8)
-    planes[:_RAW_PLANES] = np.frombuffer(data, dtype=np.uint8, count=split).reshape(_RAW_PLANES, count)
-    planes[_RAW_PLANES:] = np.frombuffer(high, dtype=np.uint8).reshape(8 - _RAW_PLANES, count)
+    planes[:RAW_PLANES] = np.frombuffer(data, dtype=np.uint8, count=split).reshape(RAW_PLANES, count)
+    planes[RAW_PLANES:] = np.frombuffer(high, dtype=np.uint8).reshape(8 - RAW_PLANES, count)
     return planes.T.copy().view("<f8").reshape(channels, samples).T

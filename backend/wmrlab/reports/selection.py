@@ -149,10 +149,14 @@ def run_series(db: Database, run_id: int) -> RunSeries:
     store = RunStore(db)
     record = store.get(run_id)
     channels, values = store.series(run_id)
-    run = {"id": record.id, "name": record.name, "controller": record.controller, "gains": dict(record.gains),
-           "metrics": dict(record.metrics), "diverged": record.diverged, "diverged_at": record.diverged_at,
-           "scenario_hash": record.scenario_hash, "content_hash": record.content_hash, "tags": list(record.tags)}
-    return RunSeries(tuple(channels), values, run=run, scenario=record.scenario or {})
+    return RunSeries(tuple(channels), values, run=series_metadata(record), scenario=record.scenario or {})
+
+
+def series_metadata(record) -> dict:
+    """What a run's series export says of the run (a RunRecord): id, name, controller, gains, metrics, hashes."""
+    return {"id": record.id, "name": record.name, "controller": record.controller, "gains": dict(record.gains),
+            "metrics": dict(record.metrics), "diverged": record.diverged, "diverged_at": record.diverged_at,
+            "scenario_hash": record.scenario_hash, "content_hash": record.content_hash, "tags": list(record.tags)}
 
 
 def tuning_for(db: Database, *, tuning: int | None = None, job: int | None = None) -> TuningRecord:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import io
 import json
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -25,7 +25,35 @@ CHANNEL_UNITS = {
     "tau_r": "N·m", "tau_l": "N·m", "e_pose": "m", "tau_d": "N·m",
 }
 DERIVED = ("e_pose", "tau_d")
+DERIVED_FROM = {"e_pose": ("e_x", "e_y"), "tau_d": ("t",)}  # the stored channels each is computed from
 TIMESERIES_FORMATS = ("csv", "json", "mat")
+
+
+BLOCK_SAMPLES = 65_536  # samples per block of a series read for a streamed download
+CSV_CHUNK_ROWS = 4096  # lines per chunk of a streamed CSV
+
+
+def selected_channels(available: Sequence[str], channels: Sequence[str] | str | None) -> list[str]:
+    """The named channels in the order given (`t` first when it is not named), or all `available` for None;
+    unknown names raise a SpecError listing the channels there are."""
+    if channels is None:
+        return list(available)
+    if isinstance(channels, str):
+        channels = [c.strip() for c in channels.split(",") if c.strip()]
+    unknown = [c for c in channels if c not in available and c not in DERIVED]
+    if unknown:
+        raise SpecError("channels", unknown[0], f"allowed: {', '.join(tuple(available) + DERIVED)}")
+    return list(dict.fromkeys((["t"] if "t" not in channels and "t" in available else []) + list(channels)))
+
+
+def derived(channel: str, column, scenario: Mapping) -> np.ndarray:
+    """A channel computed from stored ones, `column(name)` giving those (whole, or the same block of each)."""
+    if channel == "e_pose":
+        return np.hypot(column("e_x"), column("e_y"))  # position error, as in Metrics
+    if channel == "tau_d":  # τ_d = amplitude · sin(frequency · t) on each wheel
+        disturbance = scenario.get("disturbance") or {}
+        return disturbance.get("amplitude", 0.0) * np.sin(disturbance.get("frequency", 0.0) * column("t"))
+    raise KeyError(channel)
 
 
 @dataclass(frozen=True)
@@ -42,30 +70,28 @@ class RunSeries:
         if self.values.ndim != 2 or self.values.shape[1] != len(self.channels):
             raise ValueError(f"series of shape {self.values.shape} for {len(self.channels)} channels")
 
+    @property
+    def samples(self) -> int:
+        return int(self.values.shape[0])
+
     def select(self, channels: Sequence[str] | str | None) -> RunSeries:
         """The named channels in the order given (`t` first when it is not named); unknown names raise a
         SpecError listing the channels there are."""
         if channels is None:
             return self
-        if isinstance(channels, str):
-            channels = [c.strip() for c in channels.split(",") if c.strip()]
-        unknown = [c for c in channels if c not in self.channels and c not in DERIVED]
-        if unknown:
-            raise SpecError("channels", unknown[0], f"allowed: {', '.join(self.channels + DERIVED)}")
-        wanted = list(dict.fromkeys((["t"] if "t" not in channels and "t" in self.channels else []) + list(channels)))
+        wanted = selected_channels(self.channels, channels)
         columns = [self.column(c) for c in wanted]
         return RunSeries(tuple(wanted), np.column_stack(columns), self.run, self.scenario)
 
     def column(self, channel: str) -> np.ndarray:
         if channel in self.channels:
             return self.values[:, self.channels.index(channel)]
-        if channel == "e_pose":
-            return np.hypot(self.column("e_x"), self.column("e_y"))  # position error, as in Metrics
-        if channel == "tau_d":  # τ_d = amplitude · sin(frequency · t) on each wheel
-            disturbance = self.scenario.get("disturbance") or {}
-            t = self.column("t")
-            return disturbance.get("amplitude", 0.0) * np.sin(disturbance.get("frequency", 0.0) * t)
-        raise KeyError(channel)
+        return derived(channel, self.column, self.scenario)
+
+    def blocks(self, channel: str) -> Iterator[np.ndarray]:
+        values = self.column(channel)
+        for first in range(0, max(1, self.samples), BLOCK_SAMPLES):
+            yield values[first:first + BLOCK_SAMPLES]
 
 
 def _formatter(precision: int | None):
@@ -81,34 +107,56 @@ def _formatter(precision: int | None):
 
 def series_csv(series: RunSeries, precision: int | None = None) -> str:
     """A header of channel names, then one line per sample; non-finite values are written as empty cells."""
+    return "".join(series_csv_chunks(series, precision))
+
+
+def series_csv_chunks(series, precision: int | None = None) -> Iterator[str]:
+    """`series_csv` a block of samples at a time; `series` is a RunSeries or anything with its `channels`
+    and `blocks(channel)` (wmrlab.reports.stored_series)."""
     fmt = _formatter(precision)
-    out = io.StringIO()
-    out.write(",".join(csv_text(c) for c in series.channels) + "\n")
-    finite = np.isfinite(series.values).all()
-    for row in series.values.tolist():
-        if finite:
-            out.write(",".join(map(fmt, row)) + "\n")
-        else:
-            out.write(",".join(fmt(v) if np.isfinite(v) else "" for v in row) + "\n")
-    return out.getvalue()
+    yield ",".join(csv_text(c) for c in series.channels) + "\n"
+    for columns in zip(*(series.blocks(c) for c in series.channels)):
+        block = np.column_stack(columns)
+        for first in range(0, len(block), CSV_CHUNK_ROWS):
+            rows = block[first:first + CSV_CHUNK_ROWS]
+            out = io.StringIO()
+            finite = np.isfinite(rows).all()
+            for row in rows.tolist():
+                if finite:
+                    out.write(",".join(map(fmt, row)) + "\n")
+                else:
+                    out.write(",".join(fmt(v) if np.isfinite(v) else "" for v in row) + "\n")
+            yield out.getvalue()
 
 
 def series_json(series: RunSeries, precision: int | None = None) -> str:
     """{run, channels, units, samples, series: {channel: [values]}}; non-finite values become null."""
+    return "".join(series_json_chunks(series, precision))
+
+
+def series_json_chunks(series, precision: int | None = None) -> Iterator[str]:
+    """`series_json` a block of one channel at a time (the same text: each part written by `json.dumps`)."""
     def values(column: np.ndarray) -> list:
         if precision is None and np.isfinite(column).all():
             return column.tolist()
         return [None if not np.isfinite(v) else (v if precision is None else rounded(v, precision))
                 for v in column.tolist()]
 
-    document = {
-        "run": dict(series.run),
-        "channels": list(series.channels),
-        "units": {c: CHANNEL_UNITS.get(c, "") for c in series.channels},
-        "samples": int(series.values.shape[0]),
-        "series": {c: values(series.values[:, i]) for i, c in enumerate(series.channels)},
-    }
-    return json.dumps(document, ensure_ascii=False, separators=(",", ":")) + "\n"
+    def dumps(value) -> str:
+        return json.dumps(value, ensure_ascii=False, separators=(",", ":"))
+
+    yield (f'{{"run":{dumps(dict(series.run))},"channels":{dumps(list(series.channels))},'
+           f'"units":{dumps({c: CHANNEL_UNITS.get(c, "") for c in series.channels})},'
+           f'"samples":{dumps(int(series.samples))},"series":{{')
+    for i, channel in enumerate(series.channels):
+        yield ("," if i else "") + dumps(channel) + ":["
+        first = True
+        for block in series.blocks(channel):
+            if len(block):
+                yield ("" if first else ",") + dumps(values(block))[1:-1]
+                first = False
+        yield "]"
+    yield "}}\n"
 
 
 def check_timeseries_format(fmt: str) -> str:

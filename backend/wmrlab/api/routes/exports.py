@@ -14,8 +14,10 @@ from fastapi import APIRouter, Path, Query, Response
 
 from wmrlab.api.deps import ServicesDep
 from wmrlab.api.schemas.common import ERRORS
+from wmrlab.api.series_stream import streamed_download
 from wmrlab.reports.exports import Export, export_gains, export_history, export_tables, export_timeseries
 from wmrlab.reports.figures.export import export_figure
+from wmrlab.reports.stored_series import STREAMED_FORMATS, stream_timeseries
 from wmrlab.reports.figures.render import FigureSize
 from wmrlab.reports.figures.window import TimeWindow
 from wmrlab.reports.selection import RunSelection, SelectionError, parse_run_ids
@@ -55,6 +57,10 @@ def compare_download(services, *, runs: str | None = None, job: int | None = Non
 
 def timeseries_download(services, run_id: int, *, fmt: str = "csv", channels: str | None = None,
                         precision: int | None = None) -> Response:
+    """CSV and JSON streamed (a long run is never whole in memory), the same bytes as `wmrlab export`."""
+    if fmt in STREAMED_FORMATS:
+        return streamed_download(stream_timeseries(services.db, run_id, fmt=fmt, channels=channels,
+                                                   precision=precision))
     return download(export_timeseries(services.db, run_id, fmt=fmt, channels=channels, precision=precision))
 
 

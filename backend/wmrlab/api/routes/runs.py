@@ -9,6 +9,7 @@ from fastapi import APIRouter, Path, Query, Response
 from pydantic_core import to_json
 
 from wmrlab.api.deps import ServicesDep
+from wmrlab.api.series_stream import DERIVED, full_series, wanted_channels
 from wmrlab.reports.figures.downsample import minmax_indices
 from wmrlab.api.routes import exports
 from wmrlab.api.schemas.common import ERRORS
@@ -17,7 +18,7 @@ from wmrlab.core import trajectories
 from wmrlab.core.realistic_kernel import EXTRA_CHANNELS
 from wmrlab.core.simulate import CHANNELS
 from wmrlab.db.repositories import SORTABLE, RunFilter
-from wmrlab.spec import SpecValidationError
+from wmrlab.reports.stored_series import StoredRunSeries, stored_run_series
 from wmrlab.spec.controller_name import ControllerName
 
 router = APIRouter(prefix="/api/runs", tags=["runs"])
@@ -25,7 +26,6 @@ router = APIRouter(prefix="/api/runs", tags=["runs"])
 RunId = Annotated[int, Path(ge=1, le=2**62)]
 SortKey = Literal[tuple(SORTABLE) + tuple(f"-{s}" for s in SORTABLE)]  # type: ignore[valid-type]
 Hash = Annotated[str, Query(min_length=64, max_length=64, pattern="^[0-9a-f]{64}$")]
-DERIVED = ("e_pose", "tau_d")  # √(e_x² + e_y²) [m]; the disturbance torque τ_d on each wheel [N·m]
 SERVED_CHANNELS = [c for c in CHANNELS if c != "t"] + list(DERIVED)
 # a run with the realism layers also has currents, voltages, measured velocities and held torque commands
 REALISM_CHANNELS = SERVED_CHANNELS + list(EXTRA_CHANNELS)
@@ -74,20 +74,20 @@ def get_timeseries(
     precision: Annotated[int | None, Query(ge=0, le=12, description="Decimals of a download")] = None,
 ) -> Response:
     """`{"t": [...], "<channel>": [...], ...}` on one time grid, downsampled (per-bucket min and max of every
-    channel kept) to at most `max_points` samples unless `full`; with `format`, every sample as a download."""
+    channel kept) to at most `max_points` samples unless `full` (every sample, streamed); with `format`, every
+    sample as a download."""
     if format is not None:
         return exports.timeseries_download(services, run_id, fmt=format, channels=channels, precision=precision)
+    if full:  # streamed: a long run is never whole in memory
+        stored = stored_run_series(services.db, run_id)
+        available = [n for n in stored.stored.channels if n != "t"] + list(DERIVED)
+        wanted = wanted_channels(channels, available)
+        return full_series(StoredRunSeries(stored.stored, ["t", *wanted], stored.run, stored.scenario))
     run = services.runs.get(run_id)
     names, data = services.runs.series(run_id)
-    available = [n for n in names if n != "t"] + list(DERIVED)
-    wanted = available if not channels else [c.strip() for c in channels.split(",") if c.strip()]
-    unknown = [c for c in wanted if c not in available]
-    if unknown or not wanted:
-        raise SpecValidationError([{"field": "channels", "value": channels,
-                                    "message": f"allowed: {', '.join(available)}"}])
-    wanted = list(dict.fromkeys(wanted))
+    wanted = wanted_channels(channels, [n for n in names if n != "t"] + list(DERIVED))
     columns = np.column_stack([_channel(c, names, data, run.scenario) for c in wanted])
-    rows = np.arange(len(data)) if full else minmax_indices(columns, max_points)
+    rows = minmax_indices(columns, max_points)
     out = {"t": data[rows, names.index("t")].tolist()}
     for i, name in enumerate(wanted):
         out[name] = columns[rows, i].tolist()

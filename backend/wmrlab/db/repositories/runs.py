@@ -14,6 +14,7 @@ from sqlalchemy.orm import Session, selectinload
 
 from wmrlab.db import series as series_codec
 from wmrlab.db.engine import Database
+from wmrlab.db.series_blocks import SeriesBlocks
 from wmrlab.db.errors import NotFoundError
 from wmrlab.db.models import Run, RunDocument, RunSeries, RunTag, Scenario, utcnow
 from wmrlab.db.records import RUN_METRICS, RUN_REALISM_METRICS, NewRun, RunRecord
@@ -203,6 +204,22 @@ class RunStore:
         if where.ids is not None:
             query = query.where(Run.id.in_(list(where.ids)))
         return query
+
+    def series_blocks(self, run_id: int) -> SeriesBlocks:
+        """A run's stored series read a block of one channel at a time (downloads that stream): only its
+        channel names and length are read now."""
+        with self.db.read() as session:
+            row = session.execute(select(RunSeries.channels, RunSeries.samples, RunSeries.encoding)
+                                  .where(RunSeries.run_id == run_id)).one_or_none()
+            if row is None:
+                if session.get(Run, run_id) is None:
+                    raise NotFoundError("run", run_id)
+                raise NotFoundError("time series of run", run_id)
+
+        def read(ranges):
+            return self.db.read_ranges(RunSeries.data, RunSeries.run_id, run_id, ranges)
+
+        return SeriesBlocks(read, row.channels, row.samples, row.encoding)
 
     def series(self, run_id: int) -> tuple[list[str], np.ndarray]:
         """(channel names, (samples, channels) array) of a run."""

@@ -1,0 +1,72 @@
+"""A stored run's series as a download that streams: CSV or JSON written a block of samples at a time,
+read from the database a block at a time (wmrlab.db.series_blocks), never whole in memory.
+
+The text is that of `wmrlab.reports.exports.export_timeseries` byte for byte (both are written by
+`series_csv_chunks` and `series_json_chunks`); only the MATLAB file is built whole.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+
+from wmrlab.db.engine import Database
+from wmrlab.db.repositories import RunStore
+from wmrlab.db.series_blocks import SeriesBlocks
+from wmrlab.reports.exports import download_name
+from wmrlab.reports.render import MEDIA_TYPES, SUFFIXES
+from wmrlab.reports.render.cells import check_precision
+from wmrlab.reports.selection import series_metadata
+from wmrlab.reports.timeseries import (DERIVED_FROM, check_timeseries_format, derived, selected_channels,
+                                       series_csv_chunks, series_json_chunks)
+
+STREAMED_FORMATS = ("csv", "json")
+
+
+class StoredRunSeries:
+    """The `channels` chosen from a stored series (derived ones computed block by block from theirs)."""
+
+    def __init__(self, stored: SeriesBlocks, channels: list[str], run: Mapping, scenario: Mapping):
+        self.stored = stored
+        self.channels = tuple(channels)
+        self.samples = stored.samples
+        self.run = run
+        self.scenario = scenario
+
+    def blocks(self, channel: str) -> Iterator:
+        if channel in self.stored.channels:
+            yield from self.stored.blocks(channel)
+            return
+        inputs = DERIVED_FROM[channel]
+        for columns in zip(*(self.stored.blocks(c) for c in inputs)):
+            block = dict(zip(inputs, columns))
+            yield derived(channel, block.__getitem__, self.scenario)
+
+
+@dataclass(frozen=True)
+class StreamedExport:
+    chunks: Iterator[bytes]
+    media_type: str
+    filename: str
+
+
+def stored_run_series(db: Database, run_id: int, channels: str | None = None) -> StoredRunSeries:
+    store = RunStore(db)
+    record = store.get(run_id)
+    stored = store.series_blocks(run_id)
+    return StoredRunSeries(stored, selected_channels(stored.channels, channels), series_metadata(record),
+                           record.scenario or {})
+
+
+def stream_timeseries(db: Database, run_id: int, *, fmt: str = "csv", channels: str | None = None,
+                      precision: int | None = None) -> StreamedExport:
+    """`export_timeseries` as chunks of bytes, for `fmt` in STREAMED_FORMATS; bad fields raise at once."""
+    check_timeseries_format(fmt)
+    if fmt not in STREAMED_FORMATS:
+        raise ValueError(f"format {fmt!r} is not streamed")
+    if precision is not None:
+        check_precision(precision)
+    series = stored_run_series(db, run_id, channels)
+    text = series_csv_chunks(series, precision) if fmt == "csv" else series_json_chunks(series, precision)
+    return StreamedExport((part.encode("utf-8") for part in text), MEDIA_TYPES[fmt],
+                          download_name(f"run-{run_id}-timeseries", SUFFIXES[fmt]))
