@@ -68,6 +68,14 @@ def test_a_run_whose_series_would_exceed_the_budget_is_refused_with_the_figure(t
         assert client.post("/api/jobs", json=tuning, headers=headers["bob"]).json()["detail"][0]["field"] == \
             "spec.scenario"
         assert client.post("/api/jobs", json=simulation(0), headers=headers["bob"]).status_code == 202
+        # a campaign's worst runs are stored runs too; its samples alone store no series
+        campaign = {"base": {"duration": 2.0}, "samples": 2, "worst_runs": 1,
+                    "vary": {"initial_pose": {"y": {"uniform": [-0.5, 0.5]}}}}
+        (error,) = client.post("/api/campaigns", json={"spec": campaign}, headers=headers["bob"]).json()["detail"]
+        assert error["field"] == "spec.base.duration" and "2,001 samples" in error["message"]
+        assert "1,001" in error["message"] and "worst_runs = 0" in error["message"]
+        assert client.post("/api/campaigns", json={"spec": {**campaign, "worst_runs": 0}},
+                           headers=headers["bob"]).status_code == 202
 
 
 def test_a_job_beyond_the_wall_time_limit_fails_saying_so(tmp_path):

@@ -145,3 +145,41 @@ def test_a_seedless_request_is_given_a_seed_that_the_payload_keeps(stores):
     assert (sample.arrays.metrics == again.arrays.metrics).all()
     scenario = ScenarioSpec.parse(sample.scenario(0, 0))
     assert simulate(scenario.to_setup()).metrics.as_dict() == sample.arrays.sample_metrics(0, 0)
+
+
+def test_the_worst_runs_are_written_one_at_a_time_and_a_retry_finds_them_in_their_slots(stores):
+    from wmrlab.db.models import Job
+    from wmrlab.jobs.context import TaskContext
+    from wmrlab.jobs.tasks.campaign import campaign_task
+
+    class CountingWrites(TaskContext):
+        """Counts the runs each write transaction adds."""
+
+        def __init__(self, *args):
+            super().__init__(*args)
+            self.added: list[int] = []
+
+        def write(self, action):
+            before = self.runs.list()[1]
+            out = super().write(action)
+            self.added.append(self.runs.list()[1] - before)
+            return out
+
+    spec = {**CAMPAIGN, "worst_runs": 2, "controllers": [{"controller": "bsc"}, {"controller": "bsc_pid"}]}
+    job, _ = _submit(stores, spec)
+    (claimed,) = stores.jobs.claim("test", 1, lease_seconds=60)
+    ctx = CountingWrites(stores.db, claimed.lease)
+    assert campaign_task(stores.jobs.get(job.id).payload, ctx) == "succeeded"
+    first = stores.jobs.get(job.id)
+    assert len(first.run_ids) == 4 and stores.runs.list()[1] == 4
+    assert sorted(ctx.added, reverse=True)[:5] == [1, 1, 1, 1, 0]  # four writes of one run each
+    assert ctx.added[-1] == 0  # the job's last write stores the campaign, the runs are stored already
+    assert first.result["reused_run_ids"] == []
+    # a second attempt (the first one's lease lost after its runs were written) finds them in their slots
+    with stores.db.write() as session:
+        row = session.get(Job, job.id)
+        row.status, row.lease_owner, row.attempts = "running", "test", 2
+    from wmrlab.db.records import Lease
+
+    assert campaign_task(first.payload, TaskContext(stores.db, Lease(job.id, "test", 2))) == "succeeded"
+    assert stores.jobs.get(job.id).run_ids == first.run_ids and stores.runs.list()[1] == 4

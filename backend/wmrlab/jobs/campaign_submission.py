@@ -14,7 +14,7 @@ from wmrlab.db.records import JobRecord
 from wmrlab.db.repositories import JobStore, RunStore, TuningStore
 from wmrlab.db.repositories.campaigns import CampaignStore
 from wmrlab.errors import WmrlabError
-from wmrlab.jobs.submission import Labels, submit
+from wmrlab.jobs.submission import Labels, check_series_budget, submit
 from wmrlab.spec import SpecValidationError
 
 
@@ -44,6 +44,15 @@ def campaign_spec(data: Any, tunings: TuningStore, tune: bool = False):
         raise SpecValidationError([{"field": "tune", "value": True,
                                     "message": "the spec has no `tuning` table to tune with"}])
     return spec if spec.seed is not None else spec.with_seed(fresh_seed())
+
+
+def check_worst_runs_budget(spec, budget: int) -> None:
+    """The worst samples a campaign stores as full runs keep the series budget of every stored run: a campaign
+    whose runs would exceed it is refused with the figure (its samples alone store no series)."""
+    if spec.worst_runs:
+        check_series_budget([spec.base], budget, field="spec.base.duration",
+                            remedy="shorten the run, raise dt, or set worst_runs = 0 (the samples' metrics "
+                                   "need no stored series)")
 
 
 def campaign_payload(spec, labels: Labels, tune: bool = False) -> dict[str, Any]:

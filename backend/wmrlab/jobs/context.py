@@ -48,22 +48,24 @@ class TaskContext:
 
     def complete(self, new_runs: Sequence[NewRun], reused: dict[int, int], extra: dict[str, Any] | None = None,
                  status: JobStatus = JobStatus.SUCCEEDED,
-                 before: Callable[[Session], None] | None = None, dedupe: bool = True) -> list[int]:
+                 before: Callable[[Session], None] | None = None, dedupe: bool = True,
+                 stored: dict[int, int] | None = None) -> list[int]:
         """Store the runs and finish the job in one fenced transaction; returns the run ids by slot.
 
-        `reused` maps slots to runs stored earlier with the same hash; `before` writes more in the same
-        transaction (a tuning's final state). With `dedupe`, a run whose hash another job stored meanwhile (an
-        identical submission computed at the same time) is reused too, checked inside this transaction.
+        `reused` maps slots to runs stored earlier with the same hash, `stored` to runs this job stored already
+        (`store_run`); `before` writes more in the same transaction (a tuning's final state). With `dedupe`, a
+        run whose hash another job stored meanwhile (an identical submission computed at the same time) is
+        reused too, checked inside this transaction.
         """
         def store(session: Session) -> list[int]:
             if before is not None:
                 before(session)
             reused_now = dict(reused)
             for new in new_runs:
-                stored = self.runs.stored_with_hash(session, new.content_hash) if dedupe else None
-                if stored is not None:
-                    reused_now[new.slot] = stored
-            by_slot = dict(reused_now)
+                same = self.runs.stored_with_hash(session, new.content_hash) if dedupe else None
+                if same is not None:
+                    reused_now[new.slot] = same
+            by_slot = {**(stored or {}), **reused_now}
             for new in new_runs:
                 if new.slot not in reused_now:
                     by_slot[new.slot] = self.runs.add(session, self.job_id, new)
@@ -72,6 +74,21 @@ class TaskContext:
                       **(extra or {})}
             self.jobs.finish(self.lease, status, result=result, session=session)
             return run_ids
+
+        return self.write(store)
+
+    def store_run(self, new: NewRun, dedupe: bool = True) -> tuple[int, bool]:
+        """Store one run now, in a fenced transaction of its own, so that its series need not stay in memory
+        until the job ends; returns (run id, whether it is another's run with the same hash). A run an earlier
+        attempt of this job stored in this slot is that run (attempts compute the same)."""
+        def store(session: Session) -> tuple[int, bool]:
+            earlier = self.runs.in_slot(session, self.job_id, new.slot)
+            if earlier is not None:
+                return earlier, False
+            same = self.runs.stored_with_hash(session, new.content_hash) if dedupe else None
+            if same is not None:
+                return same, True
+            return self.runs.add(session, self.job_id, new), False
 
         return self.write(store)
 

@@ -73,7 +73,8 @@ def simulation_specs(scenario: Any, controllers: list[str] | None = None,
     return specs
 
 
-def check_series_budget(specs, budget: int, field: str = "scenario.duration") -> None:
+def check_series_budget(specs, budget: int, field: str = "scenario.duration",
+                        remedy: str = "shorten the run or raise dt") -> None:
     """Refuse a scenario whose stored time series would exceed `budget` samples (steps + 1), with the figure."""
     for spec in specs:
         samples = round(spec.duration / spec.dt) + 1
@@ -81,7 +82,7 @@ def check_series_budget(specs, budget: int, field: str = "scenario.duration") ->
             raise SpecValidationError([{
                 "field": field, "value": spec.duration,
                 "message": f"duration/dt + 1 = {samples:,} samples of time series exceeds this service's budget "
-                           f"of {budget:,} per run (WMRLAB_MAX_SERIES_SAMPLES); shorten the run or raise dt"}])
+                           f"of {budget:,} per run (WMRLAB_MAX_SERIES_SAMPLES); {remedy}"}])
 
 
 def simulate_payload(specs: list[ScenarioSpec], labels: Labels, force: bool = False) -> dict[str, Any]:

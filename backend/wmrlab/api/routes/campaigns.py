@@ -18,7 +18,8 @@ from wmrlab.core.metrics import METRIC_NAMES
 from wmrlab.db.job_states import JobKind
 from wmrlab.db.repositories.campaigns import CampaignRecord
 from wmrlab.jobs.campaign_samples import sample_scenarios
-from wmrlab.jobs.campaign_submission import campaign_payload, campaign_spec, submit_campaign
+from wmrlab.jobs.campaign_submission import (campaign_payload, campaign_spec, check_worst_runs_budget,
+                                             submit_campaign)
 from wmrlab.jobs.submission import Labels, check_series_budget, request_hash, simulate_payload, submit
 from wmrlab.reports.campaign_exports import export_campaign as export_campaign_tables
 from wmrlab.reports.campaign_exports import stored_summary
@@ -56,6 +57,7 @@ def create_campaign(
     """Queue a campaign job; its campaign exists at once (`campaign_id`), its samples once the job succeeds.
     A spec without `seed` gets one drawn here, so the stored samples can be drawn again."""
     spec = campaign_spec(body.spec, services.tunings, body.tune)
+    check_worst_runs_budget(spec, services.settings.max_series_samples)
     payload = campaign_payload(spec, Labels(name=body.name, tags=body.tags, notes=body.notes), body.tune)
     job, campaign_id, created = submit_campaign(
         services.jobs, services.runs, services.campaigns, spec, payload,

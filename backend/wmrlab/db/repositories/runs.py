@@ -114,6 +114,11 @@ class RunStore:
             session.execute(select(func.pg_advisory_xact_lock(func.hashtextextended(content_hash, 0))))
         return self.find_by_hash(content_hash, session)
 
+    @staticmethod
+    def in_slot(session: Session, job_id: int, slot: int) -> int | None:
+        """The run job `job_id` stored in `slot`, if it stored one."""
+        return session.scalar(select(Run.id).where(Run.job_id == job_id, Run.job_slot == slot))
+
     def find_by_hash(self, content_hash: str, session: Session | None = None) -> int | None:
         """The newest run with this dedupe hash, if any."""
         query = select(Run.id).where(Run.content_hash == content_hash).order_by(Run.id.desc()).limit(1)

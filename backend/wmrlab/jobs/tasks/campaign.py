@@ -2,7 +2,8 @@
 summary stored together at the end; with `tune`, a robust tuning first, stored as the job's tuning.
 
 The campaign row exists from submission on (`CampaignStore.create`); an attempt resets it and starts over, so a
-retried job stores its samples once. Cancellation is polled between chunks (and between GA generations); a
+retried job stores its samples once. The worst samples' full runs are written one at a time as they are
+simulated (a retry finds the ones stored already in their slots). Cancellation is polled between chunks (and between GA generations); a
 cancelled campaign keeps its row, marked cancelled, with no samples.
 """
 
@@ -112,10 +113,12 @@ def _tune(spec, ctx: TaskContext, store: CampaignStore, campaign_id: int):
 
 
 def _worst_runs(result, payload: dict[str, Any], ctx: TaskContext, campaign_id: int) -> StoredRuns:
-    """The spec's `worst_runs` worst samples of each controller, simulated with their full series as runs."""
+    """The spec's `worst_runs` worst samples of each controller, simulated with their full series as runs, each
+    stored as soon as it is simulated: one series in memory at a time (each within the series budget, checked
+    at submission)."""
     from wmrlab.spec import ScenarioSpec
 
-    runs = StoredRuns(ctx)
+    runs = StoredRuns(ctx, write_each=True)
     count = result.spec.worst_runs
     if not count:
         return runs

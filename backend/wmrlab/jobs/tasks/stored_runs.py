@@ -13,12 +13,15 @@ from wmrlab.spec import ScenarioSpec
 
 
 class StoredRuns:
-    """One job's runs by slot: `computed` (to store) and `reused` (slot -> id of the stored run)."""
+    """One job's runs by slot: `computed` (to store), `reused` (slot -> id of the stored run) and, when each
+    is written as soon as it is simulated (`write_each`: its series is not kept), `stored` (slot -> id)."""
 
-    def __init__(self, ctx: TaskContext):
+    def __init__(self, ctx: TaskContext, write_each: bool = False):
         self.ctx = ctx
+        self.write_each = write_each
         self.computed: list[NewRun] = []
         self.reused: dict[int, int] = {}
+        self.stored: dict[int, int] = {}
         self.forced = False  # a run simulated again although one with its hash is stored (`force`)
 
     def add(self, slot: int, spec: ScenarioSpec, *, reuse: bool = True, **run: Any) -> bool:
@@ -30,11 +33,17 @@ class StoredRuns:
             if existing is not None:
                 self.reused[slot] = existing
                 return False
-        self.computed.append(new_run(slot, spec, simulate(spec.to_setup()), job_id=self.ctx.job_id,
-                                     attempt=self.ctx.lease.attempt, **run))
+        new = new_run(slot, spec, simulate(spec.to_setup()), job_id=self.ctx.job_id,
+                      attempt=self.ctx.lease.attempt, **run)
+        if not self.write_each:
+            self.computed.append(new)
+            return True
+        run_id, same_hash = self.ctx.store_run(new, dedupe=reuse)
+        (self.reused if same_hash else self.stored)[slot] = run_id
         return True
 
     def complete(self, **finish: Any) -> list[int]:
         """Store them and finish the job in one fenced transaction (`TaskContext.complete`'s keywords); a run
         another job stored meanwhile is reused, unless the job forces its runs."""
-        return self.ctx.complete(self.computed, self.reused, **{"dedupe": not self.forced, **finish})
+        return self.ctx.complete(self.computed, self.reused, stored=self.stored,
+                                 **{"dedupe": not self.forced, **finish})
