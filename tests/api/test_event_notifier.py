@@ -30,17 +30,22 @@ def claimed_job(jobs: JobStore):
 async def collect(subscription, count: int, timeout: float = 10.0) -> list:
     out = []
     while len(out) < count:
-        event = await subscription.next(timeout)
-        assert event is not None, f"only {len(out)} of {count} events arrived"
-        out.append(event)
+        events = await subscription.next(timeout)
+        assert events, f"only {len(out)} of {count} events arrived"
+        out.extend(events)
     return out
 
 
 def test_a_hundred_streams_each_get_their_jobs_events_from_one_read_per_look(jobs):
     first, second = claimed_job(jobs), claimed_job(jobs)
+    encodings: list[int] = []
+
+    def encode(event) -> bytes:
+        encodings.append(event.id)
+        return f"{event.id}:{event.data['step']};".encode()
 
     async def scenario():
-        notifier = await EventNotifier(jobs, poll_seconds=0.05).start()
+        notifier = await EventNotifier(jobs, poll_seconds=0.05, encode=encode).start()
         try:
             await asyncio.sleep(0.2)
             assert notifier.polls == 0  # nobody follows a job: no reads at all
@@ -52,6 +57,8 @@ def test_a_hundred_streams_each_get_their_jobs_events_from_one_read_per_look(job
                     await asyncio.to_thread(jobs.report, first, i / 5, "progress", {"step": i})
                     await asyncio.to_thread(jobs.report, second, i / 5, "progress", {"step": -i})
                 got = await asyncio.gather(*(collect(s, 5) for s in [a, b, *followers]))
+                sent = {notifier.encoded(events) for events in got[2:]}
+                assert sent == {notifier.encoded(got[0])}  # every stream of the job sends the same bytes
                 assert notifier.streams == 100
                 for m in many:
                     m.__exit__(None, None, None)
@@ -66,6 +73,7 @@ def test_a_hundred_streams_each_get_their_jobs_events_from_one_read_per_look(job
     assert all(e.job_id == second.job_id for e in got[1])
     # one read per look for all 100 streams: far fewer reads than streams × events
     assert 1 <= notifier.polls < 100, notifier.polls
+    assert sorted(encodings) == sorted(e.id for e in got[0])  # each event encoded once for its 99 streams
 
 
 def test_an_event_found_by_both_the_backlog_and_the_notifier_is_delivered_once(jobs):
@@ -80,7 +88,7 @@ def test_an_event_found_by_both_the_backlog_and_the_notifier_is_delivered_once(j
                 await notifier.poll()  # finds the progress event too
                 jobs.report(lease, 0.9, "progress", {"step": 2})
                 later = await collect(subscription, 1)
-                assert await subscription.next(timeout=0.3) is None
+                assert await subscription.next(timeout=0.3) == []
                 return backlog, later
         finally:
             await notifier.stop()

@@ -45,7 +45,7 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
             executor = make_executor(settings.executor, settings.workers, settings.numba_threads())
             services.dispatcher = Dispatcher(db, executor, settings).start()
             log.info("dispatcher %s: %s", services.dispatcher.owner, executor.describe())
-        services.notifier = await EventNotifier(services.jobs).start()
+        services.notifier = await EventNotifier(services.jobs, encode=jobs.server_sent_event).start()
         app.state.services = services
         try:
             yield

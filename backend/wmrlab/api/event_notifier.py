@@ -3,7 +3,8 @@
 Job events are written by other processes (pool processes, `wmrlab worker`), so the database is polled — but
 once per `poll_seconds` for all open streams together: one thread-pool call reads the events written since the
 last look for every job someone follows and hands each stream its job's. With no stream open it does not poll.
-A stream reads its own backlog once, when it opens (`JobStore.events_after`), then only waits on its queue.
+A stream reads its own backlog once, when it opens (`JobStore.events_after`), then only waits on its queue;
+what one look found is sent as one chunk, each event encoded once for all the streams that send it.
 The same query serves SQLite and PostgreSQL.
 """
 
@@ -11,7 +12,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 
 from wmrlab.db.records import EventRecord
@@ -20,6 +21,7 @@ from wmrlab.db.repositories import JobStore
 log = logging.getLogger("wmrlab.api")
 
 POLL_SECONDS = 0.25
+_ENCODED_KEPT = 4096  # events whose encoded form is kept for the streams still to send it
 
 
 class Subscription:
@@ -28,7 +30,7 @@ class Subscription:
     def __init__(self, job_id: int, last: int):
         self.job_id = job_id
         self.last = last
-        self.queue: asyncio.Queue[EventRecord] = asyncio.Queue()
+        self.queue: asyncio.Queue[list[EventRecord]] = asyncio.Queue()
 
     def fresh(self, events: list[EventRecord]) -> list[EventRecord]:
         """The events not seen yet (a backlog read and the notifier may both have found one); marks them seen."""
@@ -37,25 +39,33 @@ class Subscription:
             self.last = out[-1].id
         return out
 
-    async def next(self, timeout: float) -> EventRecord | None:
-        """The next unseen event, or None after `timeout` seconds without one."""
+    async def next(self, timeout: float) -> list[EventRecord]:
+        """The unseen events of the notifier's next look that found some (all at once: a stream sends them
+        together), or none after `timeout` seconds."""
         deadline = asyncio.get_running_loop().time() + timeout
         while True:
             left = deadline - asyncio.get_running_loop().time()
             if left <= 0:
-                return None
+                return []
             try:
-                event = await asyncio.wait_for(self.queue.get(), left)
+                batch = await asyncio.wait_for(self.queue.get(), left)
             except asyncio.TimeoutError:
-                return None
-            if self.fresh([event]):
-                return event
+                return []
+            fresh = self.fresh(batch)
+            if fresh:
+                return fresh
 
 
 class EventNotifier:
-    def __init__(self, jobs: JobStore, poll_seconds: float = POLL_SECONDS):
+    """`encode` turns an event into what a stream sends (Server-Sent Events bytes): done once per event for all
+    the streams that send it (`encoded`)."""
+
+    def __init__(self, jobs: JobStore, poll_seconds: float = POLL_SECONDS,
+                 encode: Callable[[EventRecord], bytes] | None = None):
         self.jobs = jobs
         self.poll_seconds = poll_seconds
+        self._encode = encode
+        self._encoded: dict[int, bytes] = {}
         self.polls = 0  # database reads made, for the reliability figures and tests
         self._subscriptions: dict[int, set[Subscription]] = {}
         self._last = 0  # the newest event id looked at
@@ -93,6 +103,19 @@ class EventNotifier:
                 if not followers:
                     del self._subscriptions[job_id]
 
+    def encoded(self, events: list[EventRecord]) -> bytes:
+        """The events as one chunk to send; each event encoded once whatever the number of streams."""
+        out = []
+        for event in events:
+            data = self._encoded.get(event.id)
+            if data is None:
+                data = self._encoded[event.id] = self._encode(event)
+                if len(self._encoded) > _ENCODED_KEPT:  # the oldest half goes
+                    for old in sorted(self._encoded)[:_ENCODED_KEPT // 2]:
+                        del self._encoded[old]
+            out.append(data)
+        return b"".join(out)
+
     @property
     def streams(self) -> int:
         return sum(len(s) for s in self._subscriptions.values())
@@ -116,6 +139,9 @@ class EventNotifier:
         self.polls += 1
         newest, events = await asyncio.to_thread(self.jobs.events_since, self._last, job_ids)
         self._last = max(self._last, newest)
+        by_job: dict[int, list[EventRecord]] = {}
         for event in events:
-            for subscription in self._subscriptions.get(event.job_id, ()):
-                subscription.queue.put_nowait(event)
+            by_job.setdefault(event.job_id, []).append(event)
+        for job_id, batch in by_job.items():
+            for subscription in self._subscriptions.get(job_id, ()):
+                subscription.queue.put_nowait(batch)

@@ -8,6 +8,7 @@ from typing import Annotated
 from fastapi import APIRouter, Body, Header, Path, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 from pydantic_core import to_json
+from sse_starlette.event import ServerSentEvent
 from sse_starlette.sse import EventSourceResponse
 
 from wmrlab.api.admission import ClientDep
@@ -16,10 +17,18 @@ from wmrlab.api.record_state import answer_submitted
 from wmrlab.api.schemas.common import ERRORS, JobKindName, JobStatusName
 from wmrlab.api.schemas.jobs import JobCreate, JobDetail, JobPage, JobPublic, SimulateJobCreate
 from wmrlab.db.job_states import FINISHED, JobKind
+from wmrlab.db.records import EventRecord
 from wmrlab.jobs.submission import (Labels, check_series_budget, request_hash, simulate_payload, simulation_specs,
                                     submit, tune_payload, tuning_spec)
 
 router = APIRouter(prefix="/api/jobs", tags=["jobs"])
+
+
+def server_sent_event(event: EventRecord) -> bytes:
+    """A job event as the `/events` stream sends it: its id (to resume from), its name and its data."""
+    data = to_json({"job_id": event.job_id, **event.data}, inf_nan_mode="null").decode()
+    return ServerSentEvent(data=data, event=event.event, id=str(event.id)).encode()
+
 
 JobId = Annotated[int, Path(ge=1, le=2**62)]
 STREAM_CHECK_SECONDS = 1.0  # how often a quiet stream checks that its client is still there
@@ -97,30 +106,26 @@ async def job_events(
     await run_in_threadpool(services.jobs.get, job_id)  # 404 before the stream starts
     start = last_event_id if last_event_id is not None else (after or 0)
 
-    def sent(event) -> dict:
-        return {"id": str(event.id), "event": event.event,
-                "data": to_json({"job_id": job_id, **event.data}, inf_nan_mode="null").decode()}
-
     async def stream():
-        with services.notifier.subscribe(job_id, start) as subscription:
+        notifier = services.notifier
+        with notifier.subscribe(job_id, start) as subscription:
             while True:  # the backlog, read once, in pages
                 backlog = subscription.fresh(await run_in_threadpool(services.jobs.events_after, job_id,
                                                                      subscription.last))
-                for event in backlog:
-                    yield sent(event)
-                    if event.event == "end":
-                        return
                 if not backlog:
                     break
+                yield notifier.encoded(backlog)
+                if any(e.event == "end" for e in backlog):
+                    return
             job = await run_in_threadpool(services.jobs.get, job_id)
             if job.status in FINISHED:  # finished without an `end` event of its own (older records)
                 yield {"event": "end", "data": json.dumps({"job_id": job_id, "status": job.status})}
                 return
             while not await request.is_disconnected():
-                event = await subscription.next(timeout=STREAM_CHECK_SECONDS)
-                if event is not None:
-                    yield sent(event)
-                    if event.event == "end":
+                events = await subscription.next(timeout=STREAM_CHECK_SECONDS)
+                if events:
+                    yield notifier.encoded(events)
+                    if any(e.event == "end" for e in events):
                         return
 
     return EventSourceResponse(stream())
