@@ -10,6 +10,7 @@ import numpy as np
 from fastapi.responses import StreamingResponse
 
 from wmrlab.reports.stored_series import StoredRunSeries, StreamedExport
+from wmrlab.reports.timeseries import CHUNK_SAMPLES
 from wmrlab.spec import SpecValidationError
 
 DERIVED = ("e_pose", "tau_d")  # √(e_x² + e_y²) [m]; the disturbance torque τ_d on each wheel [N·m]
@@ -41,11 +42,11 @@ def _columns_json(series: StoredRunSeries) -> Iterator[bytes]:
         yield (("{" if i == 0 else ",") + json.dumps(channel) + ":[").encode()
         first = True
         for block in series.blocks(channel):
-            if not len(block):
-                continue
-            values = block.tolist() if np.isfinite(block).all() else [
-                v if np.isfinite(v) else None for v in block.tolist()]
-            yield (("" if first else ",") + json.dumps(values, separators=(",", ":"))[1:-1]).encode()
-            first = False
+            for start in range(0, len(block), CHUNK_SAMPLES):
+                part = block[start:start + CHUNK_SAMPLES]
+                values = part.tolist() if np.isfinite(part).all() else [
+                    v if np.isfinite(v) else None for v in part.tolist()]
+                yield (("" if first else ",") + json.dumps(values, separators=(",", ":"))[1:-1]).encode()
+                first = False
         yield b"]"
     yield b"}"

@@ -30,7 +30,9 @@ TIMESERIES_FORMATS = ("csv", "json", "mat")
 
 
 BLOCK_SAMPLES = 65_536  # samples per block of a series read for a streamed download
-CSV_CHUNK_ROWS = 4096  # lines per chunk of a streamed CSV
+# samples per chunk of a streamed download: small, as each chunk is written holding the GIL, which the server's
+# other requests wait for
+CHUNK_SAMPLES = 4096
 
 
 def selected_channels(available: Sequence[str], channels: Sequence[str] | str | None) -> list[str]:
@@ -117,8 +119,8 @@ def series_csv_chunks(series, precision: int | None = None) -> Iterator[str]:
     yield ",".join(csv_text(c) for c in series.channels) + "\n"
     for columns in zip(*(series.blocks(c) for c in series.channels)):
         block = np.column_stack(columns)
-        for first in range(0, len(block), CSV_CHUNK_ROWS):
-            rows = block[first:first + CSV_CHUNK_ROWS]
+        for first in range(0, len(block), CHUNK_SAMPLES):
+            rows = block[first:first + CHUNK_SAMPLES]
             out = io.StringIO()
             finite = np.isfinite(rows).all()
             for row in rows.tolist():
@@ -152,8 +154,8 @@ def series_json_chunks(series, precision: int | None = None) -> Iterator[str]:
         yield ("," if i else "") + dumps(channel) + ":["
         first = True
         for block in series.blocks(channel):
-            if len(block):
-                yield ("" if first else ",") + dumps(values(block))[1:-1]
+            for start in range(0, len(block), CHUNK_SAMPLES):
+                yield ("" if first else ",") + dumps(values(block[start:start + CHUNK_SAMPLES]))[1:-1]
                 first = False
         yield "]"
     yield "}}\n"
