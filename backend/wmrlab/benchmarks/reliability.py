@@ -4,6 +4,10 @@
   until its job succeeded, against the same job on the idle server (the round-robin claim's effect).
 - Jobs lost (submitted but not succeeded) and runs duplicated (stored runs beyond one per job) after the flood.
 - /api/health latency (median of 40) with S open `/events` streams, against the idle server.
+- /api/health latency while one `?full=true` download of a 1,000,001-sample run streams, against idle, and the
+  server's resident memory during it (the series is never whole in memory).
+- Cancelling a running simulation: the time until its worker has taken the next queued job, and until that job
+  succeeded (its pool process is stopped and replaced).
 - Peak resident memory of the server and its pool processes.
 
 The two clients are two loopback addresses (127.0.0.1 and 127.0.0.2): without tokens, a client is its address.
@@ -71,22 +75,105 @@ def _health_median(client: httpx.Client, count: int = 40) -> float:
     return statistics.median(times)
 
 
-def _open_streams(server: _Server, job_id: int, count: int) -> list[threading.Thread]:
-    opened = threading.Semaphore(0)
+def _open_streams(server: _Server, job_id: int, count: int):
+    """`count` open `/events` streams of `job_id`, read by a process of their own (one asyncio loop), so that
+    reading them does not slow this process's own requests; stopped with `.terminate()`."""
+    import multiprocessing
 
-    def follow() -> None:
-        with httpx.Client(base_url=server.url, timeout=None) as client:
-            with client.stream("GET", f"/api/jobs/{job_id}/events") as response:
-                opened.release()
-                for _ in response.iter_lines():
-                    pass
+    context = multiprocessing.get_context("spawn")
+    opened = context.Event()
+    process = context.Process(target=_follow_streams, args=(server.url, job_id, count, opened), daemon=True)
+    process.start()
+    if not opened.wait(120):
+        process.terminate()
+        raise RuntimeError(f"{count} /events streams did not open")
+    return process
 
-    threads = [threading.Thread(target=follow, daemon=True) for _ in range(count)]
-    for thread in threads:
-        thread.start()
-    for _ in threads:
-        opened.acquire(timeout=60)
-    return threads
+
+def _follow_streams(url: str, job_id: int, count: int, opened) -> None:
+    import asyncio
+
+    async def follow(client: httpx.AsyncClient, started: asyncio.Queue) -> None:
+        async with client.stream("GET", f"/api/jobs/{job_id}/events") as response:
+            started.put_nowait(response.status_code)
+            async for _ in response.aiter_lines():
+                pass
+
+    async def main() -> None:
+        limits = httpx.Limits(max_connections=count + 10, max_keepalive_connections=count + 10)
+        async with httpx.AsyncClient(base_url=url, timeout=None, limits=limits) as client:
+            started: asyncio.Queue = asyncio.Queue()
+            tasks = [asyncio.create_task(follow(client, started)) for _ in range(count)]
+            for _ in range(count):
+                await started.get()
+            opened.set()
+            await asyncio.gather(*tasks)
+
+    asyncio.run(main())
+
+
+def _rss_mb(pid: int) -> float:
+    """VmRSS of one process."""
+    status = Path(f"/proc/{pid}/status").read_text()
+    return next(int(line.split()[1]) for line in status.splitlines() if line.startswith("VmRSS")) / 1024
+
+
+def _health_during_download(server: _Server, client: httpx.Client, run_id: int, count: int = 40) -> dict:
+    """/api/health's median latency while a `?full=true` download of `run_id` streams (as a browser asks for
+    it: compressed), the download's size and time, and the server's resident memory before and at most."""
+    received, finished = [0], threading.Event()
+
+    def download() -> None:
+        with httpx.Client(base_url=server.url, timeout=600) as own:
+            with own.stream("GET", f"/api/runs/{run_id}/timeseries", params={"full": "true"}) as response:
+                response.raise_for_status()
+                for chunk in response.iter_raw():
+                    received[0] += len(chunk)
+        finished.set()
+
+    before = peak = _rss_mb(server.process.pid)
+    start = time.perf_counter()
+    thread = threading.Thread(target=download, daemon=True)
+    thread.start()
+    while received[0] == 0 and not finished.is_set():
+        time.sleep(0.01)
+    times = []
+    while not finished.is_set() and len(times) < count:
+        tick = time.perf_counter()
+        client.get("/api/health").raise_for_status()
+        times.append(time.perf_counter() - tick)
+        peak = max(peak, _rss_mb(server.process.pid))
+    thread.join()
+    return {"health": statistics.median(times) if times else float("nan"), "measured": len(times),
+            "seconds": time.perf_counter() - start, "bytes": received[0], "rss_before": before, "rss_peak": peak}
+
+
+def _cancel_frees_worker(client: httpx.Client) -> tuple[float, float]:
+    """(seconds from the cancel of a running long simulation until the next queued job runs, until it
+    succeeded), on a server whose every pool process is busy with long simulations."""
+    from wmrlab.core import controllers
+
+    long = {"kind": "simulate", "controllers": list(controllers.names()[:3]),
+            "scenario": {"controller": _controller(), "duration": 1000.0, "initial_pose": [0.25, 0.0, 0.0]}}
+    busy = [client.post("/api/jobs", json={**long, "scenario": {**long["scenario"], "initial_pose": [0.25, i, 0.0]}})
+            .json()["id"] for i in range(2)]
+    following = client.post("/api/jobs", json=_simulation(10**6 + 3)).json()["id"]
+    deadline = time.monotonic() + 120
+    while any(client.get(f"/api/jobs/{j}").json()["status"] != "running" for j in busy):
+        if time.monotonic() > deadline:
+            raise RuntimeError("the long simulations did not start")
+        time.sleep(0.01)
+    start = time.perf_counter()
+    client.post(f"/api/jobs/{busy[0]}/cancel").raise_for_status()
+    while client.get(f"/api/jobs/{following}").json()["status"] == "queued":
+        time.sleep(0.01)
+    taken = time.perf_counter() - start
+    job = _wait(client, following)
+    assert job["status"] == "succeeded", job
+    done = time.perf_counter() - start
+    client.post(f"/api/jobs/{busy[1]}/cancel")
+    _wait(client, busy[1])
+    return taken, done
 
 
 def _peak_rss_mb(pid: int) -> float:
@@ -101,13 +188,14 @@ def _peak_rss_mb(pid: int) -> float:
                 children += (task / "children").read_text().split()
         except OSError:
             continue
-        total += next(int(line.split()[1]) for line in status.splitlines() if line.startswith("VmHWM"))
+        # a zombie (a stopped pool process not reaped yet) has no VmHWM line
+        total += next((int(line.split()[1]) for line in status.splitlines() if line.startswith("VmHWM")), 0)
         stack.extend(int(c) for c in children)
     return total / 1024
 
 
 def figures(quick: bool = False) -> list[dict]:
-    flood_size, stream_count = (100, 30) if quick else (600, 100)
+    flood_size, stream_count = (100, 100) if quick else (600, 100)
     with tempfile.TemporaryDirectory(prefix="wmrlab-bench-reliability-") as directory:
         server = _Server(f"sqlite:///{Path(directory) / 'bench.sqlite'}", Path(directory), workers=2)
         try:
@@ -120,13 +208,19 @@ def figures(quick: bool = False) -> list[dict]:
                 runs = flooder.get("/api/runs", params={"limit": 1}).json()["total"]
                 lost = sum(job["status"] != "succeeded" for job in jobs)
                 duplicated = runs - (flood_size + 3)
-                idle_health = _health_median(victim)
+                idle_health = _health_median(victim)  # just before the streams open
                 long_job = victim.post("/api/jobs", json={"kind": "tune", "spec": _long_tuning()}).json()["id"]
                 streams = _open_streams(server, long_job, stream_count)
                 busy_health = _health_median(victim)
                 victim.post(f"/api/jobs/{long_job}/cancel")
-                for thread in streams:
-                    thread.join(timeout=30)
+                streams.join(timeout=30)
+                streams.terminate()
+                long_run = _wait(victim, victim.post("/api/jobs", json={"kind": "simulate", "scenario": {
+                    "controller": _controller(), "duration": 1000.0, "initial_pose": [0.25, 0.5, 0.0]}})
+                                 .json()["id"])["run_ids"][0]
+                idle_before_download = _health_median(victim)
+                download = _health_during_download(server, victim, long_run)
+                cancel_taken, cancel_done = _cancel_frees_worker(victim)
             peak = _peak_rss_mb(server.process.pid)
         finally:
             server.stop()
@@ -138,6 +232,17 @@ def figures(quick: bool = False) -> list[dict]:
         {"name": "runs duplicated in the flood", "value": duplicated, "unit": "runs"},
         {"name": f"/api/health latency with {stream_count} open /events streams", "unit": "ms",
          "value": round(busy_health * 1e3, 2), "baseline": round(idle_health * 1e3, 2),
-         "ratio": round(busy_health / idle_health, 1), "note": "median of 40; baseline: no stream open"},
+         "ratio": round(busy_health / idle_health, 1),
+         "note": "median of 40; baseline: just before, no stream open; the streams read by a process of their own"},
+        {"name": "/api/health latency while a ?full=true download of 1,000,001 samples streams", "unit": "ms",
+         "value": round(download["health"] * 1e3, 2), "baseline": round(idle_before_download * 1e3, 2),
+         "ratio": round(download["health"] / idle_before_download, 1),
+         "note": f"median of {download['measured']}; baseline: just before; the download: "
+                 f"{download['bytes'] / 1e6:.1f} MB sent (compressed) in {download['seconds']:.1f} s"},
+        {"name": "server RSS during that download", "value": round(download["rss_peak"]), "unit": "MB",
+         "baseline": round(download["rss_before"]), "note": "baseline: before it; the series is read a block at a time"},
+        {"name": "cancel of a running simulation: next queued job running after", "value": round(cancel_taken, 2),
+         "unit": "s", "note": f"succeeded {cancel_done:.2f} s after the cancel (its pool process replaced); "
+                              "every pool process busy with 3 × 1000-s simulations"},
         {"name": "peak RSS of the server and its pool", "value": round(peak), "unit": "MB"},
     ]
