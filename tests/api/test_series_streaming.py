@@ -49,7 +49,7 @@ def test_full_series_streams_the_same_values_as_the_answer_built_whole(stored):
     whole = client.get(f"/api/runs/{run_id}/timeseries", params={"max_points": 1_000_000})
     assert streamed.status_code == whole.status_code == 200
     assert "content-length" not in streamed.headers  # streamed, not built first
-    assert json.loads(streamed.content) == json.loads(whole.content)
+    assert streamed.content == whole.content
     assert len(json.loads(streamed.content)["t"]) == values.shape[0]
     some = client.get(f"/api/runs/{run_id}/timeseries", params={"full": "true", "channels": "tau_d,x,e_pose"})
     assert list(some.json()) == ["t", "tau_d", "x", "e_pose"]

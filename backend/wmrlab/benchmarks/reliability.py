@@ -96,7 +96,7 @@ def _follow_streams(url: str, job_id: int, count: int, opened) -> None:
     async def follow(client: httpx.AsyncClient, started: asyncio.Queue) -> None:
         async with client.stream("GET", f"/api/jobs/{job_id}/events") as response:
             started.put_nowait(response.status_code)
-            async for _ in response.aiter_lines():
+            async for _ in response.aiter_raw():
                 pass
 
     async def main() -> None:
