@@ -96,3 +96,42 @@ def test_an_event_found_by_both_the_backlog_and_the_notifier_is_delivered_once(j
     backlog, later = asyncio.run(scenario())
     assert [e.event for e in backlog] == ["status", "status", "progress"]  # queued, running, progress
     assert [e.data["step"] for e in later] == [2]
+
+
+def test_a_stream_of_a_busy_job_reads_its_backlog_once_and_the_rest_from_the_notifier(queue_only):
+    """A job that has a new event each time its stream reads the backlog: the stream still reads it once."""
+    import threading
+    import time
+
+    from tests.api.test_jobs_routes import read_events
+    from wmrlab.db.job_states import JobStatus
+
+    services = queue_only.app.state.services
+    job = queue_only.post("/api/jobs", json={"kind": "simulate", "scenario": {"controller": "bsc"}}).json()
+    (claimed,) = services.jobs.claim("test", 1, lease_seconds=60)
+    reads: list[int] = []
+    events_after = services.jobs.events_after
+
+    def busy_job_read(job_id, after_id=0, limit=200):
+        reads.append(job_id)
+        page = events_after(job_id, after_id, limit)
+        services.jobs.report(claimed.lease, 0.5, "progress", {"read": len(reads)})  # written meanwhile
+        return page
+
+    def job_goes_on() -> None:
+        for step in range(10):
+            time.sleep(0.05)
+            services.jobs.report(claimed.lease, step / 10, "progress", {"step": step})
+        services.jobs.finish(claimed.lease, JobStatus.SUCCEEDED)
+
+    services.jobs.events_after = busy_job_read
+    writer = threading.Thread(target=job_goes_on)
+    writer.start()
+    try:
+        events = read_events(queue_only, f"/api/jobs/{job['id']}/events")
+    finally:
+        writer.join()
+        del services.jobs.events_after
+    steps = [e["data"]["step"] for e in events if "step" in e["data"]]
+    assert steps == list(range(10)) and events[-1]["event"] == "end"
+    assert reads.count(job["id"]) == 1, f"{reads.count(job['id'])} reads of the backlog by one stream"

@@ -32,6 +32,7 @@ def server_sent_event(event: EventRecord) -> bytes:
 
 JobId = Annotated[int, Path(ge=1, le=2**62)]
 STREAM_CHECK_SECONDS = 1.0  # how often a quiet stream checks that its client is still there
+BACKLOG_PAGE = 200  # events per read of a stream's backlog
 
 
 @router.post("", status_code=202, response_model=JobPublic, responses={k: ERRORS[k] for k in (409, 413, 422)})
@@ -109,14 +110,16 @@ async def job_events(
     async def stream():
         notifier = services.notifier
         with notifier.subscribe(job_id, start) as subscription:
-            while True:  # the backlog, read once, in pages
-                backlog = subscription.fresh(await run_in_threadpool(services.jobs.events_after, job_id,
-                                                                     subscription.last))
-                if not backlog:
+            while True:  # the backlog, read once, in pages; what follows comes from the notifier
+                page = await run_in_threadpool(services.jobs.events_after, job_id, subscription.last,
+                                               BACKLOG_PAGE)
+                backlog = subscription.fresh(page)
+                if backlog:
+                    yield notifier.encoded(backlog)
+                    if any(e.event == "end" for e in backlog):
+                        return
+                if len(page) < BACKLOG_PAGE:
                     break
-                yield notifier.encoded(backlog)
-                if any(e.event == "end" for e in backlog):
-                    return
             job = await run_in_threadpool(services.jobs.get, job_id)
             if job.status in FINISHED:  # finished without an `end` event of its own (older records)
                 yield {"event": "end", "data": json.dumps({"job_id": job_id, "status": job.status})}
