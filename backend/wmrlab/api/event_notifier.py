@@ -42,18 +42,14 @@ class Subscription:
     async def next(self, timeout: float) -> list[EventRecord]:
         """The unseen events of the notifier's next look that found some (all at once: a stream sends them
         together), or none after `timeout` seconds."""
-        deadline = asyncio.get_running_loop().time() + timeout
-        while True:
-            left = deadline - asyncio.get_running_loop().time()
-            if left <= 0:
-                return []
-            try:
-                batch = await asyncio.wait_for(self.queue.get(), left)
-            except asyncio.TimeoutError:
-                return []
-            fresh = self.fresh(batch)
-            if fresh:
-                return fresh
+        try:
+            async with asyncio.timeout(timeout):  # no task per wait, unlike wait_for: a hundred streams wait
+                while True:
+                    fresh = self.fresh(await self.queue.get())
+                    if fresh:
+                        return fresh
+        except TimeoutError:
+            return []
 
 
 class EventNotifier:

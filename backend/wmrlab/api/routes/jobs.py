@@ -124,11 +124,13 @@ async def job_events(
             if job.status in FINISHED:  # finished without an `end` event of its own (older records)
                 yield {"event": "end", "data": json.dumps({"job_id": job_id, "status": job.status})}
                 return
-            while not await request.is_disconnected():
+            while True:
                 events = await subscription.next(timeout=STREAM_CHECK_SECONDS)
                 if events:
                     yield notifier.encoded(events)
                     if any(e.event == "end" for e in events):
                         return
+                elif await request.is_disconnected():
+                    return
 
     return EventSourceResponse(stream())
