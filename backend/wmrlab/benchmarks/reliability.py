@@ -3,7 +3,7 @@
 - A flood: one client queues N short simulations, then another client submits one; the second client's wait
   until its job succeeded, against the same job on the idle server (the round-robin claim's effect).
 - Jobs lost (submitted but not succeeded) and runs duplicated (stored runs beyond one per job) after the flood.
-- /api/health latency (median of 40) with S open `/events` streams, against the idle server.
+- /api/health latency with S open `/events` streams of a running tuning, against none open, in turns.
 - /api/health latency while one `?full=true` download of a 1,000,001-sample run streams, against idle, and the
   server's resident memory during it (the series is never whole in memory).
 - Cancelling a running simulation: the time until its worker has taken the next queued job, and until that job
@@ -90,6 +90,22 @@ def _open_streams(server: _Server, job_id: int, count: int):
     return process
 
 
+def _health_with_streams(server: _Server, client: httpx.Client, job_id: int, count: int,
+                         rounds: int = 3) -> tuple[float, float]:
+    """/api/health's median latency without and with `count` open streams of a running job, the two measured
+    in turns (`rounds` times 20 requests each) so that the machine's other load weighs on both alike."""
+    idle, busy = [], []
+    for _ in range(rounds):
+        idle.append(_health_median(client, 20))
+        streams = _open_streams(server, job_id, count)
+        try:
+            busy.append(_health_median(client, 20))
+        finally:
+            streams.terminate()
+            streams.join(timeout=30)
+    return statistics.median(idle), statistics.median(busy)
+
+
 def _follow_streams(url: str, job_id: int, count: int, opened) -> None:
     import asyncio
 
@@ -118,34 +134,53 @@ def _rss_mb(pid: int) -> float:
     return next(int(line.split()[1]) for line in status.splitlines() if line.startswith("VmRSS")) / 1024
 
 
-def _health_during_download(server: _Server, client: httpx.Client, run_id: int, count: int = 40) -> dict:
-    """/api/health's median latency while a `?full=true` download of `run_id` streams (as a browser asks for
-    it: compressed), the download's size and time, and the server's resident memory before and at most."""
-    received, finished = [0], threading.Event()
-
+def _download(server: _Server, run_id: int, received: list[int], finished: threading.Event,
+              stop: threading.Event | None = None) -> threading.Thread:
+    """A `?full=true` download of `run_id` (as a browser asks for it: compressed) in a thread of its own,
+    counting the bytes received; cut short when `stop` is set."""
     def download() -> None:
         with httpx.Client(base_url=server.url, timeout=600) as own:
             with own.stream("GET", f"/api/runs/{run_id}/timeseries", params={"full": "true"}) as response:
                 response.raise_for_status()
                 for chunk in response.iter_raw():
                     received[0] += len(chunk)
+                    if stop is not None and stop.is_set():
+                        break
         finished.set()
 
-    before = peak = _rss_mb(server.process.pid)
-    start = time.perf_counter()
     thread = threading.Thread(target=download, daemon=True)
     thread.start()
     while received[0] == 0 and not finished.is_set():
         time.sleep(0.01)
-    times = []
-    while not finished.is_set() and len(times) < count:
-        tick = time.perf_counter()
-        client.get("/api/health").raise_for_status()
-        times.append(time.perf_counter() - tick)
+    return thread
+
+
+def _health_with_download(server: _Server, client: httpx.Client, run_id: int, rounds: int = 3) -> tuple[float, float]:
+    """/api/health's median latency without and while a download streams, in turns (`rounds` times 20
+    requests each, each download cut after its 20)."""
+    idle, busy = [], []
+    for _ in range(rounds):
+        idle.append(_health_median(client, 20))
+        stop, finished = threading.Event(), threading.Event()
+        thread = _download(server, run_id, [0], finished, stop)
+        busy.append(_health_median(client, 20))
+        stop.set()
+        thread.join(timeout=60)
+    return statistics.median(idle), statistics.median(busy)
+
+
+def _whole_download(server: _Server, run_id: int) -> dict:
+    """One whole `?full=true` download: its size and time, and the server's resident memory before it and at
+    most during it."""
+    received, finished = [0], threading.Event()
+
+    before = peak = _rss_mb(server.process.pid)
+    start = time.perf_counter()
+    thread = _download(server, run_id, received, finished)
+    while not finished.wait(0.2):
         peak = max(peak, _rss_mb(server.process.pid))
     thread.join()
-    return {"health": statistics.median(times) if times else float("nan"), "measured": len(times),
-            "seconds": time.perf_counter() - start, "bytes": received[0], "rss_before": before, "rss_peak": peak}
+    return {"seconds": time.perf_counter() - start, "bytes": received[0], "rss_before": before, "rss_peak": peak}
 
 
 def _cancel_frees_worker(client: httpx.Client) -> tuple[float, float]:
@@ -208,18 +243,14 @@ def figures(quick: bool = False) -> list[dict]:
                 runs = flooder.get("/api/runs", params={"limit": 1}).json()["total"]
                 lost = sum(job["status"] != "succeeded" for job in jobs)
                 duplicated = runs - (flood_size + 3)
-                idle_health = _health_median(victim)  # just before the streams open
                 long_job = victim.post("/api/jobs", json={"kind": "tune", "spec": _long_tuning()}).json()["id"]
-                streams = _open_streams(server, long_job, stream_count)
-                busy_health = _health_median(victim)
+                idle_health, busy_health = _health_with_streams(server, victim, long_job, stream_count)
                 victim.post(f"/api/jobs/{long_job}/cancel")
-                streams.join(timeout=30)
-                streams.terminate()
                 long_run = _wait(victim, victim.post("/api/jobs", json={"kind": "simulate", "scenario": {
                     "controller": _controller(), "duration": 1000.0, "initial_pose": [0.25, 0.5, 0.0]}})
                                  .json()["id"])["run_ids"][0]
-                idle_before_download = _health_median(victim)
-                download = _health_during_download(server, victim, long_run)
+                idle_before_download, during_download = _health_with_download(server, victim, long_run)
+                download = _whole_download(server, long_run)
                 cancel_taken, cancel_done = _cancel_frees_worker(victim)
             peak = _peak_rss_mb(server.process.pid)
         finally:
@@ -233,11 +264,12 @@ def figures(quick: bool = False) -> list[dict]:
         {"name": f"/api/health latency with {stream_count} open /events streams", "unit": "ms",
          "value": round(busy_health * 1e3, 2), "baseline": round(idle_health * 1e3, 2),
          "ratio": round(busy_health / idle_health, 1),
-         "note": "median of 40; baseline: just before, no stream open; the streams read by a process of their own"},
+         "note": "median of 3 turns of 20 with and 20 without the streams; the streams read by a process of "
+                 "their own"},
         {"name": "/api/health latency while a ?full=true download of 1,000,001 samples streams", "unit": "ms",
-         "value": round(download["health"] * 1e3, 2), "baseline": round(idle_before_download * 1e3, 2),
-         "ratio": round(download["health"] / idle_before_download, 1),
-         "note": f"median of {download['measured']}; baseline: just before; the download: "
+         "value": round(during_download * 1e3, 2), "baseline": round(idle_before_download * 1e3, 2),
+         "ratio": round(during_download / idle_before_download, 1),
+         "note": f"median of 3 turns of 20 with and 20 without a download; the whole download: "
                  f"{download['bytes'] / 1e6:.1f} MB sent (compressed) in {download['seconds']:.1f} s"},
         {"name": "server RSS during that download", "value": round(download["rss_peak"]), "unit": "MB",
          "baseline": round(download["rss_before"]), "note": "baseline: before it; the series is read a block at a time"},
