@@ -130,3 +130,33 @@ def test_a_running_tuning_on_the_cluster_stops_at_its_next_generation_when_cance
     tuning = stores.tunings.get(done.tuning_id)
     assert tuning.stopped_by == "cancelled" and 2 <= len(tuning.history) < 200
     assert stores.runs.list()[1] == 0
+
+
+def test_a_cancelled_simulation_on_the_cluster_has_its_future_cancelled_and_frees_the_slot(stores, on_cluster):
+    long = submit_simulation(stores, {"controller": "bsc", "duration": 1000.0},
+                             controllers=["bsc", "bsc_pid", "bsc_npid"])
+    wait_for(stores, long.id, timeout=120, until=lambda j: j.status == "running")
+    executor = on_cluster.executor
+    deadline = time.monotonic() + 60
+    while not executor.running_keys():
+        assert time.monotonic() < deadline
+        time.sleep(0.02)
+    (key,) = executor.running_keys()
+    client = executor._connected()
+    cancelled_keys: list[str] = []
+    cancel = client.cancel
+
+    def recorded_cancel(futures, *args, **kwargs):
+        cancelled_keys.extend(f.key for f in futures)
+        return cancel(futures, *args, **kwargs)
+
+    client.cancel = recorded_cancel
+    cancelled_at = time.monotonic()
+    stores.jobs.request_cancel(long.id)
+    on_cluster.cancel_requested()
+    assert wait_for(stores, long.id, timeout=10).status == "cancelled"
+    while on_cluster.busy or executor.running_keys():
+        assert time.monotonic() - cancelled_at < 1.5, (on_cluster.busy, executor.running_keys())
+        time.sleep(0.02)
+    assert cancelled_keys == [key]  # the job's future was cancelled on the cluster
+    assert stores.runs.list()[1] == 0  # its late result, if any, is fenced out
