@@ -58,6 +58,8 @@ def test_a_campaign_stores_what_running_it_directly_computes(stores, dispatcher)
     events = stores.jobs.events_after(job.id)
     progress = [e.data for e in events if e.event == "progress"]
     assert progress and progress[-1]["done"] == progress[-1]["total"] == 36
+    slots = len(record.layout["labels"])  # every controller on every sample
+    assert progress[-1]["samples"] == progress[-1]["total_samples"] == 36 // slots == stored.samples
     assert all(p["campaign_id"] == campaign_id for p in progress) and events[-1].event == "end"
 
 
@@ -183,3 +185,19 @@ def test_the_worst_runs_are_written_one_at_a_time_and_a_retry_finds_them_in_thei
 
     assert campaign_task(first.payload, TaskContext(stores.db, Lease(job.id, "test", 2))) == "succeeded"
     assert stores.jobs.get(job.id).run_ids == first.run_ids and stores.runs.list()[1] == 4
+
+
+def test_a_campaign_on_the_machine_stores_its_realism_metrics(stores, dispatcher):
+    machine = {"name": "machine", "base": {"duration": 0.5, "trajectory": {"type": "linear", "vx": 0.3, "vy": 0.4},
+                                           "robot": "thesis", "actuator": {"type": "dc_motor"},
+                                           "control": {"rate": 100.0}},
+               "controllers": [{"controller": "bsc_npid"}], "vary": {"control": {"rate": {"values": [50.0, 200.0]}}}}
+    job, campaign_id = _submit(stores, machine)
+    done = wait_for(stores, job.id)
+    assert done.status == "succeeded", done.error
+    direct = run_campaign(CampaignSpec.parse(machine))
+    stored = _stored_arrays(stores, campaign_id)
+    assert stored.realistic and (stored.metrics == direct.arrays.metrics).all()
+    assert stored.sample_metrics(0, 1)["peak_current"] == direct.arrays.sample_metrics(0, 1)["peak_current"] > 0
+    summary = CampaignStore(stores.db).get(campaign_id).summary
+    assert summary == direct.summary() and "electrical_energy" in summary["controllers"][0]["statistics"]

@@ -1,5 +1,6 @@
 // New experiment: /new — a preset or a hand-written scenario, one controller or all registered, optionally
-// GA-tuned first. Validation messages from the API appear next to the field they name.
+// GA-tuned first. A scenario preset leaves the controller choice alone; runs are named per controller.
+// Validation messages from the API appear next to the field they name.
 
 import { get, query } from "../api.js";
 import { controllerCatalog, orderedControllers, trajectoryCatalog } from "../catalog.js";
@@ -9,7 +10,7 @@ import { isTerminal, jobLine } from "../jobs.js";
 import { submitExperiment } from "./experiment_submit.js";
 import { clearFieldErrors } from "./field_errors.js";
 import { GainsForm } from "./gains_form.js";
-import { presetPicker } from "./presets.js";
+import { presetPicker, scenarioName } from "./presets.js";
 import { ScenarioForm } from "./scenario_form.js";
 import { TuningForm } from "./tuning_form.js";
 
@@ -79,16 +80,19 @@ export async function render(root, { navigate, query: search }) {
     // A tuning file may name its scenario by path; its normalised form has every scenario inline.
     const spec = isTuning ? preset.normalised || {} : {};
     const sc = isTuning ? ((spec.scenarios || [])[0] || {}).scenario || {} : preset.document || {};
-    scenario.load(sc);
     const controller = preset.controller || (isTuning ? spec.controller : sc.controller);
-    if (controller && boxes[controller]) only([controller])();
-    if (controller && catalog[controller]) {
+    // A scenario preset sets the scenario only: the controllers stay as chosen, and its name loses its own
+    // controller's label (each run's name starts with its controller's, see wmrlab.jobs.run_names).
+    scenario.load({ ...sc, name: scenarioName(sc.name, controller) });
+    if (isTuning && controller && boxes[controller]) only([controller])();
+    // Gains only from a file that sets them (a tuning's bounds, a scenario's own gains): typed ones stay.
+    if (controller && catalog[controller] && (isTuning || sc.gains)) {
       gains.load(controller, isTuning ? {} : sc.gains || {}, isTuning ? (preset.document || {}).bounds || {} : {});
     }
     tune.checked = isTuning;
     if (isTuning) tuning.load(spec);
     refresh();
-    replace(status, h("span", { class: "muted" }, "loaded preset ", preset.path));
+    replace(status, h("span", { class: "muted" }, isTuning ? `loaded tuning ${preset.path}` : `loaded scenario ${scenarioName(sc.name, controller) || preset.path}`));
   };
 
   const recent = recentJobs();
