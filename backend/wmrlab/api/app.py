@@ -13,6 +13,7 @@ from wmrlab.api.admission import SubmissionRate
 from wmrlab.api.auth import Authenticator, AuthMiddleware, OneTimeLogins
 from wmrlab.api.body_limit import BodyLimitMiddleware
 from wmrlab.api.errors import install_error_handlers
+from wmrlab.api.event_notifier import EventNotifier
 from wmrlab.api.lone_surrogates import LoneSurrogateMiddleware
 from wmrlab.api.request_guard import RequestGuardMiddleware
 from wmrlab.api.routes import (benchmarks, campaigns, compare, controllers, deletions, docs, exports, figures, frontend,
@@ -45,10 +46,12 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
             executor = make_executor(settings.executor, settings.workers, settings.numba_threads())
             services.dispatcher = Dispatcher(db, executor, settings).start()
             log.info("dispatcher %s: %s", services.dispatcher.owner, executor.describe())
+        services.notifier = await EventNotifier(services.jobs, encode=jobs.server_sent_event).start()
         app.state.services = services
         try:
             yield
         finally:
+            await services.notifier.stop()
             if services.dispatcher is not None:
                 services.dispatcher.stop()
             services.close_cached()

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import asyncio
 import json
 from typing import Annotated
 
 from fastapi import APIRouter, Body, Header, Path, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 from pydantic_core import to_json
+from sse_starlette.event import ServerSentEvent
 from sse_starlette.sse import EventSourceResponse
 
 from wmrlab.api.admission import ClientDep
@@ -17,13 +17,22 @@ from wmrlab.api.record_state import answer_submitted
 from wmrlab.api.schemas.common import ERRORS, JobKindName, JobStatusName
 from wmrlab.api.schemas.jobs import JobCreate, JobDetail, JobPage, JobPublic, SimulateJobCreate
 from wmrlab.db.job_states import FINISHED, JobKind
+from wmrlab.db.records import EventRecord
 from wmrlab.jobs.submission import (Labels, check_series_budget, request_hash, simulate_payload, simulation_specs,
                                     submit, tune_payload, tuning_spec)
 
 router = APIRouter(prefix="/api/jobs", tags=["jobs"])
 
+
+def server_sent_event(event: EventRecord) -> bytes:
+    """A job event as the `/events` stream sends it: its id (to resume from), its name and its data."""
+    data = to_json({"job_id": event.job_id, **event.data}, inf_nan_mode="null").decode()
+    return ServerSentEvent(data=data, event=event.event, id=str(event.id)).encode()
+
+
 JobId = Annotated[int, Path(ge=1, le=2**62)]
-EVENT_POLL_SECONDS = 0.25
+STREAM_CHECK_SECONDS = 1.0  # how often a quiet stream checks that its client is still there
+BACKLOG_PAGE = 200  # events per read of a stream's backlog
 
 
 @router.post("", status_code=202, response_model=JobPublic, responses={k: ERRORS[k] for k in (409, 413, 422)})
@@ -78,8 +87,10 @@ def get_job(services: ServicesDep, job_id: JobId) -> JobDetail:
              responses={404: ERRORS[404], 409: ERRORS[409]})
 def cancel_job(services: ServicesDep, job_id: JobId) -> JobPublic:
     """A queued job is cancelled at once; a running tuning stops at its next generation, a running simulation
-    at the next heartbeat (about a second). 409 for a job that has finished."""
-    return JobPublic.of(services.jobs.request_cancel(job_id))
+    at once (its pool process is stopped and its slot takes the next job). 409 for a job that has finished."""
+    job = services.jobs.request_cancel(job_id)
+    services.cancel_requested()
+    return JobPublic.of(job)
 
 
 @router.get("/{job_id}/events", responses={404: ERRORS[404], 200: {"content": {"text/event-stream": {}}}})
@@ -91,25 +102,35 @@ async def job_events(
     after: Annotated[int | None, Query(ge=0, le=2**62, description="Resume after this event id")] = None,
 ) -> EventSourceResponse:
     """Server-Sent Events read from the database: `status`, `progress`, `generation` (a GA generation's best,
-    mean, worst and best gains) and a final `end`. Each event's id resumes the stream (Last-Event-ID)."""
+    mean, worst and best gains) and a final `end`. Each event's id resumes the stream (Last-Event-ID). Every
+    open stream is fed by the service's one notifier (wmrlab.api.event_notifier)."""
     await run_in_threadpool(services.jobs.get, job_id)  # 404 before the stream starts
     start = last_event_id if last_event_id is not None else (after or 0)
 
     async def stream():
-        last = start
-        while not await request.is_disconnected():
-            events = await run_in_threadpool(services.jobs.events_after, job_id, last)
-            for event in events:
-                last = event.id
-                yield {"id": str(event.id), "event": event.event,
-                       "data": to_json({"job_id": job_id, **event.data}, inf_nan_mode="null").decode()}
-                if event.event == "end":
+        notifier = services.notifier
+        with notifier.subscribe(job_id, start) as subscription:
+            while True:  # the backlog, read once, in pages; what follows comes from the notifier
+                page = await run_in_threadpool(services.jobs.events_after, job_id, subscription.last,
+                                               BACKLOG_PAGE)
+                backlog = subscription.fresh(page)
+                if backlog:
+                    yield notifier.encoded(backlog)
+                    if any(e.event == "end" for e in backlog):
+                        return
+                if len(page) < BACKLOG_PAGE:
+                    break
+            job = await run_in_threadpool(services.jobs.get, job_id)
+            if job.status in FINISHED:  # finished without an `end` event of its own (older records)
+                yield {"event": "end", "data": json.dumps({"job_id": job_id, "status": job.status})}
+                return
+            while True:
+                events = await subscription.next(timeout=STREAM_CHECK_SECONDS)
+                if events:
+                    yield notifier.encoded(events)
+                    if any(e.event == "end" for e in events):
+                        return
+                elif await request.is_disconnected():
                     return
-            if not events:
-                job = await run_in_threadpool(services.jobs.get, job_id)
-                if job.status in FINISHED and not await run_in_threadpool(services.jobs.events_after, job_id, last):
-                    yield {"event": "end", "data": json.dumps({"job_id": job_id, "status": job.status})}
-                    return
-                await asyncio.sleep(EVENT_POLL_SECONDS)
 
     return EventSourceResponse(stream())

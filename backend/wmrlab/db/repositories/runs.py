@@ -13,6 +13,7 @@ from sqlalchemy.orm import Session, selectinload
 
 from wmrlab.db import series as series_codec
 from wmrlab.db.engine import Database
+from wmrlab.db.series_blocks import SeriesBlocks
 from wmrlab.db.errors import NotFoundError
 from wmrlab.db.models import Run, RunDocument, RunSeries, RunTag, Scenario, utcnow
 from wmrlab.db.records import RUN_METRICS, RUN_REALISM_METRICS, NewRun, RunRecord
@@ -101,6 +102,11 @@ class RunStore:
             session.execute(select(func.pg_advisory_xact_lock(func.hashtextextended(content_hash, 0))))
         return self.find_by_hash(content_hash, session)
 
+    @staticmethod
+    def in_slot(session: Session, job_id: int, slot: int) -> int | None:
+        """The run job `job_id` stored in `slot`, if it stored one."""
+        return session.scalar(select(Run.id).where(Run.job_id == job_id, Run.job_slot == slot))
+
     def find_by_hash(self, content_hash: str, session: Session | None = None) -> int | None:
         """The newest run with this dedupe hash, if any."""
         query = select(Run.id).where(Run.content_hash == content_hash).order_by(Run.id.desc()).limit(1)
@@ -179,6 +185,22 @@ class RunStore:
                 query = query.options(selectinload(Run.document))
             rows = {r.id: r for r in session.scalars(query)} if ids else {}
             return [run_record(rows[i], full=full) for i in ids], int(total or 0)
+
+    def series_blocks(self, run_id: int) -> SeriesBlocks:
+        """A run's stored series read a block of one channel at a time (downloads that stream): only its
+        channel names and length are read now."""
+        with self.db.read() as session:
+            row = session.execute(select(RunSeries.channels, RunSeries.samples, RunSeries.encoding)
+                                  .where(RunSeries.run_id == run_id)).one_or_none()
+            if row is None:
+                if session.get(Run, run_id) is None:
+                    raise NotFoundError("run", run_id)
+                raise NotFoundError("time series of run", run_id)
+
+        def read(ranges):
+            return self.db.read_ranges(RunSeries.data, RunSeries.run_id, run_id, ranges)
+
+        return SeriesBlocks(read, row.channels, row.samples, row.encoding)
 
     def series(self, run_id: int) -> tuple[list[str], np.ndarray]:
         """(channel names, (samples, channels) array) of a run."""
