@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 
@@ -57,14 +58,36 @@ def _env() -> dict:
     return dict(os.environ)
 
 
-def test_help_does_not_load_the_numerics():
-    probe = ("import sys; from wmrlab.cli.main import main; sys.argv = ['wmrlab', 'tune', '--help']\n"
-             "try:\n    main()\nexcept SystemExit:\n    pass\n"
-             "print(sorted(m for m in ('numba', 'scipy', 'numpy', 'sqlalchemy', 'fastapi', 'pygad') "
+@pytest.mark.parametrize("command", [["tune"], ["export", "tables"], ["db", "upgrade"]])
+def test_help_does_not_load_the_numerics_nor_pydantic(command):
+    """A command's --help loads neither the numerics nor pydantic (the group's flags are plain bool flags)."""
+    probe = ("import sys; from wmrlab.cli.main import main\n"
+             "try:\n    main(sys.argv[1:])\nexcept SystemExit:\n    pass\n"
+             "print(sorted(m for m in ('numba', 'scipy', 'numpy', 'sqlalchemy', 'fastapi', 'pygad', 'pydantic') "
              "if m in sys.modules))")
-    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
+    done = subprocess.run([sys.executable, "-c", probe, *command, "--help"], capture_output=True, text=True,
+                          timeout=120)
     assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith(f"Usage: wmrlab {' '.join(command)}")
     assert done.stdout.strip().splitlines()[-1] == "[]"
+
+
+@pytest.mark.skipif(shutil.which("bash") is None, reason="needs bash")
+def test_completion_flags_show_and_install_typers_script(tmp_path):
+    """--show-completion prints typer's script for the calling shell; --install-completion writes it where
+    ~/.bashrc sources it. Run from bash (not exec'd), which is the shell they detect."""
+    def from_bash(flag: str) -> subprocess.CompletedProcess:
+        return subprocess.run(["bash", "-c", f'"$0" -m wmrlab.cli.main {flag}; exit $?', sys.executable],
+                              capture_output=True, text=True, timeout=120, env={**_env(), "HOME": str(tmp_path)})
+
+    shown = from_bash("--show-completion")
+    assert shown.returncode == 0, shown.stderr
+    assert "_WMRLAB_COMPLETE=complete_bash" in shown.stdout
+    installed = from_bash("--install-completion")
+    assert installed.returncode == 0, installed.stderr
+    script = tmp_path / ".bash_completions" / "wmrlab.sh"
+    assert "_WMRLAB_COMPLETE=complete_bash" in script.read_text()
+    assert f"source '{script}'" in (tmp_path / ".bashrc").read_text()
 
 
 def test_usage_errors_exit_2_and_runtime_failures_exit_1(tmp_path):

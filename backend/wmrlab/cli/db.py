@@ -6,8 +6,9 @@ from pathlib import Path
 
 import typer
 
-app = typer.Typer(help="Create or upgrade the database schema; back a SQLite database up and restore it.",
-                  no_args_is_help=True, rich_markup_mode=None)
+from wmrlab.cli.groups import command_group
+
+app = command_group("Create or upgrade the database schema; back a SQLite database up and restore it.")
 
 DB_OPTION = typer.Option(None, "--db", help="Database URL [default: WMRLAB_DATABASE_URL or db/wmrlab.sqlite].")
 

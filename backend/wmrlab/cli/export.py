@@ -13,11 +13,11 @@ from pathlib import Path
 
 import typer
 
+from wmrlab.cli.groups import command_group
 from wmrlab.cli.output import write_output
 from wmrlab.errors import SpecError, UsageError, WmrlabError
 
-app = typer.Typer(help="Export stored runs, gains, time series and tuning histories for papers and MATLAB.",
-                  no_args_is_help=True, rich_markup_mode=None)
+app = command_group("Export stored runs, gains, time series and tuning histories for papers and MATLAB.")
 
 
 DB = typer.Option(None, "--db", help="Database URL (default: the service's, WMRLAB_DATABASE_URL).")

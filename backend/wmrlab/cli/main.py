@@ -17,6 +17,8 @@ import typer
 from wmrlab import __version__
 from wmrlab.cli import (bench, benchmark, campaign, controllers, db, export, presets, reproduce, robots, serve,
                         simulate, token, tune, worker)
+from wmrlab.cli.groups import (enable_completion_protocol, help_flag, install_completion_flag,
+                               show_completion_flag)
 from wmrlab.errors import UsageError, WmrlabError
 
 app = typer.Typer(
@@ -26,6 +28,8 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
     rich_markup_mode=None,  # usage errors as plain lines, not boxes
     context_settings={"help_option_names": ["-h", "--help"]},
+    add_completion=False,  # typer's own help and completion options cost a pydantic import: see cli.groups
+    add_help_option=False,
 )
 
 
@@ -37,7 +41,9 @@ def _print_version(value: bool) -> None:
 
 @app.callback()
 def _root(version: bool = typer.Option(False, "--version", "-V", callback=_print_version, is_eager=True,
-                                       help="Print the version and exit.")) -> None:
+                                       help="Print the version and exit."),
+          install_completion: bool = install_completion_flag(), show_completion: bool = show_completion_flag(),
+          show_help: bool = help_flag()) -> None:
     """Simulate, GA-tune and compare trajectory-tracking controllers for two-wheeled mobile robots."""
 
 
@@ -65,6 +71,7 @@ def main(argv: list[str] | None = None) -> None:
     """Run the command line in `argv` (default: sys.argv) and exit with 0, 1 or 2."""
     args = sys.argv[1:] if argv is None else argv
     as_json = "--json" in args
+    enable_completion_protocol()
     try:
         code = typer.main.get_command(app).main(args=args, prog_name="wmrlab", standalone_mode=False)
     except _ClickUsageError as exc:  # a flag or argument click itself refuses

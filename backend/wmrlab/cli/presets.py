@@ -12,11 +12,11 @@ from pathlib import Path
 
 import typer
 
+from wmrlab.cli.groups import command_group
 from wmrlab.cli.output import emit, format_table, write_output
 from wmrlab.errors import UsageError
 
-app = typer.Typer(help="The scenario, tuning and campaign presets shipped with wmrlab (use them as preset:NAME).",
-                  no_args_is_help=True, rich_markup_mode=None)
+app = command_group("The scenario, tuning and campaign presets shipped with wmrlab (use them as preset:NAME).")
 
 NAME = typer.Argument(..., metavar="NAME", help="A preset's name, e.g. thesis/eight-origin-bsc_npid "
                       "(`wmrlab presets list`).")

@@ -5,9 +5,9 @@ from __future__ import annotations
 import typer
 
 from wmrlab.cli.db import DB_OPTION, open_database
+from wmrlab.cli.groups import command_group
 
-app = typer.Typer(help="API tokens: who may read, submit, or administer the service.", no_args_is_help=True,
-                  rich_markup_mode=None)
+app = command_group("API tokens: who may read, submit, or administer the service.")
 
 
 @app.command("create")
