@@ -1,61 +1,104 @@
-"""Figures of the command line's start-up: `wmrlab --help` and every `wmrlab COMMAND --help` beside
-`python -c "import typer"` (target ≤ 3×), and the thesis's GA through `wmrlab tune` beside the same tuning in
-process (target ≤ 1.5×). Each time is the best of several fresh interpreters, so that the machine's other
-load counts as little as it can.
+"""Figures of the command line's start-up: `wmrlab --help` and every `wmrlab COMMAND --help` (every command and
+sub-command the app has) beside `python -c "import typer"` (target ≤ 3×), and the thesis's GA through
+`wmrlab tune` beside the same tuning in process (target ≤ 1.5×), with the floor of any fresh process that
+simulates: importing numba and loading the tuned controller's compiled loop from the cache.
 
-Every ratio here is value / baseline (<= the target is met).
+Each time is the best of several fresh interpreters, measured in interleaved rounds (`fresh_process`) so that
+the machine's other load counts as little as it can; CPU times (user + system) are in the notes, being less
+sensitive to that load. Every ratio here is value / baseline (<= the target is met).
 """
 
 from __future__ import annotations
 
+import json
+import os
 import subprocess
 import sys
 import time
 
+from wmrlab.benchmarks.fresh_process import Timing, best_of_rounds, child_environment, run_timed
 from wmrlab.paths import experiments_dir
 
-COMMANDS = (("simulate",), ("reproduce",), ("bench",), ("tune",), ("campaign",), ("benchmark",),
-            ("export", "tables"), ("presets", "list"), ("serve",), ("worker",), ("db", "upgrade"))
+THESIS_TUNING = ("tuning", "bsc_npid.toml")  # the thesis's GA run (Table 5.1)
+
+# The least a fresh process that simulates does: import the core, load the loop of the controller in argv[1]
+# from the compiled cache and run it once, on a two-step batch.
+_FLOOR = ("import sys\n"
+          "from wmrlab.core.gains import gains_vector\n"
+          "from wmrlab.core.setup import SimulationSetup\n"
+          "from wmrlab.core.simulate import simulate_batch\n"
+          "setup = SimulationSetup(sys.argv[1], duration=2e-3)\n"
+          "simulate_batch(setup, gains_vector(setup.gains)[None, :])\n")
+_LIST_COMMANDS = "import json\nfrom wmrlab.cli.main import command_paths\nprint(json.dumps(command_paths()))\n"
 
 
-def _best_wall_time(command: list[str], repeats: int) -> float:
-    best = float("inf")
-    for _ in range(repeats):
-        start = time.perf_counter()
-        subprocess.run(command, check=True, capture_output=True)
-        best = min(best, time.perf_counter() - start)
-    return best
+def command_paths(env: dict[str, str] | None = None) -> list[tuple[str, ...]]:
+    """Every command of `wmrlab` (`wmrlab.cli.main.command_paths`), as the installed command lists them."""
+    listing = subprocess.run([sys.executable, "-c", _LIST_COMMANDS], capture_output=True, text=True, check=True,
+                             env=env)
+    return [tuple(path) for path in json.loads(listing.stdout)]
 
 
 def _wmrlab(*args: str) -> list[str]:
     return [sys.executable, "-c", "from wmrlab.cli.main import main; main()", *args]
 
 
-def figures(quick: bool = False) -> list[dict]:
-    from wmrlab.benchmarks.tuning import cli_wall_time
-    from wmrlab.tuning import run_tuning
-    from wmrlab.tuning.loading import load_tuning_spec
-
-    repeats = 3 if quick else 7
-    typer = _best_wall_time([sys.executable, "-c", "import typer"], repeats)
+def _help_figures(env: dict[str, str], bytecode: str, rounds: int) -> list[dict]:
+    commands = {path: _wmrlab(*path, "--help") for path in command_paths(env)}
+    work = {"typer": lambda: run_timed([sys.executable, "-c", "import typer"], env)}
+    work |= {path: (lambda command=command: run_timed(command, env)) for path, command in commands.items()}
+    best = best_of_rounds(work, rounds)
+    typer = best.pop("typer")
     out = []
-    for command in [(), *COMMANDS]:
-        value = _best_wall_time(_wmrlab(*command, "--help"), repeats)
-        out.append({"name": f"cli: wmrlab {' '.join(command + ('--help',))}", "value": value, "unit": "s",
-                    "baseline": typer, "ratio": value / typer,
-                    "note": "baseline: python -c 'import typer'; target ≤ 3x" if not command else ""})
-    spec = load_tuning_spec(experiments_dir() / "tuning" / "bsc_npid.toml")
-    run_tuning(spec)  # compiled kernels loaded, as in a process that has tuned before
-    in_process = min(_timed(lambda: run_tuning(spec)) for _ in range(1 if quick else 3))
-    end_to_end = cli_wall_time(1 if quick else 3)
-    out.append({"name": "cli: thesis GA via wmrlab tune, end to end", "value": end_to_end, "unit": "s",
-                "baseline": in_process, "ratio": end_to_end / in_process,
-                "note": "BSC+NPID 30×30 (experiments/tuning/bsc_npid.toml) in a fresh interpreter; baseline: "
-                        "run_tuning of the same spec in this process; target ≤ 1.5x"})
+    for path, timing in best.items():
+        note = f"CPU {timing.cpu:.3f} s vs {typer.cpu:.3f} s"
+        if not path:
+            note = (f"baseline: python -c 'import typer'; target ≤ 3x; best of {rounds} interleaved rounds; "
+                    f"{bytecode}; {note}")
+        out.append({"name": f"cli: wmrlab {' '.join((*path, '--help'))}", "value": timing.wall, "unit": "s",
+                    "baseline": typer.wall, "ratio": timing.wall / typer.wall, "note": note})
     return out
 
 
-def _timed(work) -> float:
-    start = time.perf_counter()
-    work()
-    return time.perf_counter() - start
+def _in_process(spec) -> Timing:
+    from wmrlab.tuning import run_tuning
+
+    start, cpu = time.perf_counter(), time.process_time()
+    run_tuning(spec)
+    return Timing(time.perf_counter() - start, time.process_time() - cpu)
+
+
+def _tuning_figures(env: dict[str, str], bytecode: str, rounds: int) -> list[dict]:
+    from wmrlab.core.specialise import kernel_directory
+    from wmrlab.tuning.loading import load_tuning_spec
+
+    path = experiments_dir().joinpath(*THESIS_TUNING)
+    spec = load_tuning_spec(path)
+    # the same spec and seed in both; the in-process runs are warm (kernels loaded, reference table built)
+    best = best_of_rounds({
+        "in process": lambda: _in_process(spec),
+        "end to end": lambda: run_timed(_wmrlab("tune", str(path), "--json", "-q"), env),
+        "floor": lambda: run_timed([sys.executable, "-c", _FLOOR, spec.controller], env),
+    }, rounds)
+    base, cli, floor = best["in process"], best["end to end"], best["floor"]
+    where = f"{os.path.relpath(path, experiments_dir().parent)}, seed {spec.seed}"
+    return [
+        {"name": "cli: thesis GA via wmrlab tune, end to end", "value": cli.wall, "unit": "s",
+         "baseline": base.wall, "ratio": cli.wall / base.wall,
+         "note": f"{where} in a fresh interpreter; baseline: run_tuning of the same spec in this process, warm; "
+                 f"target ≤ 1.5x; best of {rounds} interleaved rounds; {bytecode}; "
+                 f"CPU {cli.cpu:.2f} s vs {base.cpu:.2f} s in process"},
+        {"name": f"cli: fresh-process floor (core, {spec.controller}'s cached loop, one 2-step batch)",
+         "value": floor.wall, "unit": "s", "baseline": base.wall, "ratio": floor.wall / base.wall,
+         "note": f"what any process that simulates pays before its first batch; compiled loops from "
+                 f"{kernel_directory()}; end to end cannot be below floor + baseline "
+                 f"(ratio 1 + this one); CPU {floor.cpu:.2f} s"},
+    ]
+
+
+def figures(quick: bool = False) -> list[dict]:
+    from wmrlab.core.specialise import kernel_directory
+
+    env, bytecode = child_environment(kernel_directory().parent)
+    rounds = 2 if quick else 5
+    return _help_figures(env, bytecode, rounds) + _tuning_figures(env, bytecode, rounds if not quick else 1)

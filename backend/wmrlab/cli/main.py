@@ -62,6 +62,18 @@ app.command("worker")(worker.worker_command)
 app.add_typer(db.app, name="db")
 app.add_typer(token.app, name="token")
 
+
+
+def command_paths() -> list[tuple[str, ...]]:
+    """Every command of `wmrlab`: () for the root, then each command and group, and each group's commands."""
+    def walk(command, path):
+        yield path
+        for name, sub in getattr(command, "commands", {}).items():
+            yield from walk(sub, (*path, name))
+
+    return list(walk(typer.main.get_command(app), ()))
+
+
 USAGE, FAILURE = 2, 1
 # click's exceptions, or those of the click that newer typers carry inside them
 _ClickUsageError, _ClickException = typer.BadParameter.__mro__[1:3]
