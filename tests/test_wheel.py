@@ -64,6 +64,7 @@ def test_the_wheel_carries_its_licence_types_and_data(installed):
     metadata = zipfile.ZipFile(installed[3]).read(next(n for n in names if n.endswith("METADATA"))).decode()
     assert f"Version: {__version__}" in metadata and "License-Expression: MIT" in metadata
     assert "Requires-Dist: typer>=0.15.4" in metadata and "pytest" not in metadata
+    assert "Project-URL" not in metadata and "Home-page" not in metadata  # no public home is claimed
 
 
 def test_the_installed_package_is_not_the_checkout(installed):
