@@ -40,7 +40,8 @@ def command_paths(env: dict[str, str] | None = None) -> list[tuple[str, ...]]:
 
 
 def _wmrlab(*args: str) -> list[str]:
-    return [sys.executable, "-c", "from wmrlab.cli.main import main; main()", *args]
+    """The command as its console script runs it (`wmrlab.cli.main:run`)."""
+    return [sys.executable, "-c", "from wmrlab.cli.main import run; run()", *args]
 
 
 def _help_figures(env: dict[str, str], bytecode: str, rounds: int) -> list[dict]:

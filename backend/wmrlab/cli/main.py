@@ -19,6 +19,7 @@ from wmrlab.cli import (bench, benchmark, campaign, controllers, db, export, pre
                         simulate, token, tune, worker)
 from wmrlab.cli.groups import (enable_completion_protocol, help_flag, install_completion_flag,
                                show_completion_flag)
+from wmrlab.cli.process_exit import end_process
 from wmrlab.errors import UsageError, WmrlabError
 
 app = typer.Typer(
@@ -137,5 +138,14 @@ def _json_error(kind: str, message: str, **extra) -> None:
     typer.echo(json.dumps({"error": body}, default=str), err=True)
 
 
+def run() -> None:
+    """The `wmrlab` program (console script, `python -m wmrlab.cli.main`): `main()`, then the process ends,
+    without tearing the interpreter down where that is safe (`process_exit`)."""
+    try:
+        main()
+    except SystemExit as done:
+        end_process(done.code)
+
+
 if __name__ == "__main__":
-    main()
+    run()
