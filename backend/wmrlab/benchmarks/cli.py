@@ -22,13 +22,15 @@ from wmrlab.paths import experiments_dir
 THESIS_TUNING = ("tuning", "bsc_npid.toml")  # the thesis's GA run (Table 5.1)
 
 # The least a fresh process that simulates does: import the core, load the loop of the controller in argv[1]
-# from the compiled cache and run it once, on a two-step batch.
-_FLOOR = ("import sys\n"
+# from the compiled cache and run it once, on a two-step batch; then it leaves without the interpreter's
+# teardown, as `wmrlab` does (`cli.process_exit`).
+_FLOOR = ("import os, sys\n"
           "from wmrlab.core.gains import gains_vector\n"
           "from wmrlab.core.setup import SimulationSetup\n"
           "from wmrlab.core.simulate import simulate_batch\n"
           "setup = SimulationSetup(sys.argv[1], duration=2e-3)\n"
-          "simulate_batch(setup, gains_vector(setup.gains)[None, :])\n")
+          "simulate_batch(setup, gains_vector(setup.gains)[None, :])\n"
+          "os._exit(0)\n")
 _LIST_COMMANDS = "import json\nfrom wmrlab.cli.main import command_paths\nprint(json.dumps(command_paths()))\n"
 
 
