@@ -59,17 +59,21 @@ def _env() -> dict:
 
 
 @pytest.mark.parametrize("command", [["tune"], ["export", "tables"], ["db", "upgrade"]])
-def test_help_does_not_load_the_numerics_nor_pydantic(command):
-    """A command's --help loads neither the numerics nor pydantic (the group's flags are plain bool flags)."""
-    probe = ("import sys; from wmrlab.cli.main import main\n"
+def test_help_loads_neither_the_numerics_nor_pydantic_nor_other_commands(command):
+    """A command's --help loads no numerics, no pydantic (the groups' flags are plain bool flags) and no other
+    command's module."""
+    probe = ("import sys; from wmrlab.cli.main import COMMANDS, GROUPS, main\n"
              "try:\n    main(sys.argv[1:])\nexcept SystemExit:\n    pass\n"
              "print(sorted(m for m in ('numba', 'scipy', 'numpy', 'sqlalchemy', 'fastapi', 'pygad', 'pydantic') "
-             "if m in sys.modules))")
+             "if m in sys.modules))\n"
+             "print(sorted(c[1] for c in COMMANDS + GROUPS if f'wmrlab.cli.{c[1]}' in sys.modules))")
     done = subprocess.run([sys.executable, "-c", probe, *command, "--help"], capture_output=True, text=True,
                           timeout=120)
     assert done.returncode == 0, done.stderr
     assert done.stdout.startswith(f"Usage: wmrlab {' '.join(command)}")
-    assert done.stdout.strip().splitlines()[-1] == "[]"
+    heavy, commands = done.stdout.strip().splitlines()[-2:]
+    assert heavy == "[]"
+    assert commands == str([command[0]])
 
 
 @pytest.mark.skipif(shutil.which("bash") is None, reason="needs bash")

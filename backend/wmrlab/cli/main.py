@@ -1,8 +1,8 @@
 """Entry point of the `wmrlab` command: wires the sub-commands together and turns errors into one line.
 
-Start-up stays cheap: the command modules import only typer at load time and the numerics, the database and
-the web stack inside the commands that need them, so `wmrlab --help` and `wmrlab COMMAND --help` never load
-numba or scipy. Exit codes: 0 done, 2 a usage error (a flag, a file, a document, an id that is wrong), 1 a
+Start-up stays cheap: a command line that names a command imports that command's module alone, the command
+modules import only typer at load time, and the numerics, the database and the web stack are imported inside
+the commands that need them, so `wmrlab --help` and `wmrlab COMMAND --help` never load numba or scipy. Exit codes: 0 done, 2 a usage error (a flag, a file, a document, an id that is wrong), 1 a
 failure while running (a database missing or behind, a server that does not answer, a file not written). With
 `--json` an error is one JSON object on stderr instead of an `error: …` line.
 """
@@ -10,28 +10,27 @@ failure while running (a database missing or behind, a server that does not answ
 from __future__ import annotations
 
 import json
+import os
 import sys
+from functools import cache
+from importlib import import_module
 
 import typer
 
 from wmrlab import __version__
-from wmrlab.cli import (bench, benchmark, campaign, controllers, db, export, presets, reproduce, robots, serve,
-                        simulate, token, tune, worker)
-from wmrlab.cli.groups import (enable_completion_protocol, help_flag, install_completion_flag,
+from wmrlab.cli.groups import (COMPLETE_VARIABLE, enable_completion_protocol, help_flag, install_completion_flag,
                                show_completion_flag)
 from wmrlab.cli.process_exit import end_process
 from wmrlab.errors import UsageError, WmrlabError
 
-app = typer.Typer(
-    name="wmrlab",
-    help="Simulate, GA-tune and compare trajectory-tracking controllers for two-wheeled mobile robots.",
-    no_args_is_help=True,
-    pretty_exceptions_enable=False,
-    rich_markup_mode=None,  # usage errors as plain lines, not boxes
-    context_settings={"help_option_names": ["-h", "--help"]},
-    add_completion=False,  # typer's own help and completion options cost a pydantic import: see cli.groups
-    add_help_option=False,
-)
+# (name, module under wmrlab.cli, function) of each command, then (name, module whose `app` it is) of each
+# group, in the order of `wmrlab --help`
+COMMANDS = (("simulate", "simulate", "simulate_command"), ("reproduce", "reproduce", "reproduce_command"),
+            ("bench", "bench", "bench_command"), ("tune", "tune", "tune_command"),
+            ("campaign", "campaign", "campaign_command"), ("robots", "robots", "robots_command"),
+            ("benchmark", "benchmark", "benchmark_command"), ("controllers", "controllers", "controllers_command"),
+            ("serve", "serve", "serve_command"), ("worker", "worker", "worker_command"))
+GROUPS = (("export", "export"), ("presets", "presets"), ("db", "db"), ("token", "token"))
 
 
 def _print_version(value: bool) -> None:
@@ -40,7 +39,6 @@ def _print_version(value: bool) -> None:
         raise typer.Exit()
 
 
-@app.callback()
 def _root(version: bool = typer.Option(False, "--version", "-V", callback=_print_version, is_eager=True,
                                        help="Print the version and exit."),
           install_completion: bool = install_completion_flag(), show_completion: bool = show_completion_flag(),
@@ -48,21 +46,49 @@ def _root(version: bool = typer.Option(False, "--version", "-V", callback=_print
     """Simulate, GA-tune and compare trajectory-tracking controllers for two-wheeled mobile robots."""
 
 
-app.command("simulate")(simulate.simulate_command)
-app.command("reproduce")(reproduce.reproduce_command)
-app.command("bench")(bench.bench_command)
-app.command("tune")(tune.tune_command)
-app.command("campaign")(campaign.campaign_command)
-app.command("robots")(robots.robots_command)
-app.command("benchmark")(benchmark.benchmark_command)
-app.command("controllers")(controllers.controllers_command)
-app.add_typer(export.app, name="export")
-app.add_typer(presets.app, name="presets")
-app.command("serve")(serve.serve_command)
-app.command("worker")(worker.worker_command)
-app.add_typer(db.app, name="db")
-app.add_typer(token.app, name="token")
+def build_app(only: str | None = None) -> typer.Typer:
+    """The `wmrlab` app with every command, or with only the command or group named `only`: a command line
+    that names one imports that command's module and no other."""
+    root = typer.Typer(
+        name="wmrlab",
+        help="Simulate, GA-tune and compare trajectory-tracking controllers for two-wheeled mobile robots.",
+        no_args_is_help=True,
+        pretty_exceptions_enable=False,
+        rich_markup_mode=None,  # usage errors as plain lines, not boxes
+        context_settings={"help_option_names": ["-h", "--help"]},
+        add_completion=False,  # typer's own help and completion options cost a pydantic import: see cli.groups
+        add_help_option=False,
+    )
+    root.callback()(_root)
+    for name, module, function in COMMANDS:
+        if only in (None, name):
+            root.command(name)(getattr(import_module(f"wmrlab.cli.{module}"), function))
+    for name, module in GROUPS:
+        if only in (None, name):
+            root.add_typer(import_module(f"wmrlab.cli.{module}").app, name=name)
+    return root
 
+
+@cache
+def _full_app() -> typer.Typer:
+    return build_app()
+
+
+def __getattr__(name: str):
+    """`app`, the app with every command (for CliRunner and `command_paths`), built on first use."""
+    if name == "app":
+        return _full_app()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def _app_for(args: list[str]) -> typer.Typer:
+    """The app holding only the command the line names first, else every command (the root's help, an unknown
+    name, the shell asking for completions)."""
+    first = next((arg for arg in args if not arg.startswith("-")), None)
+    known = {c[0] for c in COMMANDS} | {g[0] for g in GROUPS}
+    if first in known and not os.environ.get(COMPLETE_VARIABLE):
+        return build_app(only=first)
+    return _full_app()
 
 
 def command_paths() -> list[tuple[str, ...]]:
@@ -72,7 +98,7 @@ def command_paths() -> list[tuple[str, ...]]:
         for name, sub in getattr(command, "commands", {}).items():
             yield from walk(sub, (*path, name))
 
-    return list(walk(typer.main.get_command(app), ()))
+    return list(walk(typer.main.get_command(_full_app()), ()))
 
 
 USAGE, FAILURE = 2, 1
@@ -86,7 +112,8 @@ def main(argv: list[str] | None = None) -> None:
     as_json = "--json" in args
     enable_completion_protocol()
     try:
-        code = typer.main.get_command(app).main(args=args, prog_name="wmrlab", standalone_mode=False)
+        command = typer.main.get_command(_app_for(args))
+        code = command.main(args=args, prog_name="wmrlab", standalone_mode=False)
     except _ClickUsageError as exc:  # a flag or argument click itself refuses
         if as_json:
             _json_error("usage", exc.format_message())
