@@ -128,11 +128,12 @@ def test_tuning_several_controllers_from_new_names_each_tuned_run_for_its_own(pa
     page.get_by_role("button", name="only BSC", exact=True).click()
     page.check("input[name=controllers][value=bsc_pid]")
     page.fill("[data-field='name'] input", "short tune")
-    page.fill("[data-field='duration'] input", "1")
+    # A horizon and seed no other test uses: an identical tuned run stored earlier would be reused, with its name.
+    page.fill("[data-field='duration'] input", "1.3")
     page.check("input[name=tune]")
     page.fill("[data-field='population'] input", "4")
     page.fill("[data-field='generations'] input", "1")
-    page.fill("[data-field='seed'] input", "3")
+    page.fill("[data-field='seed'] input", "29")
     page.click("button[data-action=submit]")
     page.wait_for_url(re.compile(r".*/jobs/\d+\?group=\d+,\d+$"))
     ids = [int(i) for i in page.url.split("group=")[1].split(",")]

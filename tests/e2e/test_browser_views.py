@@ -59,7 +59,7 @@ def test_the_runs_filter_is_kept_in_the_address(page, server, stored):
 
 
 def test_selected_runs_open_in_the_compare_view(page, server, stored):
-    page.goto(server.url("/runs"))
+    page.goto(server.url("/runs?limit=200"))  # the session's early runs, whatever the other tests stored since
     for run in stored["runs"][:2]:
         page.check(f"tr[data-run='{run}'] input[type=checkbox]")
     page.click("button[data-action=compare]")

@@ -19,7 +19,7 @@ def pair(server):
 
 def test_the_runs_table_flags_the_torque_and_the_lost_tracking(page, server, pair, screenshot):
     free, limited = pair["runs"]
-    page.goto(server.url("/runs"))
+    page.goto(server.url("/runs?limit=200"))  # the pair may be runs stored early in the session
     page.locator(f"tr[data-run='{limited}']").wait_for()
     flag = page.locator(f"tr[data-run='{free}'] [data-warning=torque]")
     assert "× τ_max" in flag.inner_text() and "20.45 N·m (Table 3.1 τ_max)" in flag.get_attribute("title")

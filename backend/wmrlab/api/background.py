@@ -36,8 +36,9 @@ class BackgroundResults:
             future = self._futures.get(key)
             if future is None:
                 if self._pool is None:
-                    methods = multiprocessing.get_all_start_methods()
-                    context = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+                    # Spawned: a fresh interpreter shares nothing with the job pool's forkserver (its preloads
+                    # and its parent-death signal), nor the server's threads and sockets.
+                    context = multiprocessing.get_context("spawn")
                     self._pool = ProcessPoolExecutor(1, mp_context=context)
                 future = self._futures[key] = self._pool.submit(compute, *args)
             if not future.done():
