@@ -135,7 +135,8 @@ def test_a_running_tuning_on_the_cluster_stops_at_its_next_generation_when_cance
 def test_a_cancelled_simulation_on_the_cluster_has_its_future_cancelled_and_frees_the_slot(stores, on_cluster):
     long = submit_simulation(stores, {"controller": "bsc", "duration": 1000.0},
                              controllers=["bsc", "bsc_pid", "bsc_npid"])
-    wait_for(stores, long.id, timeout=120, until=lambda j: j.status == "running")
+    # its first controller done: the job is inside the second, and sees no cancel before it ends
+    wait_for(stores, long.id, timeout=120, until=lambda j: j.progress > 0)
     executor = on_cluster.executor
     deadline = time.monotonic() + 60
     while not executor.running_keys():
@@ -158,7 +159,5 @@ def test_a_cancelled_simulation_on_the_cluster_has_its_future_cancelled_and_free
     while on_cluster.busy or executor.running_keys():
         assert time.monotonic() - cancelled_at < 1.5, (on_cluster.busy, executor.running_keys())
         time.sleep(0.02)
-    # The job's future was cancelled on the cluster, unless the job saw the cancel first between two of its
-    # controllers and ended by itself (a race on a loaded machine); either way the slot is free within 1.5 s.
-    assert cancelled_keys in ([key], [])
+    assert cancelled_keys == [key]  # the job's future was cancelled on the cluster
     assert stores.runs.list()[1] == 0  # its late result, if any, is fenced out

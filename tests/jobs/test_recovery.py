@@ -129,10 +129,12 @@ def test_a_cancelled_running_simulation_frees_its_pool_process_for_the_next_job_
         long = submit_simulation(stores, {"controller": "bsc", "duration": 1000.0},
                                  controllers=["bsc", "bsc_pid", "bsc_npid"])
         following = submit_simulation(stores, {"controller": "bsc", "duration": 1.0, "initial_pose": [0.5, 0, 0]})
-        wait_for(stores, long.id, until=lambda j: j.status == "running")
+        # its first controller done: the process is inside the second, and sees no cancel before it ends
+        wait_for(stores, long.id, timeout=120, until=lambda j: j.progress > 0)
         (busy,) = executor.pids()
         cancelled_at = time.monotonic()
         stores.jobs.request_cancel(long.id)
+        dispatcher.cancel_requested()
         assert wait_for(stores, long.id, timeout=10).status == "cancelled"
         wait_for(stores, following.id, timeout=10, until=lambda j: j.status != "queued")
         freed = time.monotonic() - cancelled_at
