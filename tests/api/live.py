@@ -15,6 +15,8 @@ from pathlib import Path
 
 import httpx
 
+from tests.processes import children
+
 FAST_LEASES = {"WMRLAB_LEASE_SECONDS": "3", "WMRLAB_HEARTBEAT_SECONDS": "0.3", "WMRLAB_POLL_SECONDS": "0.1"}
 
 
@@ -66,18 +68,10 @@ class LiveProcess:
     def pool_pids(self) -> list[int]:
         """The pool's worker processes: children of the forkserver, itself a child of this process."""
         pids = []
-        for child in _children(self.process.pid):
+        for child in children(self.process.pid):
             if b"forkserver" in Path(f"/proc/{child}/cmdline").read_bytes():
-                pids.extend(_children(child))
+                pids.extend(children(child))
         return pids
-
-
-def _children(pid: int) -> list[int]:
-    out = []
-    for task in Path(f"/proc/{pid}/task").iterdir():
-        text = (task / "children").read_text().split()
-        out.extend(int(p) for p in text)
-    return out
 
 
 class LiveServer(LiveProcess):

@@ -10,7 +10,8 @@ import sqlite3
 import time
 from pathlib import Path
 
-from tests.api.live import LiveServer, _children, wait_all
+from tests.api.live import LiveServer, wait_all
+from tests.processes import alive, children
 
 # a tuning of a few seconds: long enough to be killed while it runs
 TUNING = {"controller": "bsc", "population": 20, "generations": 60, "scenario": {"duration": 2.0}}
@@ -62,15 +63,6 @@ def test_a_killed_pool_process_charges_an_attempt_only_to_the_job_it_was_running
     assert sum(j["attempts"] for j in jobs) == len(jobs) + kills, [(j["attempts"], j["error"]) for j in jobs]
 
 
-def alive(pid: int) -> bool:
-    """Running, or stopped, but neither gone nor a zombie waiting to be reaped."""
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
-    except (FileNotFoundError, ProcessLookupError):
-        return False
-    return state not in ("Z", "X")
-
-
 def test_a_server_killed_with_sigkill_leaves_no_pool_process_behind(tmp_path):
     server = LiveServer(sqlite_url(tmp_path), tmp_path / "server.log", workers=2)
     try:
@@ -78,7 +70,7 @@ def test_a_server_killed_with_sigkill_leaves_no_pool_process_behind(tmp_path):
             ids = [client.post("/api/jobs", json={"kind": "tune", "spec": {**TUNING, "seed": s}}).json()["id"]
                    for s in (1, 2)]
             wait_until_both_run(tmp_path / 'pool.sqlite', ids, 1)
-        helpers = _children(server.process.pid)  # the forkserver and the resource tracker
+        helpers = children(server.process.pid)  # the forkserver and the resource tracker
         pool = server.pool_pids()
         assert len(helpers) >= 2 and len(pool) == 2
         os.kill(server.process.pid, signal.SIGKILL)  # the server alone, not its process group

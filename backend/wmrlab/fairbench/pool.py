@@ -12,7 +12,6 @@ simulate, where one process of W numba threads would leave W − 1 cores idle me
 
 from __future__ import annotations
 
-import multiprocessing
 import os
 import time
 from collections.abc import Iterator
@@ -21,6 +20,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from wmrlab.fairbench.result import CellResult
 from wmrlab.fairbench.runner import Cell, run_benchmark, run_cell
 from wmrlab.fairbench.spec import BenchmarkSpec
+from wmrlab.parent_death import die_with_parent, pool_context
 
 WAVE_PER_WORKER = 64  # cells handed out between two polls of should_stop, per process
 
@@ -40,8 +40,7 @@ class CellPool:
         self.workers = default_workers() if workers is None else workers
         if self.workers < 1:
             raise ValueError(f"workers: got {self.workers}; at least 1")
-        methods = multiprocessing.get_all_start_methods()
-        context = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+        context = pool_context(["wmrlab.fairbench.pool"])
         self._executor = ProcessPoolExecutor(self.workers, mp_context=context, initializer=prepare_process)
         self.cpu_seconds = 0.0
 
@@ -88,14 +87,15 @@ def run_on_workers(spec: BenchmarkSpec, workers: int | None = None,
 
 
 def prepare_process(numba_threads: int = 1) -> None:
-    """A process that tunes cells: `numba_threads` in this thread, every controller's compiled loops and every
-    optimizer's library loaded before its first cell."""
+    """A process that tunes cells: it dies with its parent, runs `numba_threads` in this thread, and has every
+    controller's compiled loops and every optimizer's library loaded before its first cell."""
     import importlib
 
     import numba
 
     from wmrlab.core.specialise import warm_kernels
 
+    die_with_parent()
     numba.set_num_threads(numba_threads)
     warm_kernels()
     for module in ("ga", "de", "cmaes", "tpe", "random_search"):

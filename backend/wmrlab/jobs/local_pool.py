@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
-import multiprocessing
-import os
 import threading
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 
 from wmrlab.jobs.execution import Invocation, execute, prepare_process
 from wmrlab.jobs.executor import Executor
-from wmrlab.jobs.pool_process import PARENT_VARIABLE, RunningJobs, die_with_parent
+from wmrlab.jobs.pool_process import RunningJobs
+from wmrlab.parent_death import die_with_parent, pool_context
 
 
 class LocalPoolExecutor(Executor):
@@ -32,12 +31,7 @@ class LocalPoolExecutor(Executor):
                 self._pool.submit(_ready)
 
     def _new_pool(self) -> ProcessPoolExecutor:
-        methods = multiprocessing.get_all_start_methods()
-        context = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
-        if context.get_start_method() == "forkserver":
-            os.environ[PARENT_VARIABLE] = str(os.getpid())
-            context.set_forkserver_preload(["wmrlab.jobs.pool_process", "wmrlab.jobs.execution",
-                                            "wmrlab.jobs.tasks"])
+        context = pool_context(["wmrlab.jobs.pool_process", "wmrlab.jobs.execution", "wmrlab.jobs.tasks"])
         self._running = RunningJobs(context, self._workers)
         return ProcessPoolExecutor(self._workers, mp_context=context, initializer=_prepare,
                                    initargs=(self._threads, self._running))

@@ -1,10 +1,7 @@
 """The local pool's processes: they die with the server that started them, and say which job each one runs.
 
-A server killed with SIGKILL runs no shutdown code, so its pool must end by itself: Linux's parent-death signal
-(prctl PR_SET_PDEATHSIG) kills the forkserver when the server goes and every pool process when the forkserver
-goes; the resource tracker then reads the end of its pipe and exits. This module is the forkserver's first
-preload: imported there, in a direct child of the server that named itself in PARENT_VARIABLE, it arms the
-signal for the forkserver (imported anywhere else it does nothing).
+A server killed with SIGKILL runs no shutdown code, so its pool must end by itself: `wmrlab.parent_death`
+kills the forkserver when the server goes and every pool process when the forkserver goes.
 
 When one pool process dies, Python's pool breaks and fails every job it holds; `RunningJobs` tells the job
 whose own process died (charged an attempt) from its neighbours (requeued free), and kills the process of a
@@ -13,26 +10,8 @@ job that was cancelled while it ran (the computation cannot be interrupted other
 
 from __future__ import annotations
 
-import ctypes
-import ctypes.util
 import os
 import signal
-
-PARENT_VARIABLE = "WMRLAB_POOL_PARENT"
-_PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
-
-
-def die_with_parent() -> None:
-    """Have the kernel SIGKILL this process when its parent exits (Linux only; elsewhere nothing happens)."""
-    parent = os.getppid()
-    try:
-        libc = ctypes.CDLL(ctypes.util.find_library("c"), use_errno=True)
-        if libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0) != 0:
-            return
-    except (OSError, AttributeError, TypeError):
-        return
-    if os.getppid() != parent:  # the parent was gone before the signal was armed
-        os._exit(1)
 
 
 class RunningJobs:
@@ -71,7 +50,3 @@ class RunningJobs:
         table = self._table
         with table.get_lock():
             return next((table[i] for i in range(0, len(table), 2) if table[i + 1] == job_id), None)
-
-
-if os.environ.get(PARENT_VARIABLE) == str(os.getppid()):  # the forkserver, started by the server (above)
-    die_with_parent()
