@@ -12,6 +12,11 @@ def square_elsewhere(x: int) -> tuple[int, int]:
     return x * x, os.getpid()
 
 
+def square_slowly(x: int) -> tuple[int, int]:
+    time.sleep(0.5)  # still computing when asked right after the submission
+    return square_elsewhere(x)
+
+
 def fail(x: int) -> None:
     raise ValueError(f"no result for {x}")
 
@@ -43,7 +48,7 @@ def test_a_failure_names_the_error_and_the_next_request_computes_again():
     try:
         failed = _settled(results, "b", fail, 3)
         assert failed.state == "failed" and failed.error == "ValueError: no result for 3"
-        assert results.get("b", square_elsewhere, 3).state == "computing"  # a new attempt
-        assert _settled(results, "b", square_elsewhere, 3).value[0] == 9
+        assert results.get("b", square_slowly, 3).state == "computing"  # a new attempt
+        assert _settled(results, "b", square_slowly, 3).value[0] == 9
     finally:
         results.close()

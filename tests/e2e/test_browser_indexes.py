@@ -83,7 +83,7 @@ def test_the_jobs_index_pages_newest_first(page, server):
     assert shown == [j["id"] for j in newest[:25]]
     page.click("[data-role=pager] a:has-text('older')")
     page.wait_for_url("**/jobs?offset=25")
-    page.wait_for_function("first => !document.querySelector(`[data-table=jobs] tr[data-job='${first}']`)", arg=shown[0])
+    page.wait_for_selector(f"[data-table=jobs] tr[data-job='{newest[25]['id']}']")  # the older page is drawn
     older = page.eval_on_selector_all("[data-table=jobs] tr[data-job]", "rows => rows.map(r => Number(r.dataset.job))")
     assert older and older[0] == newest[25]["id"] and not set(older) & set(shown)
 
