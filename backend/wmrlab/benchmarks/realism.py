@@ -1,9 +1,10 @@
 """Speed of the realism layers and of the compiled reference, each figure beside a baseline of this run.
 
-- A whole single simulation — the reference table built afresh (cache cleared), the loop, the series — against
-  the loop alone on a prebuilt table, BSC+NPID on the eight and the linear shape, at durations from 1 s to
-  2,000 s (target: within 1.3x); the note gives what the compiled table alone and the NumPy profile over the
-  whole horizon (`reference_profile`) cost.
+- A whole single simulation — the reference built afresh (cache cleared; a run beyond the table cache takes it
+  a span at a time, `simulate._simulate_in_spans`), the loop, the series — against the loop alone on a
+  prebuilt table, BSC+NPID on the eight and the linear shape, at durations from 1 s to 2,000 s (target: within
+  1.3x); the note gives what the compiled table alone and the NumPy profile over the whole horizon
+  (`reference_profile`) cost.
 - The RK4 step with every realism layer on (200 Hz control with a one-sample delay, 4096-tick encoders, pose
   noise, DC motors) and with continuous control driving DC motors, against the plain model (target: within 2x).
 """

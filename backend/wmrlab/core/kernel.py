@@ -82,6 +82,12 @@ def _finish_metrics(M, count, dt, sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, pe
 TRACKING_START = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
+# A run taken span by span (`run_span`) carries the running sums between spans in a vector C: TRACKING_START's
+# 14 entries, then whether it diverged, when, and how many samples it has.
+C_DIVERGED, C_DIVERGED_AT, C_COUNT = 14, 15, 16
+N_CARRY = 17
+
+
 @njit(cache=True, inline="always")
 def trapezoid(total, previous, value, k, dt):
     """`total` plus the trapezoid between the previous sample's integrand and this one's (Appendix B1); the
@@ -119,6 +125,29 @@ def finish_tracking(M, count, dt, acc, diverged, diverged_at, epose, P):
     sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, energy, _, _, _, _, peak, peak_t, peak_tau = acc
     _finish_metrics(M, count, dt, sum_ex2, sum_ey2, sum_eth2, itae, iae, ise, peak, peak_t, peak_tau, energy,
                     diverged, diverged_at, epose, P)
+
+
+@njit(cache=True)
+def divergence_bound(s0, ref, P):
+    """The largest position error of a run that has not diverged: P_BOUND beyond the initial one."""
+    return P[P_BOUND] + math.hypot(ref[0, 0] - s0[0], ref[0, 1] - s0[1])
+
+
+@njit(cache=True)
+def start_carry():
+    """The carried vector C of a run before its first sample."""
+    C = np.zeros(N_CARRY)
+    C[C_DIVERGED_AT] = -1.0
+    return C
+
+
+@njit(cache=True)
+def finish_carry(M, C, epose, P):
+    """Write the metric vector M of a run taken span by span; returns its sample count."""
+    acc = (C[0], C[1], C[2], C[3], C[4], C[5], C[6], C[7], C[8], C[9], C[10], C[11], C[12], C[13])
+    count = int(C[C_COUNT])
+    finish_tracking(M, count, P[P_DT], acc, C[C_DIVERGED], C[C_DIVERGED_AT], epose, P)
+    return count
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -195,26 +224,38 @@ def run(s0, ref, G, P, series, record, epose, metrics):
     error exceeds the divergence bound (P_BOUND beyond the initial position error, so that a far start is not
     taken for a blow-up).
     """
+    S, C = s0.copy(), start_carry()
+    run_span(S, C, 0, int(P[P_STEPS]) + 1, ref, G, P, series, record, epose, divergence_bound(s0, ref, P))
+    return finish_carry(metrics, C, epose, P)
+
+
+@njit(cache=True)
+def run_span(S, C, first, end, ref, G, P, series, record, epose, bound):
+    """Samples first … end−1 of one simulation (`run`), from the state S and the carried sums C, both updated
+    in place; each sample but the last one (k = n) is followed by an RK4 step. `ref` row 2(k − first) + stage holds
+    the reference at t = k·dt + stage·dt/2. Returns False once the run has ended (diverged, or k = n done).
+    """
     dt, n = P[P_DT], int(P[P_STEPS])
-    x, y, th, v, w, c0, c1, c2, c3 = s0[0], s0[1], s0[2], s0[3], s0[4], s0[5], s0[6], s0[7], s0[8]
-    acc = TRACKING_START
-    diverged, diverged_at, count = 0.0, -1.0, 0
-    bound = P[P_BOUND] + math.hypot(ref[0, 0] - s0[0], ref[0, 1] - s0[1])
-    for k in range(n + 1):
+    x, y, th, v, w, c0, c1, c2, c3 = S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], S[8]
+    acc = (C[0], C[1], C[2], C[3], C[4], C[5], C[6], C[7], C[8], C[9], C[10], C[11], C[12], C[13])
+    diverged, diverged_at, count = C[C_DIVERGED], C[C_DIVERGED_AT], int(C[C_COUNT])
+    going = True
+    for k in range(first, end):
         t = k * dt
-        k1, signals = _derivative(x, y, th, v, w, c0, c1, c2, c3, ref, 2 * k, t, G, P)
+        j = 2 * (k - first)
+        k1, signals = _derivative(x, y, th, v, w, c0, c1, c2, c3, ref, j, t, G, P)
         tau_r, tau_l, vc, wc, ex, ey, eth, ev, ew = signals
         ep = math.sqrt(ex * ex + ey * ey)
         finite = (math.isfinite(x) and math.isfinite(y) and math.isfinite(th) and math.isfinite(v)
                   and math.isfinite(w) and math.isfinite(c0) and math.isfinite(c1) and math.isfinite(c2)
                   and math.isfinite(c3))
         if not finite or not math.isfinite(tau_r + tau_l + ev + ew) or not ep <= bound:
-            diverged, diverged_at = 1.0, t
+            diverged, diverged_at, going = 1.0, t, False
             break
         if record:
             row = series[k]
             row[0], row[1], row[2], row[3] = t, x, y, th
-            row[4], row[5], row[6] = ref[2 * k, 0], ref[2 * k, 1], ref[2 * k, 2]
+            row[4], row[5], row[6] = ref[j, 0], ref[j, 1], ref[j, 2]
             row[7], row[8], row[9], row[10] = v, w, vc, wc
             row[11], row[12], row[13], row[14], row[15] = ex, ey, eth, ev, ew
             row[16], row[17] = tau_r, tau_l
@@ -223,18 +264,19 @@ def run(s0, ref, G, P, series, record, epose, metrics):
         epose[k] = ep
         count += 1
         if k == n:
+            going = False
             break
         # Classical RK4, controller evaluated at every stage
         h = 0.5 * dt
         k2 = _derivative(x + h * k1[0], y + h * k1[1], th + h * k1[2], v + h * k1[3], w + h * k1[4],
                          c0 + h * k1[5], c1 + h * k1[6], c2 + h * k1[7], c3 + h * k1[8],
-                         ref, 2 * k + 1, t + h, G, P)[0]
+                         ref, j + 1, t + h, G, P)[0]
         k3 = _derivative(x + h * k2[0], y + h * k2[1], th + h * k2[2], v + h * k2[3], w + h * k2[4],
                          c0 + h * k2[5], c1 + h * k2[6], c2 + h * k2[7], c3 + h * k2[8],
-                         ref, 2 * k + 1, t + h, G, P)[0]
+                         ref, j + 1, t + h, G, P)[0]
         k4 = _derivative(x + dt * k3[0], y + dt * k3[1], th + dt * k3[2], v + dt * k3[3], w + dt * k3[4],
                          c0 + dt * k3[5], c1 + dt * k3[6], c2 + dt * k3[7], c3 + dt * k3[8],
-                         ref, 2 * k + 2, t + dt, G, P)[0]
+                         ref, j + 2, t + dt, G, P)[0]
         q = dt / 6.0
         x += q * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
         y += q * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1])
@@ -245,8 +287,11 @@ def run(s0, ref, G, P, series, record, epose, metrics):
         c1 += q * (k1[6] + 2.0 * k2[6] + 2.0 * k3[6] + k4[6])
         c2 += q * (k1[7] + 2.0 * k2[7] + 2.0 * k3[7] + k4[7])
         c3 += q * (k1[8] + 2.0 * k2[8] + 2.0 * k3[8] + k4[8])
-    finish_tracking(metrics, count, dt, acc, diverged, diverged_at, epose, P)
-    return count
+    S[0], S[1], S[2], S[3], S[4], S[5], S[6], S[7], S[8] = x, y, th, v, w, c0, c1, c2, c3
+    for i in range(14):
+        C[i] = acc[i]
+    C[C_DIVERGED], C[C_DIVERGED_AT], C[C_COUNT] = diverged, diverged_at, count
+    return going
 
 
 @njit(cache=True, parallel=True)

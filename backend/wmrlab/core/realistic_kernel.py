@@ -188,7 +188,7 @@ def run_realistic(s0, ref, G, P, R, noise, series, record, epose, metrics):
     electric = g_electric = peak_i = peak_u = 0.0
     n_torque = n_current = n_voltage = 0.0
     diverged, diverged_at, count = 0.0, -1.0, 0
-    bound = P[P_BOUND] + math.hypot(ref[0, 0] - s0[0], ref[0, 1] - s0[1])
+    bound = divergence_bound(s0, ref, P)
     for k in range(n + 1):
         t = k * dt
         if sampled and k % per_sample == 0:

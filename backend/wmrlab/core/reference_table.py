@@ -42,9 +42,10 @@ def _numpy_mod(a, b):
 
 
 @njit(cache=True)
-def _profile_chunk(D, heading, start, count, out, carry):
-    """Rows start … start+count−1 of the table from the derivatives D[:, :, :count] (4, 2, ≥ count) and
-    atan2(ẏ_r, ẋ_r) (eqs. 4.1–4.4); returns the first of those rows with a non-finite entry, or −1.
+def _profile_chunk(D, heading, start, count, out, base, carry):
+    """Rows start … start+count−1 of the table, into out[start − base …], from the derivatives D[:, :, :count]
+    (4, 2, ≥ count) and atan2(ẏ_r, ẋ_r) (eqs. 4.1–4.4); returns the first of those rows with a non-finite
+    entry, or −1. A standing start takes its heading back to row `base` only: out holds no earlier rows.
 
     The heading comes from numpy's arctan2, whose last bit differs from libm's at some points.
     """
@@ -78,15 +79,15 @@ def _profile_chunk(D, heading, start, count, out, carry):
         if moving:
             if carry[3] < 0.0:  # the first moving sample: a standing start takes its heading
                 carry[3] = j
-                for k in range(j):
-                    out[k, 2] = theta
+                for k in range(base, j):
+                    out[k - base, 2] = theta
             carry[2] = theta
         else:
             theta = carry[2]  # standing still: the last defined heading holds (the first one before any)
         cross = ddy * dx - ddx * dy
         dot = dx * ddx + dy * ddy
         cross_dot = dddy * dx - dddx * dy  # d/dt (ÿẋ − ẍẏ)
-        row = out[j]
+        row = out[j - base]
         row[0], row[1], row[2] = x, y, theta
         row[3] = math.sqrt(speed_sq)  # eq. 4.1
         row[4] = cross / safe_sq if moving else 0.0  # eq. 4.3
@@ -109,28 +110,53 @@ def chunk_samples(trajectory: Trajectory) -> int:
 
 def build_reference_table(trajectory: Trajectory, spacing: float, count: int) -> tuple[np.ndarray, int]:
     """The reference at t = j·spacing, j = 0..count−1: (table (count, 7) of x_r, y_r, θ_r, v_r, ω_r, v̇_r, ω̇_r,
-    index of its first non-finite row or −1).
+    index of its first non-finite row or −1)."""
+    out = np.empty((count, 7))
+    stream = ReferenceStream(trajectory, spacing, count)
+    stream.fill(out, count)
+    return out, stream.first_bad
+
+
+class ReferenceStream:
+    """The rows of `build_reference_table`, handed out in order a block at a time into the caller's buffer: the
+    same numbers bit for bit, in memory bounded by the block.
 
     A trajectory with `compiled_derivatives` fills one chunk buffer in compiled code; the others (a formula)
-    give their derivatives chunk by chunk through numpy.
+    give their derivatives chunk by chunk through numpy. `standing` tells that no row so far moves: a later
+    first moving row would take its heading back to row 0, so a caller that has used earlier blocks needs the
+    whole table instead.
     """
-    out = np.empty((count, 7))
-    carry = np.array([0.0, 0.0, 0.0, -1.0])
-    step = min(chunk_samples(trajectory), max(count, 1))
-    compiled = getattr(trajectory, "compiled_derivatives", None)
-    if compiled is not None:
-        fill, coefficients = compiled()
-        D = np.empty((4, 2, step))
-    heading = np.empty(step)
-    first_bad = -1
-    for start in range(0, count, step):
-        n = min(step, count - start)
+
+    def __init__(self, trajectory: Trajectory, spacing: float, count: int):
+        self.spacing, self.count = spacing, count
+        self.next_row, self.first_bad = 0, -1
+        self._carry = np.array([0.0, 0.0, 0.0, -1.0])
+        self._step = min(chunk_samples(trajectory), max(count, 1))
+        compiled = getattr(trajectory, "compiled_derivatives", None)
+        self._trajectory, self._compiled = trajectory, compiled
         if compiled is not None:
-            fill(coefficients, spacing, start, n, D)
-        else:
-            D = np.ascontiguousarray(trajectory.derivatives(np.arange(start, start + n) * spacing))
-        np.arctan2(D[1, 1, :n], D[1, 0, :n], out=heading[:n])
-        bad = _profile_chunk(D, heading, start, n, out, carry)
-        if first_bad < 0 <= bad:
-            first_bad = bad
-    return out, int(first_bad)
+            self._fill, self._coefficients = compiled()
+            self._D = np.empty((4, 2, self._step))
+        self._heading = np.empty(self._step)
+
+    @property
+    def standing(self) -> bool:
+        return self._carry[3] < 0.0
+
+    def fill(self, out: np.ndarray, rows: int) -> None:
+        """Rows next_row … next_row + rows − 1 into out[:rows]; raises ValueError beyond the table's end."""
+        base, end = self.next_row, self.next_row + rows
+        if end > self.count:
+            raise ValueError(f"rows: {rows} from row {base} run past the table's {self.count}")
+        step, heading, D = self._step, self._heading, getattr(self, "_D", None)
+        for start in range(base, end, step):
+            n = min(step, end - start)
+            if self._compiled is not None:
+                self._fill(self._coefficients, self.spacing, start, n, D)
+            else:
+                D = np.ascontiguousarray(self._trajectory.derivatives(np.arange(start, start + n) * self.spacing))
+            np.arctan2(D[1, 1, :n], D[1, 0, :n], out=heading[:n])
+            bad = _profile_chunk(D, heading, start, n, out, base, self._carry)
+            if self.first_bad < 0 <= bad:
+                self.first_bad = bad
+        self.next_row = end

@@ -11,7 +11,7 @@ import numpy as np
 from wmrlab.core import controllers, kernel, realistic_kernel
 from wmrlab.core.gains import gains_vector
 from wmrlab.core.metrics import Metrics
-from wmrlab.core.reference_table import build_reference_table
+from wmrlab.core.reference_table import ReferenceStream, build_reference_table
 from wmrlab.core.setup import SETTLING_FLOOR, SETTLING_FRACTION, SimulationSetup
 from wmrlab.core.specialise import kernel_for
 from wmrlab.core.trajectories import Trajectory
@@ -73,13 +73,18 @@ def reference_table(trajectory: Trajectory, dt: float, steps: int) -> np.ndarray
 
 def _build_reference_table(trajectory: Trajectory, dt: float, steps: int) -> np.ndarray:
     ref, first_bad = build_reference_table(trajectory, 0.5 * dt, 2 * steps + 1)
+    _refuse_non_finite(trajectory, first_bad, dt)
+    ref.setflags(write=False)
+    return ref
+
+
+def _refuse_non_finite(trajectory: Trajectory, first_bad: int, dt: float) -> None:
+    """SpecError (field `trajectory`) when the reference has a non-finite row (index `first_bad` ≥ 0)."""
     if first_bad >= 0:
         bad = first_bad * (0.5 * dt)
         raise SpecError("trajectory", trajectory.as_dict(),
                         f"the reference and its first three derivatives must be finite on [0, duration]; "
                         f"they are not at t = {bad:g} s")
-    ref.setflags(write=False)
-    return ref
 
 
 _cached_reference_table = lru_cache(maxsize=8)(_build_reference_table)
@@ -142,8 +147,14 @@ kernel_initial_state = _initial_state
 
 
 def simulate(setup: SimulationSetup) -> SimulationResult:
-    """Run one scenario; the series holds every sample up to the end or to divergence."""
+    """Run one scenario; the series holds every sample up to the end or to divergence.
+
+    A run too long for the table cache takes its reference a span of steps at a time (`_simulate_in_spans`)."""
     steps = setup.steps
+    if steps > _CACHED_STEPS and not setup.realistic:
+        result = _simulate_in_spans(setup)
+        if result is not None:
+            return result
     ref = reference_table(setup.trajectory, setup.dt, steps)
     if setup.realistic:
         return _simulate_realistic(setup, ref)
@@ -152,6 +163,41 @@ def simulate(setup: SimulationSetup) -> SimulationResult:
     metrics = np.empty(kernel.N_METRICS)
     count = kernel_for(setup.controller).run(_initial_state(setup), ref, gains_vector(setup.gains), _parameters(setup), series, True,
                        epose, metrics)
+    return SimulationResult(setup=setup, series=series[:count], metrics=Metrics.from_vector(metrics))
+
+
+# Steps per span of a run taken span by span: its reference block holds 2·_SPAN_STEPS + 1 rows (230 kB).
+_SPAN_STEPS = 2048
+
+
+def _simulate_in_spans(setup: SimulationSetup) -> SimulationResult | None:
+    """`simulate` with the reference built a block at a time while the loop runs (`kernel.run_span`): the same
+    numbers bit for bit, no table the length of the run. None when the reference stands still through its
+    whole first block (a later first motion sets the heading of every row before it: the whole table it is)."""
+    n, dt = setup.steps, setup.dt
+    total = 2 * n + 1
+    stream = ReferenceStream(setup.trajectory, 0.5 * dt, total)
+    block = np.empty((2 * _SPAN_STEPS + 1, 7))
+    stream.fill(block, min(len(block), total))
+    if stream.standing and stream.next_row < total:
+        return None
+    loop = kernel_for(setup.controller)
+    s0, G, P = _initial_state(setup), gains_vector(setup.gains), _parameters(setup)
+    S, C = s0.copy(), kernel.start_carry()
+    series, epose, metrics = np.empty((n + 1, kernel.N_CHANNELS)), np.empty(n + 1), np.empty(kernel.N_METRICS)
+    bound = kernel.divergence_bound(s0, block, P)
+    first = 0
+    while True:
+        end = min(first + _SPAN_STEPS, n + 1)
+        if not loop.run_span(S, C, first, end, block, G, P, series, True, epose, bound) or end > n:
+            break
+        block[0] = block[2 * _SPAN_STEPS]  # the next span's first sample is this one's last row
+        stream.fill(block[1:], min(2 * _SPAN_STEPS, total - stream.next_row))
+        first = end
+    while stream.next_row < total:  # a run that diverged early: the rest of the reference is checked all the same
+        stream.fill(block, min(len(block), total - stream.next_row))
+    _refuse_non_finite(setup.trajectory, stream.first_bad, dt)
+    count = kernel.finish_carry(metrics, C, epose, P)
     return SimulationResult(setup=setup, series=series[:count], metrics=Metrics.from_vector(metrics))
 
 

@@ -132,7 +132,8 @@ def generated_source(controller: Controller) -> str:
         sampled_module, sampled_qualname = sampled.__module__, sampled.__qualname__
         sampled_header = _SAMPLED.format(module=sampled_module, qualname=sampled_qualname)
     header = _HEADER.format(name=controller.name, module=module, qualname=qualname,
-                            kernel_names=", ".join(kernel_names + ["finish_tracking", "track_sample", "trapezoid",
+                            kernel_names=", ".join(kernel_names + ["divergence_bound", "finish_carry", "finish_tracking",
+                                                                         "start_carry", "track_sample", "trapezoid",
                                                                          "wrap_angle"]),
                             realistic_names=", ".join(realistic_names),
                             sampled=sampled_header if sampled is not None else "")
