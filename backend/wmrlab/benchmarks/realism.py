@@ -53,7 +53,7 @@ def _whole_simulation(quick: bool) -> list[dict]:
 def _whole_against_loop(module, setup: SimulationSetup, quick: bool) -> dict:
     """simulate() with the reference built afresh against the loop alone on a prebuilt table, interleaved."""
     n, duration = setup.steps, setup.duration
-    repeats = 1 if duration >= 1000 else max(3, int((20 if quick else 60) / duration))
+    repeats = max(3, int((20 if quick else 60) / duration))
     ref = module._build_reference_table(setup.trajectory, setup.dt, n)
     s0, G, P = module._initial_state(setup), gains_vector(setup.gains), module._parameters(setup)
     series, epose, metrics = np.empty((n + 1, kernel.N_CHANNELS)), np.empty(n + 1), np.empty(kernel.N_METRICS)
