@@ -11,7 +11,7 @@ from typing import Any
 __version__ = "0.1.0"
 
 # Bumped whenever a change alters simulation results; part of every run's provenance hash.
-MODEL_VERSION = "2"
+MODEL_VERSION = "3"
 
 _API = ("simulate", "tune", "campaign", "presets", "preset", "plot", "connect", "open")
 __all__ = ["MODEL_VERSION", "__version__", *_API]

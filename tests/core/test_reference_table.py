@@ -1,5 +1,7 @@
 """The compiled, chunked reference table against `reference_profile` (numpy over the whole horizon)."""
 
+from dataclasses import dataclass
+
 import numpy as np
 import pytest
 
@@ -18,13 +20,29 @@ TRAJECTORIES = [
 ]
 
 
+@dataclass(frozen=True)
+class OnTheGrid:
+    """A closed form whose numpy derivatives at t = j·spacing, j = 0, 1, …, are its compiled ones."""
+
+    trajectory: object
+    spacing: float
+
+    def derivatives(self, t):
+        fill, coefficients = self.trajectory.compiled_derivatives()
+        D = np.empty((4, 2, len(t)))
+        fill(coefficients, self.spacing, 0, len(t), D)
+        return D
+
+
 @pytest.mark.parametrize("trajectory", TRAJECTORIES, ids=lambda tr: str(tr.as_dict()))
 def test_compiled_table_equals_reference_profile_bit_for_bit(trajectory, monkeypatch):
     monkeypatch.setattr(compiled, "_CHUNK", 777)  # many chunk borders, one not a divisor of the length
     monkeypatch.setattr(compiled, "_FORMULA_FLOATS", 777 * 8)
     spacing, count = 0.0005, 30001
     table, bad = compiled.build_reference_table(trajectory, spacing, count)
-    expected = reference_profile(trajectory, np.arange(count) * spacing)
+    # from the same derivatives: a formula's are numpy's, a closed form's those on the grid
+    source = OnTheGrid(trajectory, spacing) if hasattr(trajectory, "compiled_derivatives") else trajectory
+    expected = reference_profile(source, np.arange(count) * spacing)
     assert bad == -1
     np.testing.assert_array_equal(table, expected)
 
@@ -44,11 +62,15 @@ def test_non_finite_reference_names_its_first_time():
 
 @pytest.mark.parametrize("trajectory", [t for t in TRAJECTORIES if hasattr(t, "compiled_derivatives")],
                          ids=lambda tr: str(tr.as_dict()))
-def test_compiled_derivatives_equal_numpy_bit_for_bit_and_fill_only_their_count(trajectory):
+def test_compiled_derivatives_match_numpy_to_the_phase_rounding_and_fill_only_their_count(trajectory):
     fill, coefficients = trajectory.compiled_derivatives()
     D = np.full((4, 2, 5000), np.nan)
     fill(coefficients, 0.0005, 123_457, 4000, D)
-    np.testing.assert_array_equal(D[:, :, :4000], trajectory.derivatives(np.arange(123_457, 127_457) * 0.0005))
+    numpy = trajectory.derivatives(np.arange(123_457, 127_457) * 0.0005)
+    # the phases reach ~190 rad here: both sides round them to within a unit in the last place of 2⁸ (≈ 3e-14),
+    # scaled by each entry's amplitude (|numpy| at most, so amplitude ≤ max |numpy| of its order and axis)
+    amplitude = np.abs(numpy).max(axis=2, keepdims=True)
+    assert (np.abs(D[:, :, :4000] - numpy) <= 4 * np.spacing(256.0) * amplitude + 1e-300).all()
     assert np.isnan(D[:, :, 4000:]).all()
 
 

@@ -2,6 +2,7 @@
 
 import pytest
 
+from wmrlab.spec import scenario as scenario_module
 from wmrlab.spec.errors import SpecValidationError
 from wmrlab.spec.scenario import ScenarioSpec
 
@@ -34,12 +35,16 @@ def test_bad_realism_fields_are_named_with_value_and_what_is_allowed(extra, fiel
     assert words in error["message"]
 
 
-def test_a_thesis_scenario_normalises_and_hashes_as_before_the_layers_existed():
+def test_a_thesis_scenario_normalises_and_hashes_as_before_the_layers_existed(monkeypatch):
     spec = ScenarioSpec.parse({"controller": "bsc"})
     normalised = spec.normalised()
     assert not {"control", "sensors", "actuator", "seed", "robot_preset"} & set(normalised)
-    # the hash of this scenario on main before the realism layers (a stored run's dedupe key)
+    current = spec.content_hash()
+    # the hash of this scenario on main before the realism layers, under that model version (a stored run's
+    # dedupe key); a later model version changes it, as it changes the numbers
+    monkeypatch.setattr(scenario_module, "MODEL_VERSION", "2")
     assert spec.content_hash() == "3c08d203c6fae1c8f08e51ce628986e1a6e16c360833f70db7525cab4e26c7cb"
+    assert current != spec.content_hash()
     assert not spec.to_setup().realistic
 
 

@@ -4,9 +4,11 @@ The trajectory's derivatives are taken a chunk of samples at a time: in compiled
 buffer, for a trajectory with `compiled_derivatives` (the closed forms); through numpy for a formula, whose
 derivative tree then holds one chunk-sized array per node, never one of the run's length. The profile of eqs. 4.1–4.4 — heading,
 speed, turn rate and their rates — is computed by a numba loop that carries the heading's unwrapping and the
-held heading of a standing reference across chunks. The numbers are `trajectories.reference_profile`'s, bit
-for bit: the same operations in the same order (numpy's `unwrap`, `mod` and `cumsum` written out); the
-heading alone is numpy's arctan2 of each chunk, since libm's atan2 differs from it in the last bit.
+held heading of a standing reference across chunks. From the same derivatives its numbers are
+`trajectories.reference_profile`'s, bit for bit: the same operations in the same order (numpy's `unwrap`, `mod`
+and `cumsum` written out); the heading alone is numpy's arctan2 of each chunk, since libm's atan2 differs from it
+in the last bit. A formula's derivatives are numpy's own; a closed form's, on the grid, take their sines and
+cosines from `phase_grid.sin_cos_on_grid`, within a few units in the last place of numpy's.
 """
 
 from __future__ import annotations
@@ -51,6 +53,7 @@ def _profile_chunk(D, heading, start, count, out, base, carry):
     """
     period, half = 2.0 * math.pi, math.pi
     first_bad = -1
+    previous, correction, held, first_moving = carry[0], carry[1], carry[2], carry[3]  # in registers
     for i in range(count):
         j = start + i
         x, y = D[0, 0, i], D[0, 1, i]
@@ -64,26 +67,26 @@ def _profile_chunk(D, heading, start, count, out, base, carry):
         raw = heading[i]
         theta = raw
         if j > 0:
-            dd = raw - carry[0]
+            dd = raw - previous
             correct = 0.0
             if not abs(dd) < half:  # a jump of π or more: brought into [−π, π) (π when it was positive)
                 ddmod = _numpy_mod(dd + half, period) - half
                 if ddmod == -half and dd > 0.0:
                     ddmod = half
                 correct = ddmod - dd
-            carry[1] += correct
-            theta = raw + carry[1]
-        carry[0] = raw
+            correction += correct
+            theta = raw + correction
+        previous = raw
         if j == 0:
-            carry[2] = theta
+            held = theta
         if moving:
-            if carry[3] < 0.0:  # the first moving sample: a standing start takes its heading
-                carry[3] = j
+            if first_moving < 0.0:  # the first moving sample: a standing start takes its heading
+                first_moving = j
                 for k in range(base, j):
                     out[k - base, 2] = theta
-            carry[2] = theta
+            held = theta
         else:
-            theta = carry[2]  # standing still: the last defined heading holds (the first one before any)
+            theta = held  # standing still: the last defined heading holds (the first one before any)
         cross = ddy * dx - ddx * dy
         dot = dx * ddx + dy * ddy
         cross_dot = dddy * dx - dddx * dy  # d/dt (ÿẋ − ẍẏ)
@@ -93,10 +96,12 @@ def _profile_chunk(D, heading, start, count, out, base, carry):
         row[4] = cross / safe_sq if moving else 0.0  # eq. 4.3
         row[5] = dot / math.sqrt(safe_sq) if moving else 0.0
         row[6] = (cross_dot * speed_sq - 2.0 * cross * dot) / (safe_sq * safe_sq) if moving else 0.0
-        if first_bad < 0 and not (math.isfinite(row[0]) and math.isfinite(row[1]) and math.isfinite(row[2])
-                                  and math.isfinite(row[3]) and math.isfinite(row[4]) and math.isfinite(row[5])
-                                  and math.isfinite(row[6])):
+        # v·0 is ±0 for a finite v and NaN otherwise: the sum is nonzero exactly when an entry is not finite
+        probe = ((row[0] * 0.0 + row[1] * 0.0) + (row[2] * 0.0 + row[3] * 0.0)
+                 + (row[4] * 0.0 + row[5] * 0.0 + row[6] * 0.0))
+        if probe != 0.0 and first_bad < 0:
             first_bad = j
+    carry[0], carry[1], carry[2], carry[3] = previous, correction, held, first_moving
     return first_bad
 
 

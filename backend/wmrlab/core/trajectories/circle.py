@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -10,6 +9,7 @@ import numpy as np
 from numba import njit
 
 from wmrlab.core.trajectories.base import Parameter, TrajectoryType
+from wmrlab.core.trajectories.phase_grid import sin_cos_on_grid
 
 
 @dataclass(frozen=True)
@@ -32,7 +32,8 @@ class Circle:
         return out
 
     def compiled_derivatives(self):
-        """`derivatives` in compiled code: (fill_circle, its coefficients), the same numbers bit for bit."""
+        """`derivatives` on the reference's grid in compiled code: (fill_circle, its coefficients). sin and cos
+        come from `phase_grid.sin_cos_on_grid`, within a few units in the last place of numpy's."""
         R, W = self.radius, self.omega
         return fill_circle, np.array([R, W, R * W, -R * W**2, R * W**2, -R * W**3])
 
@@ -46,9 +47,9 @@ def fill_circle(coefficients, spacing, start, count, D):
     operation order of `Circle.derivatives`)."""
     R, W, rw, m_rw2, rw2, m_rw3 = (coefficients[0], coefficients[1], coefficients[2], coefficients[3],
                                    coefficients[4], coefficients[5])
+    sin_cos_on_grid(W, spacing, start, count, D[3, 0], D[3, 1])  # sin, cos of Ωt
     for i in range(count):
-        phase = W * (float(start + i) * spacing)
-        s, c = math.sin(phase), math.cos(phase)
+        s, c = D[3, 0, i], D[3, 1, i]
         D[0, 0, i], D[0, 1, i] = R * s, R * (1.0 - c)
         D[1, 0, i], D[1, 1, i] = rw * c, rw * s
         D[2, 0, i], D[2, 1, i] = m_rw2 * s, rw2 * c

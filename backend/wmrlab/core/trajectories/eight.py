@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -10,6 +9,7 @@ import numpy as np
 from numba import njit
 
 from wmrlab.core.trajectories.base import Parameter, TrajectoryType
+from wmrlab.core.trajectories.phase_grid import sin_cos_on_grid
 
 
 @dataclass(frozen=True)
@@ -36,10 +36,11 @@ class Eight:
         return out
 
     def compiled_derivatives(self):
-        """`derivatives` in compiled code: (fill_eight, its coefficients), the same numbers bit for bit."""
+        """`derivatives` on the reference's grid in compiled code: (fill_eight, its coefficients). sin and cos come
+        from `phase_grid.sin_cos_on_grid`, within a few units in the last place of numpy's."""
         coefficients = []
         for amp, period, sign in ((self.ax, self.tx, -1.0), (self.ay, self.ty, 1.0)):
-            coefficients += [sign * amp, period, period**2, period**3]
+            coefficients += [sign * amp, 1.0 / period, period, period**2, period**3]
         return fill_eight, np.array(coefficients)
 
     def as_dict(self):
@@ -48,14 +49,15 @@ class Eight:
 
 @njit(cache=True)
 def fill_eight(coefficients, spacing, start, count, D):
-    """D[order, axis, i] at t = (start + i)·spacing, i < count; coefficients per axis: a, period, period², period³
-    (eq. 5.2 and its derivatives, in the operation order of `Eight.derivatives`)."""
+    """D[order, axis, i] at t = (start + i)·spacing, i < count; coefficients per axis: a, 1/period, period,
+    period², period³ (eq. 5.2 and its derivatives, in the operation order of `Eight.derivatives`)."""
     for axis in range(2):
-        a, period, period2, period3 = (coefficients[4 * axis], coefficients[4 * axis + 1],
-                                       coefficients[4 * axis + 2], coefficients[4 * axis + 3])
+        k = 5 * axis
+        a, rate, period = coefficients[k], coefficients[k + 1], coefficients[k + 2]
+        period2, period3 = coefficients[k + 3], coefficients[k + 4]
+        sin_cos_on_grid(rate, spacing, start, count, D[2, axis], D[3, axis])  # sin, cos of t/period
         for i in range(count):
-            phase = float(start + i) * spacing / period
-            s, c = math.sin(phase), math.cos(phase)
+            s, c = D[2, axis, i], D[3, axis, i]
             D[0, axis, i] = a * s
             D[1, axis, i] = a * c / period
             D[2, axis, i] = -a * s / period2
