@@ -7,6 +7,10 @@ module is the forkserver's first preload and arms the signal there (in a direct 
 itself in PARENT_VARIABLE; imported anywhere else it does nothing), and each pool process calls
 `die_with_parent` as it starts, so the forkserver goes with its parent and every pool process with the
 forkserver; the resource tracker then reads the end of its pipe and exits.
+
+The signal fires when the parent *thread* ends, so a pool started from a short-lived thread (a request's
+worker thread in the service) cannot use it: its processes call `exit_when_orphaned` instead, a watchdog thread
+that ends the process once it has been re-parented.
 """
 
 from __future__ import annotations
@@ -16,6 +20,8 @@ import ctypes.util
 import multiprocessing
 import os
 import signal
+import threading
+import time
 
 PARENT_VARIABLE = "WMRLAB_POOL_PARENT"
 _PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
@@ -32,6 +38,18 @@ def die_with_parent() -> None:
         return
     if os.getppid() != parent:  # the parent was gone before the signal was armed
         os._exit(1)
+
+
+def exit_when_orphaned(parent: int, interval: float = 0.5) -> None:
+    """Start a daemon thread that ends this process (os._exit) once its parent is no longer `parent`: the
+    parent died and the process was re-parented. A pool initializer; `parent` is the starter's os.getpid()."""
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(interval)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="exit-when-orphaned", daemon=True).start()
 
 
 def pool_context(preload: list[str]):

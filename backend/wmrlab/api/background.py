@@ -6,11 +6,14 @@ at once with its state — computing, ready with the value, or failed with the r
 from __future__ import annotations
 
 import multiprocessing
+import os
 import threading
 from collections.abc import Callable, Hashable
 from concurrent.futures import Future, ProcessPoolExecutor
 from dataclasses import dataclass
 from typing import Any, Literal
+
+from wmrlab.parent_death import exit_when_orphaned
 
 State = Literal["computing", "ready", "failed"]
 
@@ -37,9 +40,11 @@ class BackgroundResults:
             if future is None:
                 if self._pool is None:
                     # Spawned: a fresh interpreter shares nothing with the job pool's forkserver (its preloads
-                    # and its parent-death signal), nor the server's threads and sockets.
+                    # and its parent-death signal), nor the server's threads and sockets. Started from a
+                    # request's thread, it watches for its parent's death itself.
                     context = multiprocessing.get_context("spawn")
-                    self._pool = ProcessPoolExecutor(1, mp_context=context)
+                    self._pool = ProcessPoolExecutor(1, mp_context=context, initializer=exit_when_orphaned,
+                                                     initargs=(os.getpid(),))
                 future = self._futures[key] = self._pool.submit(compute, *args)
             if not future.done():
                 return Outcome("computing")
