@@ -53,7 +53,8 @@ def _whole_simulation(quick: bool) -> list[dict]:
 def _whole_against_loop(module, setup: SimulationSetup, quick: bool) -> dict:
     """simulate() with the reference built afresh against the loop alone on a prebuilt table, interleaved."""
     n, duration = setup.steps, setup.duration
-    repeats = max(3, int((20 if quick else 60) / duration))
+    # the best of at least five interleaved rounds: a shared machine's load moves single rounds by a fifth
+    repeats = max(3 if quick else 5, int((20 if quick else 60) / duration))
     ref = module._build_reference_table(setup.trajectory, setup.dt, n)
     s0, G, P = module._initial_state(setup), gains_vector(setup.gains), module._parameters(setup)
     series, epose, metrics = np.empty((n + 1, kernel.N_CHANNELS)), np.empty(n + 1), np.empty(kernel.N_METRICS)
@@ -82,7 +83,8 @@ def _whole_against_loop(module, setup: SimulationSetup, quick: bool) -> dict:
     shape = setup.trajectory.kind
     return {"name": f"whole simulation, BSC+NPID {shape}, {duration:g} s (reference, loop, series)",
             "value": 1e9 * whole / n, "unit": "ns/step", "baseline": 1e9 * loop / n, "ratio": whole / loop,
-            "note": f"target <= 1.3x; baseline: the loop alone on a prebuilt table; the compiled reference "
+            "note": f"target <= 1.3x; best of {repeats} interleaved rounds; baseline: the loop alone on a prebuilt "
+                    f"table; the compiled reference "
                     f"table alone costs {1e9 * table / n:.0f} ns/step, the NumPy profile over the whole "
                     f"horizon (reference_profile) {1e9 * numpy_reference / n:.0f} ns/step; writing once "
                     f"into fresh memory of the table's and the series' size costs {1e9 * touch / n:.0f} "
