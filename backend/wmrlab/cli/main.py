@@ -18,6 +18,7 @@ from importlib import import_module
 import typer
 
 from wmrlab import __version__
+from wmrlab.cli import first_command
 from wmrlab.cli.groups import (COMPLETE_VARIABLE, enable_completion_protocol, help_flag, install_completion_flag,
                                show_completion_flag)
 from wmrlab.cli.process_exit import end_process
@@ -30,7 +31,7 @@ COMMANDS = (("simulate", "simulate", "simulate_command"), ("reproduce", "reprodu
             ("campaign", "campaign", "campaign_command"), ("robots", "robots", "robots_command"),
             ("benchmark", "benchmark", "benchmark_command"), ("controllers", "controllers", "controllers_command"),
             ("serve", "serve", "serve_command"), ("worker", "worker", "worker_command"))
-GROUPS = (("export", "export"), ("presets", "presets"), ("db", "db"), ("token", "token"))
+GROUPS = (("export", "export"), ("presets", "presets"), ("db", "db"), ("token", "token"), ("daemon", "daemon"))
 
 
 def _print_version(value: bool) -> None:
@@ -84,7 +85,7 @@ def __getattr__(name: str):
 def _app_for(args: list[str]) -> typer.Typer:
     """The app holding only the command the line names first, else every command (the root's help, an unknown
     name, the shell asking for completions)."""
-    first = next((arg for arg in args if not arg.startswith("-")), None)
+    first = first_command(args)
     known = {c[0] for c in COMMANDS} | {g[0] for g in GROUPS}
     if first in known and not os.environ.get(COMPLETE_VARIABLE):
         return build_app(only=first)
@@ -166,8 +167,9 @@ def _json_error(kind: str, message: str, **extra) -> None:
 
 
 def run() -> None:
-    """The `wmrlab` program (console script, `python -m wmrlab.cli.main`): `main()`, then the process ends,
-    without tearing the interpreter down where that is safe (`process_exit`)."""
+    """The `wmrlab` program in this process (`python -m wmrlab.cli.main`, and the console script when no
+    daemon takes the command: `wmrlab.cli.launch`): `main()`, then the process ends, without tearing the
+    interpreter down where that is safe (`process_exit`)."""
     try:
         main()
     except SystemExit as done:
