@@ -151,6 +151,19 @@ def test_the_child_of_a_killed_command_is_ended(daemon, tmp_path):
     assert until(lambda: status(daemon)["daemon"]["running"] == 0)
 
 
+def test_the_child_of_a_killed_command_that_ignores_hangups_is_killed(daemon, tmp_path):
+    spec = tmp_path / "long.toml"
+    spec.write_text(LONG_TUNING)
+    ignore_hangups = lambda: signal.signal(signal.SIGHUP, signal.SIG_IGN)  # noqa: E731  (as nohup starts it)
+    process = subprocess.Popen([sys.executable, "-c", LAUNCH, "tune", str(spec)], env=daemon,
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=ignore_hangups)
+    _wait_for_progress(process)
+    process.kill()
+    process.wait(timeout=30)
+    assert status(daemon)["daemon"]["running"] == 1  # SIGHUP is ignored: the grace period runs
+    assert until(lambda: status(daemon)["daemon"]["running"] == 0, 30)
+
+
 def test_a_command_of_another_environment_runs_in_its_own_process(daemon):
     before = served(daemon)
     other = daemon | {"NUMBA_OPT": "2"}  # numba reads it at import: the daemon's state is not this environment's
@@ -184,6 +197,23 @@ def test_an_idle_daemon_stops_by_itself():
     assert until(lambda: not alive(pid), 30)
     assert not list(Path(env["WMRLAB_RUNTIME_DIR"]).glob("*.sock"))
     assert wmrlab("daemon", "status", env=env).returncode == 1
+    shutil.rmtree(env["WMRLAB_RUNTIME_DIR"])
+
+
+def test_a_daemon_in_the_foreground_serves_until_terminated():
+    env = runtime_environment()
+    process = subprocess.Popen([sys.executable, "-c", LAUNCH, "daemon", "run", "--controller", "bsc"], env=env,
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert until(lambda: status(env)["running"], 120)
+    before = served(env)
+    done = wmrlab("simulate", "preset:thesis/linear-origin-bsc", "--json", env=env)
+    assert done.returncode == 0, done.stderr
+    assert served(env) == before + 1
+    process.terminate()
+    _, log = process.communicate(timeout=30)
+    assert process.returncode == 0
+    assert "serving on" in log and "stopped" in log
+    assert not list(Path(env["WMRLAB_RUNTIME_DIR"]).iterdir())
     shutil.rmtree(env["WMRLAB_RUNTIME_DIR"])
 
 

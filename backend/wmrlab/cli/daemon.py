@@ -85,6 +85,9 @@ def start_command(
     deadline = time.monotonic() + wait
     while (status := _status(path)) is None or status["pid"] != process.pid:
         if process.poll() is not None:
+            if status is not None:  # another start won the socket meanwhile
+                typer.echo(f"wmrlab daemon already running (pid {status['pid']}) on {path}")
+                return
             raise WmrlabError(f"the wmrlab daemon exited with status {process.returncode} before it served; "
                               f"its log: {log}\n{_tail(log)}")
         if time.monotonic() > deadline:

@@ -31,6 +31,7 @@ from wmrlab.cli.warm.request import Request
 
 _CREDENTIALS = struct.Struct("3i")  # struct ucred: pid, uid, gid
 _CHECK_SOCKET_EVERY = 5.0  # seconds
+_ORPHAN_GRACE = 5.0  # seconds a child whose command is gone has to end after SIGHUP before SIGKILL
 
 
 @dataclass
@@ -38,6 +39,7 @@ class _Running:
     connection: socket.socket
     pid: int
     pidfd: int
+    orphaned: float | None = None  # when its command went away (monotonic time)
 
 
 def warm(controllers: tuple[str, ...] | None = None) -> tuple[str, ...]:
@@ -98,11 +100,14 @@ class Daemon:
             while not (self.stopping and not self.running):
                 timeout = _CHECK_SOCKET_EVERY if self.running or self.idle_timeout <= 0 else min(
                     _CHECK_SOCKET_EVERY, max(0.0, idle_since + self.idle_timeout - time.monotonic()))
+                if any(r.orphaned is not None for r in self.running.values()):
+                    timeout = min(timeout, 0.5)
                 for key, _ in self.selector.select(timeout):
                     request = self._handle(key)
                     if request is not None:
                         return request  # in the child
                 now = time.monotonic()
+                self._end_orphans(now)
                 if self.running:
                     idle_since = now
                 elif self.idle_timeout > 0 and now - idle_since >= self.idle_timeout:
@@ -207,6 +212,7 @@ class Daemon:
             message = None
         if message is None:  # the command is gone (killed, its terminal closed): so goes its child
             self.selector.unregister(running.connection)
+            running.orphaned = time.monotonic()
             _signal(running, signal.SIGHUP)
             return
         if "signal" in message:
@@ -215,6 +221,14 @@ class Daemon:
             except (TypeError, ValueError):
                 return
             _signal(running, signum)
+
+    def _end_orphans(self, now: float) -> None:
+        """SIGKILL for a child that outlived its command by the grace period (it ignores SIGHUP, as a nohup'ed
+        command does): nobody is left to read what it writes."""
+        for running in self.running.values():
+            if running.orphaned is not None and now - running.orphaned > _ORPHAN_GRACE:
+                _signal(running, signal.SIGKILL)
+                running.orphaned = float("inf")  # once
 
     def _reap(self, running: _Running) -> None:
         self.selector.unregister(running.pidfd)
