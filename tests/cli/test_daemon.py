@@ -140,6 +140,17 @@ def test_an_interrupted_command_ends_as_it_would_in_its_own_process(daemon, tmp_
     assert until(lambda: status(daemon)["daemon"]["running"] == 0)
 
 
+def test_a_child_that_dumps_core_is_reported_without_dumping_the_commands(daemon, tmp_path):
+    spec = tmp_path / "long.toml"
+    spec.write_text(LONG_TUNING)
+    process = start("tune", str(spec), env=daemon)
+    _wait_for_progress(process)
+    process.send_signal(signal.SIGQUIT)  # forwarded; its default action dumps core
+    _, stderr = process.communicate(timeout=60)
+    assert process.returncode == 128 + signal.SIGQUIT
+    assert stderr.rstrip().endswith("wmrlab: the command's process died of SIGQUIT")
+
+
 def test_the_child_of_a_killed_command_is_ended(daemon, tmp_path):
     spec = tmp_path / "long.toml"
     spec.write_text(LONG_TUNING)

@@ -108,9 +108,18 @@ def _follow(connection: socket.socket) -> int:
             signal.signal(signum, handler)
 
 
+# signals whose default action dumps core: this process exits with 128 + signal instead of dumping its own
+_DUMPING = frozenset({signal.SIGQUIT, signal.SIGILL, signal.SIGABRT, signal.SIGFPE, signal.SIGSEGV, signal.SIGBUS,
+                      signal.SIGSYS, signal.SIGTRAP, signal.SIGXCPU, signal.SIGXFSZ})
+
+
 def _die_of(signum: int) -> int:
-    """End of the signal that ended the child, as a shell reports it; 128 + signal if it is not fatal here."""
+    """End of the signal that ended the child, as a shell reports it; 128 + signal if it is not fatal here
+    or would dump this process's core."""
     sys.stdout.flush()
+    if signum in _DUMPING:
+        print(f"wmrlab: the command's process died of {signal.Signals(signum).name}", file=sys.stderr)
+        return 128 + signum
     signal.signal(signum, signal.SIG_DFL)
     os.kill(os.getpid(), signum)
     return 128 + signum

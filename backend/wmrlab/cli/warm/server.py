@@ -15,7 +15,6 @@ without a command, or when its socket file is gone or replaced.
 
 from __future__ import annotations
 
-import json
 import os
 import selectors
 import signal
@@ -62,9 +61,11 @@ def warm(controllers: tuple[str, ...] | None = None) -> tuple[str, ...]:
 class Daemon:
     """The accept-and-fork loop on `path`; `serve` returns a Request in a forked child, None in the daemon."""
 
-    def __init__(self, path: Path, idle_timeout: float):
+    def __init__(self, path: Path, idle_timeout: float, key: str = "", controllers: tuple[str, ...] = ()):
         self.path = path
         self.idle_timeout = idle_timeout
+        self.key = key
+        self.controllers = controllers
         self.owner = os.getpid()
         self.started = time.time()
         self.served = 0
@@ -111,12 +112,12 @@ class Daemon:
                 if self.running:
                     idle_since = now
                 elif self.idle_timeout > 0 and now - idle_since >= self.idle_timeout:
-                    self._log(f"idle for {self.idle_timeout:g} s: stopping")
+                    self.log(f"idle for {self.idle_timeout:g} s: stopping")
                     self.stopping = True
                 if now - checked >= _CHECK_SOCKET_EVERY:
                     checked = now
                     if not self._still_ours():
-                        self._log(f"{self.path} is gone or replaced: stopping")
+                        self.log(f"{self.path} is gone or replaced: stopping")
                         self.stopping = True
                 if self.stopping and self.listener.fileno() >= 0:
                     self._close_listener()
@@ -149,7 +150,7 @@ class Daemon:
         _, uid, _ = _CREDENTIALS.unpack(connection.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED,
                                                               _CREDENTIALS.size))
         if uid != os.getuid():
-            self._log(f"refused a connection from uid {uid}")
+            self.log(f"refused a connection from uid {uid}")
             connection.close()
             return None
         connection.settimeout(10.0)
@@ -164,7 +165,7 @@ class Daemon:
                 return None
             request = Request.parse(message["run"], descriptors)
         except (OSError, protocol.ProtocolError) as exc:
-            self._log(f"dropped a connection: {exc}")
+            self.log(f"dropped a connection: {exc}")
             connection.close()
             return None
         connection.settimeout(None)
@@ -261,7 +262,7 @@ class Daemon:
     def status(self) -> dict:
         return {"pid": self.owner, "socket": os.fspath(self.path), "started": self.started,
                 "idle_timeout": self.idle_timeout, "served": self.served, "running": len(self.running),
-                "stopping": self.stopping}
+                "stopping": self.stopping, "key": self.key, "controllers": list(self.controllers)}
 
     def _still_ours(self) -> bool:
         try:
@@ -277,7 +278,7 @@ class Daemon:
         if self._still_ours():
             self.path.unlink(missing_ok=True)
 
-    def _log(self, line: str) -> None:
+    def log(self, line: str) -> None:
         print(f"{time.strftime('%Y-%m-%d %H:%M:%S')} wmrlab daemon {self.owner}: {line}", file=sys.stderr,
               flush=True)
 
@@ -301,24 +302,13 @@ def main(idle_timeout: float, controllers: tuple[str, ...] | None = None) -> Non
     path = address.socket_path(directory, key)
     os.chdir("/")  # a daemon holds no directory of the user's, nor reads modules from one
     warmed = warm(controllers)
-    daemon = Daemon(path, idle_timeout)
-    info = path.with_suffix(".json")
-    info.write_text(json.dumps(daemon.status() | {"key": key, "controllers": list(warmed)}) + "\n")
-    daemon._log(f"serving on {path} ({', '.join(warmed)} warm)")
+    daemon = Daemon(path, idle_timeout, key, warmed)
+    daemon.log(f"serving on {path} ({', '.join(warmed)} warm)")
     request = daemon.serve()
     if request is None:
-        if os.getpid() == daemon.owner:
-            _remove_if_ours(info, daemon.owner)
-            daemon._log("stopped")
+        daemon.log("stopped")
         return
     from wmrlab.cli.warm.child import run_command
 
     run_command(request)
 
-
-def _remove_if_ours(info: Path, pid: int) -> None:
-    try:
-        if json.loads(info.read_text()).get("pid") == pid:
-            info.unlink()
-    except (OSError, ValueError):
-        pass
