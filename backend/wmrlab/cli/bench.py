@@ -14,7 +14,7 @@ from wmrlab.errors import SpecError
 def bench_command(
     as_json: bool = typer.Option(False, "--json", help="Print the figures as JSON."),
     quick: bool = typer.Option(False, "--quick", help="Fewer repetitions (for smoke tests)."),
-    only: list[str] = typer.Option([], "--only", help="Run only these benchmark modules (core, tuning, "
+    only: list[str] = typer.Option([], "--only", metavar="MODULE", help="Run only these benchmark modules (core, tuning, "
                                    "service, campaign, cli, plugins, realism, scaleout, benchmark, reliability); repeat "
                                    "the option for several. scaleout (1,000 jobs on the pool and on a Dask cluster), "
                                    "benchmark (the fair benchmark's wall time) and reliability (floods and streams "

@@ -64,10 +64,10 @@ def _idle(value: float) -> float:
 
 @app.command("start")
 def start_command(
-    idle_timeout: float = typer.Option(1800.0, "--idle-timeout", help=_IDLE_HELP),
-    controller: list[str] = typer.Option([], "--controller", help="Warm only this controller's compiled loops "
-                                         "(repeatable; default: every registered controller)."),
-    wait: float = typer.Option(600.0, "--wait", help="Seconds to wait for the daemon to be ready (it compiles "
+    idle_timeout: float = typer.Option(1800.0, "--idle-timeout", metavar="SECONDS", help=_IDLE_HELP),
+    controller: list[str] = typer.Option([], "--controller", metavar="NAME", help="Warm only this controller's "
+                                         "compiled loops (repeatable; default: every registered controller)."),
+    wait: float = typer.Option(600.0, "--wait", metavar="SECONDS", help="Seconds to wait for the daemon to be ready (it compiles "
                                "loops missing from the cache first)."),
 ) -> None:
     """Start this environment's daemon in the background, and return once it serves commands."""
@@ -99,8 +99,9 @@ def start_command(
 
 @app.command("run")
 def run_command(
-    idle_timeout: float = typer.Option(0.0, "--idle-timeout", help=_IDLE_HELP),
-    controller: list[str] = typer.Option([], "--controller", help="Warm only this controller (repeatable)."),
+    idle_timeout: float = typer.Option(0.0, "--idle-timeout", metavar="SECONDS", help=_IDLE_HELP),
+    controller: list[str] = typer.Option([], "--controller", metavar="NAME",
+                                         help="Warm only this controller (repeatable)."),
 ) -> None:
     """Run this environment's daemon in the foreground (logging to stderr) until stopped or interrupted."""
     from wmrlab.cli.warm.server import main
@@ -115,7 +116,7 @@ def run_command(
 @app.command("stop")
 def stop_command(
     every: bool = typer.Option(False, "--all", help="Stop the daemons of every environment, not only this one's."),
-    wait: float = typer.Option(60.0, "--wait", help="Seconds to wait for running commands to end."),
+    wait: float = typer.Option(60.0, "--wait", metavar="SECONDS", help="Seconds to wait for running commands to end."),
 ) -> None:
     """Stop the daemon: it takes no new command, and ends once those it runs have ended."""
     from wmrlab.cli.warm.client import ask
