@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.processes import alive
+from tests.processes import alive, children
 
 LAUNCH = "from wmrlab.cli.launch import run; run()"
 SCENARIO = "preset:thesis/eight-origin-bsc_npid"
@@ -173,6 +173,23 @@ def test_the_child_of_a_killed_command_that_ignores_hangups_is_killed(daemon, tm
     process.wait(timeout=30)
     assert status(daemon)["daemon"]["running"] == 1  # SIGHUP is ignored: the grace period runs
     assert until(lambda: status(daemon)["daemon"]["running"] == 0, 30)
+
+
+def test_a_daemon_killed_outright_takes_its_children_with_it(tmp_path):
+    env = runtime_environment()
+    assert wmrlab("daemon", "start", "--controller", "bsc_npid", env=env).returncode == 0
+    pid = status(env)["daemon"]["pid"]
+    spec = tmp_path / "long.toml"
+    spec.write_text(LONG_TUNING)
+    process = start("tune", str(spec), env=env)
+    _wait_for_progress(process)
+    [child] = children(pid)
+    os.kill(pid, signal.SIGKILL)
+    _, stderr = process.communicate(timeout=60)
+    assert process.returncode == 1
+    assert "the wmrlab daemon went away while it ran this command" in stderr
+    assert until(lambda: not alive(child))
+    shutil.rmtree(env["WMRLAB_RUNTIME_DIR"])
 
 
 def test_a_command_of_another_environment_runs_in_its_own_process(daemon):

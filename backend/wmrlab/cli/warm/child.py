@@ -2,7 +2,7 @@
 
 The child takes the command's standard streams (the descriptors it sent) with their encodings and buffering,
 its working directory, environment, umask and arguments; it gets the signal dispositions of a fresh
-interpreter, fresh random states and a session of its own. Then `wmrlab.cli.main.run` runs the command, and
+interpreter, fresh random states and a session of its own, and is killed if the daemon is. Then `wmrlab.cli.main.run` runs the command, and
 the child ends as that program ends (`process_exit`), so its exit status is the command's.
 """
 
@@ -15,6 +15,7 @@ import signal
 import sys
 
 from wmrlab.cli.warm.request import Request
+from wmrlab.parent_death import die_with_parent
 
 
 def run_command(request: Request) -> None:
@@ -25,6 +26,7 @@ def run_command(request: Request) -> None:
     os.environ.update(request.environ)
     os.umask(request.umask)
     os.setsid()  # signals for the daemon's group are not the command's
+    die_with_parent()  # a daemon killed outright leaves no command running unseen
     signal.signal(signal.SIGINT, signal.default_int_handler)
     for signum in (signal.SIGTERM, signal.SIGHUP, signal.SIGCHLD, signal.SIGUSR1, signal.SIGUSR2):
         signal.signal(signum, signal.SIG_DFL)

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from wmrlab.cli.warm import address, protocol
+from wmrlab.cli.warm.child import run_command
 from wmrlab.cli.warm.request import Request
 
 _CREDENTIALS = struct.Struct("3i")  # struct ucred: pid, uid, gid
@@ -308,7 +309,5 @@ def main(idle_timeout: float, controllers: tuple[str, ...] | None = None) -> Non
     if request is None:
         daemon.log("stopped")
         return
-    from wmrlab.cli.warm.child import run_command
-
     run_command(request)
 
