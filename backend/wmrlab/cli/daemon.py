@@ -32,9 +32,7 @@ def _this_environment() -> tuple[Path, str, Path]:
     from wmrlab.cli.warm import address
 
     try:
-        directory = address.runtime_directory(create=True)
-        key = address.environment_key()
-        return directory, key, address.socket_path(directory, key)
+        return address.this_environment(create=True)
     except (address.RuntimeDirectoryError, ValueError) as exc:
         raise UsageError(f"{address.RUNTIME_VARIABLE}: {exc}") from None
 

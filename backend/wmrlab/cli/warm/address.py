@@ -66,6 +66,14 @@ def socket_path(directory: Path, key: str) -> Path:
     return path
 
 
+def this_environment(create: bool = False) -> tuple[Path, str, Path]:
+    """(runtime directory, key, socket path) of this process's environment; the errors of `runtime_directory`
+    and `socket_path`."""
+    directory = runtime_directory(create)
+    key = environment_key()
+    return directory, key, socket_path(directory, key)
+
+
 def environment_key(environ: dict[str, str] | None = None) -> str:
     """The hex digest of everything a daemon's warm state depends on, as this process sees it."""
     environ = os.environ if environ is None else environ

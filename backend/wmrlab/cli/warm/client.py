@@ -59,7 +59,7 @@ def _may_hand_off(args: list[str]) -> bool:
 
 def _connect() -> socket.socket | None:
     try:
-        path = address.socket_path(address.runtime_directory(), address.environment_key())
+        _, _, path = address.this_environment()
     except (address.RuntimeDirectoryError, ValueError):
         return None
     connection = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)

@@ -44,7 +44,7 @@ def receive(connection: socket.socket, with_descriptors: bool = False) -> tuple[
     else:
         head = connection.recv(_LENGTH.size)
     if not head:
-        _close(descriptors)
+        close_descriptors(descriptors)
         return None, []
     try:
         head += _exactly(connection, _LENGTH.size - len(head))
@@ -55,7 +55,7 @@ def receive(connection: socket.socket, with_descriptors: bool = False) -> tuple[
         if not isinstance(message, dict):
             raise ProtocolError("a message must be a JSON object")
     except (ProtocolError, ValueError) as exc:
-        _close(descriptors)
+        close_descriptors(descriptors)
         raise ProtocolError(str(exc)) from exc
     return message, descriptors
 
@@ -71,7 +71,8 @@ def _exactly(connection: socket.socket, count: int) -> bytes:
     return b"".join(chunks)
 
 
-def _close(descriptors: list[int]) -> None:
+def close_descriptors(descriptors: list[int]) -> None:
+    """Close descriptors received with a message (those already closed are passed over)."""
     for descriptor in descriptors:
         try:
             os.close(descriptor)

@@ -25,7 +25,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from wmrlab.cli.warm import address, protocol
+from wmrlab.cli.warm import HANDED_OFF, address, protocol
 from wmrlab.cli.warm.child import run_command
 from wmrlab.cli.warm.request import Request
 
@@ -50,8 +50,8 @@ def warm(controllers: tuple[str, ...] | None = None) -> tuple[str, ...]:
     from wmrlab.core.simulate import simulate
     from wmrlab.core.specialise import warm_setups
 
-    for name in wmrlab.cli.main.COMMANDS:
-        wmrlab.cli.main.build_app(only=name[0])
+    for name in HANDED_OFF:
+        wmrlab.cli.main.build_app(only=name)
     names = tuple(controllers or registry.names())
     for name in names:
         for setup in warm_setups(name):
@@ -161,7 +161,7 @@ class Daemon:
                 connection.close()
                 return None
             if "run" not in message:
-                _close_all(descriptors)
+                protocol.close_descriptors(descriptors)
                 self._answer(connection, message)
                 return None
             request = Request.parse(message["run"], descriptors)
@@ -171,7 +171,7 @@ class Daemon:
             return None
         connection.settimeout(None)
         if self.stopping:
-            _close_all(request.descriptors)
+            protocol.close_descriptors(request.descriptors)
             connection.close()  # the command runs in its own process instead
             return None
         return self._fork(connection, request)
@@ -181,7 +181,7 @@ class Daemon:
         if pid == 0:
             self._leave_in_child(connection)
             return request
-        _close_all(request.descriptors)
+        protocol.close_descriptors(request.descriptors)
         self.served += 1
         pidfd = os.pidfd_open(pid)
         self.running[pidfd] = _Running(connection, pid, pidfd)
@@ -291,16 +291,9 @@ def _signal(running: _Running, signum: int) -> None:
         pass
 
 
-def _close_all(descriptors: list[int]) -> None:
-    for descriptor in descriptors:
-        os.close(descriptor)
-
-
 def main(idle_timeout: float, controllers: tuple[str, ...] | None = None) -> None:
     """The daemon's program: warm, listen, serve; in a forked child, run the command handed over."""
-    directory = address.runtime_directory(create=True)
-    key = address.environment_key()
-    path = address.socket_path(directory, key)
+    _, key, path = address.this_environment(create=True)
     os.chdir("/")  # a daemon holds no directory of the user's, nor reads modules from one
     warmed = warm(controllers)
     daemon = Daemon(path, idle_timeout, key, warmed)
