@@ -133,9 +133,10 @@ def test_a_running_tuning_on_the_cluster_stops_at_its_next_generation_when_cance
 
 
 def test_a_cancelled_simulation_on_the_cluster_has_its_future_cancelled_and_frees_the_slot(stores, on_cluster):
-    long = submit_simulation(stores, {"controller": "bsc", "duration": 1000.0},
-                             controllers=["bsc", "bsc_pid", "bsc_npid"])
-    # its first controller done: the job is inside the second, and sees no cancel before it ends
+    long = submit_simulation(stores, {"controller": "bsc", "duration": 1000.0}, controllers=[
+        "bsc", "bsc_pid", "bsc_npid", "sliding_mode", "feedback_linearization", "linear_feedback"])
+    # its first controller done: the job is inside a later one, with about a second of computation left before
+    # the last (it checks for a cancel between controllers, so a cancel must reach it before then)
     wait_for(stores, long.id, timeout=120, until=lambda j: j.progress > 0)
     executor = on_cluster.executor
     deadline = time.monotonic() + 60

@@ -123,15 +123,21 @@ def test_jobs_of_a_dead_process_on_this_host_are_requeued_at_start(stores, setti
 def test_a_cancelled_running_simulation_frees_its_pool_process_for_the_next_job_within_seconds(stores, settings):
     executor = LocalPoolExecutor(1, 1)
     dispatcher = Dispatcher(stores.db, executor, settings).start()
+    frozen_pids = []
     try:
         assert wait_for(stores, submit_simulation(stores, {"controller": "bsc"}).id, timeout=120).status == "succeeded"
-        # three controllers over 1000 s each: several seconds of computation in one pool process
-        long = submit_simulation(stores, {"controller": "bsc", "duration": 1000.0},
-                                 controllers=["bsc", "bsc_pid", "bsc_npid"])
+        # six controllers over 1000 s each, one after another in one pool process
+        long = submit_simulation(stores, {"controller": "bsc", "duration": 1000.0}, controllers=[
+            "bsc", "bsc_pid", "bsc_npid", "sliding_mode", "feedback_linearization", "linear_feedback"])
         following = submit_simulation(stores, {"controller": "bsc", "duration": 1.0, "initial_pose": [0.5, 0, 0]})
-        # its first controller done: the process is inside the second, and sees no cancel before it ends
+        # its first controller done, the process is frozen inside a later one: it cannot reach the check between
+        # controllers and end the job by itself, only the dispatcher's kill frees the slot
         wait_for(stores, long.id, timeout=120, until=lambda j: j.progress > 0)
         (busy,) = executor.pids()
+        os.kill(busy, signal.SIGSTOP)
+        frozen_pids.append(busy)
+        frozen = stores.jobs.get(long.id)
+        assert frozen.status == "running" and frozen.progress < 1, "the job ended before its process was frozen"
         cancelled_at = time.monotonic()
         stores.jobs.request_cancel(long.id)
         dispatcher.cancel_requested()
@@ -144,4 +150,9 @@ def test_a_cancelled_running_simulation_frees_its_pool_process_for_the_next_job_
         assert freed < 3.0, f"the next job started {freed:.2f} s after the cancel"
         assert stores.runs.list()[1] == 2  # the warm-up run and the next job's; the cancelled job stored none
     finally:
+        for pid in frozen_pids:  # a process left frozen by a failed check would hold up the shutdown
+            try:
+                os.kill(pid, signal.SIGCONT)
+            except ProcessLookupError:
+                pass
         dispatcher.stop(grace=0)
