@@ -2,8 +2,9 @@
 
 The child takes the command's standard streams (the descriptors it sent) with their encodings and buffering,
 its working directory, environment, umask and arguments; it gets the signal dispositions of a fresh
-interpreter, fresh random states and a session of its own, and is killed if the daemon is. Then `wmrlab.cli.main.run` runs the command, and
-the child ends as that program ends (`process_exit`), so its exit status is the command's.
+interpreter, fresh random states and a session of its own, and is killed if the daemon is. Then
+`wmrlab.cli.main.run` runs the command, and the child ends as that program ends (`process_exit`), so its exit
+status is the command's.
 """
 
 from __future__ import annotations
