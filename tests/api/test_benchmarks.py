@@ -9,9 +9,9 @@ import pytest
 
 from tests.api.conftest import wait_job
 from wmrlab.core import simulate
-from wmrlab.fairbench import BenchmarkSpec, benchmark_report, run_benchmark
-from wmrlab.spec import ScenarioSpec
-from wmrlab.fairbench.suite import suite_scenario
+from wmrlab.benchmark import BenchmarkSpec, benchmark_report, run_benchmark
+from wmrlab.scenario import ScenarioSpec
+from wmrlab.benchmark.suite import suite_scenario
 
 SPEC = {"controllers": ["bsc", "bsc_npid"], "scenarios": ["linear-origin"], "optimizers": ["de", "random", "ga"],
         "budget": 20, "population": 10, "seeds": 2}

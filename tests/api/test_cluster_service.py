@@ -17,7 +17,7 @@ from tests.cluster import executor_url
 from tests.databases import backend_params, fresh_database
 from wmrlab.api import create_app
 from wmrlab.core import simulate
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 pytestmark = pytest.mark.dask
 

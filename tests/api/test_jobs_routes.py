@@ -9,7 +9,7 @@ from tests.api.conftest import run_job, wait_job
 from wmrlab.api import create_app
 from wmrlab.core import simulate
 from wmrlab.settings import Settings
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 from wmrlab.tuning import TuningSpec
 from wmrlab.tuning.spec import MAX_WORK
 

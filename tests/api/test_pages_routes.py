@@ -16,7 +16,7 @@ from wmrlab.reports import render
 from wmrlab.reports.figures.catalog import run_figures
 from wmrlab.reports.selection import RunSelection
 from wmrlab.settings import Settings
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 from wmrlab.thesis import reproduce, reproduction_tables
 
 

@@ -7,7 +7,7 @@ import pytest
 
 from tests.api.conftest import wait_job
 from wmrlab.core import simulate
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 MACHINE = {"duration": 2.0, "trajectory": {"type": "linear", "vx": 0.3, "vy": 0.4}, "robot": "thesis",
            "control": {"rate": 100.0, "delay": 1}, "actuator": {"type": "dc_motor"},

@@ -6,7 +6,7 @@ import pytest
 from tests.api.conftest import run_job
 from wmrlab.core import simulate
 from wmrlab.core.simulate import CHANNELS
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 EIGHT = {"duration": 8.0, "initial_pose": [1.0, 2.0, 1.5708], "trajectory": {"type": "eight"},
          "disturbance": {"amplitude": 0.5, "frequency": 2.0}}

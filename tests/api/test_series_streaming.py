@@ -19,7 +19,7 @@ from wmrlab.db.repositories import RunStore
 from wmrlab.jobs.tasks.runs import new_run
 from wmrlab.reports.exports import export_timeseries
 from wmrlab.reports.timeseries import BLOCK_SAMPLES
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 
 @pytest.fixture(scope="module")

@@ -1,7 +1,7 @@
 from __future__ import annotations
 
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import ScenarioSpec, load_document
+from wmrlab.scenario import ScenarioSpec, load_document
 
 
 def test_health_names_the_schema_and_the_executor(client):

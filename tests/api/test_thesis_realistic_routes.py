@@ -10,7 +10,7 @@ import pytest
 
 from wmrlab.core import simulate
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import load_scenario
+from wmrlab.scenario import load_scenario
 from wmrlab.thesis.realistic import COMPARISON_TABLES, STATED_RATES, on_the_machine
 
 RATE = 100.0

@@ -11,7 +11,7 @@ from wmrlab.campaigns import CampaignSpec, load_campaign
 from wmrlab.campaigns.spec import MAX_WORK
 from wmrlab.core.gains import thesis_gains
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import SpecValidationError
+from wmrlab.scenario import SpecValidationError
 
 SWEEP = {"base": {"duration": 1.0}, "vary": {"disturbance": {"amplitude": {"linspace": [0, 12, 5]}}}}
 

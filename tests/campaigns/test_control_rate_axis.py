@@ -12,7 +12,7 @@ from wmrlab.core.motor import Actuator
 from wmrlab.core.sensors import Sensors
 from wmrlab.core.setup import SimulationSetup
 from wmrlab.core.simulate import simulate
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 
 def test_rate_enters_setup_and_scenario_alike():

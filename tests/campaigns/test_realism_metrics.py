@@ -15,7 +15,7 @@ from wmrlab.core.kernel import N_METRICS
 from wmrlab.core.metrics import REALISM_METRIC_NAMES
 from wmrlab.errors import SpecError
 from wmrlab.reports.campaign_tables import campaign_table
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 MACHINE = {
     "name": "rates on the machine", "metric": "rms_epose",

@@ -10,7 +10,7 @@ from wmrlab.campaigns.expansion import expand
 from wmrlab.campaigns.robust import CampaignObjective, run_robust_tuning, tuning_subset, with_tuned
 from wmrlab.core import simulate
 from wmrlab.core.gains import gain_names, gains_dict, thesis_gains
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 from wmrlab.tuning.objective import DIVERGED
 
 CAMPAIGN = {

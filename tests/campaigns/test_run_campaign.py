@@ -9,7 +9,7 @@ import pytest
 
 from wmrlab.campaigns import CampaignSpec, run_campaign
 from wmrlab.core import simulate
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 MONTE_CARLO = {
     "name": "small Monte Carlo", "base": {"duration": 1.0, "trajectory": {"type": "eight"}}, "samples": 8, "seed": 9,

@@ -11,7 +11,7 @@ from wmrlab.campaigns import load_campaign
 from wmrlab.core import simulate
 from wmrlab.core.gains import gains_dict, thesis_gains
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import ScenarioSpec, load_document
+from wmrlab.scenario import ScenarioSpec, load_document
 from wmrlab.tuning import TuningSpec
 
 PRESET = experiments_dir() / "campaigns" / "sample-rate-linear.toml"

@@ -16,7 +16,7 @@ from wmrlab import __version__
 from wmrlab.cli.main import app
 from wmrlab.core import simulate
 from wmrlab.core.simulate import CHANNELS
-from wmrlab.spec import load_scenario
+from wmrlab.scenario import load_scenario
 
 SCENARIO = 'controller = "bsc_pid"\nname = "short linear"\nduration = 1.0\n[trajectory]\ntype = "linear"\n'
 

@@ -11,8 +11,8 @@ from tests.cli_runner import cli_runner
 from wmrlab.cli.main import app
 from wmrlab.errors import SpecError
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import load_document
-from wmrlab.spec.presets import portable_text, preset_path, presets
+from wmrlab.scenario import load_document
+from wmrlab.scenario.presets import portable_text, preset_path, presets
 
 
 def test_every_shipped_file_but_the_table_list_is_a_preset_of_its_kind():

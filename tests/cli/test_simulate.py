@@ -15,7 +15,7 @@ from wmrlab.cli.main import app, main
 from wmrlab.core import simulate
 from wmrlab.core.simulate import CHANNELS
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import load_scenario
+from wmrlab.scenario import load_scenario
 
 SCENARIO = """
 controller = "bsc_npid"

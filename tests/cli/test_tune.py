@@ -13,7 +13,7 @@ from wmrlab.cli.main import app
 from wmrlab.core import simulate
 from wmrlab.core.gains import gain_names
 from wmrlab.core.metrics import Metrics
-from wmrlab.spec import SpecValidationError
+from wmrlab.scenario import SpecValidationError
 from wmrlab.tuning import TuningSpec
 from wmrlab.tuning.runner import objective_of
 from tests.reports.latex_compile import compile_latex

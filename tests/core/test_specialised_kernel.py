@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from tests import throwaway_controller
-from wmrlab.benchmarks import monolithic_kernel
+from wmrlab.perf import monolithic_kernel
 from wmrlab.core import Disturbance, RobotParams, SimulationSetup, controllers, simulate, simulate_batch
 from wmrlab.core import kernel, specialise
 from wmrlab.core.gains import gains_for, gains_vector

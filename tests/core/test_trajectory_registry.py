@@ -8,9 +8,9 @@ import pytest
 
 from wmrlab.core import trajectories
 from wmrlab.errors import SpecError
-from wmrlab.spec.errors import SpecValidationError
-from wmrlab.spec.scenario import ScenarioSpec
-from wmrlab.spec.trajectory import SPECS
+from wmrlab.scenario.errors import SpecValidationError
+from wmrlab.scenario.schema import ScenarioSpec
+from wmrlab.scenario.trajectory import SPECS
 
 
 def test_the_types_are_registered_in_order_and_an_unknown_one_is_named():

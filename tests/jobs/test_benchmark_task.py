@@ -8,12 +8,12 @@ import pytest
 
 from tests.jobs.helpers import wait_for
 from wmrlab.db.repositories.benchmarks import BenchmarkStore
-from wmrlab.fairbench import BenchmarkSpec, CellResult, run_benchmark
-from wmrlab.fairbench.runner import run_cell
+from wmrlab.benchmark import BenchmarkSpec, CellResult, run_benchmark
+from wmrlab.benchmark.runner import run_cell
 from wmrlab.jobs.benchmark_submission import benchmark_payload, benchmark_spec, submit_benchmark
 from wmrlab.jobs.dispatcher import Dispatcher
 from wmrlab.jobs.submission import Labels
-from wmrlab.spec import SpecValidationError
+from wmrlab.scenario import SpecValidationError
 
 BENCHMARK = {"controllers": ["bsc"], "scenarios": ["linear-origin", "circle"], "optimizers": ["de", "random"],
              "budget": 20, "population": 10, "seeds": 2}

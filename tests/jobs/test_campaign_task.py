@@ -14,7 +14,7 @@ from wmrlab.jobs.campaign_submission import campaign_payload, campaign_spec, sub
 from wmrlab.jobs.dispatcher import Dispatcher
 from wmrlab.jobs.local_pool import LocalPoolExecutor
 from wmrlab.jobs.submission import Labels
-from wmrlab.spec import ScenarioSpec, SpecValidationError
+from wmrlab.scenario import ScenarioSpec, SpecValidationError
 
 CAMPAIGN = {
     "name": "jobs", "base": {"duration": 1.0}, "samples": 6, "seed": 21,

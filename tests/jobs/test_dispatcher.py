@@ -9,7 +9,7 @@ import pytest
 from wmrlab.core import simulate
 from wmrlab.core.gains import gain_names
 from wmrlab.jobs.dispatcher import Dispatcher
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 from tests.jobs.helpers import small_tuning, submit_simulation, submit_tuning, wait_for
 
 EIGHT = {"duration": 3.0, "initial_pose": [0.5, -0.2, 0.3], "trajectory": {"type": "eight"}}

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from wmrlab.core import controllers
 from wmrlab.jobs.submission import simulation_specs
-from wmrlab.spec import load_document
+from wmrlab.scenario import load_document
 from wmrlab.paths import experiments_dir
 
 

@@ -17,7 +17,7 @@ from wmrlab.core import simulate as core_simulate
 from wmrlab.core.simulate import CHANNELS
 from wmrlab.lab import MissingExtraError, Simulation
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import load_scenario
+from wmrlab.scenario import load_scenario
 
 SHORT = {"controller": "bsc_npid", "duration": 2.0, "trajectory": {"type": "eight"},
          "disturbance": {"amplitude": 2.0, "frequency": 2.0}}
@@ -50,7 +50,7 @@ def test_controller_and_gains_replace_the_scenario_s():
 
 
 def load_scenario_dict(data):
-    from wmrlab.spec import ScenarioSpec
+    from wmrlab.scenario import ScenarioSpec
 
     return ScenarioSpec.parse(data)
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from wmrlab.core.gains import gains_dict, thesis_gains
 from wmrlab.reports.differences import ComparedRun, differences, gain_source, run_labels
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 
 def run(i, controller="bsc_npid", tuning=None, gains=None, **scenario):

@@ -22,7 +22,7 @@ from wmrlab.reports.columns import REALISM_METRICS, resolve_metrics
 from wmrlab.reports.exports import export_tables
 from wmrlab.reports.selection import RunSelection
 from wmrlab.settings import Settings
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 MACHINE = {"duration": 1.0, "trajectory": {"type": "linear", "vx": 0.3, "vy": 0.4}, "robot": "thesis",
            "control": {"rate": 100.0}, "actuator": {"type": "dc_motor"}}

@@ -16,7 +16,7 @@ from wmrlab.core.simulate import CHANNELS
 from wmrlab.errors import SpecError
 from wmrlab.reports import RunSeries, series_csv, series_json, series_mat
 from wmrlab.reports.timeseries import check_timeseries_format
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 
 @pytest.fixture(scope="module")

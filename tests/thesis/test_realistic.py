@@ -5,7 +5,7 @@ import pytest
 from wmrlab.thesis import realistic
 from wmrlab.core.simulate import simulate
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import load_scenario
+from wmrlab.scenario import load_scenario
 from wmrlab.core.limits import LOST_TRACKING_EPOSE
 from wmrlab.reports import render
 from wmrlab.thesis.realistic_tables import realistic_tables

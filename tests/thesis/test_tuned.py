@@ -10,7 +10,7 @@ from wmrlab.core import simulate
 from wmrlab.core.gains import CONTROLLER_LABELS, gains_dict, thesis_gains
 from wmrlab.paths import experiments_dir
 from wmrlab.reports import render
-from wmrlab.spec import load_document, load_scenario
+from wmrlab.scenario import load_document, load_scenario
 from wmrlab.thesis.reproduction import RMS_FIELDS, improvement, reproduce
 from wmrlab.thesis.tables import tuned_tables
 from wmrlab.thesis.tuned import THESIS_RUNS, reproduce_tuned

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from wmrlab.core.simulate import simulate
-from wmrlab.spec import SpecValidationError
+from wmrlab.scenario import SpecValidationError
 from wmrlab.tuning import TuningSpec, run_tuning
 from wmrlab.tuning.objective import PopulationObjective
 

@@ -7,7 +7,7 @@ import pytest
 
 from wmrlab.core import simulate
 from wmrlab.core.gains import BSCGains, gain_names, gains_dict, thesis_gains
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 from wmrlab.tuning.objective import DIVERGED, PopulationObjective
 
 THESIS_BSC = [9.7540, 79.0517, 24.5095, 35.1660, 87.0829]

@@ -8,7 +8,7 @@ import pytest
 
 from wmrlab.core.gains import gain_names
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import ScenarioSpec, SpecValidationError
+from wmrlab.scenario import ScenarioSpec, SpecValidationError
 from wmrlab.tuning import TuningSpec
 from wmrlab.thesis.tuned import THESIS_RUNS
 from wmrlab.tuning.loading import load_tuning_spec

@@ -20,7 +20,7 @@ from wmrlab.db.errors import ConflictError, NotFoundError, SchemaError
 from wmrlab.errors import SpecError
 from wmrlab.reports.figures.render import RendererMissing
 from wmrlab.reports.selection import EmptySelection
-from wmrlab.spec import SpecValidationError, describe_errors
+from wmrlab.scenario import SpecValidationError, describe_errors
 
 log = logging.getLogger("wmrlab.api")
 

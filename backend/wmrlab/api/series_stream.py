@@ -11,7 +11,7 @@ from pydantic_core import to_json
 
 from wmrlab.reports.stored_series import StoredRunSeries, StreamedExport
 from wmrlab.reports.timeseries import CHUNK_SAMPLES
-from wmrlab.spec import SpecValidationError
+from wmrlab.scenario import SpecValidationError
 
 DERIVED = ("e_pose", "tau_d")  # √(e_x² + e_y²) [m]; the disturbance torque τ_d on each wheel [N·m]
 

@@ -16,7 +16,7 @@ from pathlib import Path
 from wmrlab.campaigns.result import CampaignResult
 from wmrlab.campaigns.runner import run_campaign
 from wmrlab.campaigns.spec import CampaignSpec
-from wmrlab.spec.loading import load_document
+from wmrlab.scenario.loading import load_document
 
 
 def load_campaign(path: str | Path) -> CampaignSpec:

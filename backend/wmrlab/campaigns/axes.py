@@ -17,7 +17,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 from scipy.stats import truncnorm
 
-from wmrlab.spec.errors import field_error
+from wmrlab.scenario.errors import field_error
 
 MAX_AXIS_VALUES = 10_000
 _FORMS = ("values", "linspace", "percent", "uniform", "within_percent", "normal")

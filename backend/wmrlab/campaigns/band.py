@@ -14,7 +14,7 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from wmrlab.core.metrics import METRIC_NAMES
-from wmrlab.spec.errors import field_error
+from wmrlab.scenario.errors import field_error
 
 MetricName = Literal[METRIC_NAMES]  # type: ignore[valid-type]
 Statistic = Literal["mean", "p5", "p25", "p50", "p75", "p95", "max"]

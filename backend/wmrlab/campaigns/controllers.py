@@ -24,9 +24,9 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from wmrlab.core import controllers
 from wmrlab.errors import WmrlabError
-from wmrlab.spec.errors import SpecValidationError
-from wmrlab.spec.controller_name import ControllerName
-from wmrlab.spec.scenario import ScenarioSpec
+from wmrlab.scenario.errors import SpecValidationError
+from wmrlab.scenario.controller_name import ControllerName
+from wmrlab.scenario.schema import ScenarioSpec
 
 # A stored tuning's (controller, best gains) by id; the service passes one, files need none.
 TuningResolver = Callable[[int], tuple[str, dict[str, float]]]

@@ -5,7 +5,7 @@ of τ_d = A sin(f t) (section 5.2.3); `initial_pose.x`, `.y` [m] and `.theta` [r
 `plant.inertia`, `plant.com_offset`, `plant.wheel_radius`, `plant.half_track` of the simulated robot
 (Table 3.1) while the controller keeps its nominal model (interpretation 9), and `plant.torque_limit`, the
 actuator limit τ_max; `control.rate` [Hz], the sampled controller's rate (realism interpretation 1; 1/rate a whole
-multiple of dt). Ranges are those a scenario file accepts (`wmrlab.spec`).
+multiple of dt). Ranges are those a scenario file accepts (`wmrlab.scenario`).
 """
 
 from __future__ import annotations

@@ -16,7 +16,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from wmrlab.campaigns.controllers import CampaignController
-from wmrlab.spec.errors import SpecValidationError, describe_errors
+from wmrlab.scenario.errors import SpecValidationError, describe_errors
 from wmrlab.tuning.spec import MAX_WORK, TuningSpec
 
 _OWN_KEYS = ("controller", "statistic", "samples")

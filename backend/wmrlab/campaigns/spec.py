@@ -39,10 +39,10 @@ from wmrlab.campaigns.robust_spec import RobustTuningSpec, parse_robust_tuning
 from wmrlab.campaigns.vary import VarySpec
 from wmrlab.core import controllers as controller_registry
 from wmrlab.errors import WmrlabError
-from wmrlab.spec.errors import SpecValidationError, describe_errors, field_error
-from wmrlab.spec.loading import load_document
-from wmrlab.spec.presets import is_preset
-from wmrlab.spec.scenario import ScenarioSpec
+from wmrlab.scenario.errors import SpecValidationError, describe_errors, field_error
+from wmrlab.scenario.loading import load_document
+from wmrlab.scenario.presets import is_preset
+from wmrlab.scenario.schema import ScenarioSpec
 
 # Simulated RK4 steps one campaign may cost: samples × controllers × (steps + 1). About ten minutes on 2 cores.
 MAX_WORK = 5_000_000_000

@@ -23,12 +23,12 @@ def bench_command(
                                        "of stdout."),
 ) -> None:
     """Measure simulation and batch speed against a scipy solve_ivp baseline of the same model."""
-    from wmrlab.benchmarks import MODULES, run_benchmarks
+    from wmrlab.perf import MODULES, measure
 
     unknown = [name for name in only if name not in MODULES]
     if unknown:
         raise SpecError("--only", unknown[0], f"allowed: {', '.join(MODULES)}")
-    figures = run_benchmarks(quick=quick, only=tuple(only))
+    figures = measure(quick=quick, only=tuple(only))
     if as_json:
         emit(json.dumps(figures, indent=2), output)
         return

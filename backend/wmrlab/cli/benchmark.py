@@ -49,11 +49,11 @@ def benchmark_command(
                                        "one numba thread each (default: one per core; 1: in this process)."),
 ) -> None:
     """Tune every controller with every optimizer at the same budget over seeds, and compare them."""
-    from wmrlab.fairbench import BenchmarkSpec, benchmark_report
-    from wmrlab.fairbench.pool import run_on_workers
-    from wmrlab.fairbench.tables import BENCHMARK_TABLES, render_benchmark
+    from wmrlab.benchmark import BenchmarkSpec, benchmark_report
+    from wmrlab.benchmark.pool import run_on_workers
+    from wmrlab.benchmark.tables import BENCHMARK_TABLES, render_benchmark
     from wmrlab.reports.render import check_table_format
-    from wmrlab.spec import load_document
+    from wmrlab.scenario import load_document
 
     check_table_format(fmt)
     if table not in BENCHMARK_TABLES:

@@ -21,14 +21,14 @@ def table_format(fmt: str) -> str:
 
 
 def _check_table(table: str) -> None:
-    from wmrlab.fairbench.tables import BENCHMARK_TABLES
+    from wmrlab.benchmark.tables import BENCHMARK_TABLES
 
     if table not in BENCHMARK_TABLES:
         raise SpecError("--table", table, f"allowed: {', '.join(BENCHMARK_TABLES)}")
 
 
 def _render(report: dict, table: str, fmt: str, precision: int, stem: str) -> Export:
-    from wmrlab.fairbench.tables import render_benchmark
+    from wmrlab.benchmark.tables import render_benchmark
 
     text = render_benchmark(report, table, fmt, precision)
     return Export(text.encode("utf-8"), MEDIA_TYPES[fmt], download_name(f"{stem}-{table}", SUFFIXES[fmt]))

@@ -57,8 +57,8 @@ def campaign_command(
     from wmrlab.campaigns import CampaignSpec, run_campaign
     from wmrlab.campaigns.runner import fresh_seed
     from wmrlab.core.metrics import METRIC_NAMES, REALISM_METRIC_NAMES
-    from wmrlab.spec import load_document
-    from wmrlab.spec.presets import resolve
+    from wmrlab.scenario import load_document
+    from wmrlab.scenario.presets import resolve
 
     spec_file = resolve(spec_file)
     allowed = METRIC_NAMES + REALISM_METRIC_NAMES  # the realism ones for campaigns on the machine

@@ -140,7 +140,7 @@ def main(argv: list[str] | None = None) -> None:
 
         if not isinstance(exc, ValidationError):
             raise
-        from wmrlab.spec.errors import describe_errors
+        from wmrlab.scenario.errors import describe_errors
 
         # settings from the environment (WMRLAB_*)
         entries = describe_errors(exc, prefix="settings")

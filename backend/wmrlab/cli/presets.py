@@ -29,7 +29,7 @@ def list_command(
     output: Path | None = typer.Option(None, "--output", "-o", help="Write the list to this file."),
 ) -> None:
     """Every shipped preset with its kind and title."""
-    from wmrlab.spec.presets import presets
+    from wmrlab.scenario.presets import presets
 
     found = presets(kind)
     if as_json:
@@ -44,7 +44,7 @@ def list_command(
 def show_command(name: str = NAME,
                  output: Path | None = typer.Option(None, "--output", "-o", help="Write it to this file.")) -> None:
     """Print a preset's file as written (references to other files as they are in it)."""
-    from wmrlab.spec.presets import preset_path
+    from wmrlab.scenario.presets import preset_path
 
     emit(preset_path(name).read_text(encoding="utf-8"), output)
 
@@ -56,7 +56,7 @@ def copy_command(
     force: bool = typer.Option(False, "--force", "-f", help="Overwrite DEST if it exists."),
 ) -> None:
     """Copy a preset to DEST to edit it; the references it makes to other presets keep working."""
-    from wmrlab.spec.presets import preset_path, portable_text
+    from wmrlab.scenario.presets import preset_path, portable_text
 
     source = preset_path(name)
     target = dest / source.name if dest.is_dir() else dest

@@ -9,7 +9,7 @@ from wmrlab.cli.output import format_table, print_json
 
 def robots_command(as_json: bool = typer.Option(False, "--json", help="Print the presets as JSON.")) -> None:
     """List the robot presets (`robot = "name"` in a scenario) with their figures."""
-    from wmrlab.spec import robots
+    from wmrlab.scenario import robots
 
     presets = robots.all()
     if as_json:

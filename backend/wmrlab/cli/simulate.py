@@ -30,7 +30,7 @@ def simulate_command(
     """Simulate one scenario and print its tracking metrics."""
     from wmrlab.core import simulate
     from wmrlab.core.gains import CONTROLLER_LABELS
-    from wmrlab.spec import load_scenario
+    from wmrlab.scenario import load_scenario
 
     spec = load_scenario(file)
     result = simulate(spec.to_setup())

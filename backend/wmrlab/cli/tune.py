@@ -56,8 +56,8 @@ def tune_command(
 ) -> None:
     """Tune a controller's gains on the spec's scenario(s): the GA (pygad) or the spec's `optimizer`."""
     from wmrlab.core.gains import gains_dict, thesis_gains
-    from wmrlab.spec import load_document
-    from wmrlab.spec.presets import resolve
+    from wmrlab.scenario import load_document
+    from wmrlab.scenario.presets import resolve
     from wmrlab.tuning import TuningSpec, run_tuning
     from wmrlab.tuning.runner import objective_of
 

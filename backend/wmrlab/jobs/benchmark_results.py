@@ -12,7 +12,7 @@ def stored_report(store: BenchmarkStore, record: BenchmarkRecord) -> dict | None
         return record.report
     if not record.done:
         return None
-    from wmrlab.fairbench import BenchmarkSpec, CellResult, benchmark_report
+    from wmrlab.benchmark import BenchmarkSpec, CellResult, benchmark_report
 
     spec = BenchmarkSpec.parse(record.spec)
     cells = [CellResult.from_dict(c) for c in store.cells(record.id)]

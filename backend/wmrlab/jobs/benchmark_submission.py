@@ -9,12 +9,12 @@ from wmrlab.db.repositories import JobStore, RunStore
 from wmrlab.db.repositories.benchmarks import BenchmarkStore
 from wmrlab.db.job_states import JobKind
 from wmrlab.jobs.submission import Labels, submit
-from wmrlab.spec import SpecValidationError
+from wmrlab.scenario import SpecValidationError
 
 
 def benchmark_spec(data: Any, max_work: float):
     """A BenchmarkSpec from a request body's `spec`; errors name `spec.…`, the service's work budget too."""
-    from wmrlab.fairbench import BenchmarkSpec
+    from wmrlab.benchmark import BenchmarkSpec
 
     try:
         spec = BenchmarkSpec.parse(data)

@@ -7,7 +7,7 @@ from typing import Any
 
 from wmrlab.db.errors import NotFoundError
 from wmrlab.db.repositories.campaigns import CampaignStore
-from wmrlab.spec import SpecValidationError
+from wmrlab.scenario import SpecValidationError
 
 
 def sample_scenarios(store: CampaignStore, campaign_id: int, sample: int,

@@ -15,7 +15,7 @@ from wmrlab.db.repositories import JobStore, RunStore, TuningStore
 from wmrlab.db.repositories.campaigns import CampaignStore
 from wmrlab.errors import WmrlabError
 from wmrlab.jobs.submission import Labels, check_series_budget, submit
-from wmrlab.spec import SpecValidationError
+from wmrlab.scenario import SpecValidationError
 
 
 def stored_tunings(tunings: TuningStore):

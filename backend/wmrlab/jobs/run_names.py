@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from wmrlab.core import controllers
 
-MAX_NAME = 200  # a scenario name's longest (wmrlab.spec.scenario)
+MAX_NAME = 200  # a scenario name's longest (wmrlab.scenario.schema)
 
 
 def _label(controller: str | None) -> str | None:

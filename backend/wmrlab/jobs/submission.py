@@ -14,7 +14,7 @@ from wmrlab.db.job_states import JobKind
 from wmrlab.db.records import JobRecord
 from wmrlab.db.repositories import JobStore, RunStore
 from wmrlab.jobs.run_names import run_name
-from wmrlab.spec import ScenarioSpec, SpecValidationError
+from wmrlab.scenario import ScenarioSpec, SpecValidationError
 
 
 @dataclass(frozen=True)

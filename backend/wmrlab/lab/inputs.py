@@ -9,12 +9,12 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Union
 
 from wmrlab.errors import SpecError
-from wmrlab.spec.presets import PRESET_PREFIX, Preset, is_preset, preset_path
-from wmrlab.spec.presets import presets as shipped_presets
+from wmrlab.scenario.presets import PRESET_PREFIX, Preset, is_preset, preset_path
+from wmrlab.scenario.presets import presets as shipped_presets
 
 if TYPE_CHECKING:
     from wmrlab.campaigns import CampaignSpec
-    from wmrlab.spec import ScenarioSpec
+    from wmrlab.scenario import ScenarioSpec
     from wmrlab.tuning import TuningSpec
 
 Source = Union[str, "os.PathLike[str]", dict, Any]
@@ -22,7 +22,7 @@ Source = Union[str, "os.PathLike[str]", dict, Any]
 
 def _document(source: Source, what: str) -> tuple[dict, Path | None]:
     """The document and the directory its relative paths are read from (None for a dict)."""
-    from wmrlab.spec import load_document
+    from wmrlab.scenario import load_document
 
     if isinstance(source, dict):
         return dict(source), None
@@ -36,7 +36,7 @@ def _document(source: Source, what: str) -> tuple[dict, Path | None]:
 
 
 def scenario_spec(source: Source) -> ScenarioSpec:
-    from wmrlab.spec import ScenarioSpec
+    from wmrlab.scenario import ScenarioSpec
 
     if isinstance(source, ScenarioSpec):
         return source

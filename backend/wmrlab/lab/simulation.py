@@ -14,7 +14,7 @@ from wmrlab.lab.inputs import Source, scenario_spec
 
 if TYPE_CHECKING:
     from wmrlab.core import SimulationResult
-    from wmrlab.spec import ScenarioSpec
+    from wmrlab.scenario import ScenarioSpec
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import ScenarioSpec, load_document
+from wmrlab.scenario import ScenarioSpec, load_document
 from wmrlab.thesis.tuned import THESIS_RUNS
 
 REFERENCES = ("linear", "eight")  # experiments/thesis/<reference>-origin-<controller>.toml

@@ -15,7 +15,7 @@ from wmrlab.core import simulate
 from wmrlab.core.gains import CONTROLLER_LABELS
 from wmrlab.core.limits import LOST_TRACKING_EPOSE
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import ScenarioSpec, load_document, load_scenario
+from wmrlab.scenario import ScenarioSpec, load_document, load_scenario
 from wmrlab.tuning.runner import run_tuning
 from wmrlab.tuning.spec import TuningSpec
 

@@ -9,7 +9,7 @@ from pathlib import Path
 from wmrlab.core import simulate
 from wmrlab.core.gains import CONTROLLER_LABELS
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import ScenarioSpec, load_document, load_scenario
+from wmrlab.scenario import ScenarioSpec, load_document, load_scenario
 
 RMS_FIELDS = ("rms_ex", "rms_ey", "rms_eth", "rms_epose")
 

@@ -9,7 +9,7 @@ from pathlib import Path
 from wmrlab.core import simulate
 from wmrlab.core.gains import CONTROLLER_LABELS, gains_dict, thesis_gains
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import load_scenario
+from wmrlab.scenario import load_scenario
 from wmrlab.thesis.reproduction import RMS_FIELDS, compared_pair, improvement, reproduce
 from wmrlab.tuning import GenerationReport, TuningResult, TuningSpec, run_tuning
 from wmrlab.tuning.loading import load_tuning_spec

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from wmrlab.spec import load_document
+from wmrlab.scenario import load_document
 from wmrlab.tuning.spec import TuningSpec
 
 

@@ -20,7 +20,7 @@ import numpy as np
 
 from wmrlab.core.gains import gain_names, gains_matrix
 from wmrlab.core.simulate import simulate_batch
-from wmrlab.spec.scenario import ScenarioSpec
+from wmrlab.scenario.schema import ScenarioSpec
 from wmrlab.tuning.constraints import DIVERGED, NO_CONSTRAINTS, ConstraintsSpec
 
 

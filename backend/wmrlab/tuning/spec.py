@@ -49,11 +49,11 @@ from wmrlab import MODEL_VERSION
 from wmrlab.core import controllers
 from wmrlab.core.gains import gain_names
 from wmrlab.errors import WmrlabError
-from wmrlab.spec.controller_name import ControllerName
-from wmrlab.spec.errors import SpecValidationError, describe_errors, field_error
-from wmrlab.spec.loading import load_document
-from wmrlab.spec.presets import is_preset
-from wmrlab.spec.scenario import MAX_GAIN, ScenarioSpec
+from wmrlab.scenario.controller_name import ControllerName
+from wmrlab.scenario.errors import SpecValidationError, describe_errors, field_error
+from wmrlab.scenario.loading import load_document
+from wmrlab.scenario.presets import is_preset
+from wmrlab.scenario.schema import MAX_GAIN, ScenarioSpec
 from wmrlab.tuning.bounds import default_bounds
 from wmrlab.tuning.constraints import REALISM_ONLY, ConstraintsSpec
 from wmrlab.tuning.optimizer_spec import GASettings, OptimizerSettings, optimizer_table

@@ -1,4 +1,4 @@
-// The scenario form (the fields of wmrlab.spec.ScenarioSpec). Every field container carries
+// The scenario form (the fields of wmrlab.scenario.ScenarioSpec). Every field container carries
 // data-field="<the API's dotted field path>", so a 422 message lands next to its field. A blank field is
 // left out of the request and takes the service's default (shown as the placeholder).
 

@@ -21,7 +21,7 @@ from wmrlab.jobs.benchmark_submission import benchmark_payload, benchmark_spec, 
 from wmrlab.db.job_states import JobKind
 from wmrlab.jobs.submission import Labels, request_hash, simulate_payload, submit
 from wmrlab.reports.render import MEDIA_TYPES, SUFFIXES
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 router = APIRouter(prefix="/api/benchmarks", tags=["benchmarks"])
 
@@ -75,7 +75,7 @@ def export_benchmark(services: ServicesDep, benchmark_id: BenchmarkId,
                      format: Literal["csv", "markdown", "latex", "json"] = "csv",
                      precision: Annotated[int, Query(ge=0, le=12)] = 4) -> Response:
     """The leaderboard or the test tables, the bytes of `wmrlab benchmark --table … --format …`."""
-    from wmrlab.fairbench.tables import render_benchmark
+    from wmrlab.benchmark.tables import render_benchmark
 
     store = _store(services)
     record = store.get(benchmark_id)
@@ -93,7 +93,7 @@ def best_run(services: ServicesDep, response: Response, benchmark_id: BenchmarkI
              body: Annotated[BestRunCreate, Body()]) -> JobPublic:
     """Simulate the best seed's gains of one (controller, scenario, optimizer) cell on its scenario as a
     stored run with its full series; a run stored already is returned at once."""
-    from wmrlab.fairbench.suite import suite_scenario
+    from wmrlab.benchmark.suite import suite_scenario
 
     store = _store(services)
     record = store.get(benchmark_id)

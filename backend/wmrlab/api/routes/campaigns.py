@@ -23,7 +23,7 @@ from wmrlab.jobs.campaign_submission import (campaign_payload, campaign_spec, ch
 from wmrlab.jobs.submission import Labels, check_series_budget, request_hash, simulate_payload, submit
 from wmrlab.reports.campaign_exports import export_campaign as export_campaign_tables
 from wmrlab.reports.campaign_exports import stored_summary
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 router = APIRouter(prefix="/api/campaigns", tags=["campaigns"])
 

@@ -15,7 +15,7 @@ from wmrlab.db.comparison import compare
 from wmrlab.db.records import RUN_METRICS, RUN_REALISM_METRICS
 from wmrlab.reports.differences import ComparedRun as DiffRun
 from wmrlab.reports.differences import differences, run_labels
-from wmrlab.spec import SpecValidationError
+from wmrlab.scenario import SpecValidationError
 
 router = APIRouter(prefix="/api/compare", tags=["runs"])
 

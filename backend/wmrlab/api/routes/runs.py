@@ -22,7 +22,7 @@ from wmrlab.core.simulate import CHANNELS
 from wmrlab.db.repositories import SORTABLE, RunFilter
 from wmrlab.db.repositories.deletions import MAX_BULK_RUNS
 from wmrlab.reports.stored_series import StoredRunSeries, stored_run_series
-from wmrlab.spec.controller_name import ControllerName
+from wmrlab.scenario.controller_name import ControllerName
 
 router = APIRouter(prefix="/api/runs", tags=["runs"])
 

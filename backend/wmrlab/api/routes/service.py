@@ -12,7 +12,7 @@ from wmrlab.api.schemas.service import HealthPublic, MetricsPublic, PluginPublic
 from wmrlab.core import controllers
 from wmrlab.errors import WmrlabError
 from wmrlab.paths import experiments_dir
-from wmrlab.spec import ScenarioSpec, load_document
+from wmrlab.scenario import ScenarioSpec, load_document
 
 router = APIRouter(prefix="/api", tags=["service"])
 

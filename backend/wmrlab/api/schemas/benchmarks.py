@@ -13,7 +13,7 @@ from wmrlab.api.schemas.jobs import JobPublic, Labelled
 class BenchmarkCreate(Labelled):
     """A fair benchmark (a benchmark spec as in experiments/benchmarks/*.toml)."""
 
-    spec: dict[str, Any] = Field(description="A benchmark spec (wmrlab.fairbench.BenchmarkSpec)")
+    spec: dict[str, Any] = Field(description="A benchmark spec (wmrlab.benchmark.BenchmarkSpec)")
 
 
 class BenchmarkSubmitted(BaseModel):
@@ -32,7 +32,7 @@ class BenchmarkPublic(BaseModel):
     spec: dict[str, Any]
     elapsed: float | None
     report: dict[str, Any] | None = Field(description="Per-cell statistics, anytime curves and tests of the "
-                                          "cells finished so far (wmrlab.fairbench.benchmark_report)")
+                                          "cells finished so far (wmrlab.benchmark.benchmark_report)")
     created_at: datetime
     finished_at: datetime | None
 

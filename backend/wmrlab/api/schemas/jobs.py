@@ -10,7 +10,7 @@ from pydantic import BaseModel, Field, field_validator
 from wmrlab.api.schemas.common import JobStatusName, Strict
 from wmrlab.db.job_states import JobKind
 from wmrlab.db.records import JobRecord
-from wmrlab.spec.controller_name import ControllerList, ControllerName
+from wmrlab.scenario.controller_name import ControllerList, ControllerName
 
 Tag = Annotated[str, Field(min_length=1, max_length=64)]
 
@@ -25,7 +25,7 @@ class SimulateJobCreate(Labelled):
     """One scenario simulated with each listed controller (default: the scenario's own)."""
 
     kind: Literal["simulate"]
-    scenario: dict[str, Any] = Field(description="A scenario as in experiments/*.toml (wmrlab.spec.ScenarioSpec)")
+    scenario: dict[str, Any] = Field(description="A scenario as in experiments/*.toml (wmrlab.scenario.ScenarioSpec)")
     controllers: ControllerList | None = None
     gains: dict[ControllerName, dict[str, float]] | None = Field(
         None, description="Gains per controller; missing gains take the thesis's values")

@@ -1,5 +1,5 @@
 """The realism layers a run was simulated with, as the runs table shows them (continuous, exact, ideal: the
-thesis's loop; see wmrlab.spec.realism)."""
+thesis's loop; see wmrlab.scenario.realism)."""
 
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ class RunLayers(BaseModel):
 
     @classmethod
     def of(cls, scenario: dict[str, Any]) -> RunLayers:
-        """A normalised scenario leaves out the tables at their defaults (wmrlab.spec.realism)."""
+        """A normalised scenario leaves out the tables at their defaults (wmrlab.scenario.realism)."""
         control = scenario.get("control") or {}
         sensors = scenario.get("sensors") or {}
         noise = sensors.get("pose_noise")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from wmrlab.db.repositories.run_filter import RANGEABLE, ValueRange
-from wmrlab.spec import SpecValidationError
+from wmrlab.scenario import SpecValidationError
 
 MAX_RANGES = 8
 RANGE_HELP = f"COLUMN:MIN:MAX, a bound may be empty; COLUMN one of {', '.join(RANGEABLE)}"

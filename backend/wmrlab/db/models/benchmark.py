@@ -20,7 +20,7 @@ class Benchmark(Base):
     spec: Mapped[dict[str, Any]] = mapped_column(JSON)  # normalised BenchmarkSpec
     status: Mapped[str] = mapped_column(String(16), default="queued")  # queued, running, succeeded, cancelled
     total: Mapped[int] = mapped_column(Integer)  # cells: controllers × scenarios × optimizers × seeds
-    report: Mapped[dict[str, Any] | None] = mapped_column(JSON)  # wmrlab.fairbench.benchmark_report, cells aside
+    report: Mapped[dict[str, Any] | None] = mapped_column(JSON)  # wmrlab.benchmark.benchmark_report, cells aside
     elapsed: Mapped[float | None] = mapped_column(Float)
     created_at: Mapped[datetime] = mapped_column(UTCDateTime, default=utcnow)
     finished_at: Mapped[datetime | None] = mapped_column(UTCDateTime)

@@ -25,14 +25,14 @@ class CellsOf:
         self.spec = spec
 
     def __call__(self, cells) -> list[dict[str, Any]]:
-        from wmrlab.fairbench import BenchmarkSpec
-        from wmrlab.fairbench.runner import run_chunk
+        from wmrlab.benchmark import BenchmarkSpec
+        from wmrlab.benchmark.runner import run_chunk
 
         return [r.as_dict() for r in run_chunk(BenchmarkSpec.parse(self.spec), [tuple(c) for c in cells])]
 
 
 def benchmark_task(payload: dict[str, Any], ctx: TaskContext) -> str:
-    from wmrlab.fairbench import BenchmarkSpec, CellResult, benchmark_report, run_benchmark
+    from wmrlab.benchmark import BenchmarkSpec, CellResult, benchmark_report, run_benchmark
 
     spec = BenchmarkSpec.parse(payload["spec"])
     store = BenchmarkStore(ctx.db)

@@ -120,7 +120,7 @@ def _worst_runs(result, payload: dict[str, Any], ctx: TaskContext, campaign_id: 
     """The spec's `worst_runs` worst samples of each controller, simulated with their full series as runs, each
     stored as soon as it is simulated: one series in memory at a time (each within the series budget, checked
     at submission)."""
-    from wmrlab.spec import ScenarioSpec
+    from wmrlab.scenario import ScenarioSpec
 
     runs = StoredRuns(ctx, write_each=True)
     count = result.spec.worst_runs

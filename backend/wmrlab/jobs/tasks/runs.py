@@ -11,7 +11,7 @@ from wmrlab.core import SimulationResult
 from wmrlab.db import series as series_codec
 from wmrlab.db.records import NewRun
 from wmrlab.jobs.provenance import provenance
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 _PER_CONTROLLER = ("controller", "gains", "name")
 

@@ -6,7 +6,7 @@ from typing import Any
 
 from wmrlab.jobs.context import TaskContext
 from wmrlab.jobs.tasks.stored_runs import StoredRuns
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 
 def simulate_task(payload: dict[str, Any], ctx: TaskContext) -> str:

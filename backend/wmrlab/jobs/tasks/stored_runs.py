@@ -9,7 +9,7 @@ from wmrlab.core import simulate
 from wmrlab.db.records import NewRun
 from wmrlab.jobs.context import TaskContext
 from wmrlab.jobs.tasks.runs import new_run
-from wmrlab.spec import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec
 
 
 class StoredRuns:

@@ -1,0 +1,42 @@
+"""Reading scenario and tuning documents from JSON or TOML files."""
+
+from __future__ import annotations
+
+import json
+import tomllib
+from pathlib import Path
+
+from wmrlab.errors import UsageError
+from wmrlab.scenario.presets import resolve
+
+
+def load_document(path: str | Path) -> dict:
+    """A JSON (.json) or TOML (.toml) file, or a shipped `preset:NAME`, as a dict; errors name the file and
+    the position."""
+    path = resolve(path)
+    if not path.is_file():
+        raise UsageError(f"{path}: no such file")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise UsageError(f"{path}: not UTF-8 text (byte {exc.start})") from None
+    except OSError as exc:
+        raise UsageError(f"{path}: cannot be read ({exc.strerror})") from None
+    try:
+        if path.suffix.lower() == ".toml":
+            data = tomllib.loads(text)
+        elif path.suffix.lower() == ".json":
+            data = json.loads(text)
+        else:
+            raise UsageError(f"{path}: unknown file type {path.suffix!r}; allowed: .json, .toml")
+    except (json.JSONDecodeError, tomllib.TOMLDecodeError) as exc:
+        raise UsageError(f"{path}: not valid {path.suffix[1:].upper()}: {exc}") from None
+    if not isinstance(data, dict):
+        raise UsageError(f"{path}: expected an object at the top level, got {type(data).__name__}")
+    return data
+
+
+def load_scenario(path: str | Path):
+    from wmrlab.scenario.schema import ScenarioSpec
+
+    return ScenarioSpec.parse(load_document(path))
