@@ -45,14 +45,14 @@ def test_every_gain_carries_a_symbol_a_unit_the_thesis_value_and_bounds_containi
         for gain in controller.gains:
             assert gain.symbol and gain.unit and gain.description
             assert gain.bounds[0] == 0.0 and gain.bounds[1] in (1.0, 100.0)
-        assert astuple(controller.thesis_gains()) == tuple(g.default for g in controller.gains)
+        assert astuple(controller.default_gains()) == tuple(g.default for g in controller.gains)
 
 
 def test_the_gains_types_keep_their_names_fields_and_defaults():
     # Table 5.9
     assert BSCGains() == BSCGains(kx=9.7540, ky=79.0517, kth=24.5095, k1=35.1660, k2=87.0829)
     assert [f.name for f in fields(CONTROLLERS["bsc_npid"])] == list(gain_names("bsc_npid"))
-    assert [type(controllers.get(n).thesis_gains()).__name__ for n in ("bsc", "bsc_pid", "bsc_npid")] == \
+    assert [type(controllers.get(n).default_gains()).__name__ for n in ("bsc", "bsc_pid", "bsc_npid")] == \
         ["BSCGains", "PIDGains", "NPIDGains"]
     with pytest.raises(AttributeError):
         BSCGains().kx = 1.0  # frozen
@@ -72,7 +72,7 @@ def test_a_registered_controller_is_listed_after_the_built_ins_and_gone_when_unr
         assert controllers.get(controller.name) is controller
         with pytest.raises(SpecError, match="already registered"):
             controllers.register(controller)
-        assert gains_vector(controller.thesis_gains()).shape == (controller.gain_width,)
+        assert gains_vector(controller.default_gains()).shape == (controller.gain_width,)
         assert gains_matrix(controller.name, np.ones((2, 4))).shape == (2, controller.gain_width)
     assert controller.name not in controllers.names()
     with pytest.raises(SpecError, match="built-in"):

@@ -53,11 +53,11 @@ def gain_names(controller: str) -> tuple[str, ...]:
 
 def thesis_gains(controller: str) -> Gains:
     """The thesis's GA-tuned gains for a controller (Tables 5.1, 5.2, 5.9)."""
-    return controllers.get(controller).thesis_gains()
+    return controllers.get(controller).default_gains()
 
 
 def gains_for(controller: str, **overrides: float) -> Gains:
-    """The thesis's gains for `controller` with any subset replaced."""
+    """The default gains of `controller` (the thesis's for its three) with any subset replaced."""
     return controllers.get(controller).gains_type(**overrides)
 
 

@@ -61,7 +61,7 @@ class SimulationSetup:
         if self.dynamics not in DYNAMICS_VARIANTS:
             raise ValueError(f"dynamics: got {self.dynamics!r}; allowed: {', '.join(DYNAMICS_VARIANTS)}")
         if self.gains is None:
-            object.__setattr__(self, "gains", controller.thesis_gains())
+            object.__setattr__(self, "gains", controller.default_gains())
         elif not isinstance(self.gains, controller.gains_type):
             raise ValueError(f"gains: {type(self.gains).__name__} does not belong to {self.controller!r}")
         if self.control.sampled:

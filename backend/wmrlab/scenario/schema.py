@@ -167,8 +167,8 @@ class ScenarioSpec(BaseModel):
             raise SpecValidationError(describe_errors(exc, prefix)) from None
 
     def full_gains(self) -> dict[str, float]:
-        thesis = controllers.get(self.controller).thesis_gains()
-        return {name: float(self.gains.get(name, getattr(thesis, name))) for name in gain_names(self.controller)}
+        defaults = controllers.get(self.controller).default_gains()
+        return {name: float(self.gains.get(name, getattr(defaults, name))) for name in gain_names(self.controller)}
 
     def normalised(self) -> dict:
         """Every field explicit (gains complete, plant resolved), for storage and hashing."""

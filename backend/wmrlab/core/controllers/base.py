@@ -14,7 +14,11 @@ from wmrlab.errors import SpecError
 
 @dataclass(frozen=True)
 class Gain:
-    """One gain: `symbol` is LaTeX (`K_x`, `K_{p1}`), `default` the thesis's value, `bounds` the GA interval."""
+    """One gain: `symbol` is LaTeX (`K_x`, `K_{p1}`), `default` its default value, `bounds` the GA interval.
+
+    `default` is the thesis's GA value for BSC, BSC+PID and BSC+NPID; any other controller names its own (a baseline's
+    come from the tuning preset that found them, a plug-in's from its author).
+    """
 
     name: str
     symbol: str
@@ -130,7 +134,8 @@ class Controller:
                 return g
         raise SpecError(f"gains.{name}", name, f"unknown gain for {self.name}; allowed: {', '.join(self.gain_names)}")
 
-    def thesis_gains(self) -> GainValues:
+    def default_gains(self) -> GainValues:
+        """Every gain at its `default` (what a scenario without `[gains]` runs)."""
         return self.gains_type()
 
     def default_bounds(self) -> dict[str, tuple[float, float]]:
@@ -144,10 +149,10 @@ MIN_GAIN_WIDTH = 9
 
 
 def _gains_type(controller: Controller) -> type:
-    """A frozen dataclass with one float field per gain, defaulting to the thesis's value."""
+    """A frozen dataclass with one float field per gain, defaulting to the gain's `default`."""
     class_name = controller.gains_class or "".join(p.title() for p in controller.name.split("_")) + "Gains"
     fields = [(g.name, float, field(default=float(g.default))) for g in controller.gains]
-    doc = f"{controller.label} gains ({', '.join(controller.equations)}); defaults: the thesis's values."
+    doc = f"{controller.label} gains ({', '.join(controller.equations)}); defaults: each gain's default."
     cls = make_dataclass(class_name, fields, bases=(GainValues,), frozen=True,
                          namespace={"__doc__": doc, "controller_name": controller.name})
     cls.__module__ = getattr(controller.law, "__module__", __name__)
