@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every dependency at the lowest version pyproject.toml allows, in a venv of its own, with wmrlab installed from
 # this checkout as a wheel would be (not editable), then a smoke subset of the tests against it: simulate,
-# reproduce, tune, a command handed to `wmrlab daemon`, db upgrade, serve with one job and its Server-Sent
+# reproduce, tune, db upgrade, serve with one job and its Server-Sent
 # Events, the Python API. A lower bound that does not hold fails here. Usage: scripts/test-lowest-versions.sh [PYTHON] (default python3).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,5 +21,5 @@ echo "lowest versions:" $(cat "$VENV/lowest-constraints.txt")
 "$VENV/bin/python" -c 'import wmrlab.paths as p, sys; sys.exit(p.checkout_root() is not None)'
 exec "$VENV/bin/python" -m pytest -x -q -p no:cacheprovider \
     tests/cli/test_simulate.py tests/cli/test_reproduce.py tests/cli/test_tune.py tests/cli/test_conventions.py \
-    tests/cli/test_presets.py tests/cli/test_daemon.py tests/db/test_migrate.py tests/api/test_jobs_routes.py tests/api/test_docs_routes.py \
+    tests/cli/test_presets.py tests/db/test_migrate.py tests/api/test_jobs_routes.py tests/api/test_docs_routes.py \
     tests/lab tests/tuning/test_tpe_batch.py -k 'not postgresql'

@@ -88,25 +88,6 @@ def test_presets_and_simulation_work_outside_the_checkout(installed):
     assert reproduced.returncode == 0 and len(json.loads(reproduced.stdout)) > 10
 
 
-def test_the_console_script_hands_a_command_to_a_running_daemon(installed, tmp_path_factory):
-    python, env, work, wheel = installed
-    runtime = tmp_path_factory.mktemp("run")
-    runtime.chmod(0o700)
-    served_env = env | {"WMRLAB_RUNTIME_DIR": str(runtime)}
-    daemon = (python, served_env, work, wheel)
-    started = run(daemon, "daemon", "start", "--controller", "bsc", "--idle-timeout", "300")
-    assert started.returncode == 0, started.stderr
-    try:
-        own = run(installed, "simulate", "preset:thesis/linear-origin-bsc", "--json")
-        handed = run(daemon, "simulate", "preset:thesis/linear-origin-bsc", "--json")
-        status = json.loads(run(daemon, "daemon", "status", "--json").stdout)
-    finally:
-        assert run(daemon, "daemon", "stop").returncode == 0
-    assert handed.returncode == own.returncode == 0, handed.stderr
-    assert handed.stdout == own.stdout
-    assert status["daemon"]["served"] == 1
-
-
 def test_the_default_database_lives_in_the_user_data_directory(installed):
     database = Path(installed[1]["XDG_DATA_HOME"]) / "wmrlab" / "wmrlab.sqlite"
     missing = run(installed, "db", "current")

@@ -31,7 +31,7 @@ COMMANDS = (("simulate", "simulate", "simulate_command"), ("reproduce", "reprodu
             ("campaign", "campaign", "campaign_command"), ("robots", "robots", "robots_command"),
             ("benchmark", "benchmark", "benchmark_command"), ("controllers", "controllers", "controllers_command"),
             ("serve", "serve", "serve_command"), ("worker", "worker", "worker_command"))
-GROUPS = (("export", "export"), ("presets", "presets"), ("db", "db"), ("token", "token"), ("daemon", "daemon"))
+GROUPS = (("export", "export"), ("presets", "presets"), ("db", "db"), ("token", "token"))
 
 
 def _print_version(value: bool) -> None:
@@ -167,9 +167,8 @@ def _json_error(kind: str, message: str, **extra) -> None:
 
 
 def run() -> None:
-    """The `wmrlab` program in this process (`python -m wmrlab.cli.main`, and the console script when no
-    daemon takes the command: `wmrlab.cli.launch`): `main()`, then the process ends, without tearing the
-    interpreter down where that is safe (`process_exit`)."""
+    """The `wmrlab` program (the console script, and `python -m wmrlab.cli.main`): `main()`, then the process
+    ends, without tearing the interpreter down where that is safe (`process_exit`)."""
     try:
         main()
     except SystemExit as done:

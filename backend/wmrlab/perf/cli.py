@@ -1,7 +1,7 @@
 """Figures of the command line's start-up: `wmrlab --help` and every `wmrlab COMMAND --help` (every command and
 sub-command the app has) beside `python -c "import typer"` (target ≤ 3×), and the thesis's GA through
-`wmrlab tune` beside the same tuning in process (target ≤ 1.5×): handed to a running `wmrlab daemon`, and in
-its own process, whose floor is that of any fresh process that simulates (importing numba and loading the
+`wmrlab tune` run as a user runs it (the console script in a fresh process) beside the same tuning in this
+process (target ≤ 2.5×), with the floor of any fresh process that simulates (importing numba and loading the
 tuned controller's compiled loop from the cache).
 
 Each time is the best of several fresh interpreters, measured in interleaved rounds (`fresh_process`) so that
@@ -13,12 +13,10 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 import time
-from contextlib import contextmanager
+from pathlib import Path
 
 from wmrlab.perf.fresh_process import Timing, best_of_rounds, child_environment, run_timed
 from wmrlab.paths import experiments_dir
@@ -46,23 +44,12 @@ def command_paths(env: dict[str, str] | None = None) -> list[tuple[str, ...]]:
 
 
 def _wmrlab(*args: str) -> list[str]:
-    """The command as its console script runs it (`wmrlab.cli.launch:run`)."""
-    return [sys.executable, "-c", "from wmrlab.cli.launch import run; run()", *args]
-
-
-@contextmanager
-def _daemon(env: dict[str, str], controller: str):
-    """The environment of commands that a daemon of their own (private runtime directory) serves, warm for
-    `controller`; the daemon is stopped afterwards."""
-    directory = tempfile.mkdtemp(prefix="wmrlab-bench-", dir="/tmp")
-    served = env | {"WMRLAB_RUNTIME_DIR": directory}
-    subprocess.run(_wmrlab("daemon", "start", "--controller", controller, "--idle-timeout", "900"), env=served,
-                   check=True, capture_output=True)
-    try:
-        yield served
-    finally:
-        subprocess.run(_wmrlab("daemon", "stop"), env=served, check=True, capture_output=True)
-        shutil.rmtree(directory, ignore_errors=True)
+    """The `wmrlab` console script of this environment (beside its interpreter), else the same entry point
+    through the interpreter (`python -m wmrlab.cli.main`)."""
+    script = Path(sys.executable).with_name("wmrlab")
+    if script.is_file() and os.access(script, os.X_OK):
+        return [str(script), *args]
+    return [sys.executable, "-m", "wmrlab.cli.main", *args]
 
 
 def _help_figures(env: dict[str, str], bytecode: str, rounds: int) -> list[dict]:
@@ -97,27 +84,20 @@ def _tuning_figures(env: dict[str, str], bytecode: str, rounds: int) -> list[dic
     path = experiments_dir().joinpath(*THESIS_TUNING)
     spec = load_tuning_spec(path)
     tune = _wmrlab("tune", str(path), "--json", "-q")
-    own = env | {"WMRLAB_NO_DAEMON": "1"}
-    # the same spec and seed in all; the in-process runs are warm (kernels loaded, reference table built)
-    with _daemon(env, spec.controller) as served:
-        best = best_of_rounds({
-            "in process": lambda: _in_process(spec),
-            "daemon": lambda: run_timed(tune, served),
-            "own process": lambda: run_timed(tune, own),
-            "floor": lambda: run_timed([sys.executable, "-c", _FLOOR, spec.controller], own),
-        }, rounds)
-    base, daemon, cli, floor = best["in process"], best["daemon"], best["own process"], best["floor"]
+    # the same spec and seed in both; the in-process runs are warm (kernels loaded, reference table built)
+    best = best_of_rounds({
+        "in process": lambda: _in_process(spec),
+        "command": lambda: run_timed(tune, env),
+        "floor": lambda: run_timed([sys.executable, "-c", _FLOOR, spec.controller], env),
+    }, rounds)
+    base, cli, floor = best["in process"], best["command"], best["floor"]
     where = f"{os.path.relpath(path, experiments_dir().parent)}, seed {spec.seed}"
     baseline = f"baseline: run_tuning of the same spec in this process, warm; best of {rounds} interleaved rounds"
     return [
-        {"name": "cli: thesis GA via wmrlab tune, end to end, handed to a running wmrlab daemon", "value": daemon.wall,
-         "unit": "s", "baseline": base.wall, "ratio": daemon.wall / base.wall,
-         "note": f"{where}; the command in a fresh interpreter, its work in the daemon's forked child; {baseline}; "
-                 f"target ≤ 1.5x; {bytecode}; command's own CPU {daemon.cpu:.2f} s"},
-        {"name": "cli: thesis GA via wmrlab tune, end to end, in its own process", "value": cli.wall, "unit": "s",
+        {"name": "cli: thesis GA via wmrlab tune, end to end", "value": cli.wall, "unit": "s",
          "baseline": base.wall, "ratio": cli.wall / base.wall,
-         "note": f"{where} in a fresh interpreter, no daemon (WMRLAB_NO_DAEMON=1): the floor below plus the "
-                 f"tuning; {baseline}; CPU {cli.cpu:.2f} s vs {base.cpu:.2f} s in process"},
+         "note": f"{where}: `wmrlab {' '.join(tune[-4:])}` through {os.path.basename(tune[0])} in a fresh process (the floor below plus the tuning); {baseline}; target ≤ 2.5x; {bytecode}; "
+                 f"CPU {cli.cpu:.2f} s vs {base.cpu:.2f} s in process"},
         {"name": f"cli: fresh-process floor (core, {spec.controller}'s cached loop, one 2-step batch)",
          "value": floor.wall, "unit": "s", "baseline": base.wall, "ratio": floor.wall / base.wall,
          "note": f"what any process that simulates pays before its first batch; compiled loops from "
