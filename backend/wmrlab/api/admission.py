@@ -1,7 +1,10 @@
 """Fair use at the door: who submits (a token's name, or the address without auth), how fast, how much queued.
 
 Each client has a bucket of `submissions_per_minute` submissions refilled at that rate per minute; an empty
-bucket, or `max_queued_per_client` jobs of that client still queued, is a 429 with Retry-After.
+bucket, or `max_queued_per_client` jobs of that client still queued, is a 429 with Retry-After. The queue cap
+is checked again inside the submitting transaction (`JobStore.submit`), so concurrent submissions never pass
+it. The address is the peer's own: `X-Forwarded-For` counts only from `--trusted-proxy` addresses (uvicorn's
+proxy headers, off without one).
 """
 
 from __future__ import annotations
@@ -11,9 +14,12 @@ import threading
 import time
 from typing import Annotated
 
+from collections.abc import Iterator
+
 from fastapi import Depends, HTTPException, Request
 
 from wmrlab.api.deps import ServicesDep
+from wmrlab.db.repositories.jobs import QueueFull
 
 
 class SubmissionRate:
@@ -47,8 +53,9 @@ def client_of(request: Request) -> str:
     return f"address:{request.client.host if request.client else 'unknown'}"
 
 
-def admitted_client(request: Request, services: ServicesDep) -> str:
-    """The submitting client, once its rate and queue allow one more job; 429 with Retry-After otherwise."""
+def admitted_client(request: Request, services: ServicesDep) -> Iterator[str]:
+    """The submitting client, once its rate and queue allow one more job; 429 with Retry-After otherwise
+    (also when the queue filled meanwhile: the route's submission raises QueueFull)."""
     client = client_of(request)
     settings = services.settings
     wait = request.app.state.submission_rate.take(client)
@@ -59,11 +66,16 @@ def admitted_client(request: Request, services: ServicesDep) -> str:
                             headers={"Retry-After": str(max(1, math.ceil(wait)))})
     queued = services.jobs.queued_for(client)
     if queued >= settings.max_queued_per_client:
-        raise HTTPException(429, [{"field": "client", "value": client,
-                                   "message": f"{queued} jobs of this client are queued already, the most allowed "
-                                              f"(WMRLAB_MAX_QUEUED_PER_CLIENT); wait for some to start"}],
-                            headers={"Retry-After": "10"})
-    return client
+        raise _queue_full(QueueFull(client, queued, settings.max_queued_per_client))
+    try:
+        yield client
+    except QueueFull as exc:
+        raise _queue_full(exc) from None
+
+
+def _queue_full(exc: QueueFull) -> HTTPException:
+    return HTTPException(429, [{"field": "client", "value": exc.client, "message": str(exc)}],
+                         headers={"Retry-After": "10"})
 
 
 ClientDep = Annotated[str, Depends(admitted_client)]

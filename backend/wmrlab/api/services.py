@@ -29,8 +29,8 @@ class Services:
 
     @classmethod
     def open(cls, settings: Settings, db: Database) -> Services:
-        return cls(settings=settings, db=db, jobs=JobStore(db), runs=RunStore(db), tunings=TuningStore(db),
-                   campaigns=CampaignStore(db))
+        return cls(settings=settings, db=db, jobs=JobStore(db, settings.max_queued_per_client), runs=RunStore(db),
+                   tunings=TuningStore(db), campaigns=CampaignStore(db))
 
     def cached(self, key: str, compute):
         """`compute()` once per server (thesis reproduction, presets)."""

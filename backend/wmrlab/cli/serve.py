@@ -24,6 +24,9 @@ def serve_command(
     auth: str = typer.Option(None, "--auth", help="API tokens: auto (required unless the host is loopback), "
                                                   "required or off [default: auto, WMRLAB_AUTH]."),
     insecure: bool = typer.Option(False, "--insecure", help="Allow --auth off on an address beyond loopback."),
+    trusted_proxy: list[str] = typer.Option(None, "--trusted-proxy", metavar="ADDR",
+                                            help="A reverse proxy whose X-Forwarded-For names the client "
+                                                 "(repeatable) [default: none, WMRLAB_TRUSTED_PROXIES]."),
 ) -> None:
     """Serve the API and dashboard; a new database is created, an outdated one must be upgraded first."""
     import uvicorn
@@ -34,7 +37,8 @@ def serve_command(
     from wmrlab.settings import Settings
 
     settings = Settings().with_overrides(host=host, port=port, workers=workers, database_url=db,
-                                         executor=executor, log_level=log_level, auth=auth)
+                                         executor=executor, log_level=log_level, auth=auth,
+                                         trusted_proxies=",".join(trusted_proxy) if trusted_proxy else None)
     configure_logging(settings.log_level)
     database = connect(settings.database_url, settings.sqlite_busy_timeout)
     revision = ensure_schema(database)
@@ -57,8 +61,10 @@ def serve_command(
         shown = f"[{shown}]" if ":" in shown else shown
         typer.echo(f"API tokens required; log the dashboard in once at "
                    f"http://{shown}:{settings.port}/login?code={app.state.one_time_logins.issue()}", err=True)
+    proxies = [a.strip() for a in settings.trusted_proxies.split(",") if a.strip()]
+    # without a trusted proxy the peer's address is the client's: X-Forwarded-For from anyone else is ignored
     uvicorn.run(app, host=settings.host, port=settings.port, log_level=settings.log_level,
-                timeout_graceful_shutdown=5)
+                timeout_graceful_shutdown=5, proxy_headers=bool(proxies), forwarded_allow_ips=proxies or None)
 
 
 def check_access(settings, tokens: int, insecure: bool) -> None:

@@ -62,6 +62,8 @@ class Settings(BaseSettings):
     auth: Literal["auto", "required", "off"] = "auto"
     # Host header names accepted besides localhost, 127.0.0.1, [::1] and `host` (comma-separated)
     allowed_hosts: str = ""
+    # proxies whose X-Forwarded-For names the client (comma-separated addresses); none: the peer is the client
+    trusted_proxies: str = ""
 
     @field_validator("executor")
     @classmethod

@@ -11,7 +11,7 @@ from collections.abc import Callable
 from datetime import timedelta
 from typing import Any
 
-from sqlalchemy import func, select
+from sqlalchemy import func, select, text
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
@@ -52,9 +52,22 @@ class IdempotencyConflict(ConflictError):
         super().__init__(f"Idempotency-Key {key!r} was already used with a different request body")
 
 
+class QueueFull(ConflictError):
+    """A client has `cap` jobs queued already (checked inside the submitting transaction)."""
+
+    def __init__(self, client: str, queued: int, cap: int):
+        self.client, self.queued, self.cap = client, queued, cap
+        super().__init__(f"{queued} jobs of this client are queued already, the most allowed "
+                         f"(WMRLAB_MAX_QUEUED_PER_CLIENT = {cap}); wait for some to start")
+
+
 class JobStore:
-    def __init__(self, db: Database):
+    """`max_queued_per_client`: a submission of a client with that many queued jobs raises QueueFull, counted
+    and inserted in one transaction serialised per client, so concurrent submissions never exceed it."""
+
+    def __init__(self, db: Database, max_queued_per_client: int | None = None):
         self.db = db
+        self.max_queued_per_client = max_queued_per_client
 
     # -- submission ---------------------------------------------------------------------------------------
     def submit(self, kind: JobKind, payload: dict[str, Any], *, max_attempts: int = 3,
@@ -70,6 +83,8 @@ class JobStore:
                 return existing, False
         try:
             with self.db.write() as session:
+                if client is not None and self.max_queued_per_client is not None and finished_result is None:
+                    self._check_queue(session, client, self.max_queued_per_client)
                 now = utcnow()
                 job = Job(kind=kind, payload=payload, status=JobStatus.QUEUED.value, max_attempts=max_attempts,
                           idempotency_key=idempotency_key, request_hash=request_hash, progress=0.0, client=client,
@@ -90,6 +105,16 @@ class JobStore:
             if existing is None:
                 raise
             return existing, False
+
+    def _check_queue(self, session: Session, client: str, cap: int) -> None:
+        """QueueFull when `client` has `cap` queued jobs. SQLite's write transaction holds the database's one
+        write lock already; PostgreSQL takes a lock per client until the transaction ends."""
+        if not self.db.is_sqlite:
+            session.execute(text("SELECT pg_advisory_xact_lock(hashtext(:client))"), {"client": client})
+        queued = int(session.scalar(select(func.count(Job.id)).where(
+            Job.status == JobStatus.QUEUED.value, Job.client == client)) or 0)
+        if queued >= cap:
+            raise QueueFull(client, queued, cap)
 
     def _by_key(self, key: str, request_hash: str | None) -> JobRecord | None:
         with self.db.read() as session:
