@@ -16,8 +16,8 @@ import pytest
 from tests.core.cross_check import RMS_AND_ITAE, assert_rms_and_itae_agree, paired_runs, relative
 
 from wmrlab.core import SimulationSetup, controllers, simulate
-from wmrlab.core.reference_ode_baselines import COMMANDS, BaselineClosedLoop, simulate_baseline_reference
-from wmrlab.core.reference_ode import reference_at
+from tests.oracles.reference_ode_baselines import COMMANDS, BaselineClosedLoop, simulate_baseline_reference
+from tests.oracles.reference_ode import reference_at
 from wmrlab.core.robot import RobotParams
 from wmrlab.core.setup import Disturbance
 from wmrlab.core.simulate import CHANNELS, kernel_parameters

@@ -9,7 +9,7 @@ import pytest
 from wmrlab.core import SimulationSetup, simulate
 from wmrlab.core.gains import gains_for
 from wmrlab.core.kernel import wrap_angle
-from wmrlab.core.reference_ode import heading_error
+from tests.oracles.reference_ode import heading_error
 from wmrlab.core.robot import RobotParams
 from wmrlab.core.trajectories import Circle, Eight, Formula, Linear, reference_profile
 

@@ -21,7 +21,7 @@ import pytest
 from tests.core.cross_check import RMS_AND_ITAE, assert_rms_and_itae_agree, paired_runs, relative
 
 from wmrlab.core import SimulationSetup, simulate
-from wmrlab.core.reference_ode import simulate_reference
+from tests.oracles.reference_ode import simulate_reference
 from wmrlab.core.robot import RobotParams
 from wmrlab.core.setup import Disturbance
 from wmrlab.core.simulate import CHANNELS

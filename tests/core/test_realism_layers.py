@@ -7,8 +7,8 @@ import pytest
 
 from wmrlab.core.control_rate import SampledControl
 from wmrlab.core.motor import Actuator
-from wmrlab.core.motor_ode import simulate_motor_reference
-from wmrlab.core.sampled_ode import simulate_sampled_reference
+from tests.oracles.motor_ode import simulate_motor_reference
+from tests.oracles.sampled_ode import simulate_sampled_reference
 from wmrlab.core.sensors import Sensors
 from wmrlab.core.setup import SimulationSetup
 from wmrlab.core.simulate import simulate, simulate_batch

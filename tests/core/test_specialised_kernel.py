@@ -9,23 +9,13 @@ import numpy as np
 import pytest
 
 from tests import throwaway_controller
-from wmrlab.perf import monolithic_kernel
+from tests.oracles import monolithic_kernel
 from wmrlab.core import Disturbance, RobotParams, SimulationSetup, controllers, simulate, simulate_batch
 from wmrlab.core import kernel, specialise
 from wmrlab.core.gains import gains_for, gains_vector
 from wmrlab.core.metrics import Metrics
-from wmrlab.core.reference_ode import simulate_reference
-from wmrlab.core.simulate import kernel_initial_state, kernel_parameters, reference_table
+from tests.oracles.reference_ode import simulate_reference
 from wmrlab.core.trajectories import Circle, Eight
-
-
-def _monolithic(setup: SimulationSetup) -> tuple[np.ndarray, np.ndarray]:
-    ref = reference_table(setup.trajectory, setup.dt, setup.steps)
-    series = np.empty((setup.steps + 1, kernel.N_CHANNELS))
-    metrics = np.empty(kernel.N_METRICS)
-    count = monolithic_kernel.run(kernel_initial_state(setup), ref, gains_vector(setup.gains),
-                                  kernel_parameters(setup), series, True, np.empty(setup.steps + 1), metrics)
-    return series[:count], metrics
 
 
 def _setups():
@@ -39,7 +29,7 @@ def _setups():
 
 @pytest.mark.parametrize("setup", list(_setups()), ids=lambda s: f"{s.controller}-{s.dynamics}")
 def test_each_specialised_loop_equals_the_monolithic_kernel_bit_for_bit(setup):
-    series, metrics = _monolithic(setup)
+    series, metrics = monolithic_kernel.simulate_monolithic(setup)
     result = simulate(setup)
     assert np.array_equal(result.series, series)
     assert result.metrics == Metrics.from_vector(metrics)

@@ -22,7 +22,7 @@ def bench_command(
     output: Path | None = typer.Option(None, "--output", "-o", help="Write the figures to this file instead "
                                        "of stdout."),
 ) -> None:
-    """Measure simulation and batch speed against a scipy solve_ivp baseline of the same model."""
+    """Measure simulation, batch and tuning speed, each beside a baseline measured in the same run."""
     from wmrlab.perf import MODULES, measure
 
     unknown = [name for name in only if name not in MODULES]

@@ -2,15 +2,15 @@
 
 - RK4 step cost of BSC+NPID on the eight shape, series recorded, warm; baseline: `minimal_loop`, the same
   arithmetic as one allocation-free compiled loop with the model hard-coded (its series equals the kernel's).
-- The same step through the specialised loop (the law inlined, `wmrlab.core.specialise`) against the monolithic
-  kernel it replaced (`monolithic_kernel`, choosing the law at run time), measured interleaved in this run.
 - The thesis's GA budget, 900 simulations of 5 s at 1 ms in 30 batches of 30 through `simulate_batch`;
-  baseline: the same model under scipy's `solve_ivp` (`core.reference_ode`), one simulation at a time, a few
-  measured and extrapolated to 900.
+  baseline: the same simulations one `simulate` call at a time (a generation measured, extrapolated to 900).
 - Cold start: importing the core, the first simulation and the first batch in a fresh process with the numba
   cache as it is (warm: the controller's generated loop is loaded, not compiled); baseline: a fresh process
   importing numpy, scipy and numba, the floor of any such process. Without `quick`, also the compilation from
   an empty cache (numba's and the generated loops' directory).
+
+The figures against the test oracles (the monolithic kernel the specialised loops replaced, scipy's `solve_ivp`
+twin of the model) are `scripts/bench_oracles.py`, run from a checkout.
 
 Ratios are value / baseline: the core's cost as a multiple of the baseline's (< 1: the core is faster).
 """
@@ -28,20 +28,16 @@ from dataclasses import astuple, replace
 import numba
 import numpy as np
 
-from wmrlab.perf import monolithic_kernel
 from wmrlab.perf.minimal_loop import minimal_npid_loop
-from wmrlab.core import SimulationSetup, kernel, simulate, simulate_batch
+from wmrlab.core import SimulationSetup, simulate, simulate_batch
 from wmrlab.core.controllers import bsc_npid
 from wmrlab.core.gains import gain_names, gains_matrix, gains_vector, thesis_gains
-from wmrlab.core.reference_ode import simulate_reference
-from wmrlab.core.metrics import Metrics
-from wmrlab.core.simulate import SimulationResult, kernel_initial_state, kernel_parameters, reference_table
+from wmrlab.core.simulate import reference_table
 from wmrlab.core.trajectories import Eight
 
 NPID = bsc_npid.CONTROLLER.name  # the thesis's headline controller
 GA_POPULATION, GA_GENERATIONS = 30, 30  # Table 4.1: 900 simulations
 GA_DURATION = 5.0  # s
-SCIPY_BASELINE = {"method": "RK45", "rtol": 1e-6, "atol": 1e-9}  # about RK4's accuracy at 1 ms
 
 _COLD_START = f"""
 import json, time
@@ -82,42 +78,20 @@ def _step_cost(quick: bool) -> list[dict]:
     gains = gains_vector(setup.gains)
     floor_series = np.empty((setup.steps + 1, 18))
 
-    def monolithic():
-        return _monolithic_simulate(setup)
-
     result = simulate(setup)  # warm: compiled or loaded from the cache, reference table cached
     minimal_npid_loop(ref, setup.dt, setup.steps, gains, floor_series)
     difference = float(np.abs(result.series - floor_series).max())
-    same = bool(np.array_equal(result.series, monolithic().series))
-    ours = floor = old = float("inf")
+    ours = floor = float("inf")
     for _ in range(5 if quick else 20):  # interleaved, so all see the same machine load
         ours = min(ours, _best(lambda: simulate(setup), 3))
-        old = min(old, _best(monolithic, 3))
         floor = min(floor, _best(lambda: minimal_npid_loop(ref, setup.dt, setup.steps, gains, floor_series),
                                  3))
-    per_step, floor_per_step, old_per_step = (1e9 * t / setup.steps for t in (ours, floor, old))
+    per_step, floor_per_step = (1e9 * t / setup.steps for t in (ours, floor))
     return [{"name": "RK4 step, BSC+NPID, eight shape, series recorded", "value": per_step, "unit": "ns/step",
              "baseline": floor_per_step, "ratio": per_step / floor_per_step,
              "note": f"target <= 2x; a 10-s run takes {1e3 * ours:.1f} ms warm, through simulate(); baseline: "
                      f"allocation-free njit loop, model hard-coded, same series "
-                     f"(max difference {difference:.1e})"},
-            {"name": "RK4 step, specialised loop vs the monolithic kernel", "value": per_step, "unit": "ns/step",
-             "baseline": old_per_step, "ratio": per_step / old_per_step,
-             "note": f"target <= 1.05x; simulate() with the law inlined in the controller's own loop against "
-                     f"simulate() as it was, one loop choosing the law at run time (monolithic_kernel); series "
-                     f"{'identical' if same else 'DIFFERENT'}"}]
-
-
-def _monolithic_simulate(setup: SimulationSetup) -> SimulationResult:
-    """`simulate` as it was before the registry: the same steps around the monolithic kernel."""
-    steps = setup.steps
-    ref = reference_table(setup.trajectory, setup.dt, steps)
-    series = np.empty((steps + 1, kernel.N_CHANNELS))
-    epose = np.empty(steps + 1)
-    metrics = np.empty(kernel.N_METRICS)
-    count = monolithic_kernel.run(kernel_initial_state(setup), ref, gains_vector(setup.gains),
-                                  kernel_parameters(setup), series, True, epose, metrics)
-    return SimulationResult(setup=setup, series=series[:count], metrics=Metrics.from_vector(metrics))
+                     f"(max difference {difference:.1e})"}]
 
 
 def _population(rng: np.random.Generator) -> np.ndarray:
@@ -143,24 +117,17 @@ def _ga_budget(quick: bool) -> list[dict]:
         serial = _best(budget, 1)
     finally:
         numba.set_num_threads(threads)
-    measured = 1 if quick else 3
     gains_cls, n_gains = type(setup.gains), len(gain_names(NPID))
-    start = time.perf_counter()
-    agreement = 0.0
-    for row in populations[0][:measured]:
-        gains = gains_cls(*row[:n_gains])
-        _, metrics = simulate_reference(replace(setup, gains=gains), **SCIPY_BASELINE)
-        batch_itae = simulate_batch(setup, row[None, :])["itae"][0]
-        agreement = max(agreement, abs(batch_itae - metrics.itae) / metrics.itae)
-    per_simulation = (time.perf_counter() - start) / measured
+    one_by_one = [replace(setup, gains=gains_cls(*row[:n_gains])) for row in populations[0]]
+    simulate(one_by_one[0])  # warm
+    per_simulation = _best(lambda: [simulate(s) for s in one_by_one], 1 if quick else 3) / GA_POPULATION
     baseline = per_simulation * GA_POPULATION * GA_GENERATIONS
     return [{"name": "GA budget: 900 simulations of 5 s at 1 ms (30 batches of 30)", "value": ours,
              "unit": "s", "baseline": baseline, "ratio": ours / baseline,
              "note": f"target <= 1.5 s on 2 cores; {threads} numba threads, {1e3 * ours / 900:.2f} ms per "
                      f"simulation ({serial:.2f} s on 1 thread: {serial / ours:.2f}x parallel speed-up); "
-                     f"baseline: solve_ivp {SCIPY_BASELINE['method']} (rtol {SCIPY_BASELINE['rtol']:g}) per "
-                     f"simulation, {measured} measured and extrapolated to 900, {baseline / ours:.0f}x "
-                     f"slower; its ITAE agrees within {agreement:.1e}"}]
+                     f"baseline: one simulate() call per individual, a generation measured and "
+                     f"extrapolated to 900"}]
 
 
 def _fresh_process(code: str, env: dict | None = None) -> str:

@@ -1,5 +1,5 @@
 """Figures of the GA tuning: the thesis's run end to end, cost per evaluation against pygad with a per-individual
-scipy `solve_ivp` fitness of the same model, and the quality of the tuned gains over several seeds.
+`simulate` fitness of the same model (no batching), and the quality of the tuned gains over several seeds.
 
 Every ratio is baseline / value, measured in this process (>1: wmrlab is faster or its objective lower).
 """
@@ -15,6 +15,7 @@ from dataclasses import replace
 import numpy as np
 import pygad
 
+from wmrlab.core import simulate
 from wmrlab.core.controllers import bsc_npid
 from wmrlab.core.gains import CONTROLLER_LABELS, CONTROLLERS, gains_dict, thesis_gains
 from wmrlab.paths import experiments_dir
@@ -24,8 +25,6 @@ from wmrlab.tuning.loading import load_tuning_spec
 from wmrlab.tuning.objective import DIVERGED
 from wmrlab.tuning.runner import objective_of
 
-# The baseline's integrator: adaptive RK45; its ITAE agrees with the kernel's fixed-step RK4 to ~1e-6.
-BASELINE_ODE = {"method": "RK45", "rtol": 1e-6, "atol": 1e-9}
 
 
 NPID = bsc_npid.CONTROLLER.name
@@ -48,9 +47,7 @@ def cli_wall_time(repeats: int) -> float:
 
 
 def _baseline_per_evaluation(population: int, generations: int) -> tuple[float, int]:
-    """Seconds per evaluation of pygad with one `solve_ivp` simulation per individual (no batching)."""
-    from wmrlab.core.reference_ode import simulate_reference
-
+    """Seconds per evaluation of pygad with one `simulate` call per individual (no batching)."""
     spec = _thesis_spec()
     scenario, _ = spec.scenarios[0]
     setup = scenario.to_setup()
@@ -59,7 +56,7 @@ def _baseline_per_evaluation(population: int, generations: int) -> tuple[float, 
 
     def fitness(ga, solution, index):
         gains = gains_cls(**dict(zip(spec.gene_names, map(float, solution))))
-        _, metrics = simulate_reference(replace(setup, gains=gains), **BASELINE_ODE)
+        metrics = simulate(replace(setup, gains=gains)).metrics
         return -(DIVERGED if metrics.diverged or not np.isfinite(metrics.itae) else metrics.itae)
 
     ga = pygad.GA(num_generations=generations, num_parents_mating=2, fitness_func=fitness,
@@ -73,13 +70,9 @@ def _baseline_per_evaluation(population: int, generations: int) -> tuple[float, 
 
 def _per_evaluation_figure(ours: float, quick: bool) -> dict:
     figure = {"name": "tune: time per evaluation", "value": 1e3 * ours, "unit": "ms"}
-    try:
-        base, evaluations = _baseline_per_evaluation(*((2, 1) if quick else (6, 2)))
-    except ImportError:
-        return {**figure, "note": "baseline unavailable: wmrlab.core.reference_ode is missing"}
+    base, evaluations = _baseline_per_evaluation(*((2, 1) if quick else (6, 2)))
     return {**figure, "baseline": 1e3 * base, "ratio": base / ours,
-            "note": f"baseline: pygad, one solve_ivp {BASELINE_ODE['method']} (rtol {BASELINE_ODE['rtol']:g}) "
-                    f"per individual, {evaluations} evaluations"}
+            "note": f"baseline: pygad, one simulate() per individual, {evaluations} evaluations"}
 
 
 def _seed_study(controller: str, seeds: range) -> tuple[list[float], float]:

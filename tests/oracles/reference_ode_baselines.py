@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from wmrlab.core.controllers.sliding_mode import D_MIN
-from wmrlab.core.reference_ode import ClosedLoop, heading_error, reference_at, simulate_reference
+from tests.oracles.reference_ode import ClosedLoop, heading_error, reference_at, simulate_reference
 from wmrlab.core.robot import configuration_matrices
 from wmrlab.errors import SpecError
 

@@ -218,3 +218,18 @@ def run_batch(s0, ref, G_rows, P, out):
     for i in prange(G_rows.shape[0]):
         epose = np.empty(n + 1)
         run(s0, ref, G_rows[i], P, empty, False, epose, out[i])
+
+
+def simulate_monolithic(setup) -> tuple[np.ndarray, np.ndarray]:
+    """The series and metric vector of `simulate(setup)` as it was before the registry: the same steps around
+    this kernel."""
+    from wmrlab.core.simulate import kernel_initial_state, kernel_parameters, reference_table
+    from wmrlab.core.gains import gains_vector
+    from wmrlab.core.kernel import N_METRICS
+
+    ref = reference_table(setup.trajectory, setup.dt, setup.steps)
+    series = np.empty((setup.steps + 1, N_CHANNELS))
+    metrics = np.empty(N_METRICS)
+    count = run(kernel_initial_state(setup), ref, gains_vector(setup.gains), kernel_parameters(setup), series,
+                True, np.empty(setup.steps + 1), metrics)
+    return series[:count], metrics

@@ -13,7 +13,7 @@ import math
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from wmrlab.core.reference_ode import ClosedLoop
+from tests.oracles.reference_ode import ClosedLoop
 from wmrlab.core.robot import reduced_matrices
 from wmrlab.core.setup import SimulationSetup
 
