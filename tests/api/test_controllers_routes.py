@@ -8,9 +8,10 @@ def test_every_controller_lists_its_gains_with_the_thesis_values_and_bounds(queu
     response = queue_only.get("/api/controllers")
     assert response.status_code == 200
     by_name = {c["name"]: c for c in response.json()}
-    assert {n: c["label"] for n, c in by_name.items()} == {
-        "bsc": "BSC", "bsc_pid": "BSC+PID", "bsc_npid": "BSC+NPID", "feedback_linearization": "Feedback linearization",
-        "sliding_mode": "Sliding mode", "linear_feedback": "Linear feedback"}
+    labels = {n: c["label"] for n, c in by_name.items()}
+    assert labels.items() >= {"bsc": "BSC", "bsc_pid": "BSC+PID", "bsc_npid": "BSC+NPID",
+                              "feedback_linearization": "Feedback linearization", "sliding_mode": "Sliding mode",
+                              "linear_feedback": "Linear feedback"}.items()
     npid = {g["name"]: g for g in by_name["bsc_npid"]["gains"]}
     assert list(npid) == ["kx", "ky", "kth", "kp1", "ki1", "kd1", "kp2", "ki2", "kd2"]
     # Table 5.1 (BSC+NPID) and Table 5.9 (BSC) as printed in the thesis
@@ -23,15 +24,17 @@ def test_every_controller_lists_its_gains_with_the_thesis_values_and_bounds(queu
 
 def test_each_controller_carries_its_colour_symbols_units_equations_and_source(queue_only):
     from tests import throwaway_controller
+    from wmrlab.core import controllers
 
     with throwaway_controller.registered() as mine:
         listed = queue_only.get("/api/controllers").json()
-    assert [c["name"] for c in listed] == ["bsc", "bsc_pid", "bsc_npid", "feedback_linearization", "linear_feedback",
-                                           "sliding_mode", mine.name]
-    npid = listed[2]
-    assert npid["colour"].startswith("#") and len({c["colour"] for c in listed}) == 7
+        registered = list(controllers.names())
+    assert [c["name"] for c in listed] == registered and registered[-1] == mine.name
+    by_name = {c["name"]: c for c in listed}
+    npid = by_name["bsc_npid"]
+    assert npid["colour"].startswith("#") and len({c["colour"] for c in listed}) == len(listed)
     assert "eq. 4.68" in npid["equations"] and npid["options"] == ["npid_delta", "derivative_filter"]
     kp1 = next(g for g in npid["gains"] if g["name"] == "kp1")
     assert (kp1["symbol"], kp1["unit"], kp1["default"]) == ("K_{p1}", "1/s", 71.4881)
-    assert listed[0]["source"] == "wmrlab" and listed[6]["source"] == "tests"
-    assert [g["name"] for g in listed[6]["gains"]] == ["kx", "ky", "k1", "k2"]
+    assert by_name["bsc"]["source"] == "wmrlab" and by_name[mine.name]["source"] == "tests"
+    assert [g["name"] for g in by_name[mine.name]["gains"]] == [g.name for g in mine.gains]

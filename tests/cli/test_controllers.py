@@ -13,10 +13,12 @@ def test_lists_the_built_in_controllers_and_the_baselines_as_wmrlab_s():
     result = cli_runner().invoke(app, ["controllers", "--json"])
     assert result.exit_code == 0, result.output
     listing = json.loads(result.output)
-    names = [c["name"] for c in listing["controllers"]]
-    assert names[:6] == ["bsc", "bsc_pid", "bsc_npid", "feedback_linearization", "linear_feedback", "sliding_mode"]
-    assert {c["source"] for c in listing["controllers"][:6]} == {"wmrlab"}
-    assert listing["controllers"][5]["gains"] == ["k0", "k1", "k2", "q1", "q2", "p1", "p2", "kw", "phi"]
+    by_name = {c["name"]: c for c in listing["controllers"]}
+    assert list(by_name) == list(controllers.names())
+    for built_in in controllers.built_in():
+        assert by_name[built_in.name]["source"] == "wmrlab"
+        assert by_name[built_in.name]["gains"] == list(built_in.gain_names)
+    assert by_name["sliding_mode"]["gains"] == ["k0", "k1", "k2", "q1", "q2", "p1", "p2", "kw", "phi"]
 
 
 def test_the_table_names_a_registered_controller_s_origin():

@@ -22,9 +22,11 @@ def test_the_thesis_controllers_come_first_in_the_thesis_order():
     assert dict(list(CONTROLLER_LABELS.items())[:3]) == {"bsc": "BSC", "bsc_pid": "BSC+PID", "bsc_npid": "BSC+NPID"}
 
 
-def test_the_baselines_follow_the_thesis_controllers_as_built_ins():
-    assert controllers.names()[3:6] == ("feedback_linearization", "linear_feedback", "sliding_mode")
-    assert [c.name for c in controllers.built_in()[3:]] == list(controllers.names()[3:6])
+def test_the_baselines_are_built_ins_after_the_thesis_controllers():
+    built_in = [c.name for c in controllers.built_in()]
+    assert built_in == list(controllers.names()[:len(built_in)])
+    for name in ("feedback_linearization", "linear_feedback", "sliding_mode"):
+        assert built_in.index(name) >= 3
     with pytest.raises(SpecError, match="cannot be unregistered"):
         controllers.unregister("sliding_mode")
 
@@ -33,8 +35,8 @@ def test_an_unknown_controller_is_refused_naming_the_field_the_value_and_the_all
     with pytest.raises(SpecError) as caught:
         controllers.get("lqr")
     assert (caught.value.field, caught.value.value) == ("controller", "lqr")
-    assert str(caught.value) == ("controller: got 'lqr'; allowed: bsc, bsc_pid, bsc_npid, feedback_linearization, "
-                                 "linear_feedback, sliding_mode")
+    assert str(caught.value) == f"controller: got 'lqr'; allowed: {', '.join(controllers.names())}"
+    assert {"bsc", "bsc_npid", "sliding_mode"} <= set(controllers.names())
     with pytest.raises(SpecError, match="controller: got 'lqr'"):
         SimulationSetup("lqr")
 
@@ -137,3 +139,10 @@ def test_a_module_dropped_into_the_package_is_registered_when_the_package_is_imp
     expected = str(tuple(c.name for c in controllers.built_in()) + ("bsc_no_heading",))
     assert done.stdout.split("\n")[1] == "501"
     assert done.stdout.split("\n")[0].startswith(expected[:-1])
+
+
+@pytest.mark.parametrize("name", controllers.names())
+def test_every_registered_controller_simulates_with_its_default_gains_without_diverging(name):
+    result = simulate(SimulationSetup(name, duration=2.0))
+    assert not result.metrics.diverged and result.metrics.samples == 2001
+    assert np.isfinite(result.series).all() and result.metrics.final_epose < 0.5

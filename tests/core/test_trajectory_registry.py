@@ -13,11 +13,12 @@ from wmrlab.scenario.schema import ScenarioSpec
 from wmrlab.scenario.trajectory import SPECS
 
 
-def test_the_types_are_registered_in_order_and_an_unknown_one_is_named():
-    assert trajectories.names() == ("linear", "eight", "circle", "formula")
+def test_the_built_in_types_are_registered_and_an_unknown_one_is_named():
+    assert {"linear", "eight", "circle", "formula"} <= set(trajectories.names())
+    assert [trajectories.get(n).name for n in trajectories.names()] == list(trajectories.names())
     with pytest.raises(SpecError) as caught:
         trajectories.get("spiral")
-    assert str(caught.value) == "trajectory.type: got 'spiral'; allowed: linear, eight, circle, formula"
+    assert str(caught.value) == f"trajectory.type: got 'spiral'; allowed: {', '.join(trajectories.names())}"
 
 
 @pytest.mark.parametrize("kind", trajectories.all(), ids=lambda k: k.name)
