@@ -8,7 +8,9 @@ from a checkout or an installed wheel alike (`wmrlab.paths.experiments_dir`).
 from __future__ import annotations
 
 import difflib
+import functools
 import json
+import re
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
@@ -56,12 +58,15 @@ def presets(kind: str | None = None) -> list[Preset]:
     """Every shipped preset (of one kind), sorted by name."""
     if kind is not None and kind not in PRESET_KINDS:
         raise SpecError("kind", kind, f"allowed: {', '.join(PRESET_KINDS)}")
-    root = experiments_dir()
+    return [p for p in _scan(experiments_dir()) if kind is None or p.kind == kind]
+
+
+def _scan(root: Path) -> list[Preset]:
     found = []
     for path in sorted(p for p in root.rglob("*") if p.suffix in _SUFFIXES and p.is_file()):
         document = _read(path)
         preset_kind = _kind(document) if isinstance(document, dict) else None
-        if preset_kind is None or (kind is not None and preset_kind != kind):
+        if preset_kind is None:
             continue
         title = document.get("name")
         found.append(Preset(path.relative_to(root).with_suffix("").as_posix(), preset_kind,
@@ -69,19 +74,32 @@ def presets(kind: str | None = None) -> list[Preset]:
     return found
 
 
+_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]{0,99}(/[A-Za-z0-9][A-Za-z0-9_.+-]{0,99}){0,4}")
+
+
+@functools.cache
+def _index(root: Path) -> dict[str, Path]:
+    """Every shipped preset under `root` by name (the files do not change while wmrlab runs)."""
+    return {preset.name: preset.path for preset in _scan(root)}
+
+
 def preset_path(name: str) -> Path:
-    """The file of preset `name`; an unknown name raises a SpecError naming the closest ones."""
-    name = name.removeprefix(PRESET_PREFIX).strip().removesuffix(".toml").removesuffix(".json")
-    root = experiments_dir()
-    if ".." not in Path(name).parts:
-        for suffix in _SUFFIXES:
-            path = root / f"{name}{suffix}"
-            if path.is_file():
-                return path
-    names = [p.name for p in presets()]
-    close = difflib.get_close_matches(name, names, n=3, cutoff=0.5)
+    """The file of preset `name`, a name from the shipped index (`presets()`), never a path.
+
+    Anything else raises a SpecError that names the closest shipped names; it says nothing of files outside
+    the index, so it cannot tell whether a path exists.
+    """
+    name = str(name).removeprefix(PRESET_PREFIX).strip()
+    for suffix in _SUFFIXES:
+        name = name.removesuffix(suffix)
+    index = _index(experiments_dir())
+    if _NAME.fullmatch(name) and name in index:
+        return index[name]
+    close = difflib.get_close_matches(name, list(index), n=3, cutoff=0.5) if len(name) <= 200 else []
     hint = f"did you mean {', '.join(close)}? " if close else ""
-    raise SpecError("preset", name, f"{hint}`wmrlab presets list` shows the {len(names)} presets")
+    shown = name if len(name) <= 80 else name[:80] + "…"
+    raise SpecError("preset", shown, f"not a shipped preset name; {hint}`wmrlab presets list` shows the "
+                                     f"{len(index)} presets")
 
 
 def is_preset(reference: str | Path) -> bool:
