@@ -9,13 +9,14 @@ law or loop gets a new file (and compiles afresh) while an unchanged one is load
 
 The directory is `WMRLAB_KERNEL_DIR`, else `$NUMBA_CACHE_DIR/wmrlab-kernels`, else
 `$XDG_CACHE_HOME/wmrlab/kernels` (`~/.cache/wmrlab/kernels`). Processes forked after `kernel_for` share
-the parent's compiled loops; others load them from the shared cache.
+the parent's compiled loops; others load them from the shared cache. The directory, numba's cache beside it
+and every file in them must be the current user's and writable by no one else (`wmrlab.core.private_files`),
+and a generated file is executed only if it holds exactly the source generated here.
 """
 
 from __future__ import annotations
 
 import hashlib
-import importlib.util
 import inspect
 import os
 import sys
@@ -28,6 +29,7 @@ from numba.core.registry import CPUDispatcher
 
 from wmrlab.core import controllers, kernel, realistic_kernel
 from wmrlab.core.controllers.base import Controller
+from wmrlab.core.private_files import UnsafeCacheError, check_tree, private_directory, read_private
 
 # Bumped when the header below changes shape.
 _GENERATOR_VERSION = 2
@@ -174,21 +176,48 @@ def _digest(source: str) -> str:
 
 
 def _load(name: str, digest: str, source: str) -> ModuleType:
-    directory = kernel_directory()
-    try:
-        directory.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise OSError(f"the compiled loops' directory {directory} cannot be created ({exc}); set "
-                      "WMRLAB_KERNEL_DIR to a writable directory") from None
+    """The module of `source`, written once to the kernel directory and executed from the bytes read back
+    only if they are the current user's and equal `source` (compared by SHA-256)."""
+    directory = private_directory(kernel_directory())
+    _check_numba_cache(directory)
     path = directory / f"kernel_{name}_{digest}.py"
-    if not path.exists():
+    if not os.path.lexists(path):
         _write_once(path, source)
+    text = read_private(path)
+    expected, found = hashlib.sha256(source.encode()).hexdigest(), hashlib.sha256(text).hexdigest()
+    if found != expected:
+        raise UnsafeCacheError(f"{path}: not the source wmrlab generates for {name} (SHA-256 {found[:16]}…, "
+                               f"expected {expected[:16]}…), so it is not loaded; remove it and wmrlab writes "
+                               "it again")
     module_name = f"wmrlab_kernel_{name}_{digest}"
-    spec = importlib.util.spec_from_file_location(module_name, path)
-    module = importlib.util.module_from_spec(spec)
+    module = ModuleType(module_name)
+    module.__file__ = str(path)
     sys.modules[module_name] = module
-    spec.loader.exec_module(module)
+    exec(compile(text, str(path), "exec"), module.__dict__)  # the checked bytes: no second read, no .pyc
     return module
+
+
+_checked_caches: set[tuple[Path, str]] = set()
+
+
+def _check_numba_cache(directory: Path) -> None:
+    """numba's cache of the loops in `directory` (its index files are pickles): under `NUMBA_CACHE_DIR` if
+    set, else `directory/__pycache__`; created 0700 and every entry checked, once per process."""
+    from numba.core import config
+    from numba.core.caching import UserProvidedCacheLocator
+
+    key = (directory, config.CACHE_DIR or "")
+    if key in _checked_caches:
+        return
+    if config.CACHE_DIR:
+        root = private_directory(Path(config.CACHE_DIR))
+        subpath = UserProvidedCacheLocator.get_suitable_cache_subpath(str(directory / "kernel.py"))
+        private_directory(root / subpath)
+        check_tree(root)
+    else:
+        private_directory(directory / "__pycache__")
+    check_tree(directory)
+    _checked_caches.add(key)
 
 
 def _write_once(path: Path, source: str) -> None:
