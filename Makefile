@@ -13,6 +13,7 @@ $(STAMP): pyproject.toml
 
 .PHONY: serve test bench reproduce
 serve: $(STAMP)
+	@echo "The first run on this machine compiles each controller's loop on its first job (about 5 s each, cached after)."
 	$(BIN)/wmrlab db upgrade
 	$(BIN)/wmrlab serve
 

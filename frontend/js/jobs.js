@@ -49,7 +49,13 @@ export function setProgress(bar, fraction) {
   }
 }
 
-/** One line for a job: link, kind, status badge, progress and the error if it failed. */
+/** "compiling the BSC+NPID loop, first run on this machine · 4.2 s" while a job waits for a loop; else null. */
+export function compilingText(job) {
+  const c = job && job.status === "running" ? job.compiling : null;
+  return c ? `${c.message} · ${duration(c.elapsed_seconds)}` : null;
+}
+
+/** One line for a job: link, kind, status badge, progress, what it compiles and the error if it failed. */
 export function jobLine(job) {
   const fraction = progressFraction(job);
   return h("div", { class: "jobline", "data-job": job.id },
@@ -57,6 +63,7 @@ export function jobLine(job) {
     h("span", { class: "muted" }, job.kind || ""), " ",
     statusBadge(job.status),
     job.status === "running" && fraction !== null ? h("span", { class: "muted" }, ` ${Math.round(100 * fraction)} %`) : null,
+    compilingText(job) ? h("span", { class: "muted", "data-compiling": "" }, ` ${compilingText(job)}`) : null,
     job.status === "failed" && job.error ? h("span", { class: "error-text" }, ` ${job.error}`) : null,
   );
 }
@@ -114,7 +121,7 @@ export function streamJob(id, onEvent) {
     }
     onEvent(type, data, event);
   };
-  for (const type of ["generation", "progress", "status", "end"]) {
+  for (const type of ["generation", "progress", "status", "compiling", "compiled", "end"]) {
     source.addEventListener(type, handle(type));
   }
   source.onmessage = handle("message");

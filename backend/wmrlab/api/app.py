@@ -53,7 +53,9 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
         finally:
             await services.notifier.stop()
             if services.dispatcher is not None:
-                services.dispatcher.stop()
+                # a second for jobs about to end; the rest go back to the queue as after a crash and their pool
+                # processes are killed, compiling or not: the server stops within seconds in every state
+                services.dispatcher.stop(grace=1.0)
             services.close_cached()
 
     app = FastAPI(

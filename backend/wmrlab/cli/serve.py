@@ -55,6 +55,9 @@ def serve_command(
             else f"jobs on {settings.executor.partition('?')[0]}")
     typer.echo(f"wmrlab on http://{settings.host}:{settings.port}  database {database.describe()} "
                f"(schema {revision}), {runs}", err=True)
+    if settings.workers and not compiled_before():
+        typer.echo("first run on this machine: each controller's loop compiles on its first job (about 5 s "
+                   "each, the job page says so) and is cached for every later run", err=True)
     app = create_app(settings)
     if settings.auth_required():
         shown = socket.gethostname() if settings.host in ("0.0.0.0", "::") else settings.host
@@ -81,6 +84,16 @@ def check_access(settings, tokens: int, insecure: bool) -> None:
                               "delete; add --insecure if that is really meant")
         typer.echo(f"warning: serving on {settings.host} without authentication (--auth off --insecure): "
                    "anyone who reaches this address may submit, cancel and delete", err=True)
+
+
+def compiled_before() -> bool:
+    """Whether any controller's loop was compiled on this machine (its generated module is in the cache)."""
+    from wmrlab.core.specialise import kernel_directory
+
+    try:
+        return any(kernel_directory().glob("kernel_*.py"))
+    except OSError:
+        return False
 
 
 def configure_logging(level: str) -> None:

@@ -91,13 +91,20 @@ def kernel_for(controller: str | Controller) -> ModuleType:
 
 def warm_kernels(names: tuple[str, ...] | None = None) -> None:
     """Compile (or load from the cache) the loops of the named controllers (default: every registered one) by
-    running each entry point once on a short setup, e.g. in a worker before its first job: the thesis's loop
-    and the realistic one (sampled control, sensors and DC motors on, which every realistic run shares)."""
+    running each entry point once on a short setup: the thesis's loop and the realistic one (sampled control,
+    sensors and DC motors on, which every realistic run shares). Every controller's single-run thesis loop
+    comes first, the variant most first jobs need, so that a warm-up cut short has done the most useful part.
+
+    A job needs none of this beforehand: each entry point compiles on its first call (and is cached on disk).
+    """
     from wmrlab.core.ensemble import simulate_ensemble
     from wmrlab.core.gains import gains_vector
     from wmrlab.core.simulate import simulate, simulate_batch
 
-    for name in names or controllers.names():
+    names = names or controllers.names()
+    for name in names:
+        simulate(warm_setups(name)[0])
+    for name in names:
         for setup in warm_setups(name):
             simulate(setup)
             simulate_batch(setup, gains_vector(setup.gains)[None, :])

@@ -39,6 +39,14 @@ class TaskContext:
         if not self.jobs.report(self.lease, progress, event, data):
             raise LeaseLost
 
+    def note(self, event: str, data: dict[str, Any]) -> None:
+        """Record an event (e.g. `compiling`) without changing the job's progress; LeaseLost once it is gone."""
+        with self.db.write() as session:
+            job = self.jobs.fenced(session, self.lease)
+            if job is None:
+                raise LeaseLost
+            self.jobs.add_event(session, job, event, data)
+
     def write(self, action: Callable[[Session], Any]) -> Any:
         """Run `action(session)` in one write transaction, only while the lease holds (else LeaseLost)."""
         with self.db.write() as session:

@@ -32,9 +32,12 @@ def execute(invocation: Invocation, fan_out=None) -> str:
     from wmrlab.jobs.context import LeaseLost, TaskContext
     from wmrlab.jobs.tasks import TASKS
 
+    from wmrlab.jobs.compile_watch import watching_compiles
+
     ctx = TaskContext(connect(invocation.database_url, invocation.busy_timeout), invocation.lease, fan_out)
     try:
-        return TASKS[invocation.task].run(invocation.payload, ctx)
+        with watching_compiles(ctx.note):  # a first run on this machine compiles its loops: the job says so
+            return TASKS[invocation.task].run(invocation.payload, ctx)
     except LeaseLost:
         return "fenced"
     except Exception as exc:  # the task's own failure: recorded on the job, not retried
@@ -43,11 +46,8 @@ def execute(invocation: Invocation, fan_out=None) -> str:
 
 
 def prepare_process(numba_threads: int) -> None:
-    """Initialise a worker process: bound numba's threads, load every registered controller's compiled loops
-    (from the shared on-disk cache) before the first job."""
+    """Initialise a worker process: bound numba's threads. Nothing is compiled beforehand: each job compiles
+    (or loads from the shared on-disk cache) only the loops it runs, on their first call."""
     import numba
 
-    from wmrlab.core.specialise import warm_kernels
-
     numba.set_num_threads(max(1, min(numba_threads, numba.config.NUMBA_NUM_THREADS)))
-    warm_kernels()

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import signal
 import threading
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 
+from wmrlab.jobs.background_warm import BackgroundWarmer
 from wmrlab.jobs.execution import Invocation, execute, prepare_process
 from wmrlab.jobs.executor import Executor
 from wmrlab.jobs.pool_process import RunningJobs
@@ -14,7 +16,8 @@ from wmrlab.parent_death import die_with_parent, pool_context
 
 class LocalPoolExecutor(Executor):
     """`workers` processes (forkserver start: children never inherit the server's threads or sockets); they
-    die with the server however it ends (see pool_process)."""
+    die with the server however it ends (see pool_process). Each job compiles the loops it needs on their
+    first call; a background warmer compiles the rest at idle priority (see background_warm)."""
 
     def __init__(self, workers: int, numba_threads: int = 1):
         if workers < 1:
@@ -22,13 +25,15 @@ class LocalPoolExecutor(Executor):
         self._workers = workers
         self._threads = numba_threads
         self._lock = threading.Lock()
+        self._warmer = BackgroundWarmer()
         self._pool = self._new_pool()
 
     def warm(self) -> None:
-        """Start every process now (each loads the compiled kernels) rather than on the first jobs."""
+        """Start every process now rather than on the first jobs, and the background warmer."""
         with self._lock:
             for _ in range(self._workers):
                 self._pool.submit(_ready)
+        self._warmer.start()
 
     def _new_pool(self) -> ProcessPoolExecutor:
         context = pool_context(["wmrlab.jobs.pool_process", "wmrlab.jobs.execution", "wmrlab.jobs.tasks"])
@@ -85,11 +90,24 @@ class LocalPoolExecutor(Executor):
 
     def pids(self) -> list[int]:
         """The current pool processes (tests kill one)."""
-        return [p.pid for p in list(getattr(self._pool, "_processes", {}).values())]
+        return [p.pid for p in list((getattr(self._pool, "_processes", None) or {}).values())]
 
     def shutdown(self, wait: bool = True) -> None:
+        """Stop at once: the background warmer and every pool process are killed, whatever they compile or
+        run (the dispatcher has handed its running jobs back to the queue first); with `wait`, until they
+        have exited (a few seconds at most)."""
         with self._lock:
-            self._pool.shutdown(wait=wait, cancel_futures=True)
+            self._warmer.stop()
+            processes = list((getattr(self._pool, "_processes", None) or {}).values())
+            self._pool.shutdown(wait=False, cancel_futures=True)
+            for process in processes:
+                try:
+                    process.kill()
+                except (OSError, ValueError):  # gone already, or closed
+                    pass
+            if wait:
+                for process in processes:
+                    process.join(timeout=3)
 
     def describe(self) -> str:
         return f"local process pool of {self._workers} ({self._threads} numba thread(s) each)"
@@ -103,6 +121,9 @@ def _prepare(numba_threads: int, running: RunningJobs) -> None:
     """A new pool process: it dies with its parent (the forkserver), remembers the shared table, warms up."""
     global _running_here
     die_with_parent()
+    # Ctrl-C reaches the terminal's whole process group: the server stops this process, and a job it runs is
+    # handed back to the queue, rather than failed by a KeyboardInterrupt here
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     _running_here = running
     prepare_process(numba_threads)
 

@@ -32,5 +32,5 @@ def run_worker(settings: Settings, *, burst: bool = False, stop: threading.Event
             if burst and dispatcher.idle():
                 break
     finally:
-        dispatcher.stop()
+        dispatcher.stop(grace=1.0)  # the jobs still running go back to the queue; their processes are killed
     return dispatcher.executed

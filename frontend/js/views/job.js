@@ -7,7 +7,7 @@ import { runTitle } from "../runs_data.js";
 import { deletedNotice, storedRuns } from "../run_presence.js";
 import { h, link, notice, replace, section } from "../dom.js";
 import { disturbanceLabel, num, pose, timestamp } from "../format.js";
-import { etaText, isTerminal, jobLine, pollJob, progressBar, progressFraction, setProgress, statusBadge, streamJob } from "../jobs.js";
+import { compilingText, etaText, isTerminal, jobLine, pollJob, progressBar, progressFraction, setProgress, statusBadge, streamJob } from "../jobs.js";
 import { purge } from "../plots.js";
 import { stateBadge, torqueFlag, verdictNotice } from "../verdicts.js";
 import { tableDownloads } from "./downloads.js";
@@ -66,16 +66,19 @@ function jobHead(job, onCancel) {
   const badge = h("span", {});
   const bar = progressBar(progressFraction(job));
   const meta = h("p", { class: "muted small" });
+  const compiling = h("p", { class: "muted small", "data-compiling": "" });
   const error = h("div", {});
   const cancelButton = h("button", { type: "button", class: "danger", "data-action": "cancel", onclick: onCancel }, "Cancel job");
   const node = h("div", { class: "job-head" },
     h("div", { class: "view-head" }, h("h1", {}, `Job ${job.id} `, h("span", { class: "muted" }, job.kind), " ", badge), h("div", { class: "actions" }, cancelButton)),
-    bar, meta, error);
+    bar, compiling, meta, error);
   const update = (j) => {
     replace(badge, statusBadge(j.status));
     setProgress(bar, j.status === "succeeded" ? 1 : progressFraction(j));
     meta.textContent = `created ${timestamp(j.created_at)} · started ${timestamp(j.started_at)} · finished ${timestamp(j.finished_at)}`
       + (j.attempts ? ` · attempt ${j.attempts}` : "");
+    compiling.textContent = compilingText(j) || "";
+    compiling.hidden = !compilingText(j);
     cancelButton.hidden = isTerminal(j);
     replace(error, j.status === "failed" ? notice("error", `Failed: ${j.error || "no reason given"}`)
       : j.status === "cancelled" ? notice("warn", "Cancelled.") : null);

@@ -3,7 +3,7 @@
 import { h, link } from "../dom.js";
 import { controllerLabel } from "../controllers.js";
 import { timestamp } from "../format.js";
-import { statusBadge } from "../jobs.js";
+import { compilingText, statusBadge } from "../jobs.js";
 import { indexTable, links } from "./index_table.js";
 
 const STATUSES = ["queued", "running", "succeeded", "failed", "cancelled"];
@@ -43,7 +43,7 @@ export async function render(root, { query: search, navigate }) {
     columns: [
       ["job", (j) => link(`/jobs/${j.id}`, String(j.id))],
       ["kind", (j) => j.kind],
-      ["state", (j) => statusBadge(j.status)],
+      ["state", (j) => (compilingText(j) ? h("span", {}, statusBadge(j.status), h("span", { class: "muted small", "data-compiling": "" }, ` ${compilingText(j)}`)) : statusBadge(j.status))],
       ["name", (j) => j.name || "—"],
       ["controllers", (j) => j.controllers.map(controllerLabel).join(", ") || "—"],
       ["created", (j) => timestamp(j.created_at)],

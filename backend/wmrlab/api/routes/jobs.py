@@ -11,6 +11,7 @@ from pydantic_core import to_json
 from sse_starlette import EventSourceResponse, ServerSentEvent
 
 from wmrlab.api.admission import ClientDep
+from wmrlab.api.compiling import with_compiling
 from wmrlab.api.deps import ServicesDep
 from wmrlab.api.record_state import answer_submitted
 from wmrlab.api.schemas.common import ERRORS, JobKindName, JobStatusName
@@ -74,12 +75,13 @@ def list_jobs(
     offset: Annotated[int, Query(ge=0, le=10**9)] = 0,
 ) -> JobPage:
     items, total = services.jobs.list(status=status, kind=kind, limit=limit, offset=offset)
-    return JobPage(items=[JobPublic.of(j) for j in items], total=total, limit=limit, offset=offset)
+    return JobPage(items=with_compiling(services.db, [JobPublic.of(j) for j in items]), total=total, limit=limit,
+                   offset=offset)
 
 
 @router.get("/{job_id}", response_model=JobDetail, responses={404: ERRORS[404]})
 def get_job(services: ServicesDep, job_id: JobId) -> JobDetail:
-    return JobDetail.of(services.jobs.get(job_id))
+    return with_compiling(services.db, [JobDetail.of(services.jobs.get(job_id))])[0]
 
 
 @router.post("/{job_id}/cancel", status_code=202, response_model=JobPublic,
@@ -101,7 +103,8 @@ async def job_events(
     after: Annotated[int | None, Query(ge=0, le=2**62, description="Resume after this event id")] = None,
 ) -> EventSourceResponse:
     """Server-Sent Events read from the database: `status`, `progress`, `generation` (a GA generation's best,
-    mean, worst and best gains) and a final `end`. Each event's id resumes the stream (Last-Event-ID). Every
+    mean, worst and best gains), `compiling` and `compiled` (a loop compiled on the first run on this machine)
+    and a final `end`. Each event's id resumes the stream (Last-Event-ID). Every
     open stream is fed by the service's one notifier (wmrlab.api.event_notifier)."""
     await run_in_threadpool(services.jobs.get, job_id)  # 404 before the stream starts
     start = last_event_id if last_event_id is not None else (after or 0)

@@ -49,6 +49,15 @@ class TuneJobCreate(Labelled):
 JobCreate = Annotated[SimulateJobCreate | TuneJobCreate, Field(discriminator="kind")]
 
 
+class CompilingPublic(BaseModel):
+    """A running job waiting for one of its loops to compile (the first run on this machine)."""
+
+    loop: str = Field(description="The loop compiled, e.g. 'the BSC+NPID loop'")
+    message: str = Field(description="'compiling the BSC+NPID loop, first run on this machine'")
+    since: datetime
+    elapsed_seconds: float
+
+
 class JobPublic(BaseModel):
     id: int
     kind: str
@@ -70,6 +79,8 @@ class JobPublic(BaseModel):
     started_at: datetime | None
     finished_at: datetime | None
     updated_at: datetime
+    compiling: CompilingPublic | None = Field(
+        None, description="Set while the job waits for a loop to compile (the first run on this machine)")
 
     @classmethod
     def of(cls, job: JobRecord) -> JobPublic:
