@@ -12,6 +12,7 @@ from scipy.io import loadmat
 from tests.cli_runner import cli_runner
 
 import wmrlab
+from wmrlab.reports.figures.style import FONT_FAMILY
 from wmrlab.cli.main import app
 from wmrlab.core import simulate as core_simulate
 from wmrlab.core.simulate import CHANNELS
@@ -114,7 +115,7 @@ def test_figures_use_the_dashboard_s_colour_per_controller(kind, panels, tmp_pat
         np.testing.assert_array_equal(first.x, runs[2].channel("t"))
     if kind == "torques":
         assert any(t.name == "τ_d = 2·sin(2 t)" for t in fig.data)
-    assert "sendDataToCloud" in fig.layout.modebar.remove
+    assert fig.layout.font.family == FONT_FAMILY  # the one style of the page and the exports
 
 
 def test_repeats_of_one_controller_keep_its_colour_and_differ_by_dash():

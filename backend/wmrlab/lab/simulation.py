@@ -78,11 +78,9 @@ class Simulation:
         return path
 
     def plot(self, kind: str = "path", *others: Simulation) -> Any:
-        """A plotly Figure (`path`, `errors`, `velocities` or `torques`) of this run, and of `others` beside it;
-        a notebook shows it inline."""
-        from wmrlab.lab.figures import figure
-
-        return figure(kind, [self, *others])
+        """A plotly Figure (`path`, `errors`, `velocities`, `torques` or `machine`) of this run, and of `others`
+        beside it, as the dashboard and `wmrlab export figure` draw it; a notebook shows it inline."""
+        return plot([self, *others], kind)
 
     def __repr__(self) -> str:
         return (f"Simulation({self.controller}, {self.spec.trajectory.type}, {self.spec.duration:g} s, "
@@ -105,7 +103,19 @@ def simulate(scenario: Source, *, controller: str | None = None, gains: Mapping[
 
 
 def plot(runs: list[Simulation], kind: str = "path", labels: list[str] | None = None) -> Any:
-    """One figure of several simulations (e.g. the three controllers on one scenario)."""
-    from wmrlab.lab.figures import figure
+    """One figure of several simulations (e.g. the three controllers on one scenario), from the figure
+    definitions the dashboard and the exports use (`wmrlab.reports.figures`); `labels` replace the legend's."""
+    import plotly.graph_objects as go
 
-    return figure(kind, runs, labels)
+    from wmrlab.errors import SpecError
+    from wmrlab.reports.figures.compare import RUN_FIGURES
+    from wmrlab.reports.figures.loading import series_figure_run
+    from wmrlab.reports.figures.runs import styled
+
+    if kind not in RUN_FIGURES:
+        raise SpecError("kind", kind, f"allowed: {', '.join(RUN_FIGURES)}")
+    figure_runs = []
+    for number, run in enumerate(runs, start=1):
+        series = run._series()
+        figure_runs.append(series_figure_run(number, run.controller, series, series.scenario, run.gains))
+    return go.Figure(RUN_FIGURES[kind](styled(figure_runs, labels)))

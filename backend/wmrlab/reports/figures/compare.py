@@ -107,7 +107,7 @@ def stacked(runs: Sequence[FigureRun], panels: Sequence[Panel], heading: str,
     for p, panel in enumerate(panels):
         suffix = "" if p == 0 else str(p + 1)
         top = 1 - p * (height + gap)
-        layout[f"yaxis{suffix}"] = axis(panel.title, domain=[top - height, top])
+        layout[f"yaxis{suffix}"] = axis(panel.title, domain=[max(round(top - height, 9), 0.0), round(top, 9)])
         layout[f"xaxis{suffix}"] = axis("t [s]" if p == n - 1 else "", anchor=f"y{suffix}",
                                         showticklabels=p == n - 1, **({} if p == 0 else {"matches": "x"}))
         for run in runs:

@@ -3,8 +3,9 @@ sampled for plotting (every bucket's minimum and maximum of every channel kept, 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
+from typing import Any
 
 import numpy as np
 
@@ -22,6 +23,15 @@ MAX_POINTS = 3000  # samples per trace on the page and in an export
 
 def figure_run(record: RunRecord, series: RunSeries, window: TimeWindow = TimeWindow(),
                max_points: int = MAX_POINTS) -> FigureRun:
+    """A stored run's record and series as a figure draws them."""
+    return series_figure_run(record.id, record.controller, series, record.scenario or {}, dict(record.gains),
+                             record.tuning_id, window, max_points)
+
+
+def series_figure_run(run_id: int, controller: str, series: RunSeries, scenario: Mapping[str, Any],
+                      gains: Mapping[str, float] | None = None, tuning_id: int | None = None,
+                      window: TimeWindow = TimeWindow(), max_points: int = MAX_POINTS) -> FigureRun:
+    """A run's series, stored or just simulated, as a figure draws it: cut to `window`, sampled for plotting."""
     available = [c for c in CHANNELS if c in series.channels or c in ("e_pose", "tau_d")]
     available += [c for c in MACHINE_CHANNELS if c in series.channels]
     columns = np.column_stack([series.column(c) for c in available])
@@ -29,8 +39,8 @@ def figure_run(record: RunRecord, series: RunSeries, window: TimeWindow = TimeWi
     keep = np.flatnonzero(window.mask(t))
     rows = keep[minmax_indices(columns[keep], max_points)] if keep.size else keep
     data = {"t": t[rows], **{c: columns[rows, i] for i, c in enumerate(available)}}
-    return FigureRun(id=record.id, controller=record.controller, series=data, scenario=record.scenario or {},
-                     gains=dict(record.gains), tuning_id=record.tuning_id)
+    return FigureRun(id=run_id, controller=controller, series=data, scenario=scenario, gains=dict(gains or {}),
+                     tuning_id=tuning_id)
 
 
 def downsampled(run: FigureRun, max_points: int = MAX_POINTS) -> FigureRun:
