@@ -12,13 +12,14 @@ from tests.api.live import LiveProcess, LiveServer, free_port
 from tests.databases import backend_params, fresh_database
 
 
-def serve(db_url: str, log, *args: str, env: dict[str, str] | None = None) -> LiveServer:
-    """`wmrlab serve --workers 0 --auth off ARGS…`: jobs stay queued, the client is the peer's address."""
+def serve(db_url: str, log, *args: str, workers: int = 0, env: dict[str, str] | None = None) -> LiveServer:
+    """`wmrlab serve --workers N --auth off ARGS…` (by default no worker: jobs stay queued); without auth the
+    client is the peer's address."""
     server = LiveServer.__new__(LiveServer)
     server.port = free_port()
     server.url = f"http://127.0.0.1:{server.port}"
-    LiveProcess.__init__(server, ["serve", "--port", str(server.port), "--workers", "0", "--auth", "off", *args],
-                         db_url, log, env)
+    LiveProcess.__init__(server, ["serve", "--port", str(server.port), "--workers", str(workers), "--auth", "off",
+                                  *args], db_url, log, env)
     server.wait_ready()
     return server
 

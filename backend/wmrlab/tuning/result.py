@@ -62,6 +62,8 @@ class TuningResult:
     seed: int = 0
     diverged_best: bool = field(default=False)
     front: list[dict] | None = None
+    # a cancelled run's seed, elapsed time and evaluated batches: `run_tuning(resume=…)` goes on from there
+    checkpoint: dict | None = field(default=None, repr=False, compare=False)
 
     def as_dict(self) -> dict:
         return {

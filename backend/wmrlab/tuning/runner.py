@@ -9,12 +9,21 @@ and the run stops with "budget". Without a budget the GA stops at its generation
 Reproducible: every optimizer draws from its seed, and each batch row is simulated independently of the
 others, so one spec and one seed give bit-identical gains and history on one machine. Only the time budget
 depends on the clock.
+
+Bounded work between checks: a batch is simulated in row chunks of at most STEPS_PER_CHECK simulated steps,
+`should_stop` polled between them, so a cancel is seen within one chunk, not one generation. A run that
+stops records the batches it evaluated (`TuningResult.checkpoint`); `resume=` that checkpoint replays them
+without simulating (the optimizer asks the same genes again from the same seed) and goes on from there,
+with the same gains and history as a run never stopped.
 """
 
 from __future__ import annotations
 
+import base64
+import hashlib
 import time
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -27,11 +36,30 @@ from wmrlab.tuning.pareto import front_entries
 from wmrlab.tuning.result import GenerationReport, TuningResult
 from wmrlab.tuning.spec import TuningSpec
 
+STEPS_PER_CHECK = 2_000_000  # simulated steps between two polls of `should_stop` (well under a second)
+
+
+class _Stopped(Exception):
+    """`should_stop` answered True between two chunks of a batch."""
+
+
+def _packed(values: np.ndarray | None) -> str | None:
+    return None if values is None else base64.b64encode(np.ascontiguousarray(values, "<f8").tobytes()).decode()
+
+
+def _unpacked(text: str | None) -> np.ndarray | None:
+    return None if text is None else np.frombuffer(base64.b64decode(text), "<f8").copy()
+
+
+def _digest(genes: np.ndarray) -> str:
+    return hashlib.sha256(np.ascontiguousarray(genes, "<f8").tobytes()).hexdigest()[:32]
+
 
 class _Run:
     """The state of one run: evaluations, the best individual so far, history and stop criteria."""
 
-    def __init__(self, spec: TuningSpec, on_generation, should_stop, start: float, objective=None):
+    def __init__(self, spec: TuningSpec, on_generation, should_stop, start: float, objective=None,
+                 replay: list[dict[str, Any]] | None = None):
         self.spec = spec
         self.names = spec.gene_names
         self.pareto = spec.optimizer.type in MULTI_OBJECTIVE
@@ -49,6 +77,10 @@ class _Run:
         self.stopped_by: str | None = None
         self._stall = 0
         self._first_report: tuple[float, int] | None = None  # (time, evaluations) of the first report
+        self.batches: list[dict[str, Any]] = []  # every batch evaluated: the checkpoint of a stopped run
+        self._replay = list(replay or [])
+        steps = sum(round(s.duration / s.dt) + 1 for s, _ in spec.scenarios)
+        self._chunk_rows = max(1, STEPS_PER_CHECK // max(1, steps))
 
     def drive(self, optimizer: Optimizer) -> None:
         """Ask, evaluate, tell and report until a stop rule, the budget or the optimizer ends the run."""
@@ -70,7 +102,11 @@ class _Run:
     def evaluate(self, genes: np.ndarray) -> PopulationScore:
         """J of each row, counted against the budget; the best individual so far is kept."""
         genes = np.asarray(genes, dtype=float)
-        score: PopulationScore = self.objective(genes)
+        score = self._replayed(genes)
+        if score is None:
+            score = self._simulated(genes)
+        self.batches.append({"genes": _digest(genes), "objective": _packed(score.objective),
+                             "diverged": _packed(score.diverged.astype(float)), "second": _packed(score.second)})
         if self.pareto:
             if score.second is None:
                 raise SpecError("optimizer", "nsga2", "a Pareto front needs the spec's own scenario objective")
@@ -81,6 +117,36 @@ class _Run:
             self.best_objective = float(score.objective[i])
             self.best_genes = genes[i].copy()
         return score
+
+    def _replayed(self, genes: np.ndarray) -> PopulationScore | None:
+        """The recorded score of this batch when resuming and the optimizer asked the recorded genes."""
+        if not self._replay:
+            return None
+        entry = self._replay.pop(0)
+        if entry.get("genes") != _digest(genes):  # not the run that was stopped: evaluate from here on
+            self._replay.clear()
+            return None
+        return PopulationScore(objective=_unpacked(entry["objective"]), diverged=_unpacked(entry["diverged"]) > 0,
+                               second=_unpacked(entry.get("second")))
+
+    def _simulated(self, genes: np.ndarray) -> PopulationScore:
+        """The objective of the batch, a chunk of rows at a time with `should_stop` polled between them."""
+        rows = self._chunk_rows
+        if len(genes) <= rows:
+            return self.objective(genes)
+        scores = []
+        for i in range(0, len(genes), rows):
+            if i and self.should_stop is not None and self.should_stop():
+                raise _Stopped
+            scores.append(self.objective(genes[i:i + rows]))
+        second = None if scores[0].second is None else np.concatenate([s.second for s in scores])
+        return PopulationScore(objective=np.concatenate([s.objective for s in scores]),
+                               diverged=np.concatenate([s.diverged for s in scores]), second=second)
+
+    @property
+    def replaying(self) -> bool:
+        """Whether recorded batches are still being replayed (their generations were reported before)."""
+        return bool(self._replay)
 
     def front(self) -> list[dict] | None:
         """The non-dominated converged evaluations of a Pareto run (None for a single objective)."""
@@ -149,29 +215,42 @@ class _Run:
 
 def run_tuning(spec: TuningSpec, on_generation: Callable[[GenerationReport], None] | None = None,
                should_stop: Callable[[], bool] | None = None,
-               objective: Callable[[np.ndarray], PopulationScore] | None = None) -> TuningResult:
+               objective: Callable[[np.ndarray], PopulationScore] | None = None,
+               resume: dict[str, Any] | None = None) -> TuningResult:
     """Tune `spec.controller`'s gains with `spec.optimizer`; `on_generation` receives every generation's report
     (0 first), `should_stop` is polled after each generation and cancels the run when it returns True.
     `objective`, a callable from a (P, n_gains) array of gains to their PopulationScore, replaces the spec's
     weighted scenario objective (a robust campaign objective); the tuned gains' metrics are still those of
-    the spec's scenarios."""
-    start = time.monotonic()
+    the spec's scenarios. `resume`, the `checkpoint` of a stopped run of this spec, goes on where it stopped
+    (its seed, its batches replayed without simulating, its elapsed time counted)."""
+    start = time.monotonic() - float((resume or {}).get("elapsed", 0.0))
     seed = spec.seed if spec.seed is not None else int(np.random.SeedSequence().entropy % 2**32)
+    if resume is not None and resume.get("seed") is not None:
+        seed = int(resume["seed"])
     bounds = spec.full_bounds()
     space = SearchSpace(np.array([bounds[n][0] for n in spec.gene_names]),
                         np.array([bounds[n][1] for n in spec.gene_names]))
-    run = _Run(spec, on_generation, should_stop, start, objective)
+    run = _Run(spec, on_generation, should_stop, start, objective, (resume or {}).get("batches"))
     optimizer = make_optimizer(spec, space, seed)
     try:
         run.drive(optimizer)
+    except _Stopped:
+        run.stopped_by = "cancelled"
     finally:
         optimizer.close()
+    checkpoint = {"seed": seed, "elapsed": time.monotonic() - start, "batches": run.batches}
+    if run.best_genes is None:  # stopped inside the first batch: nothing evaluated
+        return TuningResult(spec=spec, best_gains={}, best_objective=float("inf"), history=[],
+                            stopped_by=run.stopped_by or "generations", evaluations=0,
+                            elapsed=time.monotonic() - start, metrics=[], seed=seed, diverged_best=False,
+                            front=None, checkpoint=checkpoint)
     best_gains = run.gains(run.best_genes)
     return TuningResult(
         spec=spec, best_gains=best_gains, best_objective=run.best_objective, history=run.history,
         stopped_by=run.stopped_by or "generations", evaluations=run.evaluations,
         elapsed=time.monotonic() - start, metrics=scenario_metrics(spec, best_gains), seed=seed,
         diverged_best=run.best_objective >= divergence_penalty(spec), front=run.front(),
+        checkpoint=checkpoint if run.stopped_by == "cancelled" else None,
     )
 
 

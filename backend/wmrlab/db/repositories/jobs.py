@@ -11,7 +11,7 @@ from collections.abc import Callable
 from datetime import timedelta
 from typing import Any
 
-from sqlalchemy import func, select, text
+from sqlalchemy import delete, func, select, text
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
@@ -50,6 +50,9 @@ def status_event(job: Job) -> dict[str, Any]:
 class IdempotencyConflict(ConflictError):
     def __init__(self, key: str):
         super().__init__(f"Idempotency-Key {key!r} was already used with a different request body")
+
+
+CHECKPOINT = "checkpoint"  # a job's saved progress: an event of its own kind, never streamed to clients
 
 
 class QueueFull(ConflictError):
@@ -162,7 +165,8 @@ class JobStore:
 
     def events_after(self, job_id: int, after_id: int = 0, limit: int = 200) -> list[EventRecord]:
         with self.db.read() as session:
-            rows = session.scalars(select(JobEvent).where(JobEvent.job_id == job_id, JobEvent.id > after_id)
+            rows = session.scalars(select(JobEvent).where(JobEvent.job_id == job_id, JobEvent.id > after_id,
+                                                          JobEvent.event != CHECKPOINT)
                                    .order_by(JobEvent.id).limit(limit)).all()
             return [EventRecord(e.id, e.job_id, e.event, e.data, e.created_at) for e in rows]
 
@@ -176,7 +180,7 @@ class JobStore:
         with self.db.read() as session:
             newest = int(session.scalar(select(func.max(JobEvent.id))) or 0)
             rows = session.scalars(select(JobEvent).where(JobEvent.id > after_id, JobEvent.id <= newest,
-                                                          JobEvent.job_id.in_(job_ids))
+                                                          JobEvent.job_id.in_(job_ids), JobEvent.event != CHECKPOINT)
                                    .order_by(JobEvent.id).limit(limit)).all()
             if len(rows) == limit:  # the rest at the next look
                 newest = rows[-1].id
@@ -328,6 +332,44 @@ class JobStore:
                 Job.id == lease.job_id, Job.lease_owner == lease.owner, Job.attempts == lease.attempt,
                 Job.status == JobStatus.RUNNING.value)).one_or_none()
         return row is None or bool(row[0])
+
+    def should_yield(self, lease: Lease) -> bool:
+        """Whether this running job should hand its worker to another client: its client runs at least two
+        more jobs than a client with a queued job, and this is its client's newest running job (so that one
+        of them yields at a time). The claim's round-robin then gives the freed worker to the waiting client."""
+        client = func.coalesce(Job.client, "")
+        with self.db.read() as session:
+            mine = session.execute(select(client, Job.id).where(Job.id == lease.job_id)).one_or_none()
+            if mine is None:
+                return False
+            running = dict(session.execute(select(client, func.count(Job.id))
+                                           .where(Job.status == JobStatus.RUNNING.value).group_by(client)).all())
+            waiting = session.scalars(select(client).where(Job.status == JobStatus.QUEUED.value, client != mine[0])
+                                      .distinct()).all()
+            if not waiting or running.get(mine[0], 0) < min(running.get(w, 0) for w in waiting) + 2:
+                return False
+            newest = session.scalar(select(func.max(Job.id)).where(Job.status == JobStatus.RUNNING.value,
+                                                                   client == mine[0]))
+            return newest == lease.job_id
+
+    def save_checkpoint(self, lease: Lease, data: dict[str, Any], reason: str) -> bool:
+        """Store the job's progress (replacing an earlier checkpoint) and hand it back to the queue, the attempt
+        not counted, in one fenced transaction; False when the lease was lost."""
+        with self.db.write() as session:
+            job = self.fenced(session, lease)
+            if job is None:
+                return False
+            session.execute(delete(JobEvent).where(JobEvent.job_id == job.id, JobEvent.event == CHECKPOINT))
+            self.add_event(session, job, CHECKPOINT, data)
+            job.attempts -= 1
+            self._retry_or_fail(session, job, reason)
+            return True
+
+    def checkpoint(self, job_id: int) -> dict[str, Any] | None:
+        """The progress a yielded attempt of the job saved, if any."""
+        with self.db.read() as session:
+            return session.scalar(select(JobEvent.data).where(JobEvent.job_id == job_id, JobEvent.event == CHECKPOINT)
+                                  .order_by(JobEvent.id.desc()).limit(1))
 
     def finish(self, lease: Lease, status: JobStatus, *, error: str | None = None,
                result: dict[str, Any] | None = None, session: Session | None = None) -> bool:

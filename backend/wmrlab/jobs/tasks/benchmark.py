@@ -3,7 +3,9 @@
 A new attempt (a restarted server, a lost worker) reads the cells stored by earlier attempts and tunes only
 the others. On a Dask cluster (`ctx.fan_out`) the cells go out in waves, each cell a task of its own, through
 the executor's chunk map; in a local pool they run here one by one. Cancellation is polled between cells (or
-waves); a cancelled benchmark keeps its finished cells and a report of them.
+waves) and, here, between chunks of each cell's batches; a cancelled benchmark keeps its finished cells and a
+report of them. A benchmark whose client holds more than its share of the workers yields between cells or
+inside one (`Turns`): it is queued again and its next attempt tunes the cells not stored yet.
 """
 
 from __future__ import annotations
@@ -12,8 +14,9 @@ import time
 from typing import Any
 
 from wmrlab.db.repositories.benchmarks import BenchmarkStore
-from wmrlab.jobs.context import TaskContext
 from wmrlab.db.job_states import JobStatus
+from wmrlab.jobs.context import TaskContext
+from wmrlab.jobs.tasks.turns import Turns
 
 CLUSTER_WAVE = 16  # cells handed to the cluster at once (and stored together)
 
@@ -62,7 +65,11 @@ def benchmark_task(payload: dict[str, Any], ctx: TaskContext) -> str:
             return [CellResult.from_dict(d) for chunk in chunks for d in chunk]
 
         options = {"chunk_size": CLUSTER_WAVE, "map_chunk": on_cluster}
-    results, cancelled = run_benchmark(spec, on_cell=on_cell, should_stop=ctx.should_stop, done=done, **options)
+    turns = Turns(ctx)  # a yielded benchmark keeps its stored cells; the next attempt tunes the others
+    results, cancelled = run_benchmark(spec, on_cell=on_cell, should_stop=turns, done=done,
+                                       stop_inside=turns, **options)
+    if cancelled and turns.yielded:
+        return turns.hand_back({"cells": len(results)})
     elapsed = time.monotonic() - start
     report = benchmark_report(spec, results, cancelled, elapsed=elapsed)
     report.pop("cells")  # stored one row each

@@ -1,14 +1,20 @@
 """The `tune` task: a tuning (the GA or the spec's optimizer) whose every generation is stored as it completes; the best gains are then
-simulated on each of the spec's scenarios and stored as runs of the tuning."""
+simulated on each of the spec's scenarios and stored as runs of the tuning.
+
+A tuning whose client holds more than its share of the workers yields (`Turns`): its evaluated batches are
+saved as the job's checkpoint and the job is queued again; the next attempt replays them without simulating
+and goes on with the same gains and history."""
 
 from __future__ import annotations
 
 from typing import Any
 
 from wmrlab.db.job_states import JobStatus
+from wmrlab.db.repositories.runs import finite_or_none
 from wmrlab.jobs.context import TaskContext
 from wmrlab.jobs.tasks.stored_runs import StoredRuns
 from wmrlab.jobs.tasks.tuning_recorder import TuningRecorder
+from wmrlab.jobs.tasks.turns import Turns
 
 
 def tune_task(payload: dict[str, Any], ctx: TaskContext) -> str:
@@ -27,8 +33,13 @@ def tune_task(payload: dict[str, Any], ctx: TaskContext) -> str:
 
     recorder = TuningRecorder(ctx, controller=spec.controller, spec=spec.normalised(), seed=spec.seed,
                               progress=progress)
-    result = run_tuning(spec, on_generation=recorder, should_stop=ctx.should_stop, objective=objective)
+    turns = Turns(ctx)
+    result = run_tuning(spec, on_generation=recorder, should_stop=turns, objective=objective,
+                        resume=ctx.jobs.checkpoint(ctx.job_id))
+    if result.stopped_by == "cancelled" and turns.yielded:
+        return turns.hand_back(result.checkpoint)
     summary = {k: v for k, v in result.as_dict().items() if k not in ("history", "spec")}
+    summary["best_objective"] = finite_or_none(summary["best_objective"])  # inf: cancelled before any batch
     extra = {"tuning_id": recorder.tuning_id}
 
     def finish_tuning(session) -> None:
