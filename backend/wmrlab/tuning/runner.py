@@ -37,6 +37,7 @@ from wmrlab.tuning.result import GenerationReport, TuningResult
 from wmrlab.tuning.spec import TuningSpec
 
 STEPS_PER_CHECK = 2_000_000  # simulated steps between two polls of `should_stop` (well under a second)
+CHECK_SECONDS = 0.5  # ... and at most about this long, whatever one row costs
 
 
 class _Stopped(Exception):
@@ -130,15 +131,23 @@ class _Run:
                                second=_unpacked(entry.get("second")))
 
     def _simulated(self, genes: np.ndarray) -> PopulationScore:
-        """The objective of the batch, a chunk of rows at a time with `should_stop` polled between them."""
-        rows = self._chunk_rows
-        if len(genes) <= rows:
+        """The objective of the batch, a chunk of rows at a time with `should_stop` polled between them; a
+        chunk slower than CHECK_SECONDS (an objective over many samples) makes the next ones smaller."""
+        if len(genes) <= self._chunk_rows and self.should_stop is None:
             return self.objective(genes)
-        scores = []
-        for i in range(0, len(genes), rows):
+        scores, i = [], 0
+        while i < len(genes):
             if i and self.should_stop is not None and self.should_stop():
                 raise _Stopped
+            rows = self._chunk_rows
+            began = time.monotonic()
             scores.append(self.objective(genes[i:i + rows]))
+            took = time.monotonic() - began
+            if took > CHECK_SECONDS:
+                self._chunk_rows = max(1, int(rows * CHECK_SECONDS / took))
+            i += rows
+        if len(scores) == 1:
+            return scores[0]
         second = None if scores[0].second is None else np.concatenate([s.second for s in scores])
         return PopulationScore(objective=np.concatenate([s.objective for s in scores]),
                                diverged=np.concatenate([s.diverged for s in scores]), second=second)
