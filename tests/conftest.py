@@ -2,7 +2,13 @@
 
 from __future__ import annotations
 
+import os
+
 import pytest
+
+# Services the tests build without naming `auth` (Settings(), a subprocess inheriting this environment) run with
+# authentication off; the tests of tokens and sessions ask for `auth="required"` (tests/api/test_access.py).
+os.environ.setdefault("WMRLAB_AUTH", "off")
 
 from tests.cluster import start_cluster, wait_for_workers
 

@@ -14,10 +14,11 @@ TEST_CLIENT_HOST = "testserver"  # the Host header of Starlette's TestClient
 
 
 def api_settings(database, **overrides) -> Settings:
-    """Settings of a test service on `database`: a database URL, or the path of a SQLite file."""
+    """Settings of a test service on `database`: a database URL, or the path of a SQLite file. Authentication
+    is off unless `auth="required"` is given (tests of tokens and sessions ask for it)."""
     url = database if isinstance(database, str) and "://" in database else f"sqlite:///{database}"
     values = dict(database_url=url, workers=1, lease_seconds=5, heartbeat_seconds=0.2,
-                  poll_seconds=0.1, max_body_bytes=65536, allowed_hosts=TEST_CLIENT_HOST)
+                  poll_seconds=0.1, max_body_bytes=65536, allowed_hosts=TEST_CLIENT_HOST, auth="off")
     return Settings(**{**values, **overrides})
 
 

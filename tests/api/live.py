@@ -75,10 +75,15 @@ class LiveProcess:
 
 
 class LiveServer(LiveProcess):
-    def __init__(self, db_url: str, log: Path, workers: int = 2, env: dict[str, str] | None = None):
+    """`wmrlab serve` on a free loopback port; with `auth="off"` (the default here) every request is admin, with
+    None it starts as `wmrlab serve` does by default (a token or a session needed: tests of authentication)."""
+
+    def __init__(self, db_url: str, log: Path, workers: int = 2, env: dict[str, str] | None = None,
+                 auth: str | None = "off"):
         self.port = free_port()
         self.url = f"http://127.0.0.1:{self.port}"
-        super().__init__(["serve", "--port", str(self.port), "--workers", str(workers)], db_url, log, env)
+        access = ["--auth", auth] if auth else []
+        super().__init__(["serve", "--port", str(self.port), "--workers", str(workers), *access], db_url, log, env)
         self.wait_ready()
 
     def wait_ready(self, timeout: float = 60.0) -> None:

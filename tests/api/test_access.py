@@ -65,7 +65,7 @@ def test_without_a_valid_token_the_api_answers_401_as_json(secured):
         assert response.status_code == 401 and response.headers["www-authenticate"].startswith("Bearer")
         (error,) = response.json()["detail"]
         assert error["field"] == "header Authorization" and "wmrlab token create" in error["message"]
-    assert client.get("/api/health").status_code == 200  # health, login page and static files are open
+    assert client.get("/api/health").json() == {"status": "ok"}  # health, login page and static files are open
     assert client.get("/login").status_code == 200 and client.get("/static/js/login.js").status_code == 200
 
 
@@ -125,7 +125,7 @@ def test_the_dashboard_logs_in_with_a_token_into_an_httponly_strict_cookie(secur
 
 def test_the_one_time_login_address_works_once(secured):
     client, _, _ = secured
-    code = client.app.state.one_time_logins.issue()
+    code = client.app.state.login_codes.issue()
     first = client.get(f"/login?code={code}&next=/campaigns", follow_redirects=False)
     assert first.status_code == 303 and first.headers["location"] == "/campaigns"
     assert "HttpOnly" in first.headers["set-cookie"]
@@ -133,13 +133,13 @@ def test_the_one_time_login_address_works_once(secured):
     client.cookies.clear()
     again = client.get(f"/login?code={code}", follow_redirects=False)
     assert again.status_code == 200 and "set-cookie" not in again.headers
-    elsewhere = client.get(f"/login?code={client.app.state.one_time_logins.issue()}&next=//evil.example",
+    elsewhere = client.get(f"/login?code={client.app.state.login_codes.issue()}&next=//evil.example",
                            follow_redirects=False)
     assert elsewhere.headers["location"] == "/runs"
     client.cookies.clear()
 
 
-def test_on_loopback_auth_auto_asks_no_token_but_checks_host_and_origin(client):
+def test_with_auth_off_no_token_is_asked_but_host_and_origin_are_checked(client):
     assert client.get("/api/runs").status_code == 200
     wrong_host = client.get("/api/runs", headers={"Host": "evil.example"})
     assert wrong_host.status_code == 400 and wrong_host.json()["detail"][0]["field"] == "header Host"
@@ -169,7 +169,7 @@ def test_every_response_carries_the_security_headers(client):
 def test_serve_beyond_loopback_refuses_without_a_token_or_with_auth_off_unless_insecure(tmp_path):
     with fresh_database("sqlite", tmp_path) as url:
         base = ["serve", "--host", "0.0.0.0", "--port", str(free_port()), "--workers", "0", "--db", url]
-        no_token = wmrlab(*base)
+        no_token = wmrlab(*base, "--auth", "required")
         assert no_token.returncode == 1 and "wmrlab token create" in no_token.stderr
         off = wmrlab(*base, "--auth", "off")
         assert off.returncode == 2 and "--insecure" in off.stderr

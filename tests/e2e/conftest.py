@@ -1,12 +1,16 @@
 """Browser tests of the dashboard against a live `wmrlab serve` with a temporary SQLite database.
 
-The server runs as a subprocess on a free loopback port for the whole session; Debian's Chromium (installed
-by `.ci/run`) is driven by Playwright. Screenshots go to `test-artifacts/e2e/`.
+The server runs as a subprocess on a free loopback port for the whole session, with authentication required as
+`wmrlab serve` starts by default: the test's own requests carry an admin token, and each browser page logs in
+through a one-time login address (the one `wmrlab serve` printed, then new ones, as `wmrlab token login-url`
+issues). Debian's Chromium (installed by `.ci/run`) is driven by Playwright. Screenshots go to
+`test-artifacts/e2e/`.
 """
 
 from __future__ import annotations
 
 import os
+import re
 import socket
 import subprocess
 import sys
@@ -28,6 +32,9 @@ VIEWPORT = {"width": 1440, "height": 1000}
 START_TIMEOUT = 90.0  # s: the first start compiles the numba kernels unless their cache is warm
 
 
+_LOGIN_URL = re.compile(r"http://\S+/login\?code=\S+")
+
+
 def _free_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.bind(("127.0.0.1", 0))
@@ -40,10 +47,31 @@ def _wmrlab() -> list[str]:
 
 
 class Server:
-    def __init__(self, base_url: str, log: Path):
+    def __init__(self, base_url: str, log: Path, db_url: str, token: str):
         self.base_url = base_url
         self.log = log
-        self.http = httpx.Client(base_url=base_url, timeout=30.0)
+        self.db_url = db_url
+        self.http = httpx.Client(base_url=base_url, timeout=30.0, headers={"Authorization": f"Bearer {token}"})
+        self._printed_login: str | None = _LOGIN_URL.search(log.read_text()).group(0)
+
+    def login_url(self) -> str:
+        """A one-time login address: first the one `wmrlab serve` printed, then a new one each time."""
+        if self._printed_login is not None:
+            url, self._printed_login = self._printed_login, None
+            return url
+        from wmrlab.db import Database
+        from wmrlab.db.repositories.login_codes import LoginCodes
+
+        database = Database(self.db_url)
+        try:
+            return f"{self.base_url}/login?code={LoginCodes(database).issue()}"
+        finally:
+            database.dispose()
+
+    def log_in(self, page) -> None:
+        """The browser opens a one-time login address and lands on the dashboard with a session cookie."""
+        page.goto(self.login_url())
+        page.wait_for_url(self.url("/runs"))
 
     def url(self, path: str) -> str:
         return self.base_url + path
@@ -72,9 +100,13 @@ class Server:
 @contextmanager
 def running_server(workdir: Path) -> Iterator[Server]:
     """`wmrlab serve` on a fresh SQLite database in `workdir`, until the block ends."""
-    env = {**os.environ, "WMRLAB_DATABASE_URL": f"sqlite:///{workdir / 'e2e.sqlite'}", "PYTHONUNBUFFERED": "1"}
+    db_url = f"sqlite:///{workdir / 'e2e.sqlite'}"
+    env = {**os.environ, "WMRLAB_DATABASE_URL": db_url, "WMRLAB_AUTH": "required", "PYTHONUNBUFFERED": "1"}
     upgrade = subprocess.run([*_wmrlab(), "db", "upgrade"], env=env, capture_output=True, text=True, timeout=120)
     assert upgrade.returncode == 0, upgrade.stderr
+    token = subprocess.run([*_wmrlab(), "token", "create", "--name", "e2e", "--scope", "admin"], env=env,
+                           capture_output=True, text=True, timeout=120)
+    assert token.returncode == 0, token.stderr
     port = _free_port()
     log = workdir / "server.log"
     with log.open("w") as out:
@@ -94,7 +126,7 @@ def running_server(workdir: Path) -> Iterator[Server]:
             if time.monotonic() > deadline:
                 raise AssertionError(f"wmrlab serve did not answer within {START_TIMEOUT} s:\n{log.read_text()}")
             time.sleep(0.25)
-        yield Server(base_url, log)
+        yield Server(base_url, log, db_url, token.stdout.split()[-1])
     finally:
         process.terminate()
         try:
@@ -122,11 +154,17 @@ def browser():
         instance.close()
 
 
+SERVER_FIXTURES = ("server", "empty_server")  # the servers a test may browse; its page is logged in to each
+
+
 @pytest.fixture()
 def page(browser, request):
-    """A fresh page; any uncaught script error fails the test."""
+    """A fresh page, logged in to the test's servers; any uncaught script error fails the test."""
     context = browser.new_context(viewport=VIEWPORT)
     page = context.new_page()
+    for name in SERVER_FIXTURES:
+        if name in request.fixturenames:
+            request.getfixturevalue(name).log_in(page)
     errors: list[str] = []
     page.on("pageerror", lambda exc: errors.append(str(exc)))
     # A failed request (an expected 404) is logged by the browser too; only script errors count.

@@ -10,10 +10,12 @@ from fastapi.middleware.gzip import GZipMiddleware
 
 from wmrlab import __version__
 from wmrlab.api.admission import SubmissionRate
-from wmrlab.api.auth import Authenticator, AuthMiddleware, OneTimeLogins
+from wmrlab.api import access_log
+from wmrlab.api.auth import Authenticator, AuthMiddleware
 from wmrlab.api.body_limit import BodyLimitMiddleware
 from wmrlab.api.errors import install_error_handlers
 from wmrlab.api.event_notifier import EventNotifier
+from wmrlab.api.login_attempts import LoginAttempts
 from wmrlab.api.lone_surrogates import LoneSurrogateMiddleware
 from wmrlab.api.request_guard import RequestGuardMiddleware
 from wmrlab.api.routes import (benchmarks, campaigns, compare, controllers, deletions, docs, exports, figures, frontend,
@@ -23,6 +25,8 @@ from wmrlab.api.security_headers import SecurityHeadersMiddleware
 from wmrlab.api.services import Services
 from wmrlab.db.engine import connect
 from wmrlab.db.migrate import ensure_schema
+from wmrlab.db.repositories.login_codes import LoginCodes
+from wmrlab.db.repositories.sessions import SessionStore
 from wmrlab.db.repositories.tokens import TokenStore
 from wmrlab.settings import Settings
 
@@ -37,6 +41,7 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
     @asynccontextmanager
     async def lifespan(app: FastAPI):
         db = connect(settings.database_url, settings.sqlite_busy_timeout)
+        access_log.install()  # login codes never in a log line
         services = Services.open(settings, db)
         services.schema_revision = ensure_schema(db)
         if dispatch and settings.workers > 0:
@@ -75,10 +80,12 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
     app.include_router(login.api)
     docs.mount_docs(app)
     frontend.mount_frontend(app)
-    app.state.one_time_logins = OneTimeLogins()
+    app.state.settings = settings
     app.state.submission_rate = SubmissionRate(settings.submissions_per_minute)
-    app.state.authenticator = Authenticator(TokenStore(connect(settings.database_url, settings.sqlite_busy_timeout)),
-                                            app.state.one_time_logins)
+    app.state.login_attempts = LoginAttempts(settings.login_attempts_per_minute)
+    auth_db = connect(settings.database_url, settings.sqlite_busy_timeout)
+    app.state.authenticator = Authenticator(TokenStore(auth_db), SessionStore(auth_db))
+    app.state.login_codes = LoginCodes(auth_db)
     # outermost last: headers on every answer, then Host and Origin, the body limit, the token, the body's text
     # Plotly's bundle and full-resolution series compress several-fold; SSE streams are left alone.
     app.add_middleware(GZipMiddleware, minimum_size=1024, compresslevel=5)

@@ -9,6 +9,8 @@ are not browsers send neither header and pass.
 
 from __future__ import annotations
 
+import ipaddress
+import re
 import socket
 from urllib.parse import urlsplit
 
@@ -38,12 +40,21 @@ def _own_names() -> set[str]:
     return names
 
 
+_HOST = re.compile(r"(?:\[(?P<ipv6>[0-9a-f:.]+)\]|(?P<name>[a-z0-9](?:[a-z0-9.-]{0,252}[a-z0-9])?))(?::[0-9]{1,5})?")
+
+
 def host_name(value: str) -> str:
-    """The name in a Host header or an Origin's netloc, without port or IPv6 brackets."""
-    value = value.strip().lower()
-    if value.startswith("["):
-        return value[1:value.find("]")] if "]" in value else value
-    return value.rsplit(":", 1)[0] if value.count(":") == 1 else value
+    """The name in a Host header or an Origin's netloc, without port or IPv6 brackets; "" for anything else
+    (`[::1]evil.example`, a user part, a path, an unbracketed IPv6 address), which names no server."""
+    match = _HOST.fullmatch(value.strip().lower())
+    if match is None:
+        return ""
+    if match["ipv6"] is not None:
+        try:
+            return str(ipaddress.IPv6Address(match["ipv6"]))
+        except ValueError:
+            return ""
+    return match["name"]
 
 
 class RequestGuardMiddleware:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import logging
-import socket
 
 import typer
 
@@ -21,8 +20,9 @@ def serve_command(
                                                           "or dask://HOST:PORT, a Dask scheduler "
                                                           "[default: local, WMRLAB_EXECUTOR]."),
     log_level: str = typer.Option(None, "--log-level", help="debug, info, warning, error [default: info]."),
-    auth: str = typer.Option(None, "--auth", help="API tokens: auto (required unless the host is loopback), "
-                                                  "required or off [default: auto, WMRLAB_AUTH]."),
+    auth: str = typer.Option(None, "--auth", help="required (a token or a login session for every request, "
+                                                  "loopback included) or off (everyone who reaches the port is "
+                                                  "admin: for tests) [default: required, WMRLAB_AUTH]."),
     insecure: bool = typer.Option(False, "--insecure", help="Allow --auth off on an address beyond loopback."),
     trusted_proxy: list[str] = typer.Option(None, "--trusted-proxy", metavar="ADDR",
                                             help="A reverse proxy whose X-Forwarded-For names the client "
@@ -60,10 +60,12 @@ def serve_command(
                    "each, the job page says so) and is cached for every later run", err=True)
     app = create_app(settings)
     if settings.auth_required():
-        shown = socket.gethostname() if settings.host in ("0.0.0.0", "::") else settings.host
-        shown = f"[{shown}]" if ":" in shown else shown
-        typer.echo(f"API tokens required; log the dashboard in once at "
-                   f"http://{shown}:{settings.port}/login?code={app.state.one_time_logins.issue()}", err=True)
+        from wmrlab.cli.token import login_url
+        from wmrlab.db.repositories.login_codes import CODE_LIFETIME
+
+        typer.echo(f"open the dashboard (this address logs a browser in once, within "
+                   f"{int(CODE_LIFETIME.total_seconds() // 60)} minutes; `wmrlab token login-url` prints a new one):"
+                   f"\n  {login_url(settings, app.state.login_codes.issue())}", err=True)
     proxies = [a.strip() for a in settings.trusted_proxies.split(",") if a.strip()]
     # without a trusted proxy the peer's address is the client's: X-Forwarded-For from anyone else is ignored
     uvicorn.run(app, host=settings.host, port=settings.port, log_level=settings.log_level,
@@ -78,6 +80,10 @@ def check_access(settings, tokens: int, insecure: bool) -> None:
         raise WmrlabError(f"serving on {settings.host} requires API tokens and there is none yet; create one "
                           "with `wmrlab token create --name NAME --scope admin` (it prints the token), then "
                           "start again")
+    if settings.auth == "off":
+        typer.echo(f"warning: authentication is off (--auth off): anyone who can connect to "
+                   f"{settings.host}:{settings.port}, every user of this machine included, may read, submit, "
+                   "cancel and delete runs, tunings, campaigns and benchmarks", err=True)
     if settings.auth == "off" and not is_loopback(settings.host):
         if not insecure:
             raise UsageError(f"--auth off on {settings.host} lets anyone who reaches it submit, cancel and "

@@ -1,4 +1,5 @@
-"""`wmrlab token`: API tokens for the service — create (the secret is printed once), list, revoke."""
+"""`wmrlab token`: API tokens for the service — create (the secret is printed once), list, revoke — and the
+dashboard's sessions (list, revoke) and one-time login addresses."""
 
 from __future__ import annotations
 
@@ -37,8 +38,60 @@ def list_command(db: str = DB_OPTION) -> None:
 
 @app.command("revoke")
 def revoke_command(name: str = typer.Argument(..., help="The token's name."), db: str = DB_OPTION) -> None:
-    """Delete a token: requests carrying it are refused from now on."""
+    """Delete a token: requests carrying it, and the dashboard sessions opened with it, are refused from now on."""
     from wmrlab.db.repositories.tokens import TokenStore
 
     TokenStore(open_database(db, schema=True)).revoke(name)
     typer.echo(f"token {name!r} revoked")
+
+
+@app.command("sessions")
+def sessions_command(db: str = DB_OPTION) -> None:
+    """The dashboard's open sessions: id, whose (the token's name, or operator), scope, opened, expiry, last use."""
+    from wmrlab.db.repositories.sessions import SessionStore
+
+    for s in SessionStore(open_database(db, schema=True)).list():
+        used = s.last_used_at.isoformat(timespec="seconds") if s.last_used_at else "never"
+        typer.echo(f"{s.id}\t{s.name}\t{s.scope}\topened {s.created_at.isoformat(timespec='seconds')}"
+                   f"\texpires {s.expires_at.isoformat(timespec='seconds')}\tlast used {used}")
+
+
+@app.command("revoke-session")
+def revoke_session_command(session_id: int = typer.Argument(None, help="The session's id (`wmrlab token sessions`)."),
+                           all_sessions: bool = typer.Option(False, "--all", help="Every session."),
+                           db: str = DB_OPTION) -> None:
+    """End a dashboard session (or all): its browser is logged out at its next request, its event streams close."""
+    from wmrlab.db.repositories.sessions import SessionStore
+    from wmrlab.errors import UsageError
+
+    store = SessionStore(open_database(db, schema=True))
+    if all_sessions == (session_id is not None):
+        raise UsageError("give a session id or --all (not both)")
+    if all_sessions:
+        typer.echo(f"{store.revoke_all()} session(s) revoked")
+        return
+    store.revoke(session_id)
+    typer.echo(f"session {session_id} revoked")
+
+
+@app.command("login-url")
+def login_url_command(db: str = DB_OPTION,
+                      host: str = typer.Option(None, "--host", help="The server's address [default: WMRLAB_HOST]."),
+                      port: int = typer.Option(None, "--port", help="The server's port [default: WMRLAB_PORT].")) -> None:
+    """A new one-time address that logs a browser into the running server as the operator (admin); it works
+    once, within minutes."""
+    from wmrlab.db.repositories.login_codes import LoginCodes
+    from wmrlab.settings import Settings
+
+    settings = Settings().with_overrides(host=host, port=port)
+    typer.echo(login_url(settings, LoginCodes(open_database(db, schema=True)).issue()))
+
+
+def login_url(settings, code: str) -> str:
+    """The one-time login address of a server with these settings (the machine's name when it listens on
+    every address)."""
+    import socket
+
+    shown = socket.gethostname() if settings.host in ("0.0.0.0", "::") else settings.host
+    shown = f"[{shown}]" if ":" in shown else shown
+    return f"http://{shown}:{settings.port}/login?code={code}"

@@ -42,7 +42,7 @@ class _Server:
         self._log = open(directory / "server.log", "wb")
         self.process = subprocess.Popen(
             [sys.executable, "-c", "from wmrlab.cli.main import main; main()", "serve", "--port", str(self.port),
-             "--workers", str(workers)], env=env, stdout=self._log, stderr=subprocess.STDOUT,
+             "--workers", str(workers), "--auth", "off"], env=env, stdout=self._log, stderr=subprocess.STDOUT,
             start_new_session=True)
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline:

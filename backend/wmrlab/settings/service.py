@@ -50,6 +50,8 @@ class Settings(BaseSettings):
     max_body_bytes: int = Field(1_048_576, ge=1024)
     # simulated steps one tuning job may cost, population × (generations + 1) × steps (wmrlab.tuning.spec)
     max_tuning_work: float = Field(MAX_WORK, gt=0)
+    # simulated steps of all a benchmark's tunings together (the thesis's default study is 5.4e9)
+    max_benchmark_work: float = Field(20_000_000_000, gt=0)
     sqlite_busy_timeout: float = Field(60.0, gt=0)
     log_level: str = "info"
     # fair use: queued jobs per client (token, or address without auth), submissions per client and minute
@@ -58,8 +60,12 @@ class Settings(BaseSettings):
     submissions_per_minute: int = Field(1200, ge=1)
     max_job_seconds: float = Field(6 * 3600.0, gt=0)
     max_series_samples: int = Field(1_000_001, ge=2)
-    # API tokens: "required", "off", or "auto" — required whenever `host` is not a loopback address
-    auth: Literal["auto", "required", "off"] = "auto"
+    # API tokens: "required" (always, loopback included: any local user could otherwise delete runs), or "off"
+    # (everyone who reaches the port is admin: tests, a machine of one's own)
+    auth: Literal["required", "off"] = "required"
+    # the dashboard's sessions: their lifetime, and login attempts per client address and minute
+    session_hours: float = Field(12.0, gt=0, le=24 * 90)
+    login_attempts_per_minute: int = Field(10, ge=1)
     # Host header names accepted besides localhost, 127.0.0.1, [::1] and `host` (comma-separated)
     allowed_hosts: str = ""
     # proxies whose X-Forwarded-For names the client (comma-separated addresses); none: the peer is the client
@@ -80,7 +86,7 @@ class Settings(BaseSettings):
         return value
 
     def auth_required(self) -> bool:
-        return self.auth == "required" or (self.auth == "auto" and not is_loopback(self.host))
+        return self.auth == "required"
 
     def numba_threads(self) -> int:
         """Threads per pool process so that `workers` concurrent jobs do not oversubscribe the cores."""

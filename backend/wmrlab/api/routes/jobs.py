@@ -11,6 +11,7 @@ from pydantic_core import to_json
 from sse_starlette import EventSourceResponse, ServerSentEvent
 
 from wmrlab.api.admission import ClientDep
+from wmrlab.api.auth import credential_revoked
 from wmrlab.api.compiling import with_compiling
 from wmrlab.api.deps import ServicesDep
 from wmrlab.api.record_state import answer_submitted
@@ -128,6 +129,9 @@ async def job_events(
                 return
             while True:
                 events = await subscription.next(timeout=STREAM_CHECK_SECONDS)
+                if await credential_revoked(request):  # a revoked token or session ends its streams
+                    yield {"event": "revoked", "data": json.dumps({"job_id": job_id})}
+                    return
                 if events:
                     yield notifier.encoded(events)
                     if any(e.event == "end" for e in events):

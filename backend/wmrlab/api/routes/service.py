@@ -4,11 +4,12 @@ from __future__ import annotations
 
 from dataclasses import asdict
 
-from fastapi import APIRouter, Response
+from fastapi import APIRouter, Request, Response
 
 from wmrlab import MODEL_VERSION, __version__
+from wmrlab.api.auth import granted_scope
 from wmrlab.api.deps import ServicesDep
-from wmrlab.api.schemas.service import HealthPublic, MetricsPublic, PluginPublic, PluginsPublic, PresetPublic, ThesisPublic
+from wmrlab.api.schemas.service import HealthBrief, HealthPublic, MetricsPublic, PluginPublic, PluginsPublic, PresetPublic, ThesisPublic
 from wmrlab.core import controllers
 from wmrlab.errors import WmrlabError
 from wmrlab.paths import experiments_dir
@@ -17,13 +18,16 @@ from wmrlab.scenario import ScenarioSpec, load_document
 router = APIRouter(prefix="/api", tags=["service"])
 
 
-@router.get("/health", response_model=HealthPublic, responses={503: {"model": HealthPublic}})
-def health(services: ServicesDep, response: Response) -> HealthPublic:
-    """200 and "ok" while the database takes writes; 503 and "degraded", with the database's reason, if not."""
+@router.get("/health", response_model=HealthPublic | HealthBrief, responses={503: {"model": HealthPublic}})
+def health(services: ServicesDep, request: Request, response: Response) -> HealthPublic | HealthBrief:
+    """200 and "ok" while the database takes writes; 503 and "degraded", with the database's reason, if not.
+    Without a credential only the status; the details (database, executor, jobs, plug-ins) need a read token."""
     dispatcher = services.dispatcher
     problem = services.db.write_problem()
     if problem is not None:
         response.status_code = 503
+    if granted_scope(request) is None:
+        return HealthBrief(status="ok" if problem is None else "degraded")
     return HealthPublic(
         status="ok" if problem is None else "degraded", database_writable=problem is None,
         database_error=problem, version=__version__, model_version=MODEL_VERSION, database=services.db.describe(),

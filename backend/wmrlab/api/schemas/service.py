@@ -22,6 +22,12 @@ class PluginsPublic(BaseModel):
     refused: list[PluginPublic]
 
 
+class HealthBrief(BaseModel):
+    """What /api/health tells a client without a credential: no path, host name or process id."""
+
+    status: Literal["ok", "degraded"]
+
+
 class HealthPublic(BaseModel):
     status: Literal["ok", "degraded"]
     database_writable: bool

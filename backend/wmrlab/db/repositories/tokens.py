@@ -40,6 +40,18 @@ def scope_allows(scope: str, needed: str) -> bool:
     return SCOPES.index(scope) >= SCOPES.index(needed)
 
 
+def note_use(db: Database, model, row_id: int, last_used_at: datetime | None) -> None:
+    """Set `last_used_at` of a token's or a session's row to now, unless it was set less than a minute ago."""
+    now = utcnow()
+    if last_used_at is not None and now - last_used_at <= _LAST_USED_RESOLUTION:
+        return
+    try:
+        with db.write() as session:
+            session.execute(update(model).where(model.id == row_id).values(last_used_at=now))
+    except DBAPIError:  # a database that takes no writes still authenticates its readers
+        pass
+
+
 def _record(row: ApiToken) -> TokenRecord:
     return TokenRecord(row.id, row.name, row.scope, row.created_at, row.last_used_at)
 
@@ -74,13 +86,7 @@ class TokenStore:
             if row is None:
                 return None
             record = _record(row)
-        now = utcnow()
-        if record.last_used_at is None or now - record.last_used_at > _LAST_USED_RESOLUTION:
-            try:
-                with self.db.write() as session:
-                    session.execute(update(ApiToken).where(ApiToken.id == record.id).values(last_used_at=now))
-            except DBAPIError:  # a database that takes no writes still authenticates its readers
-                pass
+        note_use(self.db, ApiToken, record.id, record.last_used_at)
         return record
 
     def list(self) -> list[TokenRecord]:
@@ -92,6 +98,7 @@ class TokenStore:
             return int(session.scalar(select(func.count(ApiToken.id))) or 0)
 
     def revoke(self, name: str) -> None:
+        """Delete the token, and with it the dashboard sessions opened with it (ON DELETE CASCADE)."""
         with self.db.write() as session:
             if session.execute(delete(ApiToken).where(ApiToken.name == name)).rowcount == 0:
                 raise WmrlabError(f"no token named {name!r} (see `wmrlab token list`)")
