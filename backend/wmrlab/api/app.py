@@ -19,7 +19,7 @@ from wmrlab.api.login_attempts import LoginAttempts
 from wmrlab.api.lone_surrogates import LoneSurrogateMiddleware
 from wmrlab.api.request_guard import RequestGuardMiddleware
 from wmrlab.api.routes import (benchmarks, campaigns, compare, controllers, deletions, docs, exports, figures, frontend,
-                               home, jobs, login, run_tags, runs, service, thesis_exports, thesis_realistic,
+                               guide, home, jobs, login, run_tags, runs, service, thesis_exports, thesis_realistic,
                                trajectories, tunings)
 from wmrlab.api.security_headers import SecurityHeadersMiddleware
 from wmrlab.api.services import Services
@@ -78,6 +78,7 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
         app.include_router(module.router)
     app.include_router(login.router)
     app.include_router(login.api)
+    app.include_router(guide.router)
     docs.mount_docs(app)
     frontend.mount_frontend(app)
     app.state.settings = settings

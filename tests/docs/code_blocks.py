@@ -1,0 +1,57 @@
+"""The ```sh and ```python blocks of the documentation pages, with how each is tested.
+
+A block runs as written unless the line just before its fence says otherwise:
+- `<!-- docs-test: help -->`: long-running or server commands; each `wmrlab …` line's command must exist and
+  every `--option` it uses must appear in that command's `--help`;
+- `<!-- docs-test: api -->`: requests to a running service; every URL's path and method must be an operation of
+  the service's OpenAPI description;
+- `<!-- docs-test: skip REASON -->`: not run (another host's tools, a placeholder); the reason is required.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+FENCE = re.compile(r"^```(\w+)[^\n]*\n(.*?)^```\s*$", re.S | re.M)
+MARK = re.compile(r"<!-- docs-test: (help|api|skip)(?: ([^>]*?))? -->\s*$")
+LANGUAGES = ("sh", "python")
+
+
+@dataclass(frozen=True)
+class Block:
+    page: str
+    line: int
+    language: str
+    code: str
+    mode: str  # "run" | "help" | "api" | "skip"
+    reason: str = ""
+
+    @property
+    def id(self) -> str:
+        return f"{self.page}:{self.line}"
+
+
+def blocks(pages: Path) -> list[Block]:
+    """Every sh and python block under `pages`, in page and line order."""
+    found = []
+    for path in sorted(pages.rglob("*.md")):
+        text = path.read_text()
+        for match in FENCE.finditer(text):
+            language = match.group(1)
+            if language not in LANGUAGES:
+                continue
+            before = text[:match.start()].rstrip("\n").rsplit("\n", 1)[-1]
+            mark = MARK.search(before)
+            mode, reason = (mark.group(1), mark.group(2) or "") if mark else ("run", "")
+            found.append(Block(str(path.relative_to(pages)), text[:match.start()].count("\n") + 1, language,
+                               match.group(2), mode, reason))
+    return found
+
+
+def command_lines(code: str) -> list[str]:
+    """The block's commands, continuation lines joined and comments dropped."""
+    joined = re.sub(r"\\\n\s*", " ", code)
+    return [line.split(" #")[0].strip() for line in joined.splitlines()
+            if line.strip() and not line.lstrip().startswith("#")]
