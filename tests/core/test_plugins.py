@@ -16,12 +16,15 @@ def _entry_point(name: str, target: str) -> EntryPoint:
 
 
 @pytest.fixture
-def installed(monkeypatch):
-    """Pretend these entry points are installed; unregister whatever they added afterwards."""
+def installed(monkeypatch, tmp_path):
+    """Pretend these entry points are installed (with a cache of their own); unregister whatever they added
+    afterwards."""
     before = set(controllers.names())
+    monkeypatch.setattr(plugins.plugin_cache, "directory", lambda: tmp_path / "plugins")
 
     def install(*points: EntryPoint):
         monkeypatch.setattr(plugins, "entry_points", lambda group: list(points) if group == plugins.GROUP else [])
+        monkeypatch.setattr(plugins, "discover", plugins._scan)
         return plugins.load_all(controllers.register)
 
     yield install

@@ -2,7 +2,8 @@
 sub-command the app has) beside `python -c "import typer"` (target ≤ 3×), and the thesis's GA through
 `wmrlab tune` run as a user runs it (the console script in a fresh process) beside the same tuning in this
 process (target ≤ 2.5×), with the floor of any fresh process that simulates (importing numba and loading the
-tuned controller's compiled loop from the cache).
+tuned controller's compiled loop from the cache); and what one installed plug-in adds to a fresh process
+(`plugin_startup`).
 
 Each time is the best of several fresh interpreters, measured in interleaved rounds (`fresh_process`) so that
 the machine's other load counts as little as it can; CPU times (user + system) are in the notes, being less
@@ -109,6 +110,9 @@ def _tuning_figures(env: dict[str, str], bytecode: str, rounds: int) -> list[dic
 def figures(quick: bool = False) -> list[dict]:
     from wmrlab.core.specialise import kernel_directory
 
+    from wmrlab.perf import plugin_startup
+
     env, bytecode = child_environment(kernel_directory().parent)
     rounds = 2 if quick else 5
-    return _help_figures(env, bytecode, rounds) + _tuning_figures(env, bytecode, rounds if not quick else 1)
+    return (_help_figures(env, bytecode, rounds) + plugin_startup.figures(env, bytecode, rounds)
+            + _tuning_figures(env, bytecode, rounds if not quick else 1))

@@ -6,6 +6,9 @@ test state off the reference, and must return eight finite floats. A plug-in tha
 Controller, clashes with a registered name, cannot be compiled, returns the wrong shape or non-finite values is
 refused with one line naming it and why; the others load regardless. Code is only ever loaded from installed
 packages, never from anything a request or a scenario names.
+
+The discovery and the verdict of a passed check are remembered between processes (`plugin_cache`), so an
+installed plug-in costs a process its import, not a numba compile; its code is imported afresh every time.
 """
 
 from __future__ import annotations
@@ -19,6 +22,7 @@ from importlib.metadata import EntryPoint, entry_points
 import numpy as np
 
 from wmrlab.core import kernel
+from wmrlab.core.controllers import plugin_cache
 from wmrlab.core.controllers.base import Controller
 from wmrlab.core.robot import RobotParams
 
@@ -53,14 +57,24 @@ def source_of(entry_point: EntryPoint) -> str:
     return f"{dist.name} {dist.version}" if dist is not None else entry_point.value
 
 
+def discover() -> list[tuple[EntryPoint, str]]:
+    """The installed plug-ins' entry points, by name, each with its distribution (`source_of`): this
+    environment's remembered discovery while its installed distributions are unchanged (`plugin_cache`)."""
+    return plugin_cache.discovered(GROUP, _scan)
+
+
+def _scan() -> list[tuple[EntryPoint, str]]:
+    return [(point, source_of(point)) for point in sorted(entry_points(group=GROUP), key=lambda e: e.name)]
+
+
 def load_all(register: Callable[[Controller], Controller]) -> tuple[list[Controller], list[RefusedPlugin]]:
-    """Register every installed plug-in controller that passes `check`; return (loaded, refused)."""
+    """Register every installed plug-in controller that passes `check` (or passed it as it now reads:
+    `plugin_cache.check_once`); return (loaded, refused)."""
     loaded, refused = [], []
-    for entry_point in sorted(entry_points(group=GROUP), key=lambda e: e.name):
-        source = source_of(entry_point)
+    for entry_point, source in discover():
         try:
             controller = replace(_controller_of(entry_point), source=source)
-            check(controller)
+            plugin_cache.check_once(controller, check)
             loaded.append(register(controller))
         except Exception as error:  # noqa: BLE001 - a broken plug-in must never take the host down
             reason = _one_line(error)
