@@ -35,18 +35,22 @@ class Block:
 
 def blocks(pages: Path) -> list[Block]:
     """Every sh and python block under `pages`, in page and line order."""
+    return [block for path in sorted(pages.rglob("*.md")) for block in blocks_in(path, str(path.relative_to(pages)))]
+
+
+def blocks_in(path: Path, page: str) -> list[Block]:
+    """The sh and python blocks of one Markdown file, named `page`."""
     found = []
-    for path in sorted(pages.rglob("*.md")):
-        text = path.read_text()
-        for match in FENCE.finditer(text):
-            language = match.group(1)
-            if language not in LANGUAGES:
-                continue
-            before = text[:match.start()].rstrip("\n").rsplit("\n", 1)[-1]
-            mark = MARK.search(before)
-            mode, reason = (mark.group(1), mark.group(2) or "") if mark else ("run", "")
-            found.append(Block(str(path.relative_to(pages)), text[:match.start()].count("\n") + 1, language,
-                               match.group(2), mode, reason))
+    text = path.read_text()
+    for match in FENCE.finditer(text):
+        language = match.group(1)
+        if language not in LANGUAGES:
+            continue
+        before = text[:match.start()].rstrip("\n").rsplit("\n", 1)[-1]
+        mark = MARK.search(before)
+        mode, reason = (mark.group(1), mark.group(2) or "") if mark else ("run", "")
+        found.append(Block(page, text[:match.start()].count("\n") + 1, language,
+                           match.group(2), mode, reason))
     return found
 
 

@@ -13,10 +13,10 @@ from pathlib import Path
 
 import pytest
 
-from tests.docs.code_blocks import blocks, command_lines
+from tests.docs.code_blocks import blocks, blocks_in, command_lines
 from tests.docs.conftest import DOCS
 
-BLOCKS = blocks(DOCS / "pages")
+BLOCKS = blocks(DOCS / "pages") + blocks_in(DOCS.parent / "README.md", "README.md")
 BIN = Path(sys.executable).parent
 TIMEOUT = 900  # seconds: the first run of a controller compiles its loop
 
