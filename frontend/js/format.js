@@ -1,22 +1,15 @@
 // Numbers, units and names of metrics as the dashboard shows them.
 
-export const METRICS = [
-  { key: "rms_ex", label: "RMS e_x", unit: "m" },
-  { key: "rms_ey", label: "RMS e_y", unit: "m" },
-  { key: "rms_eth", label: "RMS e_θ", unit: "rad" },
-  { key: "rms_epose", label: "RMS e_pose", unit: "m" },
-  { key: "itae", label: "ITAE", unit: "" },
-  { key: "iae", label: "IAE", unit: "" },
-  { key: "ise", label: "ISE", unit: "" },
-  { key: "peak_epose", label: "peak e_pose", unit: "m" },
-  { key: "peak_epose_time", label: "t of peak", unit: "s" },
-  { key: "settling_time", label: "settling", unit: "s" },
-  { key: "peak_torque", label: "peak |τ|", unit: "N·m" },
-  { key: "control_energy", label: "∫τ² dt", unit: "N²m²s" },
-  { key: "final_epose", label: "final e_pose", unit: "m" },
-];
+import { metricInfo } from "./metric_info.js";
 
-export const METRIC_BY_KEY = Object.fromEntries(METRICS.map((m) => [m.key, m]));
+// The metrics' names, units and definitions are the core's (wmrlab/core/metric_definitions.py), served by
+// GET /api/metrics and fetched once; without them a heading shows the metric's key.
+const served = await metricInfo().catch(() => ({ metrics: {} }));
+
+/** [{key, label, unit, definition, ranked}] in the core's order. */
+export const METRICS = Object.values(served.metrics);
+
+export const METRIC_BY_KEY = served.metrics;
 
 export function metricHeader(key) {
   const m = METRIC_BY_KEY[key];

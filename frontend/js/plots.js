@@ -1,7 +1,11 @@
 // Plotly (a global from /static/vendor/plotly.min.js) with one look for every figure, and linked zoom:
-// figures registered in one TimeAxisGroup share the range of their time axes.
+// figures registered in one TimeAxisGroup share the range of their time axes. The look is the exports' own
+// (wmrlab/reports/figures/style.py, GET /api/figures/style, fetched once): the figures served whole come with
+// it, and the summary figures drawn here (campaigns, benchmark, Pareto front) take it from baseLayout and axis.
 
-const FONT = { family: "system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif", size: 12, color: "#222" };
+import { get } from "./api.js";
+
+const STYLE = await get("/figures/style").catch(() => ({ layout: {}, axis: {}, bottom_legend: {} }));
 
 // No Plotly logo and no "Share chart…"/"Edit in Chart Studio" (Plotly Cloud): nothing leaves the machine.
 export const CONFIG = {
@@ -14,23 +18,17 @@ export function plotlyText(text) {
   return String(text ?? "").replace(/&/g, "&amp;").replace(/</g, "&lt;").replace(/>/g, "&gt;");
 }
 
+/** The served base layout under `overrides`. */
 export function baseLayout(overrides = {}) {
-  return {
-    font: FONT,
-    margin: { l: 60, r: 16, t: 36, b: 44 },
-    paper_bgcolor: "#ffffff",
-    plot_bgcolor: "#ffffff",
-    hovermode: "x unified",
-    // Title on the left, a short legend on the right above the plot; long legends go under it (BOTTOM_LEGEND).
-    legend: { orientation: "h", x: 1, xanchor: "right", y: 1.02, yanchor: "bottom" },
-    ...overrides,
-  };
+  return { ...structuredClone(STYLE.layout), ...overrides };
 }
 
-export const BOTTOM_LEGEND = { orientation: "h", x: 0, xanchor: "left", yref: "container", y: 0.005, yanchor: "bottom" };
+/** The legend under the plot, for figures with a long one. */
+export const BOTTOM_LEGEND = STYLE.bottom_legend;
 
+/** An axis titled `title` in the served look, with `extra` over it. */
 export function axis(title, extra = {}) {
-  return { title: { text: title, standoff: 6 }, gridcolor: "#e6e6e6", zerolinecolor: "#bbbbbb", automargin: true, ...extra };
+  return { ...STYLE.axis, title: { ...STYLE.axis.title, text: title }, ...extra };
 }
 
 const PLOTLY_SRC = "/static/vendor/plotly.min.js";

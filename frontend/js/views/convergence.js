@@ -1,9 +1,9 @@
-// The GA's convergence: best and mean objective per generation, drawn once or growing live.
+// The GA's convergence: best and mean objective per generation, drawn once or growing live. The figure is the
+// exports' own (wmrlab/reports/figures/convergence.py): GET /api/figures/convergence serves it empty, with the
+// traces' looks and the layout, and the generations are filled in here as they arrive.
 
-import { axis, baseLayout, plot } from "../plots.js";
-
-const BEST = "#009E73";
-const MEAN = "#0072B2";
+import { get, query } from "../api.js";
+import { plot } from "../plots.js";
 
 /** One generation report as {generation, best, mean} (from an SSE event or a stored history row). */
 export function generationOf(data) {
@@ -24,28 +24,22 @@ export class ConvergencePlot {
     this.queue = [];
   }
 
-  layout() {
-    return baseLayout({
-      title: { text: `GA convergence: ${this.objective} per generation`, x: 0.02 },
-      hovermode: "x unified",
-      // The whole run's generations from the start, so the plot fills up as the GA proceeds.
-      xaxis: axis("generation", {
-        ...(this.total ? { range: [-0.5, this.total + 0.5] } : { rangemode: "tozero" }),
-        ...(this.total && this.total <= 20 ? { tick0: 0, dtick: 1 } : { tickformat: "d" }),
-      }),
-      yaxis: axis(`${this.objective}${this.log ? " (log scale)" : ""}`, { type: this.log ? "log" : "linear", dtick: this.log ? "D2" : undefined, tickformat: this.log ? ".2~g" : undefined }),
-      margin: { l: 70, r: 16, t: 64, b: 44 },
-    });
+  /** The served empty figure, on the log or the linear scale: the whole run's generations from the start. */
+  template() {
+    const objective = String(this.objective).toLowerCase();
+    return get(`/figures/convergence${query({ objective, generations: this.total || undefined, log: this.log })}`);
   }
 
   async draw(rows = []) {
     const fresh = rows.filter((r) => !this.generations.has(r.generation));
     for (const r of fresh) this.generations.add(r.generation);
+    const { data, layout } = await this.template();
+    const [best, mean] = data;
     const traces = [
-      { type: "scatter", mode: "lines+markers", name: "best", x: fresh.map((r) => r.generation), y: fresh.map((r) => r.best), line: { color: BEST, width: 2 }, marker: { size: 5 } },
-      { type: "scatter", mode: "lines+markers", name: "mean", x: fresh.map((r) => r.generation), y: fresh.map((r) => r.mean), line: { color: MEAN, width: 1.5, dash: "dot" }, marker: { size: 4 } },
+      { ...best, x: fresh.map((r) => r.generation), y: fresh.map((r) => r.best) },
+      { ...mean, x: fresh.map((r) => r.generation), y: fresh.map((r) => r.mean) },
     ];
-    await plot(this.div, traces, this.layout());
+    await plot(this.div, traces, layout);
     this.drawn = true;
     const queued = this.queue;
     this.queue = [];
@@ -67,10 +61,11 @@ export class ConvergencePlot {
     }, [0, 1]);
   }
 
-  toggleScale() {
+  async toggleScale() {
     if (!this.drawn) return undefined;
     this.log = !this.log;
-    return window.Plotly.relayout(this.div, this.layout());
+    const { layout } = await this.template();
+    return window.Plotly.relayout(this.div, layout);
   }
 
   get points() {

@@ -1,5 +1,6 @@
 """/api/figures: the figures of stored runs and tunings as Plotly figure dicts — what the dashboard draws, and
-what `GET /api/export/figure` renders to SVG, PDF and PNG."""
+what `GET /api/export/figure` renders to SVG, PDF and PNG — with the one style (`/style`) the dashboard's own
+summary figures take, and the empty convergence figure (`/convergence`) a running tuning's page fills live."""
 
 from __future__ import annotations
 
@@ -13,6 +14,8 @@ from wmrlab.api.routes.compare import parse_ids
 from wmrlab.api.routes.exports import Grouping
 from wmrlab.api.schemas.common import ERRORS
 from wmrlab.reports.figures.catalog import RUN_KINDS, run_figures, tuning_figure
+from wmrlab.reports.figures.convergence import convergence_figure
+from wmrlab.reports.figures.style import BOTTOM_LEGEND, axis, base_layout
 from wmrlab.reports.figures.window import TimeWindow
 from wmrlab.reports.selection import RunSelection
 
@@ -41,4 +44,23 @@ def convergence(services: ServicesDep, tuning_id: Annotated[int, Path(ge=1, le=2
                 log: bool = True) -> Response:
     """A tuning's best and mean objective per generation."""
     figure = tuning_figure(services.db, tuning_id, log=log)
+    return Response(to_json(figure, inf_nan_mode="null"), media_type="application/json")
+
+
+@router.get("/style")
+def style() -> dict:
+    """The layout every figure starts from, an axis's look and the legend under the plot (`reports.figures.style`):
+    the dashboard lays its summary figures out with them, so that they look as the served ones do."""
+    return {"layout": base_layout(), "axis": axis(""), "bottom_legend": BOTTOM_LEGEND}
+
+
+@router.get("/convergence", responses={422: ERRORS[422], 200: {"content": {"application/json": {}}}})
+def convergence_template(
+    objective: Annotated[str, Query(pattern=r"^[a-z][a-z_]{0,31}$", description="e.g. itae")] = "itae",
+    generations: Annotated[int | None, Query(ge=1, le=100_000, description="The run's generations")] = None,
+    log: bool = True,
+) -> Response:
+    """The convergence figure of a tuning with no generation yet: the traces' looks and the layout, which the page
+    of a running tuning fills with the generations as they arrive."""
+    figure = convergence_figure([], objective, generations, log=log)
     return Response(to_json(figure, inf_nan_mode="null"), media_type="application/json")
