@@ -17,10 +17,12 @@ from wmrlab.core import simulate
 from wmrlab.scenario import load_scenario
 
 SCENARIOS = {
-    "eight.toml": 'controller = "bsc_npid"\nname = "short eight"\nduration = 1.0\n[trajectory]\ntype = "eight"\n',
+    "eight.toml": 'controller = "bsc_npid"\nname = "short eight"\nduration = 1.0\n'
+                  '[trajectory]\ntype = "eight"\n',
     "line.toml": 'controller = "bsc"\nduration = 1.5\ninitial_pose = [0.5, -0.5, 0.0]\n'
                  '[trajectory]\ntype = "linear"\n',
-    "circle.toml": 'controller = "bsc_pid"\nname = "short circle"\nduration = 1.0\n[trajectory]\ntype = "circle"\n',
+    "circle.toml": 'controller = "bsc_pid"\nname = "short circle"\nduration = 1.0\n'
+                   '[trajectory]\ntype = "circle"\n',
 }
 
 
@@ -126,8 +128,8 @@ def test_several_scenarios_need_stem_in_the_output_path(runs, tmp_path, failing)
 
 def test_the_console_script_runs_several_scenarios_in_one_process(runs):
     command = Path(sys.executable).parent / "wmrlab"
-    done = subprocess.run([str(command), "simulate", str(runs / "*.toml"), "--json"], capture_output=True, text=True,
-                          timeout=300)
+    done = subprocess.run([str(command), "simulate", str(runs / "*.toml"), "--json"], capture_output=True,
+                          text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     documents = json.loads(done.stdout)
     assert len(documents) == 3

@@ -45,7 +45,8 @@ def _install(site: Path, distribution: str, target: str) -> Path:
 
 @pytest.fixture
 def site(tmp_path, monkeypatch):
-    """A site directory on sys.path, a cache of the test's own; the probe's module and controller gone after."""
+    """A site directory on sys.path and a cache of the test's own; the probe's module and controller gone
+    afterwards."""
     folder = tmp_path / "site"
     folder.mkdir()
     monkeypatch.syspath_prepend(str(folder))
@@ -151,7 +152,8 @@ def test_an_edited_plugin_simulates_as_it_now_reads_in_the_next_process(site, tm
     _write_plugin(site, rate=2.0)
     after = command()
     loaded, _ = _load(site)  # the edited law, here
-    truth = simulate(SimulationSetup("cache_probe", duration=1.0, initial_velocity=(0.0, 0.0))).metrics.as_dict()
+    setup = SimulationSetup("cache_probe", duration=1.0, initial_velocity=(0.0, 0.0))
+    truth = simulate(setup).metrics.as_dict()
     assert [c.name for c in loaded] == ["cache_probe"]
     assert after == truth and after != before
 

@@ -52,7 +52,10 @@ def build_app(only: str | None = None) -> typer.Typer:
     that names one imports that command's module and no other."""
     root = typer.Typer(
         name="wmrlab",
-        help="Simulate, GA-tune and compare trajectory-tracking controllers for two-wheeled mobile robots.",
+        help="Simulate, GA-tune and compare trajectory-tracking controllers for two-wheeled mobile robots.\n\n"
+             "Every command is a fresh process (about a second of numba start-up before it simulates); for loops "
+             "over many runs use the Python API (`import wmrlab`: wmrlab.simulate, wmrlab.tune) or the service "
+             "(`wmrlab serve`, whose workers stay warm), or give `wmrlab simulate` several files.",
         no_args_is_help=True,
         pretty_exceptions_enable=False,
         rich_markup_mode=None,  # usage errors as plain lines, not boxes

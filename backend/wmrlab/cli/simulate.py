@@ -24,13 +24,14 @@ def simulate_command(
     files: list[Path] = typer.Argument(..., metavar="SCENARIO", help="Scenario files (.toml or .json), "
                                       "preset:NAME (`wmrlab presets list`) or quoted glob patterns "
                                       "('runs/*.toml'); every one is checked before the first runs."),
-    as_json: bool = typer.Option(False, "--json", help="Print scenario and metrics as JSON on stdout: one object, "
-                                 "or for several scenarios (or a pattern) a list of them, each with its file."),
+    as_json: bool = typer.Option(False, "--json", help="Print scenario and metrics as JSON on stdout: one "
+                                 "object, or for several scenarios (or a pattern) a list of them, each with "
+                                 "its file."),
     output: Path | None = typer.Option(None, "--output", "-o", "--out", help="Write every channel at every "
                                        "sample to this file: .mat as `wmrlab export timeseries --format mat` "
-                                       "(column vectors, run and scenario structs), .json, else CSV. For several "
-                                       "scenarios the path holds {stem}, each file's name without its suffix: "
-                                       "-o 'series/{stem}.csv'."),
+                                       "(column vectors, run and scenario structs), .json, else CSV. For "
+                                       "several scenarios the path holds {stem}, each file's name without its "
+                                       "suffix: -o 'series/{stem}.csv'."),
 ) -> None:
     """Simulate scenarios and print their tracking metrics; several files (or a glob) run in one process.
 
@@ -74,8 +75,8 @@ def _output_paths(output: Path | None, labels: list[str], several: bool) -> list
     if output is None or not several:
         return [output] * len(labels)
     if "{stem}" not in str(output):
-        raise SpecError("--output", str(output), "with several scenarios the path must hold {stem}, each file's "
-                        "name without its suffix: -o 'series/{stem}.csv'")
+        raise SpecError("--output", str(output), "with several scenarios the path must hold {stem}, each "
+                        "file's name without its suffix: -o 'series/{stem}.csv'")
     stems = [Path(label.removeprefix("preset:")).stem for label in labels]
     clash = next((stem for stem in stems if stems.count(stem) > 1), None)
     if clash is not None:

@@ -97,7 +97,8 @@ def _tuning_figures(env: dict[str, str], bytecode: str, rounds: int) -> list[dic
     return [
         {"name": "cli: thesis GA via wmrlab tune, end to end", "value": cli.wall, "unit": "s",
          "baseline": base.wall, "ratio": cli.wall / base.wall,
-         "note": f"{where}: `wmrlab {' '.join(tune[-4:])}` through {os.path.basename(tune[0])} in a fresh process (the floor below plus the tuning); {baseline}; target ≤ 2.5x; {bytecode}; "
+         "note": f"{where}: `wmrlab {' '.join(tune[-4:])}` through {os.path.basename(tune[0])} in a fresh "
+                 f"process (the floor below plus the tuning); {baseline}; target ≤ 2.5x; {bytecode}; "
                  f"CPU {cli.cpu:.2f} s vs {base.cpu:.2f} s in process"},
         {"name": f"cli: fresh-process floor (core, {spec.controller}'s cached loop, one 2-step batch)",
          "value": floor.wall, "unit": "s", "baseline": base.wall, "ratio": floor.wall / base.wall,

@@ -54,7 +54,8 @@ def figures(env: dict[str, str], bytecode: str, rounds: int) -> list[dict]:
     without, remembered, cold = best["without"], best["remembered"], best["first"]
     return [{
         "name": "cli: start-up with one installed plug-in (pd), its discovery and check remembered",
-        "value": remembered.wall, "unit": "s", "baseline": without.wall, "ratio": remembered.wall / without.wall,
+        "value": remembered.wall, "unit": "s", "baseline": without.wall,
+        "ratio": remembered.wall / without.wall,
         "note": f"a fresh process importing the controller registry; baseline: the same without the plug-in; "
                 f"best of {rounds} interleaved rounds; {bytecode}; CPU {remembered.cpu:.3f} s vs "
                 f"{without.cpu:.3f} s; the first process after the plug-in or the installed packages change "

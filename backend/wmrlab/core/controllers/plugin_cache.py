@@ -3,7 +3,7 @@
 
 - The discovery: the entry points of the group (name, target, distribution), per environment (interpreter and
   `sys.path`). It is used while the environment's state is the one it was read in: the names of the
-  distributions' metadata directories on `sys.path` and the mtime and size of each one's `entry_points.txt`,
+  distributions' metadata directories on `sys.path` and the inode, mtime and size of each `entry_points.txt`,
   so installing, removing or upgrading a package, or changing a plug-in's entry point, reads it afresh.
 - The check's verdict: a marker per plug-in that passed `plugins.check`, named by a hash of the check's own
   source, numba's version, the controller's gain defaults and the files of its law's module and of the
@@ -40,7 +40,7 @@ def directory() -> Path:
 
 def environment_state() -> str:
     """A hash of what entry-point discovery reads: every metadata directory on `sys.path`, with the mtime
-    and size of its `entry_points.txt`, in the order of `sys.path`."""
+    and size of its `entry_points.txt` (inode too), in the order of `sys.path`."""
     lines = [str(_FORMAT), sys.version, sys.executable]
     for entry in sys.path:
         folder = entry or os.getcwd()
@@ -58,14 +58,15 @@ def environment_state() -> str:
 
 
 def _stamp(path: str) -> str:
-    """mtime and size of a file; '-' if absent, '/' if a part of the path is a file (an .egg-info file)."""
+    """Inode, mtime and size of a file (a reinstall writes a new one); '-' if absent, '/' if a part of the
+    path is a file (an .egg-info file)."""
     try:
         status = os.stat(path)
     except NotADirectoryError:
         return "/"
     except OSError:
         return "-"
-    return f"{status.st_mtime_ns}:{status.st_size}"
+    return f"{status.st_ino}:{status.st_mtime_ns}:{status.st_size}"
 
 
 def discovered(group: str, scan: Callable[[], list[tuple[EntryPoint, str]]]) -> list[tuple[EntryPoint, str]]:
@@ -78,7 +79,8 @@ def discovered(group: str, scan: Callable[[], list[tuple[EntryPoint, str]]]) -> 
     try:
         cached = json.loads(path.read_text(encoding="utf-8"))
         if cached["state"] == state and cached["group"] == group:
-            return [(EntryPoint(name, value, group), source) for name, value, source in cached["entry_points"]]
+            entries = cached["entry_points"]
+            return [(EntryPoint(name, value, group), source) for name, value, source in entries]
     except (OSError, ValueError, KeyError, TypeError):
         pass
     found = scan()
