@@ -1,7 +1,8 @@
 """Fair use at the door: who submits (a token's name, or the address without auth), how fast, how much queued.
 
 Each client has a bucket of `submissions_per_minute` submissions refilled at that rate per minute; an empty
-bucket, or `max_queued_per_client` jobs of that client still queued, is a 429 with Retry-After. The queue cap
+bucket, or `max_queued_per_client` jobs of that client still queued, is a 429 with Retry-After; a client whose
+runs store `series_quota_bytes` of time series is refused with 507 until it deletes some. The queue cap
 is checked again inside the submitting transaction (`JobStore.submit`), so concurrent submissions never pass
 it. The address is the peer's own: `X-Forwarded-For` counts only from `--trusted-proxy` addresses (uvicorn's
 proxy headers, off without one).
@@ -20,6 +21,7 @@ from fastapi import Depends, HTTPException, Request
 
 from wmrlab.api.deps import ServicesDep
 from wmrlab.db.repositories.jobs import QueueFull
+from wmrlab.db.repositories.usage import UsageStore
 
 
 class SubmissionRate:
@@ -67,6 +69,12 @@ def admitted_client(request: Request, services: ServicesDep) -> Iterator[str]:
     queued = services.jobs.queued_for(client)
     if queued >= settings.max_queued_per_client:
         raise _queue_full(QueueFull(client, queued, settings.max_queued_per_client))
+    used = UsageStore(services.db).of(client).series_bytes
+    if used >= settings.series_quota_bytes:
+        raise HTTPException(507, [{"field": "client", "value": client,
+                                   "message": f"this client's runs store {used:,} bytes of time series, its quota "
+                                              f"is {settings.series_quota_bytes:,} (WMRLAB_SERIES_QUOTA_BYTES); "
+                                              "delete runs to submit more"}])
     try:
         yield client
     except QueueFull as exc:

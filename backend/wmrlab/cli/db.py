@@ -65,6 +65,10 @@ def check_command(db: str = DB_OPTION) -> None:
 
     database = open_database(db)
     typer.echo(f"{database.describe()}: schema revision {check_schema(database)} is current")
+    from wmrlab.db.repositories.usage import UsageStore
+
+    for used in UsageStore(database).by_client():
+        typer.echo(f"  {used.client or '(no client)'}: {used.runs:,} runs, {used.series_bytes:,} bytes of series")
 
 
 FORCE_OPTION = typer.Option(False, "--force", help="Replace what is there.")

@@ -12,8 +12,9 @@ from wmrlab.jobs.submission import Labels, submit
 from wmrlab.scenario import SpecValidationError
 
 
-def benchmark_spec(data: Any, max_work: float):
-    """A BenchmarkSpec from a request body's `spec`; errors name `spec.…`, the service's work budget too."""
+def benchmark_spec(data: Any, max_work: float, max_total: float | None = None):
+    """A BenchmarkSpec from a request body's `spec`; errors name `spec.…`, the service's work budgets too: each
+    cell's tuning within `max_work` simulated steps, all of them within `max_total`."""
     from wmrlab.benchmark import BenchmarkSpec
 
     try:
@@ -27,7 +28,26 @@ def benchmark_spec(data: Any, max_work: float):
                 "field": f"spec.scenarios.{i}", "value": scenario,
                 "message": f"a tuning of {spec.budget} simulations here is {work:,} simulated steps, beyond this "
                            f"service's budget of {int(max_work):,} per tuning; use a smaller budget"}])
+    if max_total is not None:
+        check_total_work(spec, max_total)
     return spec
+
+
+def check_total_work(spec, max_total: float) -> None:
+    """Refuse a benchmark whose cells' tunings add up to more than `max_total` simulated steps, with the figure."""
+    per_scenario: dict[str, int] = {}
+    total = 0
+    for cell in spec.cells():
+        if cell[1] not in per_scenario:
+            per_scenario[cell[1]] = spec.cell_spec(*cell).work()
+        total += per_scenario[cell[1]]
+    if total > max_total:
+        raise SpecValidationError([{
+            "field": "spec.seeds", "value": spec.seeds,
+            "message": f"{spec.cell_count:,} tunings of {spec.budget:,} simulations are {total:,} simulated steps "
+                       f"in all, beyond this service's budget of {int(max_total):,} per benchmark "
+                       "(WMRLAB_MAX_BENCHMARK_WORK); use fewer seeds, controllers, scenarios or optimizers, or a "
+                       "smaller budget"}])
 
 
 def benchmark_payload(spec, labels: Labels) -> dict[str, Any]:

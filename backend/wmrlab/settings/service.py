@@ -60,6 +60,8 @@ class Settings(BaseSettings):
     submissions_per_minute: int = Field(1200, ge=1)
     max_job_seconds: float = Field(6 * 3600.0, gt=0)
     max_series_samples: int = Field(1_000_001, ge=2)
+    # bytes of stored time series per client (its jobs' runs): a client at its quota submits nothing more
+    series_quota_bytes: int = Field(10 * 2**30, ge=0)
     # API tokens: "required" (always, loopback included: any local user could otherwise delete runs), or "off"
     # (everyone who reaches the port is admin: tests, a machine of one's own)
     auth: Literal["required", "off"] = "required"

@@ -46,7 +46,7 @@ def create_benchmark(
     idempotency_key: Annotated[str | None, Header(min_length=1, max_length=200)] = None,
 ) -> BenchmarkSubmitted:
     """Queue a benchmark job; its benchmark exists at once (`benchmark_id`), its cells as they finish."""
-    spec = benchmark_spec(body.spec, services.settings.max_tuning_work)
+    spec = benchmark_spec(body.spec, services.settings.max_tuning_work, services.settings.max_benchmark_work)
     payload = benchmark_payload(spec, Labels(name=body.name, tags=body.tags, notes=body.notes))
     job, benchmark_id, created = submit_benchmark(
         services.jobs, services.runs, _store(services), spec, payload, max_attempts=services.settings.max_attempts,
