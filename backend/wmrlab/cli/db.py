@@ -60,11 +60,19 @@ def current_command(db: str = DB_OPTION) -> None:
 
 @app.command("check")
 def check_command(db: str = DB_OPTION) -> None:
-    """Exit 0 when the schema is current; otherwise say which command upgrades it."""
+    """Exit 0 when the schema is current and holds exactly the objects its migrations create; otherwise say
+    which command upgrades it, or which triggers, views or other objects no migration made it holds."""
+    from wmrlab.db.errors import SchemaError
     from wmrlab.db.migrate import check_schema
+    from wmrlab.db.schema_objects import schema_difference
 
     database = open_database(db)
-    typer.echo(f"{database.describe()}: schema revision {check_schema(database)} is current")
+    revision = check_schema(database)
+    difference = schema_difference(database, revision)
+    if difference:
+        raise SchemaError(f"{database.describe()}: schema revision {revision}, but {difference.describe()}; "
+                          "restore a trusted backup or remove them")
+    typer.echo(f"{database.describe()}: schema revision {revision} is current")
     from wmrlab.db.repositories.usage import UsageStore
 
     for used in UsageStore(database).by_client():
@@ -90,7 +98,9 @@ def backup_command(file: Path = typer.Argument(..., help="The copy to write (a S
 def restore_command(file: Path = typer.Argument(..., help="A copy made by `wmrlab db backup`."),
                     db: str = DB_OPTION, force: bool = FORCE_OPTION) -> None:
     """Put a backup in place of a SQLite database (a new or empty one; one with jobs or runs only with
-    --force, and with the service stopped). Jobs that were running when the copy was made run again."""
+    --force), with every server and worker on it stopped. The copy is refused unless its schema is exactly
+    the one wmrlab's migrations create (no triggers or views of its own). Jobs that were running when the
+    copy was made run again."""
     from wmrlab.db.backup import restore
     from wmrlab.db.migrate import head_revision
 

@@ -131,7 +131,7 @@ def _make_engine(url: str, busy_timeout: float) -> Engine:
         return create_engine(url, pool_pre_ping=True)
     database = parsed.database or ""
     if database and database != ":memory:" and not database.startswith("file:"):
-        Path(database).expanduser().parent.mkdir(parents=True, exist_ok=True)
+        create_private_file(Path(database).expanduser())
     engine = create_engine(url, connect_args={"timeout": busy_timeout, "check_same_thread": False})
 
     @event.listens_for(engine, "connect")
@@ -167,6 +167,16 @@ def connect(url: str, busy_timeout: float = 60.0) -> Database:
             except Exception as exc:  # bad URL, missing driver
                 raise WmrlabError(f"database {url!r}: {exc}") from None
         return _open[key]
+
+
+def create_private_file(path: Path) -> None:
+    """Create `path` empty with mode 0600 (its directory 0700 if missing) unless it exists, so that a database
+    and the journals SQLite makes beside it (which copy its mode) are readable by their owner only."""
+    path.parent.mkdir(parents=True, exist_ok=True, mode=0o700)
+    try:
+        os.close(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
+    except FileExistsError:
+        pass
 
 
 def sqlite_file(url: str) -> Path | None:

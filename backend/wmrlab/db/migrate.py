@@ -36,6 +36,11 @@ def head_revision() -> str:
     return ScriptDirectory(str(migrations_dir())).get_current_head()
 
 
+def known_revisions() -> set[str]:
+    """Every schema revision this wmrlab's migrations know."""
+    return {rev.revision for rev in ScriptDirectory(str(migrations_dir())).walk_revisions()}
+
+
 def current_revision(db: Database) -> str | None:
     with db.engine.connect() as connection:
         return MigrationContext.configure(connection).get_current_revision()
@@ -65,8 +70,7 @@ def check_schema(db: Database) -> str:
     if current is None:
         raise SchemaError(f"database {db.describe()} has no wmrlab schema; create it with "
                           f"`wmrlab db upgrade --db {db.describe()}`")
-    known = {rev.revision for rev in ScriptDirectory(str(migrations_dir())).walk_revisions()}
-    if current not in known:
+    if current not in known_revisions():
         raise SchemaError(f"database {db.describe()} is at schema revision {current}, newer than this "
                           f"wmrlab knows (head {head}); upgrade wmrlab")
     raise SchemaError(f"database {db.describe()} is at schema revision {current}, this wmrlab needs {head}; "
