@@ -6,6 +6,8 @@ A block runs as written unless the line just before its fence says otherwise:
 - `<!-- docs-test: api -->`: requests to a running service; every URL's path and method must be an operation of
   the service's OpenAPI description;
 - `<!-- docs-test: skip REASON -->`: not run (another host's tools, a placeholder); the reason is required.
+A ```toml block is checked only when marked `<!-- docs-test: scenario -->` (or `tuning`, `campaign`,
+`benchmark`): it must be a valid document of that kind.
 """
 
 from __future__ import annotations
@@ -15,8 +17,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 FENCE = re.compile(r"^```(\w+)[^\n]*\n(.*?)^```\s*$", re.S | re.M)
-MARK = re.compile(r"<!-- docs-test: (help|api|skip)(?: ([^>]*?))? -->\s*$")
+MARK = re.compile(r"<!-- docs-test: (help|api|skip|scenario|tuning|campaign|benchmark)(?: ([^>]*?))? -->\s*$")
 LANGUAGES = ("sh", "python")
+DOCUMENTS = ("scenario", "tuning", "campaign", "benchmark")
 
 
 @dataclass(frozen=True)
@@ -25,7 +28,7 @@ class Block:
     line: int
     language: str
     code: str
-    mode: str  # "run" | "help" | "api" | "skip"
+    mode: str  # "run" | "help" | "api" | "skip", or a document kind for a toml block
     reason: str = ""
 
     @property
@@ -44,11 +47,11 @@ def blocks_in(path: Path, page: str) -> list[Block]:
     text = path.read_text()
     for match in FENCE.finditer(text):
         language = match.group(1)
-        if language not in LANGUAGES:
-            continue
         before = text[:match.start()].rstrip("\n").rsplit("\n", 1)[-1]
         mark = MARK.search(before)
         mode, reason = (mark.group(1), mark.group(2) or "") if mark else ("run", "")
+        if language not in LANGUAGES and not (language == "toml" and mode in DOCUMENTS):
+            continue
         found.append(Block(page, text[:match.start()].count("\n") + 1, language,
                            match.group(2), mode, reason))
     return found

@@ -9,11 +9,12 @@ import re
 import shlex
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import pytest
 
-from tests.docs.code_blocks import blocks, blocks_in, command_lines
+from tests.docs.code_blocks import DOCUMENTS, blocks, blocks_in, command_lines
 from tests.docs.conftest import DOCS
 
 BLOCKS = blocks(DOCS / "pages") + blocks_in(DOCS.parent / "README.md", "README.md")
@@ -101,3 +102,26 @@ def test_the_requests_name_operations_of_the_service(block):
             f"{block.id}: {method} {path} is no operation of the API"
         checked += 1
     assert checked, f"{block.id}: no request to check"
+
+
+def _parse(kind: str, data: dict, base_dir: Path):
+    if kind == "scenario":
+        from wmrlab.scenario.schema import ScenarioSpec
+
+        return ScenarioSpec.parse(data)
+    if kind == "tuning":
+        from wmrlab.tuning.spec import TuningSpec
+
+        return TuningSpec.parse(data, base_dir)
+    if kind == "campaign":
+        from wmrlab.campaigns.spec import CampaignSpec
+
+        return CampaignSpec.parse(data, base_dir)
+    from wmrlab.benchmark.spec import BenchmarkSpec
+
+    return BenchmarkSpec.parse(data)
+
+
+@pytest.mark.parametrize("block", [b for b in BLOCKS if b.mode in DOCUMENTS], ids=lambda b: b.id)
+def test_the_document_is_valid(block, tmp_path):
+    assert _parse(block.mode, tomllib.loads(block.code), tmp_path) is not None
