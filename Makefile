@@ -17,8 +17,10 @@ serve: $(STAMP)
 	$(BIN)/wmrlab db upgrade
 	$(BIN)/wmrlab serve
 
+# The whole suite on every core (pytest-xdist: each test file one unit, tests/conftest.py), then the ten slowest.
+TEST_WORKERS ?= auto
 test: $(STAMP)
-	bash scripts/test-environment.sh $(BIN)/python -m pytest
+	bash scripts/test-environment.sh $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadgroup --durations=10
 
 bench: $(STAMP)
 	$(BIN)/wmrlab bench

@@ -8,18 +8,31 @@ cd "$(dirname "$0")/.."
 PYTHON="${1:-python3}"
 VENV="${WMRLAB_LOWEST_VENV:-.venv-lowest}"
 
-"$PYTHON" -m venv --clear "$VENV"
-"$VENV/bin/pip" install --quiet --upgrade pip
-"$VENV/bin/python" scripts/lowest_constraints.py notebook > "$VENV/lowest-constraints.txt"
-echo "lowest versions:" $(cat "$VENV/lowest-constraints.txt")
-# The constraints pin wmrlab's own dependencies; their dependencies and the test runner resolve as pip likes.
-"$VENV/bin/pip" install --quiet -c "$VENV/lowest-constraints.txt" '.[notebook]' 'pytest>=8.0'
+# The venv is made afresh when what decides its contents (the bounds, this script, the interpreter) changed since
+# it was made; otherwise only wmrlab is reinstalled from this checkout.
+INPUTS="$(cat pyproject.toml scripts/lowest_constraints.py "$0" | sha256sum | cut -c1-16) $("$PYTHON" -V 2>&1)"
+if [ "$(cat "$VENV/inputs" 2>/dev/null)" != "$INPUTS" ]; then
+    "$PYTHON" -m venv --clear "$VENV"
+    "$VENV/bin/pip" install --quiet --upgrade pip
+    "$VENV/bin/python" scripts/lowest_constraints.py notebook > "$VENV/lowest-constraints.txt"
+    echo "lowest versions:" $(cat "$VENV/lowest-constraints.txt")
+    # The constraints pin wmrlab's own dependencies; their dependencies and the test runner resolve as pip likes.
+    "$VENV/bin/pip" install --quiet -c "$VENV/lowest-constraints.txt" '.[notebook]' 'pytest>=8.0' 'pytest-xdist>=3.5'
+    echo "$INPUTS" > "$VENV/inputs"
+else
+    echo "lowest versions (venv reused, wmrlab reinstalled):" $(cat "$VENV/lowest-constraints.txt")
+    "$VENV/bin/pip" install --quiet --no-deps --force-reinstall .
+fi
 "$VENV/bin/pip" check
 "$VENV/bin/pip" freeze --quiet > "$VENV/installed.txt"
 
 # From a directory without the checkout on sys.path the package is the installed one (no marker file there).
 "$VENV/bin/python" -c 'import wmrlab.paths as p, sys; sys.exit(p.checkout_root() is not None)'
-exec "$VENV/bin/python" -m pytest -x -q -p no:cacheprovider \
+# A kernel cache of this step's own: its numba is another version, whose cache entries would replace the suite's.
+# The loops are compiled once into it before the workers start (tests/conftest.py), then shared by both workers.
+export NUMBA_CACHE_DIR="${WMRLAB_LOWEST_NUMBA_CACHE:-$PWD/.cache/numba-lowest}"
+export WMRLAB_KERNEL_DIR="$NUMBA_CACHE_DIR/wmrlab-kernels"
+exec "$VENV/bin/python" -m pytest -x -q -p no:cacheprovider -n "${TEST_WORKERS:-auto}" --dist loadgroup --durations=10 \
     tests/cli/test_simulate.py tests/cli/test_reproduce.py tests/cli/test_tune.py tests/cli/test_conventions.py \
     tests/cli/test_presets.py tests/db/test_migrate.py tests/api/test_jobs_routes.py tests/api/test_docs_routes.py \
     tests/lab tests/tuning/test_tpe_batch.py -k 'not postgresql'

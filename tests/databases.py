@@ -1,6 +1,10 @@
 """Test databases on both backends: a SQLite file in a temporary directory, or a PostgreSQL database of its own
 on the server named by WMRLAB_TEST_POSTGRES_URL (`.ci/run` starts one and always sets the variable).
 
+Every database is a test's (or a module's) own: SQLite files live in pytest's per-worker temporary directory, and
+PostgreSQL databases are named after the test process and its pytest-xdist worker, so that parallel workers
+never share one.
+
 PostgreSQL tests are skipped only when the variable is unset outside CI; under CI an unset variable or a server
 that does not answer fails them.
 """
@@ -45,7 +49,9 @@ class PostgresServer:
                 connection.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
 
     def create(self) -> str:
-        name = f"wmrlab_test_{os.getpid()}_{uuid.uuid4().hex[:12]}"
+        # The pid first (the stale check above reads it), then the pytest-xdist worker ("gw0", "main" without).
+        worker = os.environ.get("PYTEST_XDIST_WORKER", "main")
+        name = f"wmrlab_test_{os.getpid()}_{worker}_{uuid.uuid4().hex[:12]}"
         with self._admin.connect() as connection:
             connection.execute(text(f'CREATE DATABASE "{name}"'))
         return self.url.set(database=name).render_as_string(hide_password=False)
