@@ -6,6 +6,7 @@ from __future__ import annotations
 import subprocess
 import sys
 import time
+import tomllib
 
 import httpx
 import pytest
@@ -108,8 +109,9 @@ def test_shipped_presets_still_resolve_by_name_and_only_by_name():
     index = {p.name: p.path for p in presets()}
     assert index and all(preset_path(name) == path for name, path in index.items())
     assert preset_path("preset:thesis/linear-origin-bsc.toml") == index["thesis/linear-origin-bsc"]
+    shipped = tomllib.loads(index["thesis/linear-origin-bsc"].read_text())
     spec = TuningSpec.parse({**TUNING, "scenario": "preset:thesis/linear-origin-bsc"})
-    assert spec.scenarios[0].duration > 0
+    assert spec.scenarios[0][0].duration == shipped["duration"]
     campaign = CampaignSpec.parse({**CAMPAIGN, "base": "preset:thesis/linear-origin-bsc"})
     assert campaign.base.controller == "bsc"
     for name in [str(index["thesis/linear-origin-bsc"]), str(index["thesis/linear-origin-bsc"].with_suffix("")),
