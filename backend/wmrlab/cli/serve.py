@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+import atexit
 import logging
+import os
+import signal
+import sys
+from typing import NoReturn
 
 import typer
 
@@ -68,6 +73,8 @@ def serve_command(
                    f"\n  {login_url(settings, app.state.login_codes.issue())}", err=True)
     proxies = [a.strip() for a in settings.trusted_proxies.split(",") if a.strip()]
     # without a trusted proxy the peer's address is the client's: X-Forwarded-For from anyone else is ignored
+    # uvicorn hands a Ctrl-C back to this handler once the service has shut down: the process ends then
+    signal.signal(signal.SIGINT, lambda *_: exit_after_shutdown(130))
     uvicorn.run(app, host=settings.host, port=settings.port, log_level=settings.log_level,
                 timeout_graceful_shutdown=5, proxy_headers=bool(proxies), forwarded_allow_ips=proxies or None)
 
@@ -100,6 +107,19 @@ def compiled_before() -> bool:
         return any(kernel_directory().glob("kernel_*.py"))
     except OSError:
         return False
+
+
+def exit_after_shutdown(code: int) -> NoReturn:
+    """End the process once the service or worker has shut down (its jobs handed back, its processes stopped):
+    the atexit handlers run (logging's flush, multiprocessing's joins), then `os._exit` skips the interpreter's
+    teardown of numba's registries, which takes seconds on a loaded machine and is of no use to anyone."""
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):
+            pass
+    os._exit(code)
 
 
 def configure_logging(level: str) -> None:

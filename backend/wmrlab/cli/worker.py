@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from wmrlab.cli.serve import configure_logging
+from wmrlab.cli.serve import configure_logging, exit_after_shutdown
 
 def worker_command(
     workers: int = typer.Option(None, "--workers", help="Pool processes [default: the number of cores]."),
@@ -24,3 +24,4 @@ def worker_command(
     configure_logging(settings.log_level)
     executed = run_worker(settings, burst=burst)
     typer.echo(f"worker stopped after {executed} execution(s)", err=True)
+    exit_after_shutdown(0)
