@@ -22,13 +22,14 @@ SIMULATION = {"kind": "simulate", "scenario": {"controller": "bsc", "duration": 
 
 @pytest.fixture(scope="module")
 def served(tmp_path_factory):
-    """`wmrlab serve` without --auth (the default), the API only, and a read token's secret."""
+    """`wmrlab serve` without --auth (the default) on a database without any token, as the quick start runs it
+    (the API only), and a read token's secret created once it runs."""
     directory = tmp_path_factory.mktemp("loopback")
     with fresh_database("sqlite", directory) as url:
-        made = wmrlab("token", "create", "--name", "reader", "--scope", "read", "--db", url)
-        assert made.returncode == 0, made.stderr
         server = LiveServer(url, directory / "server.log", workers=0, auth=None)
         try:
+            made = wmrlab("token", "create", "--name", "reader", "--scope", "read", "--db", url)
+            assert made.returncode == 0, made.stderr
             yield server, made.stdout.split()[-1]
         finally:
             server.stop()

@@ -86,7 +86,8 @@ class Authenticator:
 
 
 def presented_secret(headers: dict[str, str]) -> str | None:
-    """The bearer token of the Authorization header, else the dashboard's session cookie."""
+    """The bearer token of the Authorization header, else the dashboard's session cookie (a session id only: a
+    token put into the cookie is no credential, so that a cookie is never worth a token)."""
     authorization = headers.get("authorization", "")
     if authorization[:7].lower() == "bearer ":
         return authorization[7:].strip() or None
@@ -95,7 +96,8 @@ def presented_secret(headers: dict[str, str]) -> str | None:
         cookie.load(headers.get("cookie", ""))
     except Exception:  # a malformed Cookie header is no credential
         return None
-    return cookie[COOKIE].value if COOKIE in cookie else None
+    value = cookie[COOKIE].value if COOKIE in cookie else ""
+    return value if value.startswith(SESSION_PREFIX) else None
 
 
 def granted_scope(request: Request) -> str | None:

@@ -80,10 +80,11 @@ def serve_command(
 
 
 def check_access(settings, tokens: int, insecure: bool) -> None:
-    """Refuse to serve beyond loopback without a token to authenticate with, or with auth off unless told."""
+    """Refuse to serve beyond loopback without a token to authenticate with, or with auth off unless told; say
+    what auth off opens."""
     from wmrlab.settings import is_loopback
 
-    if settings.auth_required() and tokens == 0:
+    if settings.auth_required() and tokens == 0 and not is_loopback(settings.host):  # loopback: the login address
         raise WmrlabError(f"serving on {settings.host} requires API tokens and there is none yet; create one "
                           "with `wmrlab token create --name NAME --scope admin` (it prints the token), then "
                           "start again")
