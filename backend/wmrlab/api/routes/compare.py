@@ -9,7 +9,7 @@ from fastapi import APIRouter, Query
 from wmrlab.api.deps import ServicesDep
 from wmrlab.api.routes import exports
 from wmrlab.api.schemas.common import ERRORS
-from wmrlab.api.schemas.runs import ComparedRun, ComparisonPublic, DifferencePublic
+from wmrlab.api.schemas.runs import ComparisonPublic, ComparisonRow, DifferencePublic
 from wmrlab.core.gains import CONTROLLER_LABELS
 from wmrlab.db.comparison import compare
 from wmrlab.db.records import RUN_METRICS, RUN_REALISM_METRICS
@@ -60,7 +60,7 @@ def compare_runs(
         differences=[DifferencePublic(field=d.field, values={str(k): v for k, v in d.values.items()}) for d in found],
         labels={str(k): v for k, v in run_labels(compared, found).items()},
         metrics=table.metrics,
-        runs=[ComparedRun(id=r.id, name=r.name, label=CONTROLLER_LABELS.get(r.controller, r.controller),
+        runs=[ComparisonRow(id=r.id, name=r.name, label=CONTROLLER_LABELS.get(r.controller, r.controller),
                           controller=r.controller, trajectory=r.trajectory, initial_pose=r.initial_pose,
                           gains=r.gains, values={m: r.metrics.get(m) for m in table.metrics})
               for r in table.runs],

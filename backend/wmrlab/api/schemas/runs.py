@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from datetime import datetime
 from typing import Any
 
 from pydantic import BaseModel, Field
 
 from wmrlab.api.schemas.common import Strict
 from wmrlab.api.schemas.jobs import Tag
+from wmrlab.api.schemas.records import record_fields
 from wmrlab.api.schemas.run_layers import RunLayers
 from wmrlab.core.gains import CONTROLLER_LABELS
 from wmrlab.core.limits import LOST_TRACKING_RULE, actuator_torque_limit, exceeds_torque_limit, lost_tracking
@@ -34,28 +34,12 @@ class RunVerdict(BaseModel):
                    lost_tracking=lost_tracking(run.metrics.get("final_epose"), run.diverged))
 
 
-class RunSummary(BaseModel):
-    id: int
-    name: str | None
-    tags: list[str]
-    notes: str | None
-    controller: str
+class RunSummary(record_fields(RunRecord, exclude=("scenario", "provenance", "scenario_id"), descriptions={
+        "scenario_hash": "Hash of the controller-independent scenario (shared by its runs)",
+        "content_hash": "Hash of scenario + controller + gains + model version (dedupe key)"})):
+    """A stored run as the index lists it: its record's fields, its controller's label, its verdict and layers."""
+
     label: str = Field(description='"BSC", "BSC+PID" or "BSC+NPID"')
-    trajectory: str
-    initial_pose: list[float]
-    disturbance_amplitude: float
-    duration: float
-    dt: float
-    job_id: int | None
-    tuning_id: int | None
-    scenario_hash: str = Field(description="Hash of the controller-independent scenario (shared by its runs)")
-    content_hash: str = Field(description="Hash of scenario + controller + gains + model version (dedupe key)")
-    gains: dict[str, float]
-    metrics: dict[str, float | None]
-    diverged: bool
-    diverged_at: float | None
-    samples: int
-    created_at: datetime
     verdict: RunVerdict | None = Field(None, description="Actuator limit and tracking at the end")
     layers: RunLayers | None = Field(None, description="Control rate, sensors and actuator it was simulated with")
 
@@ -97,7 +81,9 @@ class RunUpdate(Strict):
     notes: str | None = Field(None, max_length=10_000)
 
 
-class ComparedRun(BaseModel):
+class ComparisonRow(BaseModel):
+    """One run of a comparison: who it is and its value of each compared metric."""
+
     id: int
     name: str | None
     label: str
@@ -121,7 +107,7 @@ class ComparisonPublic(BaseModel):
     labels: dict[str, str] = Field(default_factory=dict, description="run id -> a label made of its differences")
 
     metrics: list[str]
-    runs: list[ComparedRun]
+    runs: list[ComparisonRow]
     best: dict[str, int | None]
     improvement: dict[str, dict[str, float | None]] = Field(
         description="metric -> run id -> (other − best)/other × 100, as in Tables 5.10–5.15")
