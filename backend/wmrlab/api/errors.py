@@ -17,7 +17,7 @@ from starlette.exceptions import HTTPException
 
 from wmrlab.db.engine import database_error_message
 from wmrlab.db.errors import ConflictError, NotFoundError, SchemaError
-from wmrlab.errors import SpecError
+from wmrlab.errors import SpecError, short_value
 from wmrlab.reports.figures.render import RendererMissing
 from wmrlab.reports.selection import EmptySelection
 from wmrlab.scenario import SpecValidationError, describe_errors
@@ -29,6 +29,9 @@ _KINDS = ("simulate", "tune")
 
 
 def error_response(status: int, errors: list[dict[str, Any]], headers: dict | None = None) -> JSONResponse:
+    if isinstance(errors, list):  # a huge value given is echoed as a short prefix
+        errors = [{**e, "value": short_value(e["value"])} if isinstance(e, dict) and "value" in e else e
+                  for e in errors]
     detail = _finite(jsonable_encoder(errors, custom_encoder={bytes: _text}))
     return JSONResponse({"detail": detail}, status_code=status, headers=headers)
 

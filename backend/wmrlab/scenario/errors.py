@@ -6,15 +6,15 @@ from pydantic import ValidationError
 from pydantic_core import PydanticCustomError
 
 from wmrlab.core import trajectories
-from wmrlab.errors import UsageError
+from wmrlab.errors import UsageError, short_value
 
 
 class SpecValidationError(UsageError, ValueError):
     """One or more invalid fields; `errors` is a list of {field, value, message}."""
 
     def __init__(self, errors: list[dict]):
-        self.errors = errors
-        super().__init__("; ".join(_line(e) for e in errors))
+        self.errors = [{**e, "value": short_value(e["value"])} if "value" in e else e for e in errors]
+        super().__init__("; ".join(_line(e) for e in self.errors))
 
 
 def _line(error: dict) -> str:
