@@ -55,6 +55,15 @@ def simulation_specs(scenario: Any, controllers: list[str] | None = None,
         if name not in controllers:
             errors.append({"field": f"gains.{name}", "value": gains[name],
                            "message": f"not among the controllers simulated: {', '.join(controllers)}"})
+    own = scenario.get("controller")
+    if own is None and len(controllers) == 1:
+        own = controllers[0]  # the scenario's gains are the only controller's
+    if "gains" in scenario and not all(name in gains for name in controllers) and own not in controllers:
+        errors.append({"field": "scenario.gains", "value": scenario["gains"], "message": (
+            "the scenario names no controller, so its gains belong to none of the controllers simulated; name "
+            "`scenario.controller` or give each controller's gains in `gains`" if own is None else
+            f"gains of scenario.controller {own!r}, which is not among the controllers simulated: "
+            f"{', '.join(controllers)}")})
     specs = []
     for name in controllers:
         data = {**scenario, "controller": name}
@@ -62,7 +71,7 @@ def simulation_specs(scenario: Any, controllers: list[str] | None = None,
             data["name"] = run_name(scenario["name"], scenario.get("controller"), name, len(controllers))
         if name in gains:
             data["gains"] = gains[name]
-        elif scenario.get("controller") != name:
+        elif own != name:
             data.pop("gains", None)  # a scenario's own gains belong to its own controller
         try:
             specs.append(ScenarioSpec.parse(data, prefix="scenario"))
