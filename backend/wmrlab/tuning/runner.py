@@ -60,7 +60,7 @@ class _Run:
     """The state of one run: evaluations, the best individual so far, history and stop criteria."""
 
     def __init__(self, spec: TuningSpec, on_generation, should_stop, start: float, objective=None,
-                 replay: list[dict[str, Any]] | None = None):
+                 replay: list[dict[str, Any]] | None = None, chunked: bool = True):
         self.spec = spec
         self.names = spec.gene_names
         self.pareto = spec.optimizer.type in MULTI_OBJECTIVE
@@ -81,7 +81,7 @@ class _Run:
         self.batches: list[dict[str, Any]] = []  # every batch evaluated: the checkpoint of a stopped run
         self._replay = list(replay or [])
         steps = sum(round(s.duration / s.dt) + 1 for s, _ in spec.scenarios)
-        self._chunk_rows = max(1, STEPS_PER_CHECK // max(1, steps))
+        self._chunk_rows = max(1, STEPS_PER_CHECK // max(1, steps)) if chunked else 2**62
 
     def drive(self, optimizer: Optimizer) -> None:
         """Ask, evaluate, tell and report until a stop rule, the budget or the optimizer ends the run."""
@@ -225,13 +225,14 @@ class _Run:
 def run_tuning(spec: TuningSpec, on_generation: Callable[[GenerationReport], None] | None = None,
                should_stop: Callable[[], bool] | None = None,
                objective: Callable[[np.ndarray], PopulationScore] | None = None,
-               resume: dict[str, Any] | None = None) -> TuningResult:
+               resume: dict[str, Any] | None = None, chunked: bool = True) -> TuningResult:
     """Tune `spec.controller`'s gains with `spec.optimizer`; `on_generation` receives every generation's report
     (0 first), `should_stop` is polled after each generation and cancels the run when it returns True.
     `objective`, a callable from a (P, n_gains) array of gains to their PopulationScore, replaces the spec's
     weighted scenario objective (a robust campaign objective); the tuned gains' metrics are still those of
     the spec's scenarios. `resume`, the `checkpoint` of a stopped run of this spec, goes on where it stopped
-    (its seed, its batches replayed without simulating, its elapsed time counted)."""
+    (its seed, its batches replayed without simulating, its elapsed time counted). `chunked=False` hands
+    each batch to `objective` whole (one that fans it out to a cluster) and polls only between batches."""
     start = time.monotonic() - float((resume or {}).get("elapsed", 0.0))
     seed = spec.seed if spec.seed is not None else int(np.random.SeedSequence().entropy % 2**32)
     if resume is not None and resume.get("seed") is not None:
@@ -239,7 +240,7 @@ def run_tuning(spec: TuningSpec, on_generation: Callable[[GenerationReport], Non
     bounds = spec.full_bounds()
     space = SearchSpace(np.array([bounds[n][0] for n in spec.gene_names]),
                         np.array([bounds[n][1] for n in spec.gene_names]))
-    run = _Run(spec, on_generation, should_stop, start, objective, (resume or {}).get("batches"))
+    run = _Run(spec, on_generation, should_stop, start, objective, (resume or {}).get("batches"), chunked)
     optimizer = make_optimizer(spec, space, seed)
     try:
         run.drive(optimizer)

@@ -35,7 +35,7 @@ def tune_task(payload: dict[str, Any], ctx: TaskContext) -> str:
                               progress=progress)
     turns = Turns(ctx)
     result = run_tuning(spec, on_generation=recorder, should_stop=turns, objective=objective,
-                        resume=ctx.jobs.checkpoint(ctx.job_id))
+                        resume=ctx.jobs.checkpoint(ctx.job_id), chunked=ctx.fan_out is None)
     if result.stopped_by == "cancelled" and turns.yielded:
         return turns.hand_back(result.checkpoint)
     summary = {k: v for k, v in result.as_dict().items() if k not in ("history", "spec")}
