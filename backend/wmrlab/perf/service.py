@@ -5,6 +5,7 @@
 - A page of 50 out of 10,000 stored runs sorted by a metric, over HTTP; baseline: the repository's query
   in this process against the same database.
 - Throughput of a burst of simulation jobs through the pool.
+- The first run on a machine, beside these warm figures (`wmrlab.perf.cold_start`).
 
 Ratios are value / baseline (the service's overhead factor over the bare computation or query).
 """
@@ -32,13 +33,13 @@ FINISHED = ("succeeded", "failed", "cancelled")
 
 
 class _Server:
-    def __init__(self, db_url: str, directory: Path, workers: int):
+    def __init__(self, db_url: str, directory: Path, workers: int, env: dict[str, str] | None = None):
         with socket.socket() as s:
             s.bind(("127.0.0.1", 0))
             self.port = s.getsockname()[1]
         self.url = f"http://127.0.0.1:{self.port}"
-        env = {k: v for k, v in os.environ.items() if not k.startswith("WMRLAB_")}
-        env.update(WMRLAB_DATABASE_URL=db_url, WMRLAB_LOG_LEVEL="warning")
+        extra, env = env or {}, {k: v for k, v in os.environ.items() if not k.startswith("WMRLAB_")}
+        env.update(WMRLAB_DATABASE_URL=db_url, WMRLAB_LOG_LEVEL="warning", **extra)
         self._log = open(directory / "server.log", "wb")
         self.process = subprocess.Popen(
             [sys.executable, "-c", "from wmrlab.cli.main import main; main()", "serve", "--port", str(self.port),
@@ -194,4 +195,6 @@ def figures(quick: bool = False) -> list[dict]:
                             "baseline": _percentile(query, 95) * 1e3, "ratio": _percentile(http, 95) / _percentile(query, 95)})
         finally:
             server.stop()
-    return out
+    from wmrlab.perf.cold_start import figures as cold_start
+
+    return cold_start(quick) + out  # the first run on a machine, beside these warm figures
