@@ -27,6 +27,7 @@ plugins:
             docstring_style: numpy
             show_source: false
             show_root_heading: true
+            show_root_full_path: false
             show_signature_annotations: true
             separate_signature: true
             members_order: source

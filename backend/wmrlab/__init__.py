@@ -2,11 +2,16 @@
 
 `import wmrlab` stays cheap: the Python API (`wmrlab.simulate`, `tune`, `campaign`, `presets`, `preset`,
 `plot`, `connect`, `open`; see `wmrlab.lab`) is imported on first use.
+
+Examples
+--------
+>>> import wmrlab
+>>> run = wmrlab.simulate("thesis/linear-origin-bsc_npid")
+>>> run.metrics["rms_epose"] < 0.05
+True
 """
 
 from __future__ import annotations
-
-from typing import Any
 
 __version__ = "0.1.0"
 
@@ -17,7 +22,7 @@ _API = ("simulate", "tune", "campaign", "presets", "preset", "plot", "connect", 
 __all__ = ["MODEL_VERSION", "__version__", *_API]
 
 
-def __getattr__(name: str) -> Any:
+def __getattr__(name: str) -> object:
     if name in _API:
         from wmrlab import lab
 

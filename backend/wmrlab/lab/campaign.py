@@ -3,27 +3,37 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from wmrlab.lab.frames import records_frame
 from wmrlab.lab.inputs import Source, campaign_spec
 from wmrlab.lab.progress import Bar, Progress, reporting
 
 if TYPE_CHECKING:
+    import pandas as pd
+
     from wmrlab.campaigns import CampaignResult
 
 
 @dataclass(frozen=True)
 class Summary:
-    """The campaign's statistics of one metric per controller (`wmrlab.campaigns.statistics`)."""
+    """A campaign's statistics of one metric, per controller.
+
+    Attributes
+    ----------
+    document : dict
+        The summary as `wmrlab campaign --json` prints it: the metric, and per controller its label, the
+        fraction diverged and the statistics.
+    """
 
     document: dict
 
     @property
     def metric(self) -> str:
+        """The summarised metric's name."""
         return self.document["metric"]
 
-    def to_pandas(self) -> Any:
+    def to_pandas(self) -> pd.DataFrame:
         """A DataFrame indexed by controller label: the fraction diverged and mean, std, percentiles, min and
         max of the metric over the runs that did not diverge."""
         rows = []
@@ -35,20 +45,38 @@ class Summary:
 
 @dataclass(frozen=True)
 class Campaign:
-    """A finished campaign: `result` is the campaigns package's CampaignResult."""
+    """A finished campaign, as `campaign` returns it.
+
+    Attributes
+    ----------
+    result : CampaignResult
+        The campaigns package's result: the spec, the seed, every sample's parameters and metrics.
+    """
 
     result: CampaignResult
 
     @property
     def summary(self) -> Summary:
+        """The statistics of the spec's `metric`."""
         return Summary(self.result.summary())
 
     def summary_of(self, metric: str) -> Summary:
-        """The summary of another metric (rms_epose, itae, peak_torque, …)."""
+        """The statistics of another metric.
+
+        Parameters
+        ----------
+        metric : str
+            A metric's name: ``"rms_epose"``, ``"itae"``, ``"peak_torque"``, …
+
+        Returns
+        -------
+        Summary
+            Its statistics per controller.
+        """
         return Summary(self.result.summary(metric))
 
     @property
-    def samples(self) -> Any:
+    def samples(self) -> pd.DataFrame:
         """Every sample and controller as a DataFrame row: its varied parameters and its metrics."""
         rows = []
         for row in self.result.arrays.rows():
@@ -64,8 +92,32 @@ class Campaign:
 
 
 def campaign(spec: Source, *, seed: int | None = None, progress: Progress = None) -> Campaign:
-    """Run a campaign spec (a path, a dict, a CampaignSpec or a preset name such as
-    `"campaigns/disturbance-linear"`). `progress`: True for a bar, a callable `(done, total, elapsed)`, or None."""
+    """Run a robustness campaign: every controller on every sample of a grid or of random draws.
+
+    Parameters
+    ----------
+    spec : Source
+        A campaign spec: a preset name (``"campaigns/disturbance-linear"``), a path to a TOML or JSON file, a
+        dict in the campaign schema, or a CampaignSpec. Its base scenario is read relative to its file.
+    seed : int, optional
+        The seed of the random draws in place of the spec's; a spec without one draws a seed and reports it.
+    progress : bool or callable, optional
+        True for a progress bar; a callable, called as ``progress(done, total, elapsed)``; None or False for
+        none.
+
+    Returns
+    -------
+    Campaign
+        The summary per controller and every sample.
+
+    Examples
+    --------
+    >>> import wmrlab
+    >>> result = wmrlab.campaign({"base": {"controller": "bsc", "duration": 1.0},
+    ...                           "vary": {"disturbance": {"amplitude": {"values": [0.0, 4.0]}}}})
+    >>> result.summary.metric
+    'rms_epose'
+    """
     from wmrlab.campaigns import run_campaign
     from wmrlab.campaigns.runner import fresh_seed
 

@@ -6,7 +6,8 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Union
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Union
 
 from wmrlab.errors import SpecError
 from wmrlab.scenario.presets import PRESET_PREFIX, Preset, is_preset, preset_path
@@ -17,14 +18,16 @@ if TYPE_CHECKING:
     from wmrlab.scenario import ScenarioSpec
     from wmrlab.tuning import TuningSpec
 
-Source = Union[str, "os.PathLike[str]", dict, Any]
+# A scenario, tuning spec or campaign as the Python API takes it: a preset name (`"tuning/bsc_npid"`, with or
+# without `preset:`), a path to a TOML or JSON file, a dict in the file's schema, or the validated spec itself.
+Source = Union[str, "os.PathLike[str]", Mapping[str, object], "ScenarioSpec", "TuningSpec", "CampaignSpec"]
 
 
 def _document(source: Source, what: str) -> tuple[dict, Path | None]:
     """The document and the directory its relative paths are read from (None for a dict)."""
     from wmrlab.scenario import load_document
 
-    if isinstance(source, dict):
+    if isinstance(source, Mapping):
         return dict(source), None
     if isinstance(source, (str, os.PathLike)):
         text = os.fspath(source)
@@ -63,12 +66,53 @@ def campaign_spec(source: Source) -> CampaignSpec:
 
 
 def presets(kind: str | None = None) -> list[Preset]:
-    """The shipped presets (of one kind: scenario, tuning or campaign), each with name, kind, title and path."""
+    """The presets shipped with wmrlab.
+
+    Parameters
+    ----------
+    kind : str, optional
+        Only the presets of this kind: ``"scenario"``, ``"tuning"``, ``"campaign"`` or ``"benchmark"``.
+
+    Returns
+    -------
+    list of Preset
+        Each with its ``name`` (what `preset`, `simulate`, `tune` and `campaign` take), ``kind``, ``title`` and
+        ``path``.
+
+    Examples
+    --------
+    >>> import wmrlab
+    >>> "tuning/bsc_npid" in [p.name for p in wmrlab.presets("tuning")]
+    True
+    """
     return shipped_presets(kind)
 
 
 def preset(name: str) -> ScenarioSpec | TuningSpec | CampaignSpec:
-    """Preset `name` loaded as the spec of its kind, ready for `simulate`, `tune` or `campaign`."""
+    """A shipped preset loaded as the validated spec of its kind.
+
+    Parameters
+    ----------
+    name : str
+        The preset's name, its path under `experiments/` without the suffix (``"thesis/eight-origin-bsc"``),
+        with or without the ``preset:`` prefix.
+
+    Returns
+    -------
+    ScenarioSpec or TuningSpec or CampaignSpec
+        Ready for `simulate`, `tune` or `campaign`, or to be changed first (``spec.model_copy(update=…)``).
+
+    Raises
+    ------
+    SpecError
+        For an unknown name (with the closest names) or a preset of another kind (a benchmark).
+
+    Examples
+    --------
+    >>> import wmrlab
+    >>> wmrlab.preset("thesis/eight-origin-bsc_npid").controller
+    'bsc_npid'
+    """
     name = name.removeprefix(PRESET_PREFIX)
     kind = next((p.kind for p in shipped_presets() if p.name == name), None)
     if kind is None:

@@ -6,9 +6,8 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from typing import Any
-
-Progress = bool | Callable[..., Any] | None
+# What `tune` and `campaign` take as `progress`: True for a bar, a callback of the caller's, or None/False for none
+Progress = bool | Callable[..., object] | None
 
 
 def _notebook_display():

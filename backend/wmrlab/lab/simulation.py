@@ -2,35 +2,55 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
 from wmrlab.lab.inputs import Source, scenario_spec
 
 if TYPE_CHECKING:
+    import pandas as pd
+    import plotly.graph_objects as go
+
     from wmrlab.core import SimulationResult
     from wmrlab.scenario import ScenarioSpec
 
 
+# A metric's value: a number, whether the run diverged, or None where it is undefined (a settling time never reached)
+Metric = float | int | bool | None
+FigureKind = Literal["path", "errors", "velocities", "torques", "machine"]
+
+
 @dataclass(frozen=True)
 class Simulation:
-    """A simulated scenario: `spec` (normalised by `spec.normalised()`), the core's `result` (every channel at
-    every sample, up to the end or to divergence) and `metrics`, a read-only mapping of every metric."""
+    """A simulated scenario, as `simulate` returns it.
+
+    Attributes
+    ----------
+    spec : ScenarioSpec
+        The scenario that ran, with the controller and gains it ran with.
+    result : SimulationResult
+        The simulation core's result: every channel at every sample, up to the end or to divergence.
+    metrics : Mapping[str, Metric]
+        Every metric, read-only: ``rms_ex``, ``rms_ey``, ``rms_eth``, ``rms_epose``, ``itae``, ``iae``, ``ise``,
+        ``peak_torque``, ``control_energy``, ``final_epose``, ``diverged``, …; with the realism layers also
+        the machine's (``peak_current``, ``electrical_energy``, …). `GET /api/metrics` defines each.
+    """
 
     spec: ScenarioSpec
     result: SimulationResult
-    metrics: Mapping[str, Any] = field(init=False)
+    metrics: Mapping[str, Metric] = field(init=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "metrics", MappingProxyType(self.result.metrics.as_dict()))
 
     @property
     def controller(self) -> str:
+        """The controller's registry name (``"bsc_npid"``)."""
         return self.spec.controller
 
     @property
@@ -40,6 +60,7 @@ class Simulation:
 
     @property
     def gains(self) -> dict[str, float]:
+        """Every gain the controller ran with, by name: the scenario's, else the controller's defaults."""
         return self.spec.full_gains()
 
     def channel(self, name: str) -> np.ndarray:
@@ -51,7 +72,7 @@ class Simulation:
 
         return simulation_series(self.spec, self.result)
 
-    def to_pandas(self) -> Any:
+    def to_pandas(self) -> pd.DataFrame:
         """A DataFrame indexed by `t` [s], one column per channel (with e_pose), units in `.attrs["units"]`."""
         from wmrlab.lab.frames import pandas
         from wmrlab.reports.timeseries import CHANNEL_UNITS
@@ -77,9 +98,8 @@ class Simulation:
         path.write_bytes(series_mat(self._series()))
         return path
 
-    def plot(self, kind: str = "path", *others: Simulation) -> Any:
-        """A plotly Figure (`path`, `errors`, `velocities`, `torques` or `machine`) of this run, and of `others`
-        beside it, as the dashboard and `wmrlab export figure` draw it; a notebook shows it inline."""
+    def plot(self, kind: FigureKind = "path", *others: Simulation) -> go.Figure:
+        """A figure of this run, and of `others` beside it (see `plot`); a notebook shows it inline."""
         return plot([self, *others], kind)
 
     def __repr__(self) -> str:
@@ -89,9 +109,36 @@ class Simulation:
 
 def simulate(scenario: Source, *, controller: str | None = None, gains: Mapping[str, float] | None = None
              ) -> Simulation:
-    """Simulate `scenario` — a path, a dict in the scenario schema, a ScenarioSpec or a preset name such as
-    `"thesis/eight-origin-bsc_npid"` — optionally with another `controller` (its thesis gains) and/or `gains`
-    over the scenario's."""
+    """Simulate one scenario.
+
+    Parameters
+    ----------
+    scenario : Source
+        A preset name (``"thesis/eight-origin-bsc_npid"``), a path to a TOML or JSON scenario, a dict in the
+        scenario schema, or a ScenarioSpec.
+    controller : str, optional
+        Another registered controller to run the scenario with, at its default gains (the scenario's gains
+        belong to its own controller).
+    gains : Mapping[str, float], optional
+        Gains over the scenario's (or over the controller's defaults), by name.
+
+    Returns
+    -------
+    Simulation
+        The scenario as run, its metrics and its channels.
+
+    Raises
+    ------
+    SpecValidationError
+        When the scenario is not valid; each error names the field, the value and what is allowed.
+
+    Examples
+    --------
+    >>> import wmrlab
+    >>> run = wmrlab.simulate("thesis/linear-origin-bsc", gains={"kx": 12.0})
+    >>> run.gains["kx"], run.metrics["diverged"]
+    (12.0, False)
+    """
     from wmrlab.core import simulate as run
 
     spec = scenario_spec(scenario)
@@ -102,9 +149,30 @@ def simulate(scenario: Source, *, controller: str | None = None, gains: Mapping[
     return Simulation(spec, run(spec.to_setup()))
 
 
-def plot(runs: list[Simulation], kind: str = "path", labels: list[str] | None = None) -> Any:
-    """One figure of several simulations (e.g. the three controllers on one scenario), from the figure
-    definitions the dashboard and the exports use (`wmrlab.reports.figures`); `labels` replace the legend's."""
+def plot(runs: Sequence[Simulation], kind: FigureKind = "path", labels: Sequence[str] | None = None) -> go.Figure:
+    """One figure of several simulations, as the dashboard and `wmrlab export figure` draw it.
+
+    Parameters
+    ----------
+    runs : Sequence[Simulation]
+        The runs to draw, e.g. the three controllers on one scenario; each controller in its own colour.
+    kind : {"path", "errors", "velocities", "torques", "machine"}
+        The x–y paths over the reference, the tracking errors, v and ω against their commands, the wheel
+        torques, or the motors' currents and voltages (runs with the realism layers).
+    labels : Sequence[str], optional
+        Legend entries in place of the ones made from what differs between the runs.
+
+    Returns
+    -------
+    plotly.graph_objects.Figure
+        Drawn from the figure definitions the dashboard and the exports share (`wmrlab.reports.figures`).
+
+    Examples
+    --------
+    >>> import wmrlab
+    >>> runs = [wmrlab.simulate("thesis/linear-origin-bsc", controller=c) for c in ("bsc", "bsc_npid")]
+    >>> figure = wmrlab.plot(runs, "errors")
+    """
     import plotly.graph_objects as go
 
     from wmrlab.errors import SpecError

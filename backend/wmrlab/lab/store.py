@@ -8,16 +8,26 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING
 
 from wmrlab.errors import UsageError
 from wmrlab.lab.client import EXPORTS, wait_for
 from wmrlab.lab.inputs import Source, scenario_spec, tuning_spec
 from wmrlab.lab.tables import comparison_frame, runs_frame
 
+if TYPE_CHECKING:
+    import pandas as pd
+
 
 class Store:
-    """A wmrlab database (`sqlite:///…` or `postgresql+psycopg://…`) whose schema is current."""
+    """A wmrlab database read and written directly, with the methods of `Client`; make one with `open`.
+
+    Parameters
+    ----------
+    url : str
+        The database's URL, ``sqlite:///PATH`` or ``postgresql+psycopg://USER:PASSWORD@HOST/DB``; its schema
+        must be current (`wmrlab db upgrade`).
+    """
 
     def __init__(self, url: str):
         from wmrlab.db.engine import connect_existing
@@ -30,7 +40,8 @@ class Store:
     def submit(self, scenario: Source | None = None, *, controllers: Sequence[str] | None = None,
                gains: Mapping[str, Mapping[str, float]] | None = None, tune: Source | None = None,
                name: str | None = None, tags: Sequence[str] = (), force: bool = False) -> int:
-        """Queue a simulation or a tuning as the service's POST /api/jobs does; the job id."""
+        """Queue a simulation or a tuning as the service's `POST /api/jobs` does; the arguments and the result are
+        `Client.submit`'s. A `wmrlab serve` or `wmrlab worker` on the same database runs the job."""
         from wmrlab.db.repositories import JobStore, RunStore
         from wmrlab.db.job_states import JobKind
         from wmrlab.jobs.submission import Labels, simulate_payload, simulation_specs, submit, tune_payload
@@ -49,6 +60,7 @@ class Store:
         return job.id
 
     def job(self, job_id: int) -> dict:
+        """The job's id, kind, status, progress, error and run ids (see `Client.job`)."""
         from wmrlab.db.repositories import JobStore
 
         job = JobStore(self.db).get(job_id)
@@ -56,20 +68,20 @@ class Store:
                 "error": job.error, "run_ids": job.run_ids}
 
     def wait(self, job_id: int, timeout: float = 600.0, poll: float = 0.25) -> dict:
-        """The job once a server or worker on this database has finished it (see Client.wait)."""
+        """Wait until a server or worker on this database has finished the job; as `Client.wait`."""
         return wait_for(self.job, job_id, timeout, poll, " (is a `wmrlab worker` running on this database?)")
 
     def runs(self, *, tag: str | None = None, controller: str | None = None, job: int | None = None,
-             trajectory: str | None = None, sort: str = "id", limit: int = 500) -> Any:
-        """The stored runs that match, as a DataFrame indexed by id (a column per metric and per gain)."""
+             trajectory: str | None = None, sort: str = "id", limit: int = 500) -> pd.DataFrame:
+        """The stored runs that match every filter given, as a DataFrame indexed by run id; as `Client.runs`."""
         from wmrlab.db.repositories import RunFilter, RunStore
 
         where = RunFilter(controller=controller, trajectory=trajectory, tag=tag, job_id=job)
         records, _ = RunStore(self.db).list(where, sort=sort, limit=limit)
         return runs_frame([r.as_dict() for r in records])
 
-    def compare(self, ids: Sequence[int]) -> Any:
-        """The runs' metrics side by side, as Client.compare."""
+    def compare(self, ids: Sequence[int]) -> pd.DataFrame:
+        """The runs' metrics side by side, the best run per metric in `.attrs["best"]`; as `Client.compare`."""
         from wmrlab.core.gains import CONTROLLER_LABELS
         from wmrlab.db.comparison import compare
         from wmrlab.db.records import RUN_METRICS
@@ -83,8 +95,8 @@ class Store:
             "best": table.best, "improvement": table.improvement})
 
     def export(self, what: str = "tables", *, run: int | None = None, path: str | Path | None = None,
-               **params: Any) -> bytes:
-        """The bytes of `wmrlab export WHAT --db …` with the same options; written to `path` too when given."""
+               **params: str | int | float | None) -> bytes:
+        """What `wmrlab export WHAT --db …` writes, with the command's options by name; as `Client.export`."""
         from wmrlab.reports import exports
         from wmrlab.reports.selection import RunSelection, parse_run_ids
 
@@ -108,5 +120,24 @@ class Store:
 
 
 def open(url: str) -> Store:  # noqa: A001 - `wmrlab.open(db_url)`, as `wmrlab.connect(url)`
-    """The wmrlab database at `url`; a SQLite file that is not there is an error (nothing is created)."""
+    """Open a wmrlab database without a running service.
+
+    Parameters
+    ----------
+    url : str
+        ``sqlite:///PATH`` or ``postgresql+psycopg://…``; a SQLite file that is not there is an error
+        (nothing is created: `wmrlab db upgrade` creates one).
+
+    Returns
+    -------
+    Store
+        With the methods of `Client`: reading needs nothing else, and a submitted job waits in the queue until
+        a `wmrlab serve` or `wmrlab worker` on the same database runs it.
+
+    Examples
+    --------
+    >>> import wmrlab
+    >>> store = wmrlab.open("sqlite:///db/wmrlab.sqlite")  # doctest: +SKIP
+    >>> store.runs(tag="paper")  # doctest: +SKIP
+    """
     return Store(url)

@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING
 
 from wmrlab.lab.frames import records_frame
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 _DROPPED = ("scenario", "provenance", "scenario_id", "channels")
 
 
-def runs_frame(runs: list[dict]) -> Any:
+def runs_frame(runs: list[dict]) -> pd.DataFrame:
     """One row per run, indexed by id: its columns, then one column per metric and per gain (`gain.kx`, …)."""
     rows = []
     for run in runs:
@@ -20,7 +23,7 @@ def runs_frame(runs: list[dict]) -> Any:
     return records_frame(rows, index="id")
 
 
-def comparison_frame(comparison: dict) -> Any:
+def comparison_frame(comparison: dict) -> pd.DataFrame:
     """The runs of a comparison (GET /api/compare) by id: label, controller and each metric's value; the best
     run per metric and the improvement % are in `.attrs["best"]` and `.attrs["improvement"]`."""
     rows = [{"id": r["id"], "label": r["label"], "controller": r["controller"], **r["values"]}
