@@ -130,9 +130,16 @@ def _make_engine(url: str, busy_timeout: float) -> Engine:
     if parsed.get_backend_name() != "sqlite":
         return create_engine(url, pool_pre_ping=True)
     database = parsed.database or ""
-    if database and database != ":memory:" and not database.startswith("file:"):
-        create_private_file(Path(database).expanduser())
+    on_disk = database and database != ":memory:" and not database.startswith("file:")
+    file = Path(database).expanduser() if on_disk else None
+    if file is not None:
+        file.parent.mkdir(parents=True, exist_ok=True, mode=0o700)
     engine = create_engine(url, connect_args={"timeout": busy_timeout, "check_same_thread": False})
+
+    @event.listens_for(engine, "do_connect")
+    def _create_private(_dialect, _record, _args, _kwargs) -> None:
+        if file is not None:
+            create_private_file(file)  # before SQLite would create it with the umask's mode
 
     @event.listens_for(engine, "connect")
     def _on_connect(dbapi_connection, _record) -> None:
