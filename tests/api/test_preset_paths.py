@@ -105,6 +105,17 @@ def test_a_campaign_base_and_tuning_scenarios_cannot_name_a_server_file(served):
             assert "not a shipped preset name" in response.text
 
 
+def test_a_benchmark_and_a_simulation_take_no_reference_at_all(served):
+    client, secrets = served
+    for reference in _attacks(secrets)[:3]:
+        benchmark = client.post("/api/benchmarks", json={"spec": {"controllers": ["bsc"], "scenarios": [reference],
+                                                                  "optimizers": ["random"], "seeds": 1}})
+        simulation = client.post("/api/jobs", json={"kind": "simulate", "scenario": reference})
+        for response in (benchmark, simulation):
+            assert response.status_code == 422, (reference, response.text)
+            assert MARKER not in response.text and "[tool" not in response.text
+
+
 def test_shipped_presets_still_resolve_by_name_and_only_by_name():
     index = {p.name: p.path for p in presets()}
     assert index and all(preset_path(name) == path for name, path in index.items())
