@@ -111,6 +111,28 @@ def warm_kernels(names: tuple[str, ...] | None = None) -> None:
             simulate_ensemble([setup])
 
 
+def compile_in_turn(setups: list, start: int = 0) -> None:
+    """Compile (or load from the cache) the loops that `setups` run, by a few steps of each, beginning with the
+    `start`-th (modulo their number) and going round. Jobs simulating the same controllers side by side on a
+    machine's first run start from different ones (their job ids), so each finds some of its loops compiled
+    into the on-disk cache by the others instead of compiling every one itself. Where the loops are compiled
+    already this costs a few microseconds per setup."""
+    from dataclasses import replace
+
+    from wmrlab.core.simulate import simulate
+
+    for i in range(len(setups)):
+        setup = setups[(start + i) % len(setups)]
+        try:
+            short = replace(setup, duration=min(setup.duration, _TURN_SECONDS))
+        except ValueError:  # too short for its control period: its own run compiles it
+            continue
+        simulate(short)
+
+
+_TURN_SECONDS = 0.05  # of a setup, in compile_in_turn: enough steps for any control period it accepts
+
+
 def warm_setups(name: str) -> tuple:
     """Short setups of controller `name` that reach every compiled entry point: the thesis's loop and the
     realistic loop with every layer on (the layers are run-time switches of one compiled loop)."""
