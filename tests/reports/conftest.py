@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from tests.reports.latex_compile import compile_latex as compile_latex_in
-from wmrlab.reports import RunSummary
+from wmrlab.reports import ComparedRun
 
 GOLDEN = Path(__file__).parent / "golden"
 
@@ -41,10 +41,10 @@ def thesis_comparisons() -> dict:
 def thesis_pair():
     """The two runs of a printed comparison table, BSC+NPID (id 1) first as in the thesis."""
 
-    def pair(table: str) -> list[RunSummary]:
+    def pair(table: str) -> list[ComparedRun]:
         other, npid, rest, _ = THESIS_COMPARISONS[table]
-        return [RunSummary(id=1, controller="bsc_npid", metrics=dict(zip(RMS, npid))),
-                RunSummary(id=2, controller=other, metrics=dict(zip(RMS, rest)))]
+        return [ComparedRun(id=1, controller="bsc_npid", metrics=dict(zip(RMS, npid))),
+                ComparedRun(id=2, controller=other, metrics=dict(zip(RMS, rest)))]
 
     return pair
 

@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 from wmrlab.core.gains import gains_dict, thesis_gains
-from wmrlab.reports.differences import ComparedRun, differences, gain_source, run_labels
+from wmrlab.reports.compared_run import ComparedRun
+from wmrlab.reports.differences import differences, gain_source, run_labels
 from wmrlab.scenario import ScenarioSpec
 
 
 def run(i, controller="bsc_npid", tuning=None, gains=None, **scenario):
     normalised = ScenarioSpec.parse({"controller": controller, **scenario}).normalised()
-    return ComparedRun(i, controller, normalised, gains or gains_dict(thesis_gains(controller)), tuning)
+    return ComparedRun(id=i, controller=controller, scenario=normalised,
+                       gains=gains or gains_dict(thesis_gains(controller)), tuning_id=tuning)
 
 
 def test_only_the_differing_fields_are_listed():

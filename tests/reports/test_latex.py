@@ -4,15 +4,15 @@ from __future__ import annotations
 
 import re
 
-from wmrlab.reports import GainSet, RunSummary, comparison_table, gains_tables, render
+from wmrlab.reports import GainSet, ComparedRun, comparison_table, gains_tables, render
 from wmrlab.reports.render.latex_escape import escape_latex
 
 NASTY = "A&B 50% $x$ #1 _y_ {z} ~ ^ \\ <a|b> θ·ω² −3 é “q” –"
 
 
 def test_comparison_and_gain_tables_with_special_characters_compile(compile_latex):
-    runs = [RunSummary(1, "bsc_npid", {"rms_ex": 0.1, "rms_ey": 0.2, "rms_eth": 0.3, "rms_epose": 0.4}, name=NASTY),
-            RunSummary(2, "bsc", {"rms_ex": 0.2, "rms_ey": 0.1, "rms_eth": None, "rms_epose": 0.5},
+    runs = [ComparedRun(1, "bsc_npid", {"rms_ex": 0.1, "rms_ey": 0.2, "rms_eth": 0.3, "rms_epose": 0.4}, name=NASTY),
+            ComparedRun(2, "bsc", {"rms_ex": 0.2, "rms_ey": 0.1, "rms_eth": None, "rms_epose": 0.5},
                        diverged_at=1.0)]
     gains = gains_tables([GainSet(NASTY, "bsc_npid", {"kp1": 1.0}, None), GainSet("b", "bsc", {"kx": 2.0}, 0.5)])
     body = render([comparison_table(runs, "rms,itae,peak_torque,control_energy"), *gains], "latex")

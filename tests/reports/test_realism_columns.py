@@ -17,7 +17,7 @@ from wmrlab.db.repositories import JobStore, RunStore
 from wmrlab.errors import SpecError
 from wmrlab.jobs.execution import Invocation, execute
 from wmrlab.jobs.submission import Labels, simulate_payload, simulation_specs, submit
-from wmrlab.reports import RunSummary, comparison_table, render
+from wmrlab.reports import ComparedRun, comparison_table, render
 from wmrlab.reports.columns import REALISM_METRICS, resolve_metrics
 from wmrlab.reports.exports import export_tables
 from wmrlab.reports.selection import RunSelection
@@ -31,8 +31,8 @@ HEADINGS = ("peak current (A)", "peak voltage (V)", "electrical energy (J)", "τ
             "I_max active (fraction)", "V_max active (fraction)")
 
 
-def _summary(run_id: int, metrics: dict) -> RunSummary:
-    return RunSummary(id=run_id, controller="bsc_npid", metrics=metrics)
+def _summary(run_id: int, metrics: dict) -> ComparedRun:
+    return ComparedRun(id=run_id, controller="bsc_npid", metrics=metrics)
 
 
 def test_a_machine_run_adds_the_realism_columns_and_a_thesis_comparison_has_none():
@@ -103,5 +103,5 @@ def test_rest_exports_carry_the_same_columns(stored):
     assert both.status_code == 200 and both.content == compare.content
     assert all(h in both.text.splitlines()[0] for h in HEADINGS)
     assert not any(h in alone.text for h in HEADINGS)
-    expected = render([comparison_table([RunSummary(id=plain, controller="bsc_npid", metrics={})])], "csv")
+    expected = render([comparison_table([ComparedRun(id=plain, controller="bsc_npid", metrics={})])], "csv")
     assert alone.text.splitlines()[0] == expected.splitlines()[0]

@@ -60,16 +60,16 @@ def test_reduction_of_other_metrics_matches_the_thesis_text(npid, other, printed
 
 
 def test_time_of_peak_and_settling_are_not_ranked_and_itae_across_durations_warns():
-    from wmrlab.reports import RunSummary
+    from wmrlab.reports import ComparedRun
 
-    runs = [RunSummary(id=1, controller="bsc", metrics={"itae": 1.0, "settling_time": 0.5, "peak_epose_time": 0.1},
+    runs = [ComparedRun(id=1, controller="bsc", metrics={"itae": 1.0, "settling_time": 0.5, "peak_epose_time": 0.1},
                        scenario={"duration": 10.0}),
-            RunSummary(id=2, controller="bsc_npid", metrics={"itae": 2.0, "settling_time": 0.9, "peak_epose_time": 0.2},
+            ComparedRun(id=2, controller="bsc_npid", metrics={"itae": 2.0, "settling_time": 0.9, "peak_epose_time": 0.2},
                        scenario={"duration": 20.0})]
     table = comparison_table(runs, "itae,settling_time,peak_epose_time")
     assert [c.best for c in table.columns[1:]] == ["min", None, None]
     reduction_row = [r for r in table.rows if r.kind == "reduction"][0]
     assert reduction_row.cells[1] == 50.0 and reduction_row.cells[2:] == (None, None)
     assert any("different durations (10 s, 20 s)" in note for note in table.notes)
-    same = [RunSummary(id=r.id, controller=r.controller, metrics=r.metrics, scenario={"duration": 10.0}) for r in runs]
+    same = [ComparedRun(id=r.id, controller=r.controller, metrics=r.metrics, scenario={"duration": 10.0}) for r in runs]
     assert not any("durations" in note for note in comparison_table(same, "itae").notes)

@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 
 from wmrlab.core.gains import gains_dict, thesis_gains
 from wmrlab.errors import SpecError
-from wmrlab.reports import GainSet, RunSummary, comparison_table, comparison_tables, gains_tables, render
+from wmrlab.reports import GainSet, ComparedRun, comparison_table, comparison_tables, gains_tables, render
 from wmrlab.reports.render import TABLE_FORMATS
 
 SUFFIX = {"csv": "csv", "markdown": "md", "latex": "tex", "json": "json"}
@@ -24,26 +24,26 @@ EIGHT = {"trajectory": {"type": "eight"}, "initial_pose": [1.0, 2.0, math.pi / 2
          "disturbance": {"amplitude": 4.0, "frequency": 2.0}}
 
 
-def three_runs() -> list[RunSummary]:
+def three_runs() -> list[ComparedRun]:
     """Names with every character LaTeX and Markdown treat specially; one diverged run; a missing metric."""
     base = {"rms_ex": 0.0008, "rms_ey": 0.0006, "rms_eth": 0.0613, "rms_epose": 0.0010, "itae": 0.0940967,
             "settling_time": 0.2, "peak_torque": 412.25, "control_energy": 10523.125}
     return [
-        RunSummary(7, "bsc_npid", base, name="NPID & 100% {tuned} #1_a|b", scenario=LINEAR, scenario_key="s-lin"),
-        RunSummary(8, "bsc", {**base, "rms_ex": 0.0009, "rms_ey": 0.0038, "rms_eth": 0.0564, "rms_epose": 0.0039,
+        ComparedRun(7, "bsc_npid", base, name="NPID & 100% {tuned} #1_a|b", scenario=LINEAR, scenario_key="s-lin"),
+        ComparedRun(8, "bsc", {**base, "rms_ex": 0.0009, "rms_ey": 0.0038, "rms_eth": 0.0564, "rms_epose": 0.0039,
                               "itae": 0.1125, "settling_time": 0.7349, "peak_torque": None},
                    name="*GA* <BSC> $x^2$ ~θ\\", scenario=LINEAR, scenario_key="s-lin"),
-        RunSummary(9, "bsc_pid", {**base, "rms_ex": 0.0012, "rms_ey": 0.0016, "rms_eth": 0.0564, "rms_epose": 0.0019,
+        ComparedRun(9, "bsc_pid", {**base, "rms_ex": 0.0012, "rms_ey": 0.0016, "rms_eth": 0.0564, "rms_epose": 0.0019,
                                   "itae": 0.1095, "settling_time": 0.6, "peak_torque": 380.0},
                    scenario=LINEAR, scenario_key="s-lin", diverged_at=4.25),
     ]
 
 
-def grouped_runs() -> list[RunSummary]:
+def grouped_runs() -> list[ComparedRun]:
     lin = three_runs()[:2]
-    eight = [RunSummary(11, "bsc_npid", {"rms_ex": 0.0328, "rms_ey": 0.0264, "rms_eth": 0.1048, "rms_epose": 0.0422},
+    eight = [ComparedRun(11, "bsc_npid", {"rms_ex": 0.0328, "rms_ey": 0.0264, "rms_eth": 0.1048, "rms_epose": 0.0422},
                         scenario=EIGHT, scenario_key="s-eight"),
-             RunSummary(12, "bsc", {"rms_ex": 0.0552, "rms_ey": 0.0391, "rms_eth": 0.1126, "rms_epose": 0.0677},
+             ComparedRun(12, "bsc", {"rms_ex": 0.0552, "rms_ey": 0.0391, "rms_eth": 0.1126, "rms_epose": 0.0677},
                         scenario=EIGHT, scenario_key="s-eight")]
     return [lin[0], eight[0], lin[1], eight[1]]
 
@@ -112,7 +112,7 @@ metric = st.floats(min_value=0.0, max_value=1e5, allow_nan=False, allow_infinity
        st.integers(min_value=0, max_value=8), st.sampled_from(TABLE_FORMATS))
 def test_printed_values_equal_the_inputs_rounded_and_the_lowest_is_bold(values, precision, fmt):
     keys = ("rms_ex", "rms_ey", "rms_eth", "rms_epose")
-    runs = [RunSummary(i + 1, "bsc", dict(zip(keys, v)), name=f"run {i + 1}") for i, v in enumerate(values)]
+    runs = [ComparedRun(i + 1, "bsc", dict(zip(keys, v)), name=f"run {i + 1}") for i, v in enumerate(values)]
     text = render(comparison_table(runs, reduction="none"), fmt, precision=precision)
     rows = read_back(text, fmt)
     assert len(rows) == len(values)
@@ -157,7 +157,7 @@ def test_grouping_makes_one_table_per_scenario_in_order_of_appearance():
 
 
 def test_three_runs_get_one_best_over_each_row_and_duplicate_labels_get_ids():
-    runs = [RunSummary(i, "bsc", {"rms_epose": v}) for i, v in ((1, 0.3), (2, 0.1), (3, 0.2))]
+    runs = [ComparedRun(i, "bsc", {"rms_epose": v}) for i, v in ((1, 0.3), (2, 0.1), (3, 0.2))]
     table = comparison_table(runs, "e_pose")
     labels = [r.cells[0] for r in table.rows]
     assert labels == ["BSC (#1)", "BSC (#2)", "BSC (#3)", "reduced by % (best over BSC (#1))",
@@ -205,7 +205,7 @@ def _is_number(cell: str) -> bool:
 def test_csv_text_cells_that_a_spreadsheet_would_evaluate_are_neutralised_and_numbers_stay_numbers():
     hostile = ['=HYPERLINK("http://evil.example","x")', "+1+1", "-2+3", "@SUM(A1:A9)", "\tcmd", "\rcmd", "safe"]
     base = {"rms_ex": 0.001, "rms_ey": 0.002, "rms_eth": 0.003, "rms_epose": 0.004, "itae": 0.5}
-    runs = [RunSummary(i + 1, "bsc", {k: v * (len(hostile) - i) for k, v in base.items()}, name=name,
+    runs = [ComparedRun(i + 1, "bsc", {k: v * (len(hostile) - i) for k, v in base.items()}, name=name,
                        scenario=LINEAR, scenario_key="s") for i, name in enumerate(hostile)]
     text = render(comparison_table(runs, "rms,itae", reduction="first"), "csv")
     rows = list(csv.reader(io.StringIO(text, newline="")))

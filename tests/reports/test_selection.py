@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from wmrlab.errors import SpecError
-from wmrlab.reports import RunSummary
+from wmrlab.reports import ComparedRun
 from wmrlab.reports.comparison import run_labels
 from wmrlab.reports.selection import RunSelection, SelectionError, parse_run_ids
 
@@ -28,7 +28,7 @@ def test_a_selection_error_without_a_value_says_only_what_to_do():
 
 
 def test_runs_sharing_a_name_are_told_apart_by_controller_then_by_id():
-    runs = [RunSummary(1, "bsc_npid", {}, name="eight"), RunSummary(2, "bsc", {}, name="eight"),
-            RunSummary(3, "bsc", {}, name="eight"), RunSummary(4, "bsc", {}), RunSummary(5, "bsc_pid", {})]
+    runs = [ComparedRun(1, "bsc_npid", {}, name="eight"), ComparedRun(2, "bsc", {}, name="eight"),
+            ComparedRun(3, "bsc", {}, name="eight"), ComparedRun(4, "bsc", {}), ComparedRun(5, "bsc_pid", {})]
     assert run_labels(runs) == ["eight (BSC+NPID)", "eight (BSC) (#2)", "eight (BSC) (#3)", "BSC", "BSC+PID"]
     assert run_labels(runs, "controller") == ["BSC+NPID", "BSC (#2)", "BSC (#3)", "BSC (#4)", "BSC+PID"]

@@ -1,6 +1,6 @@
 """Comparison, gain, tuning-history and time-series tables for papers and MATLAB, with no SQL or HTTP.
 
-    from wmrlab.reports import RunSummary, comparison_tables, render
+    from wmrlab.reports import ComparedRun, comparison_tables, render
     text = render(comparison_tables(runs, metrics="rms", group_by="scenario"), "latex", precision=4)
 
 Builders (`comparison`, `gains`, `history`, `reproduction`) make format-neutral `Table`s from plain records;
@@ -8,7 +8,8 @@ Builders (`comparison`, `gains`, `history`, `reproduction`) make format-neutral 
 `selection` reads those records from the database (the one module here that talks to storage).
 """
 
-from wmrlab.reports.comparison import RunSummary, comparison_table, comparison_tables, situation_key
+from wmrlab.reports.compared_run import ComparedRun
+from wmrlab.reports.comparison import comparison_table, comparison_tables, situation_key
 from wmrlab.reports.gains import GainSet, gains_table, gains_tables
 from wmrlab.reports.history import history_table
 from wmrlab.reports.mat import series_mat
@@ -18,7 +19,7 @@ from wmrlab.reports.table_model import Column, Row, Table
 from wmrlab.reports.timeseries import TIMESERIES_FORMATS, RunSeries, series_csv, series_json
 
 __all__ = [
-    "Column", "GainSet", "MEDIA_TYPES", "Row", "RunSeries", "RunSummary", "SUFFIXES", "TABLE_FORMATS",
+    "Column", "GainSet", "MEDIA_TYPES", "Row", "RunSeries", "ComparedRun", "SUFFIXES", "TABLE_FORMATS",
     "TIMESERIES_FORMATS", "Table", "comparison_table", "comparison_tables", "gains_table", "gains_tables",
     "history_table", "reduction", "render", "series_csv", "series_json", "series_mat", "situation_key",
 ]

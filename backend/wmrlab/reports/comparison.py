@@ -15,42 +15,20 @@ from __future__ import annotations
 import hashlib
 import json
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from typing import Literal
 
 from wmrlab.core.gains import CONTROLLER_LABELS
 from wmrlab.core.metric_definitions import METRIC_DEFINITIONS, ranked_metrics
 from wmrlab.errors import SpecError
+from wmrlab.reports.compared_run import ComparedRun, LabelBy
 from wmrlab.reports.columns import REALISM_DEFINITIONS, RMS_METRICS, metric_column, resolve_metrics, with_realism
 from wmrlab.reports.describe import describe_scenario, label_key
 from wmrlab.reports.reduction import reduction as reduce_by
 from wmrlab.reports.table_model import Column, Row, Table, is_number
 
 ReductionMode = Literal["auto", "first", "best", "none"]
-LabelBy = Literal["auto", "controller", "name"]
 GroupBy = Literal["scenario"] | None
 REDUCTION_MODES = ("auto", "first", "best", "none")
-
-
-@dataclass(frozen=True)
-class RunSummary:
-    """What a comparison needs of a stored run. `scenario` is the normalised scenario dict (captions);
-    `scenario_key` groups runs of one situation (same scenario whatever the controller and gains)."""
-
-    id: int | None
-    controller: str
-    metrics: Mapping[str, float | None]
-    name: str | None = None
-    scenario: Mapping | None = None
-    scenario_key: str | None = None
-    gains: Mapping[str, float] = field(default_factory=dict)
-    diverged_at: float | None = None
-
-    def default_label(self, label_by: LabelBy = "auto") -> str:
-        controller = CONTROLLER_LABELS.get(self.controller, self.controller)
-        if label_by == "controller" or (label_by == "auto" and not self.name):
-            return controller
-        return self.name or controller
 
 
 def situation_key(scenario: Mapping) -> str:
@@ -60,7 +38,7 @@ def situation_key(scenario: Mapping) -> str:
     return hashlib.sha256(json.dumps(data, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
 
 
-def run_labels(runs: Sequence[RunSummary], label_by: LabelBy = "auto") -> list[str]:
+def run_labels(runs: Sequence[ComparedRun], label_by: LabelBy = "auto") -> list[str]:
     """Row labels. Runs that would share a label are told apart by their controller (`eight (BSC)`), and
     where that is not enough by their id (`BSC (#7)`)."""
     first = [run.default_label(label_by) for run in runs]
@@ -79,7 +57,7 @@ def run_labels(runs: Sequence[RunSummary], label_by: LabelBy = "auto") -> list[s
 RANKED = frozenset(ranked_metrics())
 
 
-def comparison_table(runs: Sequence[RunSummary], metrics: str | Sequence[str] | None = None,
+def comparison_table(runs: Sequence[ComparedRun], metrics: str | Sequence[str] | None = None,
                      reduction: ReductionMode = "auto", label_by: LabelBy = "auto",
                      caption: str | None = None, key: str | None = None) -> Table:
     """One table of `runs` in the given order (see the module docstring for the reduction rows)."""
@@ -101,7 +79,7 @@ def comparison_table(runs: Sequence[RunSummary], metrics: str | Sequence[str] | 
                  rows=tuple(rows), label=label_key(key), notes=notes)
 
 
-def comparison_tables(runs: Sequence[RunSummary], metrics: str | Sequence[str] | None = None,
+def comparison_tables(runs: Sequence[ComparedRun], metrics: str | Sequence[str] | None = None,
                       group_by: GroupBy = None, reduction: ReductionMode = "auto",
                       label_by: LabelBy = "auto") -> list[Table]:
     """One table, or with `group_by="scenario"` one per situation in order of first appearance."""
@@ -109,7 +87,7 @@ def comparison_tables(runs: Sequence[RunSummary], metrics: str | Sequence[str] |
         return [comparison_table(runs, metrics, reduction, label_by)]
     if group_by != "scenario":
         raise SpecError("group_by", group_by, "allowed: scenario")
-    groups: dict[str, list[RunSummary]] = {}
+    groups: dict[str, list[ComparedRun]] = {}
     for run in runs:
         group = run.scenario_key or (situation_key(run.scenario) if run.scenario else f"run-{run.id}")
         groups.setdefault(group, []).append(run)
@@ -117,12 +95,12 @@ def comparison_tables(runs: Sequence[RunSummary], metrics: str | Sequence[str] |
             for group, members in groups.items()]
 
 
-def _value(run: RunSummary, key: str) -> float | None:
+def _value(run: ComparedRun, key: str) -> float | None:
     value = run.metrics.get(key)
     return float(value) if is_number(value) else None
 
 
-def _meta(run: RunSummary) -> dict:
+def _meta(run: ComparedRun) -> dict:
     meta = {"run_id": run.id, "controller": run.controller}
     if run.name:
         meta["name"] = run.name
@@ -131,7 +109,7 @@ def _meta(run: RunSummary) -> dict:
     return meta
 
 
-def _reduction_rows(runs: Sequence[RunSummary], labels: list[str], keys: tuple[str, ...],
+def _reduction_rows(runs: Sequence[ComparedRun], labels: list[str], keys: tuple[str, ...],
                     mode: ReductionMode) -> list[Row]:
     if len(runs) < 2 or mode == "none":
         return []
@@ -152,7 +130,7 @@ def _reduction_rows(runs: Sequence[RunSummary], labels: list[str], keys: tuple[s
     return rows
 
 
-def duration_warnings(runs: Sequence[RunSummary], keys: Sequence[str]) -> tuple[str, ...]:
+def duration_warnings(runs: Sequence[ComparedRun], keys: Sequence[str]) -> tuple[str, ...]:
     """ITAE weighs errors by t, so it grows with a run's duration: a warning when the runs' durations differ."""
     durations = sorted({float(r.scenario["duration"]) for r in runs if r.scenario and "duration" in r.scenario})
     if "itae" not in keys or len(durations) < 2:
@@ -173,7 +151,7 @@ def definition_notes(keys: Sequence[str]) -> tuple[str, ...]:
     return ("Definitions: " + "; ".join(parts) + ".",) if parts else ()
 
 
-def _caption(runs: Sequence[RunSummary], labels: list[str], keys: tuple[str, ...]) -> str:
+def _caption(runs: Sequence[ComparedRun], labels: list[str], keys: tuple[str, ...]) -> str:
     what = "RMS tracking errors" if set(keys) <= set(RMS_METRICS) else "Tracking metrics"
     if len(labels) > 4:
         names = f"{len(labels)} runs"

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from wmrlab.core.gains import CONTROLLER_LABELS, gains_dict, thesis_gains
+from wmrlab.reports.compared_run import ComparedRun
 from wmrlab.reports.describe import format_pose, trajectory_name
 
 IGNORED = ("name", "gains", "controller")  # labels, not conditions; gains are compared on their own
@@ -24,15 +25,6 @@ SHORT = {"robot.torque_limit": "τ_max", "plant.torque_limit": "plant τ_max", "
          "disturbance.frequency": "τ_d frequency", "initial_pose": "from", "trajectory.type": "", "duration": "",
          "npid_delta": "Δ", "derivative_filter": "N"}
 MAX_LABEL_PARTS = 3
-
-
-@dataclass(frozen=True)
-class ComparedRun:
-    id: int
-    controller: str
-    scenario: Mapping[str, Any]
-    gains: Mapping[str, float]
-    tuning_id: int | None = None
 
 
 @dataclass(frozen=True)

@@ -20,7 +20,8 @@ from wmrlab.db.models import Scenario, Tuning
 from wmrlab.db.records import RunRecord, TuningRecord
 from wmrlab.db.repositories import JobStore, RunFilter, RunStore, TuningStore
 from wmrlab.errors import SpecError
-from wmrlab.reports.comparison import RunSummary, run_labels
+from wmrlab.reports.comparison import run_labels
+from wmrlab.reports.compared_run import ComparedRun
 from wmrlab.reports.gains import GainSet
 from wmrlab.reports.timeseries import RunSeries
 
@@ -134,14 +135,8 @@ def _job_run_ids(db: Database, store: RunStore, job_id: int) -> list[int]:
     return ids
 
 
-def run_summary(record: RunRecord) -> RunSummary:
-    return RunSummary(id=record.id, controller=record.controller, metrics=dict(record.metrics), name=record.name,
-                      scenario=record.scenario, scenario_key=record.scenario_hash, gains=dict(record.gains),
-                      diverged_at=record.diverged_at if record.diverged else None)
-
-
-def select_runs(db: Database, selection: RunSelection) -> list[RunSummary]:
-    return [run_summary(r) for r in select_records(db, selection)]
+def select_runs(db: Database, selection: RunSelection) -> list[ComparedRun]:
+    return [ComparedRun.of(r) for r in select_records(db, selection)]
 
 
 def run_series(db: Database, run_id: int) -> RunSeries:
@@ -185,7 +180,7 @@ def tuning_gain_set(record: TuningRecord) -> GainSet:
                    meta={"tuning_id": record.id})
 
 
-def run_gain_sets(runs: Sequence[RunSummary], objective: str = "itae") -> list[GainSet]:
+def run_gain_sets(runs: Sequence[ComparedRun], objective: str = "itae") -> list[GainSet]:
     """The gains of runs, each with its own value of `objective` (ITAE by default, as Tables 5.1, 5.2, 5.9)."""
     return [GainSet(label=label, controller=run.controller, gains=run.gains, objective=run.metrics.get(objective),
                     objective_name=_objective_title(objective), meta={"run_id": run.id})

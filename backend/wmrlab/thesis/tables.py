@@ -16,7 +16,8 @@ from __future__ import annotations
 
 from wmrlab.core.gains import CONTROLLER_LABELS, gains_dict, thesis_gains
 from wmrlab.reports.columns import RMS_METRICS, metric_column
-from wmrlab.reports.comparison import RunSummary, comparison_table
+from wmrlab.reports.compared_run import ComparedRun
+from wmrlab.reports.comparison import comparison_table
 from wmrlab.reports.describe import format_pose, trajectory_name
 from wmrlab.reports.reduction import reduction
 from wmrlab.reports.table_model import Column, Row, Table
@@ -59,7 +60,7 @@ def _comparisons(result: Reproduction) -> list[Table]:
     for number, rows in tables.items():
         if len(rows) != 2:
             continue
-        runs = [RunSummary(id=None, controller=r.controller, metrics={k: getattr(r, k) for k in RMS_METRICS})
+        runs = [ComparedRun(id=None, controller=r.controller, metrics={k: getattr(r, k) for k in RMS_METRICS})
                 for r in rows]
         first, second = rows
         caption = (f"Table {number} reproduced: RMS tracking errors of {first.label} and {second.label}, "

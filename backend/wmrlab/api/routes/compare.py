@@ -13,7 +13,7 @@ from wmrlab.api.schemas.runs import ComparisonPublic, ComparisonRow, DifferenceP
 from wmrlab.core.gains import CONTROLLER_LABELS
 from wmrlab.db.comparison import compare
 from wmrlab.db.records import RUN_METRICS, RUN_REALISM_METRICS
-from wmrlab.reports.differences import ComparedRun as DiffRun
+from wmrlab.reports.compared_run import ComparedRun
 from wmrlab.reports.differences import differences, run_labels
 from wmrlab.scenario import SpecValidationError
 
@@ -54,7 +54,7 @@ def compare_runs(
         realistic = any(r.metrics.get("peak_current") is not None for r in records)
         names = list(allowed if realistic else RUN_METRICS)
     table = compare(records, list(dict.fromkeys(names)))
-    compared = [DiffRun(r.id, r.controller, r.scenario or {}, r.gains, r.tuning_id) for r in records]
+    compared = [ComparedRun.of(r) for r in records]
     found = differences(compared)
     return ComparisonPublic(
         differences=[DifferencePublic(field=d.field, values={str(k): v for k, v in d.values.items()}) for d in found],

@@ -9,7 +9,8 @@ from typing import Any
 from wmrlab.db.engine import Database
 from wmrlab.db.repositories import TuningStore
 from wmrlab.errors import SpecError
-from wmrlab.reports.differences import ComparedRun, run_labels
+from wmrlab.reports.compared_run import ComparedRun
+from wmrlab.reports.differences import run_labels
 from wmrlab.reports.figures.compare import RUN_FIGURES, Figure
 from wmrlab.reports.figures.convergence import convergence_figure
 from wmrlab.reports.figures.groups import GROUPED_KINDS, check_grouping, group_runs, grouped_figure
@@ -51,7 +52,8 @@ def run_figures(db: Database, selection: RunSelection, kinds: Sequence[str] = RU
         loaded = [downsampled(r, max_points) for r in full]
     else:
         loaded = load_runs(db, ids, window, max_points)
-    labels = run_labels([ComparedRun(r.id, r.controller, r.scenario, r.gains, r.tuning_id) for r in loaded])
+    labels = run_labels([ComparedRun(id=r.id, controller=r.controller, scenario=r.scenario, gains=r.gains,
+                                      tuning_id=r.tuning_id) for r in loaded])
     runs = styled(loaded, [labels[r.id] for r in loaded])
     return {kind: windowed(grouped_figure(kind, groups) if groups is not None and kind in GROUPED_KINDS
                            else RUN_FIGURES[kind](runs), kind, window) for kind in kinds}
