@@ -5,7 +5,8 @@ another user owns, or that others may write, could hold planted code. Each such 
 error that names it and says how to fix it. Directories wmrlab creates are 0700, files 0600.
 
 Group write is tolerated only for the user's own private group (the user-private-group convention, umask
-002), whose only member is the user.
+002), whose only member is the user. Without POSIX owners (Windows), only the content check of the generated
+modules applies.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from pathlib import Path
 
 from wmrlab.errors import WmrlabError
 
-_WRITE_BY_OTHERS = stat.S_IWGRP | stat.S_IWOTH
+_POSIX = hasattr(os, "getuid")
 
 
 class UnsafeCacheError(WmrlabError):
@@ -48,6 +49,8 @@ def _refuse(path: Path, problem: str, fix: str) -> UnsafeCacheError:
 
 def check_owned(path: Path, info: os.stat_result) -> None:
     """Refuse `path` (its stat `info`) unless the current user owns it and no one else may write it."""
+    if not _POSIX:
+        return
     uid = os.getuid()
     if info.st_uid != uid:
         raise _refuse(path, f"owned by uid {info.st_uid}, not by the current user (uid {uid})",
@@ -61,6 +64,8 @@ def check_owned(path: Path, info: os.stat_result) -> None:
 def check_ancestors(directory: Path) -> None:
     """Refuse a parent of `directory` through which another user could swap it: one owned by someone other
     than the user or root, or writable by others without the sticky bit (as /tmp has)."""
+    if not _POSIX:
+        return
     uid = os.getuid()
     for parent in directory.resolve().parents:
         info = parent.stat()
