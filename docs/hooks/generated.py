@@ -4,7 +4,7 @@ KIND is one of
 - `model MODULE:CLASS [skip=FIELD,FIELD]`: the pydantic model's fields and every table it nests;
 - `openapi`: the REST reference from `wmrlab.api.app.create_app().openapi()`;
 - `controllers`, `trajectories`: the registries as tables; `controller-sections`: each controller's docstring
-  and gains; `controller-names`, `trajectory-names`: inline lists.
+  and gains; `packages`: wmrlab's top-level packages by their docstrings; `controller-names`, `trajectory-names`: inline lists.
 An unknown kind or a missing class fails the build.
 """
 
@@ -42,6 +42,7 @@ _KINDS = {
     "controllers": lambda *_: registry_tables.controllers_table(),
     "trajectories": lambda *_: registry_tables.trajectories_table(),
     "controller-sections": lambda *_: registry_tables.controller_sections(),
+    "packages": lambda *_: registry_tables.packages_table(),
     "controller-names": lambda *_: registry_tables.controller_names(),
     "trajectory-names": lambda *_: registry_tables.trajectory_names(),
 }

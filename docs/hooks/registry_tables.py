@@ -61,3 +61,18 @@ def controller_sections() -> str:
         options = f"Scenario options it reads: {', '.join(f'`{o}`' for o in c.options)}.\n\n" if c.options else ""
         sections.append(f"## `{c.name}`: {c.label}\n\n{doc.strip()}\n\n{options}" + "\n".join(gains))
     return "\n\n".join(sections)
+
+
+def packages_table() -> str:
+    """wmrlab's top-level packages with the first paragraph of each one's docstring."""
+    import importlib
+    import pkgutil
+
+    import wmrlab
+
+    lines = ["| package | what it holds |", "|---|---|"]
+    for module in pkgutil.iter_modules(wmrlab.__path__):
+        if module.ispkg:
+            doc = (importlib.import_module(f"wmrlab.{module.name}").__doc__ or "").strip().split("\n\n")[0]
+            lines.append(f"| `backend/wmrlab/{module.name}/` | {_cell(' '.join(doc.split()))} |")
+    return "\n".join(lines)

@@ -80,3 +80,14 @@ def test_the_python_reference_documents_the_notebook_api(built_site):
     for name in ("simulate", "tune", "campaign", "presets", "preset", "plot", "connect", "open"):
         function = getattr(wmrlab, name)
         assert f'id="{function.__module__}.{name}"' in page, name
+
+
+def test_the_layout_names_every_top_level_package(built_site):
+    import pkgutil
+
+    import wmrlab
+
+    page = (built_site / "reference" / "layout" / "index.html").read_text()
+    for module in pkgutil.iter_modules(wmrlab.__path__):
+        if module.ispkg:
+            assert f"<code>backend/wmrlab/{module.name}/</code>" in page, module.name
