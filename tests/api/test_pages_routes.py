@@ -14,7 +14,7 @@ from wmrlab.db import Database
 from wmrlab.db.migrate import upgrade
 from wmrlab.reports import render
 from wmrlab.reports.figures.catalog import run_figures
-from wmrlab.reports.selection import RunSelection
+from wmrlab.reports.selection import RunSelection, stored_runs
 from wmrlab.settings import Settings
 from wmrlab.scenario import ScenarioSpec
 from wmrlab.thesis import reproduce, reproduction_tables
@@ -76,7 +76,7 @@ def test_figures_grouped_are_the_figure_definitions_grouped(api, stored):
     served = api.get("/api/figures", params={"runs": ",".join(map(str, ids)), "kinds": "errors",
                                              "group": "controller"}).json()["figures"]["errors"]
     db = Database(stored.url)
-    built = run_figures(db, RunSelection(runs=tuple(ids)), ["errors"], group="controller")["errors"]
+    built = run_figures(stored_runs(db, RunSelection(runs=tuple(ids))), ["errors"], group="controller")["errors"]
     db.dispose()
     assert [(t["name"], t["meta"]) for t in served["data"]] == [(t["name"], t["meta"]) for t in built["data"]]
     assert any(t["meta"]["role"] == "band" for t in served["data"])

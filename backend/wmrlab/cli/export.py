@@ -306,7 +306,7 @@ def figure_command(
     from wmrlab.reports.figures.export import export_figure
     from wmrlab.reports.figures.render import FigureSize
     from wmrlab.reports.figures.window import TimeWindow
-    from wmrlab.reports.selection import SelectionError
+    from wmrlab.reports.selection import SelectionError, figure_records
 
     suffix = output.suffix.lower().lstrip(".") if output is not None else ""
     fmt = fmt or (suffix if suffix in ("svg", "pdf", "png", "json") else "svg")
@@ -322,6 +322,6 @@ def figure_command(
             "runs": runs, "job": job, "tag": tag, "scenario": scenario, "tuning": tuning, "kind": kind,
             "format": fmt, "width": width, "height": height, "dpi": dpi, "t0": t0, "t1": t1, "group": group})
     else:
-        export = export_figure(database, selection, kinds=kind, tuning=tuning, fmt=fmt, size=size, window=window,
-                               group=group)
+        export = export_figure(*figure_records(database, selection, tuning), selection, kinds=kind, fmt=fmt,
+                               size=size, window=window, group=group)
     _emit(export, output)

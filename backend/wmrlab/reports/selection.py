@@ -9,7 +9,7 @@ empty table.
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 from sqlalchemy import select
@@ -137,6 +137,31 @@ def _job_run_ids(db: Database, store: RunStore, job_id: int) -> list[int]:
 
 def select_runs(db: Database, selection: RunSelection) -> list[ComparedRun]:
     return [ComparedRun.of(r) for r in select_records(db, selection)]
+
+
+@dataclass(frozen=True)
+class StoredRun:
+    """A stored run's full record and its full-resolution series."""
+
+    record: RunRecord
+    series: RunSeries
+
+
+def stored_runs(db: Database, selection: RunSelection) -> Iterator[StoredRun]:
+    """The selection's runs with their series, in its order, read one at a time as they are taken (so that a
+    thousand long runs are never all in memory)."""
+    store = RunStore(db)
+    for record in select_records(db, selection):
+        channels, values = store.series(record.id)
+        yield StoredRun(record, RunSeries(tuple(channels), values, scenario=record.scenario or {}))
+
+
+def figure_records(db: Database, selection: RunSelection, tuning: int | None = None
+                   ) -> tuple[Iterator[StoredRun], TuningRecord | None]:
+    """What a figure export draws: the tuning's record when a tuning is named, else the selection's runs."""
+    if tuning is not None:
+        return iter(()), tuning_for(db, tuning=tuning)
+    return stored_runs(db, selection), None
 
 
 def run_series(db: Database, run_id: int) -> RunSeries:

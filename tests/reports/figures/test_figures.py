@@ -17,7 +17,7 @@ from wmrlab.reports.figures.render import FigureSize, for_print
 from wmrlab.reports.figures.runs import FigureRun, styled
 from wmrlab.reports.figures.style import plotly_text
 from wmrlab.reports.figures.window import TimeWindow
-from wmrlab.reports.selection import RunSelection
+from wmrlab.reports.selection import RunSelection, stored_runs, tuning_for
 
 
 @pytest.fixture(scope="module")
@@ -38,7 +38,7 @@ def _stored_series(db, run_id):
 
 
 def test_every_plotted_sample_is_a_stored_sample_and_the_extrema_are_kept(db, stored):
-    figures = run_figures(db, RunSelection(runs=tuple(stored.eight_runs)), max_points=200)
+    figures = run_figures(stored_runs(db, RunSelection(runs=tuple(stored.eight_runs))), max_points=200)
     for trace in figures["errors"]["data"]:
         if trace["meta"]["role"] != "run" or trace["meta"]["panel"] != "e_y [m]":
             continue
@@ -55,7 +55,7 @@ def test_every_plotted_sample_is_a_stored_sample_and_the_extrema_are_kept(db, st
 
 
 def test_e_pose_and_the_disturbance_are_derived_from_the_stored_channels(db, stored):
-    figures = run_figures(db, RunSelection(runs=tuple(stored.linear_runs)), kinds=["errors"], max_points=5000)
+    figures = run_figures(stored_runs(db, RunSelection(runs=tuple(stored.linear_runs))), kinds=["errors"], max_points=5000)
     for trace in figures["errors"]["data"]:
         if trace["meta"]["panel"] == "e_pose [m]":
             full = _stored_series(db, trace["meta"]["run"])
@@ -64,7 +64,7 @@ def test_e_pose_and_the_disturbance_are_derived_from_the_stored_channels(db, sto
 
 def test_a_time_window_cuts_the_samples_and_sets_the_time_axis(db, stored):
     window = TimeWindow(1.0, 2.5)
-    figures = run_figures(db, RunSelection(runs=tuple(stored.eight_runs)), window=window)
+    figures = run_figures(stored_runs(db, RunSelection(runs=tuple(stored.eight_runs))), window=window)
     for kind in ("errors", "velocities", "torques"):
         layout = figures[kind]["layout"]
         assert layout["xaxis"]["range"] == [1.0, 2.5]
@@ -108,7 +108,7 @@ def test_runs_of_one_controller_share_its_colour_and_differ_by_dash():
 
 
 def test_the_convergence_figure_is_the_stored_history(db, stored):
-    figure = tuning_figure(db, stored.tuning_id)
+    figure = tuning_figure(tuning_for(db, tuning=stored.tuning_id))
     best = next(t for t in figure["data"] if t["name"] == "best")
     history = [g for g in __import__("wmrlab.db.repositories", fromlist=["TuningStore"]).TuningStore(db)
                .get(stored.tuning_id).history]
@@ -132,7 +132,7 @@ def test_a_bad_size_names_its_field():
 
 
 def test_print_layout_sets_text_at_eight_points(db, stored):
-    figure = run_figures(db, RunSelection(runs=tuple(stored.linear_runs)), kinds=["torques"])["torques"]
+    figure = run_figures(stored_runs(db, RunSelection(runs=tuple(stored.linear_runs))), kinds=["torques"])["torques"]
     printed = for_print(figure, 336)
     assert printed["layout"]["font"]["size"] == pytest.approx(8 * 96 / 72)
     assert printed["data"] == figure["data"] and figure["layout"]["font"]["size"] == 12  # the page's is untouched
@@ -140,7 +140,7 @@ def test_print_layout_sets_text_at_eight_points(db, stored):
 
 def test_the_dash_follows_the_scenario_and_starts_from_one_pose_are_labelled_once(db, stored):
     ids = stored.linear_runs + stored.eight_runs  # two controllers on LINEAR, three on EIGHT
-    figures = run_figures(db, RunSelection(runs=tuple(ids)), kinds=["path"])
+    figures = run_figures(stored_runs(db, RunSelection(runs=tuple(ids))), kinds=["path"])
     runs = {t["meta"]["run"]: t for t in figures["path"]["data"] if t["meta"]["role"] == "run"}
     assert {runs[i]["line"]["dash"] for i in stored.linear_runs} == {"solid"}
     assert {runs[i]["line"]["dash"] for i in stored.eight_runs} == {"dash"}

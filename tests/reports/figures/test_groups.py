@@ -14,7 +14,7 @@ from wmrlab.db.repositories import JobStore, RunStore
 from wmrlab.errors import SpecError
 from wmrlab.jobs.submission import Labels, simulate_payload, simulation_specs, submit
 from wmrlab.reports.figures.catalog import run_figures
-from wmrlab.reports.selection import RunSelection
+from wmrlab.reports.selection import RunSelection, stored_runs
 
 LINEAR = {"duration": 1.0, "trajectory": {"type": "linear"}}
 STARTS = ([0.0, 0.0, 0.0], [0.5, -0.3, 0.2], [-0.4, 0.6, 0.0])
@@ -43,7 +43,7 @@ def _series(db, run_id, channel):
 
 def test_each_controller_is_one_mean_line_inside_its_band_of_one_sample_deviation(runs):
     db, ids = runs
-    figure = run_figures(db, RunSelection(runs=tuple(ids)), kinds=["errors"], group="controller",
+    figure = run_figures(stored_runs(db, RunSelection(runs=tuple(ids))), kinds=["errors"], group="controller",
                          max_points=100_000)["errors"]
     means = [t for t in figure["data"] if t["meta"]["role"] == "run" and t["meta"]["panel"] == "e_x [m]"]
     assert len(means) == 2 and all("mean ± σ of 3 runs" in t["name"] for t in means)
@@ -65,7 +65,7 @@ def test_each_controller_is_one_mean_line_inside_its_band_of_one_sample_deviatio
 
 def test_grouping_by_scenario_keeps_each_start_apart_and_the_path_stays_per_run(runs):
     db, ids = runs
-    figures = run_figures(db, RunSelection(runs=tuple(ids)), kinds=["path", "torques"], group="scenario")
+    figures = run_figures(stored_runs(db, RunSelection(runs=tuple(ids))), kinds=["path", "torques"], group="scenario")
     means = [t for t in figures["torques"]["data"] if t["meta"]["role"] == "run" and t["meta"]["panel"] == "τ_r [N·m]"]
     assert len(means) == 6 and all("mean ± σ of 1 run" in t["name"] for t in means)
     limits = [t for t in figures["torques"]["data"] if t["meta"]["role"] == "limit"]
@@ -76,13 +76,13 @@ def test_grouping_by_scenario_keeps_each_start_apart_and_the_path_stays_per_run(
 def test_an_unknown_grouping_is_refused_naming_the_field(runs):
     db, ids = runs
     with pytest.raises(SpecError) as caught:
-        run_figures(db, RunSelection(runs=tuple(ids)), kinds=["errors"], group="colour")
+        run_figures(stored_runs(db, RunSelection(runs=tuple(ids))), kinds=["errors"], group="colour")
     assert caught.value.field == "group" and "controller, scenario" in str(caught.value)
 
 
 def test_the_path_drawn_beside_the_groups_is_the_ungrouped_path_sample_for_sample(runs):
     db, ids = runs
     selection = RunSelection(runs=tuple(ids))
-    grouped = run_figures(db, selection, kinds=["path", "errors"], group="controller", max_points=300)["path"]
-    plain = run_figures(db, selection, kinds=["path"], max_points=300)["path"]
+    grouped = run_figures(stored_runs(db, selection), kinds=["path", "errors"], group="controller", max_points=300)["path"]
+    plain = run_figures(stored_runs(db, selection), kinds=["path"], max_points=300)["path"]
     assert grouped == plain

@@ -20,7 +20,7 @@ from wmrlab.reports.figures.export import export_figure
 from wmrlab.reports.stored_series import STREAMED_FORMATS, stream_timeseries
 from wmrlab.reports.figures.render import FigureSize
 from wmrlab.reports.figures.window import TimeWindow
-from wmrlab.reports.selection import RunSelection, SelectionError, parse_run_ids
+from wmrlab.reports.selection import RunSelection, SelectionError, figure_records, parse_run_ids
 
 router = APIRouter(prefix="/api/export", tags=["exports"])
 
@@ -131,5 +131,5 @@ def figure(
     selection = _selection(runs, job, tag, scenario)
     if tuning is None and selection.empty:
         raise SelectionError("selection", None, "name runs by runs, job, tag or scenario, or a tuning")
-    return download(export_figure(services.db, selection, kinds=kind, tuning=tuning, fmt=format,
+    return download(export_figure(*figure_records(services.db, selection, tuning), selection, kinds=kind, fmt=format,
                                   size=FigureSize(width, height, dpi), window=TimeWindow(t0, t1), group=group))

@@ -17,7 +17,7 @@ from wmrlab.reports.figures.catalog import RUN_KINDS, run_figures, tuning_figure
 from wmrlab.reports.figures.convergence import convergence_figure
 from wmrlab.reports.figures.style import BOTTOM_LEGEND, axis, base_layout
 from wmrlab.reports.figures.window import TimeWindow
-from wmrlab.reports.selection import RunSelection
+from wmrlab.reports.selection import RunSelection, stored_runs, tuning_for
 
 router = APIRouter(prefix="/api/figures", tags=["figures"])
 
@@ -35,7 +35,8 @@ def figures(
 ) -> Response:
     """`{"figures": {kind: {"data": [...], "layout": {...}}}}` for the runs, in the order given."""
     selection = RunSelection(runs=tuple(parse_ids(runs)))
-    built = run_figures(services.db, selection, kinds.split(","), TimeWindow(t0, t1), max_points, group=group)
+    built = run_figures(stored_runs(services.db, selection), kinds.split(","), TimeWindow(t0, t1), max_points,
+                        group=group)
     return Response(to_json({"figures": built}, inf_nan_mode="null"), media_type="application/json")
 
 
@@ -43,7 +44,7 @@ def figures(
 def convergence(services: ServicesDep, tuning_id: Annotated[int, Path(ge=1, le=2**62)],
                 log: bool = True) -> Response:
     """A tuning's best and mean objective per generation."""
-    figure = tuning_figure(services.db, tuning_id, log=log)
+    figure = tuning_figure(tuning_for(services.db, tuning=tuning_id), log=log)
     return Response(to_json(figure, inf_nan_mode="null"), media_type="application/json")
 
 

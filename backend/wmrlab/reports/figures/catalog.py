@@ -1,23 +1,23 @@
-"""Every figure by its kind, built from stored runs or a stored tuning: what `GET /api/figures` serves to the
-dashboard and what `wmrlab export figure` / `GET /api/export/figure` render to SVG, PDF and PNG."""
+"""Every figure by its kind, built from the run records (with their series) or the tuning record it is handed:
+what `GET /api/figures` serves to the dashboard and what `wmrlab export figure` / `GET /api/export/figure`
+render to SVG, PDF and PNG. The callers read the records (`reports.selection`)."""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from typing import Any
 
-from wmrlab.db.engine import Database
-from wmrlab.db.repositories import TuningStore
+from wmrlab.db.records import TuningRecord
 from wmrlab.errors import SpecError
 from wmrlab.reports.compared_run import ComparedRun
 from wmrlab.reports.differences import run_labels
 from wmrlab.reports.figures.compare import RUN_FIGURES, Figure
 from wmrlab.reports.figures.convergence import convergence_figure
 from wmrlab.reports.figures.groups import GROUPED_KINDS, check_grouping, group_runs, grouped_figure
-from wmrlab.reports.figures.loading import MAX_POINTS, downsampled, load_runs
+from wmrlab.reports.figures.loading import MAX_POINTS, downsampled, figure_runs
 from wmrlab.reports.figures.runs import styled
 from wmrlab.reports.figures.window import TimeWindow
-from wmrlab.reports.selection import RunSelection, select_records
+from wmrlab.reports.selection import StoredRun
 
 RUN_KINDS = tuple(RUN_FIGURES)
 KINDS = (*RUN_KINDS, "convergence")
@@ -36,22 +36,20 @@ def check_kinds(kinds: Sequence[str] | str, allowed: Sequence[str] = KINDS) -> l
     return list(dict.fromkeys(names))
 
 
-def run_figures(db: Database, selection: RunSelection, kinds: Sequence[str] = RUN_KINDS,
-                window: TimeWindow = TimeWindow(), max_points: int = MAX_POINTS,
-                group: str | None = None) -> dict[str, Figure]:
-    """The figures of the selected runs (in the selection's order), each cut to `window`; with `group`
-    (controller or scenario) the time figures draw each group's mean ± 1σ instead of every run."""
+def run_figures(stored: Iterable[StoredRun], kinds: Sequence[str] = RUN_KINDS, window: TimeWindow = TimeWindow(),
+                max_points: int = MAX_POINTS, group: str | None = None) -> dict[str, Figure]:
+    """The figures of the runs handed (in that order), each cut to `window`; with `group` (controller or
+    scenario) the time figures draw each group's mean ± 1σ instead of every run."""
     kinds = check_kinds(kinds, RUN_KINDS)
     if group is not None:
         check_grouping(group)
-    ids = [r.id for r in select_records(db, selection)]
     groups = None
     if group is not None and any(k in GROUPED_KINDS for k in kinds):
-        full = load_runs(db, ids, window, FULL_RESOLUTION)  # group statistics on every stored sample
+        full = figure_runs(stored, window, FULL_RESOLUTION)  # group statistics on every stored sample
         groups = group_runs(full, group, max_points)
         loaded = [downsampled(r, max_points) for r in full]
     else:
-        loaded = load_runs(db, ids, window, max_points)
+        loaded = figure_runs(stored, window, max_points)
     labels = run_labels([ComparedRun(id=r.id, controller=r.controller, scenario=r.scenario, gains=r.gains,
                                       tuning_id=r.tuning_id) for r in loaded])
     runs = styled(loaded, [labels[r.id] for r in loaded])
@@ -59,8 +57,8 @@ def run_figures(db: Database, selection: RunSelection, kinds: Sequence[str] = RU
                            else RUN_FIGURES[kind](runs), kind, window) for kind in kinds}
 
 
-def tuning_figure(db: Database, tuning_id: int, log: bool = True) -> Figure:
-    record = TuningStore(db).get(tuning_id)
+def tuning_figure(record: TuningRecord, log: bool = True) -> Figure:
+    """The tuning's convergence: best and mean objective per generation."""
     return convergence_figure(record.history, str(record.spec.get("objective", "itae")),
                               record.spec.get("generations"), log=log)
 

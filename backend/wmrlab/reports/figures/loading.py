@@ -1,21 +1,20 @@
-"""Stored runs and tunings read for figures: each run's channels on one time grid, cut to a time window and
-sampled for plotting (every bucket's minimum and maximum of every channel kept, see `downsample`)."""
+"""Runs as figures draw them: each run's channels on one time grid, cut to a time window and sampled for
+plotting (every bucket's minimum and maximum of every channel kept, see `downsample`)."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping
 from dataclasses import replace
 from typing import Any
 
 import numpy as np
 
-from wmrlab.db.engine import Database
 from wmrlab.db.records import RunRecord
-from wmrlab.db.repositories import RunStore
 from wmrlab.reports.figures.compare import CHANNELS, MACHINE_CHANNELS
 from wmrlab.reports.figures.downsample import minmax_indices
 from wmrlab.reports.figures.runs import FigureRun
 from wmrlab.reports.figures.window import TimeWindow
+from wmrlab.reports.selection import StoredRun
 from wmrlab.reports.timeseries import RunSeries
 
 MAX_POINTS = 3000  # samples per trace on the page and in an export
@@ -52,13 +51,7 @@ def downsampled(run: FigureRun, max_points: int = MAX_POINTS) -> FigureRun:
     return replace(run, series={"t": run.series["t"][rows], **{c: run.series[c][rows] for c in channels}})
 
 
-def load_runs(db: Database, run_ids: Sequence[int], window: TimeWindow = TimeWindow(),
-              max_points: int = MAX_POINTS) -> list[FigureRun]:
-    """The runs in the order asked (NotFoundError names the first unknown id), unstyled."""
-    store = RunStore(db)
-    out = []
-    for record in store.get_many(list(run_ids), full=True):
-        channels, values = store.series(record.id)
-        series = RunSeries(tuple(channels), values, scenario=record.scenario or {})
-        out.append(figure_run(record, series, window, max_points))
-    return out
+def figure_runs(stored: Iterable[StoredRun], window: TimeWindow = TimeWindow(),
+                max_points: int = MAX_POINTS) -> list[FigureRun]:
+    """The runs handed (records with their series), in that order, cut to `window` and sampled, unstyled."""
+    return [figure_run(run.record, run.series, window, max_points) for run in stored]
