@@ -70,7 +70,7 @@ class Database:
             if _is_lock_wait(exc):
                 return None
             return database_error_message(exc)
-        return None
+        return _disk_problem(sqlite_file(self.url))
 
     def read_ranges(self, column, key_column, key: int, ranges: Sequence[tuple[int, int]]) -> list[bytes]:
         """Parts, (offset, length) each, of the binary `column` (an ORM attribute) in the row whose integer
@@ -111,6 +111,25 @@ def _trial_write_sqlite(raw: sqlite3.Connection, wait: float, busy_timeout: floa
             raw.execute("ROLLBACK")
     finally:
         raw.execute(f"PRAGMA busy_timeout={int(busy_timeout * 1000)}")
+
+
+MIN_FREE_BYTES = 1 << 20  # less room than this on the SQLite file's disk: a trial write that is rolled back
+# passes, but the next commit fails with "database or disk is full"
+
+
+def _disk_problem(path: Path | None) -> str | None:
+    """Why the disk holding a SQLite file takes no more writes (it is full), or None. (A read-only file or disk
+    already fails the trial write.)"""
+    if path is None:
+        return None
+    try:
+        disk = os.statvfs(path.parent)
+    except OSError:
+        return None
+    free = disk.f_bavail * disk.f_frsize
+    if free < MIN_FREE_BYTES:
+        return f"the disk holding the database is full ({free} bytes free)"
+    return None
 
 
 def _is_lock_wait(exc: BaseException) -> bool:
