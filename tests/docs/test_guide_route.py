@@ -14,6 +14,9 @@ from wmrlab.api import create_app
 from wmrlab.api.routes import guide
 from wmrlab.paths import checkout_root
 
+# one worker builds the site once for both files (pytest-xdist --dist loadgroup)
+pytestmark = pytest.mark.xdist_group("docs-site")
+
 
 @pytest.fixture
 def guide_client(built_site, tmp_path, monkeypatch):

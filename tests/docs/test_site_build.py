@@ -8,16 +8,20 @@ import shutil
 import subprocess
 import sys
 
+import pytest
 import yaml
 
 from tests.docs.conftest import DOCS
 from wmrlab.core import controllers, trajectories
 
+# one worker builds the site once for both files (pytest-xdist --dist loadgroup)
+pytestmark = pytest.mark.xdist_group("docs-site")
+
 LOADED = re.compile(r"""<(?:script|img|link|source|iframe)\b[^>]*?\b(?:src|href)=["']?([^"' >]+)""")
 
 
 def test_the_configuration_builds_strictly_from_its_pages_folder():
-    config = yaml.safe_load((DOCS / "mkdocs.yml").read_text().replace("!!python", "#"))
+    config = yaml.safe_load((DOCS / "mkdocs.yml").read_text())
     assert config["strict"] is True and config["theme"]["font"] is False
     assert config["docs_dir"] == "pages"
 
