@@ -23,6 +23,7 @@ from wmrlab.core.kernel import N_METRICS
 
 STEPS_PER_CHUNK = 4_000_000  # simulated RK4 steps per chunk
 MIN_CHUNK, MAX_CHUNK = 16, 8192  # simulations per chunk
+CHUNK_SECONDS = 1.0  # a chunk's time aimed at (between two polls of should_stop), whatever the machine's speed
 
 Progress = Callable[[int, int, float], None]
 
@@ -42,6 +43,7 @@ def run_campaign(spec: CampaignSpec, on_progress: Progress | None = None,
 
     `on_progress(done, total, elapsed)` follows each chunk (simulations done, of total, seconds);
     `should_stop()` is polled before each chunk after the first and cancels the run when it returns True.
+    Without `chunk`, chunks are sized to take about CHUNK_SECONDS each, so a cancel is seen that soon.
     """
     start = time.monotonic()
     seed = spec.seed if spec.seed is not None else fresh_seed()
@@ -49,7 +51,9 @@ def run_campaign(spec: CampaignSpec, on_progress: Progress | None = None,
     setups = [c.scenario.to_setup() for c in spec.controllers]
     n, c = len(samples), len(setups)
     total = n * c
-    per_chunk = max(1, (chunk or chunk_size(spec)) // c)
+    per_chunk = target = max(1, (chunk or chunk_size(spec)) // c)
+    if chunk is None:  # the first chunk, which may load the compiled loops too, is a short one
+        per_chunk = max(1, target // 2)
     metrics = np.full((c, n, len(REALISTIC_NAMES)), np.nan)  # the realism columns stay NaN without the layers
     done_samples, stopped_by = 0, "completed"
     while done_samples < n:
@@ -58,7 +62,10 @@ def run_campaign(spec: CampaignSpec, on_progress: Progress | None = None,
             break
         block = range(done_samples, min(done_samples + per_chunk, n))
         batch = [apply_to_setup(base, samples.parameters(i)) for base in setups for i in block]
+        began = time.monotonic()
         values = simulate_ensemble(batch).values
+        if chunk is None:  # about CHUNK_SECONDS a chunk on this machine, at most `target` samples
+            per_chunk = int(np.clip(len(block) * CHUNK_SECONDS / max(time.monotonic() - began, 1e-6), 1, target))
         metrics[:, block.start:block.stop, :values.shape[1]] = values.reshape(c, len(block), values.shape[1])
         done_samples = block.stop
         if on_progress is not None:
