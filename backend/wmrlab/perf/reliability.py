@@ -9,6 +9,8 @@
 - Cancelling a running simulation: the time until its worker has taken the next queued job, and until that job
   succeeded (its pool process is stopped and replaced).
 - Peak resident memory of the server and its pool processes.
+- Fair share and bounded work (`wmrlab.perf.fair_share`): a victim's short job behind two long tunings of
+  another client, cancel latency per job kind, forged-client floods.
 
 The two clients are two loopback addresses (127.0.0.1 and 127.0.0.2): without tokens, a client is its address.
 """
@@ -23,6 +25,7 @@ from pathlib import Path
 
 import httpx
 
+from wmrlab.perf import fair_share
 from wmrlab.perf.service import _Server
 
 FINISHED = ("succeeded", "failed", "cancelled")
@@ -277,4 +280,5 @@ def figures(quick: bool = False) -> list[dict]:
          "unit": "s", "note": f"succeeded {cancel_done:.2f} s after the cancel (its pool process replaced); "
                               "every pool process busy with 3 × 1000-s simulations"},
         {"name": "peak RSS of the server and its pool", "value": round(peak), "unit": "MB"},
+        *fair_share.figures(),
     ]
