@@ -74,8 +74,9 @@ def victim_behind_tunings(server: _Server) -> tuple[float, float]:
     tuning = {"kind": "tune", "spec": {"controller": "bsc", "population": 30, "generations": 2000,
                                        "scenario": {"duration": 3.0}}}
     with _client(server, "127.0.0.1") as hog, _client(server, "127.0.0.2") as victim:
-        _short_job(victim)  # warm
-        idle = _short_job(victim)
+        for _ in range(2):  # each pool process loads the loops at its first job
+            _short_job(victim)
+        idle = min(_short_job(victim) for _ in range(3))
         long = [_job_id(hog.post("/api/jobs", json={**tuning, "spec": {**tuning["spec"], "seed": s}}))
                 for s in (1, 2)]
         for job in long:
@@ -140,7 +141,7 @@ def figures() -> list[dict]:
         {"name": "victim's 0.01-s job behind another client's two long tunings", "value": round(behind, 3),
          "unit": "s", "baseline": round(idle, 3), "ratio": round(behind / idle, 1),
          "note": "target ≤ 2 s; 2 workers, both held by 30 × 2000-generation tunings of one client; baseline: the "
-                 "same job on the idle server"},
+                 "same job on the idle server, best of 3"},
         *({"name": f"cancel latency: {kind}", "value": round(seconds, 2), "unit": "s",
            "note": "target ≤ 2 s; from the cancel request to the job reading cancelled, cancelled 1.5 s into its "
                    "first batch, cell or chunk"}
