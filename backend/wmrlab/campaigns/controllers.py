@@ -1,14 +1,14 @@
-"""The controllers a campaign compares: each with the thesis's gains, its own gains, or a tuning's result.
+"""The controllers a campaign compares: each with its default gains, its own gains, or a tuning's result.
 
     [[controllers]]
-    controller = "bsc_npid"                 # thesis gains (Table 5.1)
+    controller = "bsc_npid"                 # its default gains (the thesis's, Table 5.1)
     [[controllers]]
     controller = "bsc_npid"
     label = "BSC+NPID, robust"
     tuning = "../results/robust.json"       # best_gains of `wmrlab tune --out FILE` (or --json)
     [[controllers]]
     controller = "bsc_pid"
-    gains = { kp1 = 60.0 }                  # the thesis's gains with these replaced
+    gains = { kp1 = 60.0 }                  # the default gains with these replaced
 
 A stored tuning is named by its id (`tuning = 12`) where a service resolves it.
 """

@@ -40,7 +40,7 @@ class DisturbanceSpec(BaseModel):
 
 
 class ScenarioSpec(BaseModel):
-    """Every field but `controller` is optional; missing gains take the thesis's values."""
+    """Every field but `controller` is optional; missing gains take the controller's defaults."""
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
 

@@ -1,4 +1,4 @@
-"""GET /api/controllers: every registered controller with its gains (unit, symbol, the thesis's value, the
+"""GET /api/controllers: every registered controller with its gains (unit, symbol, default value,
 default tuning bounds), colour, label and the equations it cites; the dashboard reads its forms and colours
 from here."""
 

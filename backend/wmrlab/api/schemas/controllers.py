@@ -12,7 +12,8 @@ class GainPublic(BaseModel):
     symbol: str = Field(description="LaTeX, e.g. K_{p1}")
     unit: str
     description: str
-    default: float = Field(description="The thesis's GA-tuned value (Tables 5.1, 5.2, 5.9)")
+    default: float = Field(description="The controller's default value: the thesis's GA result (Tables 5.1, 5.2, "
+                                       "5.9) for BSC, BSC+PID and BSC+NPID, the controller's own otherwise")
     thesis: float = Field(description="Same as default (kept for earlier clients)")
     bounds: tuple[float, float] = Field(description="Default GA search interval [lo, hi] (Table 4.1)")
 
@@ -24,7 +25,7 @@ class ControllerPublic(BaseModel):
     description: str
     gains: list[GainPublic]
     options: list[str] = Field(description="Scenario options the controller reads (e.g. npid_delta)")
-    equations: list[str] = Field(description="The thesis's equations the control law implements")
+    equations: list[str] = Field(description="The equations (of the thesis or another source) the law implements")
     source: str = Field(description='"wmrlab" for the built-in controllers, else the providing package')
 
     @classmethod

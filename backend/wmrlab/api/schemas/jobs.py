@@ -28,7 +28,7 @@ class SimulateJobCreate(Labelled):
     scenario: dict[str, Any] = Field(description="A scenario as in experiments/*.toml (wmrlab.scenario.ScenarioSpec)")
     controllers: ControllerList | None = None
     gains: dict[ControllerName, dict[str, float]] | None = Field(
-        None, description="Gains per controller; missing gains take the thesis's values")
+        None, description="Gains per controller; missing gains take the controller's defaults")
     force: bool = Field(False, description="Simulate even if a run with the same hash is stored")
 
     @field_validator("controllers")
