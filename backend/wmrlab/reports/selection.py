@@ -19,6 +19,7 @@ from wmrlab.db.errors import NotFoundError
 from wmrlab.db.models import Scenario, Tuning
 from wmrlab.db.records import RunRecord, TuningRecord
 from wmrlab.db.repositories import JobStore, RunFilter, RunStore, TuningStore
+from wmrlab.db.series_blocks import SeriesBlocks
 from wmrlab.errors import SpecError
 from wmrlab.reports.comparison import run_labels
 from wmrlab.reports.compared_run import ComparedRun
@@ -162,6 +163,12 @@ def figure_records(db: Database, selection: RunSelection, tuning: int | None = N
     if tuning is not None:
         return iter(()), tuning_for(db, tuning=tuning)
     return stored_runs(db, selection), None
+
+
+def run_blocks(db: Database, run_id: int) -> tuple[RunRecord, SeriesBlocks]:
+    """A run's record and its stored series, to be read a block of samples at a time."""
+    store = RunStore(db)
+    return store.get(run_id), store.series_blocks(run_id)
 
 
 def run_series(db: Database, run_id: int) -> RunSeries:

@@ -1,5 +1,5 @@
-"""A stored run's series as a download that streams: CSV or JSON written a block of samples at a time,
-read from the database a block at a time (wmrlab.db.series_blocks), never whole in memory.
+"""A stored run's series as a download that streams: CSV or JSON written a block of samples at a time from
+the blocks it is handed (wmrlab.db.series_blocks, read by `selection.run_blocks`), never whole in memory.
 
 The text is that of `wmrlab.reports.exports.export_timeseries` byte for byte (both are written by
 `series_csv_chunks` and `series_json_chunks`); only the MATLAB file is built whole.
@@ -9,16 +9,18 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-from wmrlab.db.engine import Database
-from wmrlab.db.repositories import RunStore
-from wmrlab.db.series_blocks import SeriesBlocks
+from wmrlab.db.records import RunRecord
 from wmrlab.reports.exports import download_name
 from wmrlab.reports.render import MEDIA_TYPES, SUFFIXES
 from wmrlab.reports.render.cells import check_precision
 from wmrlab.reports.selection import series_metadata
 from wmrlab.reports.timeseries import (DERIVED_FROM, check_timeseries_format, derived, selected_channels,
                                        series_csv_chunks, series_json_chunks)
+
+if TYPE_CHECKING:
+    from wmrlab.db.series_blocks import SeriesBlocks
 
 STREAMED_FORMATS = ("csv", "json")
 
@@ -50,15 +52,13 @@ class StreamedExport:
     filename: str
 
 
-def stored_run_series(db: Database, run_id: int, channels: str | None = None) -> StoredRunSeries:
-    store = RunStore(db)
-    record = store.get(run_id)
-    stored = store.series_blocks(run_id)
+def stored_run_series(record: RunRecord, stored: SeriesBlocks, channels: str | None = None) -> StoredRunSeries:
+    """The run's `channels` (all by default) from its record and its stored series' blocks."""
     return StoredRunSeries(stored, selected_channels(stored.channels, channels), series_metadata(record),
                            record.scenario or {})
 
 
-def stream_timeseries(db: Database, run_id: int, *, fmt: str = "csv", channels: str | None = None,
+def stream_timeseries(record: RunRecord, stored: SeriesBlocks, *, fmt: str = "csv", channels: str | None = None,
                       precision: int | None = None) -> StreamedExport:
     """`export_timeseries` as chunks of bytes, for `fmt` in STREAMED_FORMATS; bad fields raise at once."""
     check_timeseries_format(fmt)
@@ -66,7 +66,7 @@ def stream_timeseries(db: Database, run_id: int, *, fmt: str = "csv", channels: 
         raise ValueError(f"format {fmt!r} is not streamed")
     if precision is not None:
         check_precision(precision)
-    series = stored_run_series(db, run_id, channels)
+    series = stored_run_series(record, stored, channels)
     text = series_csv_chunks(series, precision) if fmt == "csv" else series_json_chunks(series, precision)
     return StreamedExport((part.encode("utf-8") for part in text), MEDIA_TYPES[fmt],
-                          download_name(f"run-{run_id}-timeseries", SUFFIXES[fmt]))
+                          download_name(f"run-{record.id}-timeseries", SUFFIXES[fmt]))

@@ -20,7 +20,7 @@ from wmrlab.reports.figures.export import export_figure
 from wmrlab.reports.stored_series import STREAMED_FORMATS, stream_timeseries
 from wmrlab.reports.figures.render import FigureSize
 from wmrlab.reports.figures.window import TimeWindow
-from wmrlab.reports.selection import RunSelection, SelectionError, figure_records, parse_run_ids
+from wmrlab.reports.selection import RunSelection, SelectionError, figure_records, parse_run_ids, run_blocks
 
 router = APIRouter(prefix="/api/export", tags=["exports"])
 
@@ -61,7 +61,7 @@ def timeseries_download(services, run_id: int, *, fmt: str = "csv", channels: st
                         precision: int | None = None) -> Response:
     """CSV and JSON streamed (a long run is never whole in memory), the same bytes as `wmrlab export`."""
     if fmt in STREAMED_FORMATS:
-        return streamed_download(stream_timeseries(services.db, run_id, fmt=fmt, channels=channels,
+        return streamed_download(stream_timeseries(*run_blocks(services.db, run_id), fmt=fmt, channels=channels,
                                                    precision=precision))
     return download(export_timeseries(services.db, run_id, fmt=fmt, channels=channels, precision=precision))
 

@@ -21,6 +21,7 @@ from wmrlab.core.realistic_kernel import EXTRA_CHANNELS
 from wmrlab.core.simulate import CHANNELS
 from wmrlab.db.repositories import SORTABLE, RunFilter
 from wmrlab.db.repositories.deletions import MAX_BULK_RUNS
+from wmrlab.reports.selection import run_blocks
 from wmrlab.reports.stored_series import StoredRunSeries, stored_run_series
 from wmrlab.scenario.controller_name import ControllerName
 
@@ -86,7 +87,7 @@ def get_timeseries(
     if format is not None:
         return exports.timeseries_download(services, run_id, fmt=format, channels=channels, precision=precision)
     if full:  # streamed: a long run is never whole in memory
-        stored = stored_run_series(services.db, run_id)
+        stored = stored_run_series(*run_blocks(services.db, run_id))
         available = [n for n in stored.stored.channels if n != "t"] + list(DERIVED)
         wanted = wanted_channels(channels, available)
         return full_series(StoredRunSeries(stored.stored, ["t", *wanted], stored.run, stored.scenario))
