@@ -20,8 +20,10 @@ from wmrlab.scenario.presets import preset_path, presets
 from wmrlab.tuning import TuningSpec
 
 MARKER = "SECRET-c0ffee-7b1d"
+LEAKS = (MARKER, "[tool", "[project", "root:")  # the secret, a pyproject's tables, /etc/passwd's first line
 TUNING = {"controller": "bsc", "population": 4, "generations": 1}
-CAMPAIGN = {"controllers": [{"controller": "bsc"}], "vary": {"disturbance": {"amplitude": {"linspace": [0.0, 1.0, 2]}}}}
+CAMPAIGN = {"controllers": [{"controller": "bsc"}],
+            "vary": {"disturbance": {"amplitude": {"linspace": [0.0, 1.0, 2]}}}}
 
 
 def wmrlab(*args: str) -> subprocess.CompletedProcess:
@@ -84,7 +86,7 @@ def test_a_tuning_scenario_cannot_name_a_server_file(served):
     for reference in _attacks(secrets) + [f"preset:{secrets / 'missing'}"]:
         response = client.post("/api/jobs", json={"kind": "tune", "spec": {**TUNING, "scenario": reference}})
         assert response.status_code == 422, (reference, response.text)
-        assert MARKER not in response.text and "[tool" not in response.text and "root:" not in response.text
+        assert not any(leak in response.text for leak in LEAKS)
         (error,) = response.json()["detail"]
         assert error["field"] == "spec.scenario" or error["field"].endswith("scenario"), error
         assert "not a shipped preset name" in error["message"]
@@ -101,19 +103,19 @@ def test_a_campaign_base_and_tuning_scenarios_cannot_name_a_server_file(served):
             **TUNING, "scenarios": [{"scenario": reference, "weight": 1.0}]}})
         for response in (campaign, several):
             assert response.status_code == 422, (reference, response.text)
-            assert MARKER not in response.text and "[tool" not in response.text and "root:" not in response.text
+            assert not any(leak in response.text for leak in LEAKS)
             assert "not a shipped preset name" in response.text
 
 
 def test_a_benchmark_and_a_simulation_take_no_reference_at_all(served):
     client, secrets = served
     for reference in _attacks(secrets)[:3]:
-        benchmark = client.post("/api/benchmarks", json={"spec": {"controllers": ["bsc"], "scenarios": [reference],
-                                                                  "optimizers": ["random"], "seeds": 1}})
+        benchmark = client.post("/api/benchmarks", json={"spec": {
+            "controllers": ["bsc"], "scenarios": [reference], "optimizers": ["random"], "seeds": 1}})
         simulation = client.post("/api/jobs", json={"kind": "simulate", "scenario": reference})
         for response in (benchmark, simulation):
             assert response.status_code == 422, (reference, response.text)
-            assert MARKER not in response.text and "[tool" not in response.text
+            assert not any(leak in response.text for leak in LEAKS)
 
 
 def test_shipped_presets_still_resolve_by_name_and_only_by_name():
@@ -125,8 +127,9 @@ def test_shipped_presets_still_resolve_by_name_and_only_by_name():
     assert spec.scenarios[0][0].duration == shipped["duration"]
     campaign = CampaignSpec.parse({**CAMPAIGN, "base": "preset:thesis/linear-origin-bsc"})
     assert campaign.base.controller == "bsc"
-    for name in [str(index["thesis/linear-origin-bsc"]), str(index["thesis/linear-origin-bsc"].with_suffix("")),
-                 "thesis/tables", "plugins/pd/pyproject", "x" * 10_000]:
+    shipped_path = index["thesis/linear-origin-bsc"]
+    for name in [str(shipped_path), str(shipped_path.with_suffix("")), "thesis/tables", "plugins/pd/pyproject",
+                 "x" * 10_000]:
         with pytest.raises(SpecError, match="not a shipped preset name") as raised:
             preset_path(name)
         assert len(str(raised.value)) < 400

@@ -1,12 +1,10 @@
-"""A hostile backup cannot defeat revocation: `wmrlab db restore` accepts only a copy whose schema is exactly the
-one the migrations create, verifies it before it replaces anything, refuses while a server uses the database,
+"""A hostile backup cannot defeat revocation: `wmrlab db restore` accepts only a copy whose schema is exactly
+the one the migrations create, verifies it before it replaces anything, refuses while a server uses the database,
 keeps ids monotonic; `wmrlab db check` reports objects no migration made (SQLite and PostgreSQL)."""
 
 from __future__ import annotations
 
 import sqlite3
-import subprocess
-import sys
 from pathlib import Path
 
 import httpx
@@ -14,24 +12,16 @@ import pytest
 from sqlalchemy import text
 
 from tests.api.live import LiveServer
+from tests.cli.test_db_backup import rows, wmrlab
 from tests.databases import fresh_database
 from wmrlab.db import Database
 from wmrlab.db.migrate import head_revision
 
 # re-inserts every deleted token: `wmrlab token revoke` would say "revoked" and the token would go on working
-RESURRECT = "CREATE TRIGGER keep_tokens AFTER DELETE ON api_tokens BEGIN INSERT INTO api_tokens SELECT old.*; END"
+RESURRECT = ("CREATE TRIGGER keep_tokens AFTER DELETE ON api_tokens BEGIN "
+             "INSERT INTO api_tokens SELECT old.*; END")
 KEEP_REVOKED = ("CREATE TRIGGER keep_tokens AFTER UPDATE ON api_tokens BEGIN "
                 "UPDATE api_tokens SET revoked_at = NULL WHERE id = new.id; END")
-
-
-def wmrlab(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-c", "from wmrlab.cli.main import main; main()", *args],
-                          capture_output=True, text=True, timeout=120)
-
-
-def rows(path: Path, query: str) -> list[tuple]:
-    with sqlite3.connect(f"file:{path}?mode=ro", uri=True) as connection:
-        return connection.execute(query).fetchall()
 
 
 def planted(path: Path, *statements: str) -> Path:
@@ -57,7 +47,8 @@ def backed_up(tmp_path):
     RESURRECT, KEEP_REVOKED, "CREATE VIEW every_token AS SELECT * FROM api_tokens",
     "CREATE VIRTUAL TABLE notes_index USING fts5(body)", "ALTER TABLE api_tokens ADD COLUMN planted TEXT",
     "CREATE INDEX planted_index ON jobs (status, id)", "DROP INDEX ix_runs_rms_epose"],
-    ids=["trigger-delete", "trigger-update", "view", "virtual-table", "extra-column", "extra-index", "lost-index"])
+    ids=["trigger-delete", "trigger-update", "view", "virtual-table", "extra-column", "extra-index",
+         "lost-index"])
 def test_a_backup_with_a_schema_of_its_own_is_refused_and_replaces_nothing(backed_up, tmp_path, statement):
     _, _, backup = backed_up
     planted(backup, statement)

@@ -32,11 +32,11 @@ def _payload(marker: Path) -> str:
     return f"open({str(marker)!r}, 'w').write('planted code ran')\n"
 
 
-def _load_in_fresh_process(directory: Path, extra_env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
+def _load_in_fresh_process(directory: Path) -> subprocess.CompletedProcess:
     """A later `wmrlab` process of the victim compiling the BSC loop from `directory`."""
-    env = {**os.environ, "WMRLAB_KERNEL_DIR": str(directory), **(extra_env or {})}
-    return subprocess.run([sys.executable, "-c", "from wmrlab.core.specialise import kernel_for; kernel_for('bsc')"],
-                          capture_output=True, text=True, timeout=300, env=env)
+    env = {**os.environ, "WMRLAB_KERNEL_DIR": str(directory)}
+    code = "from wmrlab.core.specialise import kernel_for; kernel_for('bsc')"
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, env=env)
 
 
 @as_root
@@ -83,7 +83,7 @@ def test_a_parent_others_may_swap_the_directory_in_is_refused(tmp_path, monkeypa
     parent.chmod(0o777)  # no sticky bit: anyone may rename the kernel directory and put their own there
     monkeypatch.setenv("WMRLAB_KERNEL_DIR", str(parent / "kernels"))
     name, source = _planted_name()
-    with pytest.raises(UnsafeCacheError, match=f"{parent}: a parent of .* writable by others without the sticky"):
+    with pytest.raises(UnsafeCacheError, match=f"{parent}: a parent of .* writable by others without"):
         specialise._load("bsc", name.split("_")[-1].removesuffix(".py"), source)
 
 

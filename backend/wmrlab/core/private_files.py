@@ -1,7 +1,7 @@
 """Directories and files that only the current user may have written: the compiled loops' cache and numba's.
 
-Code is loaded from these places (generated kernel modules, numba's index pickles), so a directory or file that
-another user owns, or that others may write, could hold planted code. Each such place is refused with an
+Code is loaded from these places (generated kernel modules, numba's index pickles), so a directory or file
+that another user owns, or that others may write, could hold planted code. Each such place is refused with an
 error that names it and says how to fix it. Directories wmrlab creates are 0700, files 0600.
 
 Group write is tolerated only for the user's own private group (the user-private-group convention, umask

@@ -216,8 +216,8 @@ def _load(name: str, digest: str, source: str) -> ModuleType:
     expected, found = hashlib.sha256(source.encode()).hexdigest(), hashlib.sha256(text).hexdigest()
     if found != expected:
         raise UnsafeCacheError(f"{path}: not the source wmrlab generates for {name} (SHA-256 {found[:16]}…, "
-                               f"expected {expected[:16]}…), so it is not loaded; remove it and wmrlab writes "
-                               "it again")
+                               f"expected {expected[:16]}…), so it is not loaded; remove it and wmrlab "
+                               "writes it again")
     module_name = f"wmrlab_kernel_{name}_{digest}"
     module = ModuleType(module_name)
     module.__file__ = str(path)

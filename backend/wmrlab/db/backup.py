@@ -66,16 +66,16 @@ def verify(path: Path, shown: Path) -> BackupSummary:
     if summary.revision is None:
         raise SchemaError(f"db restore: {shown} has no wmrlab schema revision")
     if summary.revision not in known_revisions():
-        raise SchemaError(f"db restore: {shown} is at schema revision {summary.revision}, newer than this wmrlab "
-                          f"knows (head {head_revision()}); restore it with a newer wmrlab")
+        raise SchemaError(f"db restore: {shown} is at schema revision {summary.revision}, newer than this "
+                          f"wmrlab knows (head {head_revision()}); restore it with a newer wmrlab")
     connection = open_untrusted(path)
     try:
         difference = sqlite_difference(connection, summary.revision)
     finally:
         connection.close()
     if difference:
-        raise SchemaError(f"db restore: {shown} is refused, its schema is not the one wmrlab's migrations create "
-                          f"at revision {summary.revision}: {difference.describe()}")
+        raise SchemaError(f"db restore: {shown} is refused, its schema is not the one wmrlab's migrations "
+                          f"create at revision {summary.revision}: {difference.describe()}")
     return BackupSummary(shown, summary.revision, summary.jobs, summary.runs)
 
 

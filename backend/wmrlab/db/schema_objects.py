@@ -127,7 +127,8 @@ def sqlite_difference(connection: sqlite3.Connection, revision: str) -> SchemaDi
 
 _POSTGRES_OBJECTS = """
 SELECT 'trigger ' || t.tgname || ' (on ' || c.relname || ')' FROM pg_trigger t
-  JOIN pg_class c ON c.oid = t.tgrelid WHERE NOT t.tgisinternal AND c.relnamespace = current_schema()::regnamespace
+  JOIN pg_class c ON c.oid = t.tgrelid
+  WHERE NOT t.tgisinternal AND c.relnamespace = current_schema()::regnamespace
 UNION ALL SELECT 'view ' || viewname FROM pg_views WHERE schemaname = current_schema()
 UNION ALL SELECT 'materialized view ' || matviewname FROM pg_matviews WHERE schemaname = current_schema()
 UNION ALL SELECT 'rule ' || rulename || ' (on ' || tablename || ')' FROM pg_rules
