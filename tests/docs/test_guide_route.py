@@ -76,3 +76,23 @@ def test_the_cache_key_follows_the_sources(tmp_path):
     assert guide.sources_key(docs, package) == first  # the built site is no source
     (package / "module.py").write_text("x = 2\n")
     assert guide.sources_key(docs, package) != first
+
+
+def test_the_site_is_built_once_per_sources_and_replaces_the_earlier_build(tmp_path, monkeypatch):
+    built = []
+
+    def fake_build(docs, target):
+        built.append(target.name)
+        target.mkdir()
+        (target / "index.html").write_text("<h1>built</h1>")
+        return target
+
+    monkeypatch.setattr(guide, "cache_root", lambda: tmp_path / "guide")
+    monkeypatch.setattr(guide, "build_site", fake_build)
+    monkeypatch.setattr(guide, "_built", {})
+    (tmp_path / "guide" / "0123456789abcdef").mkdir(parents=True)  # a build of earlier sources
+    site = guide.site_dir()
+    assert guide.site_dir() == site and len(built) == 1
+    assert [p.name for p in (tmp_path / "guide").iterdir()] == [site.name]
+    monkeypatch.setattr(guide, "_built", {})  # a new process: the key is computed again, the build reused
+    assert guide.site_dir() == site and len(built) == 1

@@ -2,7 +2,7 @@
 
 The site is built on demand from a checkout's `docs/` the first time `/guide` is asked for, with the `docs`
 dependency group's tools, into the user cache directory under a key of the docs' and the package's sources
-(so an edit builds afresh and an unchanged tree is served from the cache). An installed wheel has no `docs/`:
+(so an edit builds afresh, replacing the earlier build, and an unchanged tree is served from the cache). An installed wheel has no `docs/`:
 there `/guide` answers 404 with a page that says where the documentation comes from. The theme's scripts,
 styles and search index are files of the site; nothing is fetched from another host.
 """
@@ -98,6 +98,9 @@ def site_dir() -> Path:
                 build_site(docs, target)
             except RuntimeError as exc:
                 raise HTTPException(500, f"the documentation did not build: {exc}") from None
+            for stale in target.parent.iterdir():  # the builds of earlier sources
+                if stale.is_dir() and stale != target and not stale.name.endswith(".partial"):
+                    shutil.rmtree(stale, ignore_errors=True)
         _built[root] = target
     return target
 
