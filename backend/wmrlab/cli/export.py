@@ -254,8 +254,10 @@ def campaign_command(
         export = _remote(server, token, f"/api/campaigns/{campaign}/export", {
             "table": table, "format": fmt, "precision": precision, "metric": metric, "statistic": statistic})
     else:
-        export = export_campaign(database, campaign, table=table, fmt=fmt, precision=precision, metric=metric,
-                                 statistic=statistic)
+        from wmrlab.reports.selection import campaign_records
+
+        export = export_campaign(*campaign_records(database, campaign, metric, table), table=table, fmt=fmt,
+                                 precision=precision, metric=metric, statistic=statistic)
     _emit(export, output)
 
 

@@ -19,7 +19,9 @@ from wmrlab.db.errors import NotFoundError
 from wmrlab.db.models import Scenario, Tuning
 from wmrlab.db.records import RunRecord, TuningRecord
 from wmrlab.db.repositories import JobStore, RunFilter, RunStore, TuningStore
+from wmrlab.db.repositories.campaigns import CampaignRecord, CampaignStore
 from wmrlab.db.series_blocks import SeriesBlocks
+from wmrlab.campaigns.result_arrays import ResultArrays
 from wmrlab.errors import SpecError
 from wmrlab.reports.comparison import run_labels
 from wmrlab.reports.compared_run import ComparedRun
@@ -169,6 +171,21 @@ def run_blocks(db: Database, run_id: int) -> tuple[RunRecord, SeriesBlocks]:
     """A run's record and its stored series, to be read a block of samples at a time."""
     store = RunStore(db)
     return store.get(run_id), store.series_blocks(run_id)
+
+
+def campaign_arrays(store: CampaignStore, record: CampaignRecord) -> ResultArrays:
+    """A stored campaign's result rows (its samples and their metrics)."""
+    return ResultArrays.from_records(record.layout, store.samples(record.id), store.metrics(record.id))
+
+
+def campaign_records(db: Database, campaign_id: int, metric: str | None = None, table: str = "summary"
+                     ) -> tuple[CampaignRecord, ResultArrays | None]:
+    """A campaign's record and, when its export needs them (`needs_rows`), its result rows."""
+    from wmrlab.reports.campaign_exports import needs_rows
+
+    store = CampaignStore(db)
+    record = store.get(campaign_id)
+    return record, campaign_arrays(store, record) if needs_rows(record, metric, table) else None
 
 
 def run_series(db: Database, run_id: int) -> RunSeries:
