@@ -65,6 +65,10 @@ def test_the_cookie_holds_a_session_id_never_the_token_and_logout_revokes_it(ser
     with closing(browser):
         assert cookie.startswith("wms_") and secret not in cookie and secret[4:] not in cookie
         assert browser.get("/api/runs").status_code == 200
+        assert browser.get("/api/session").json() == {"auth": "required", "name": "logout-reader", "scope": "read",
+                                                      "session": True}
+        bearer = httpx.get(f"{server.url}/api/session", headers={"Authorization": f"Bearer {secret}"})
+        assert bearer.json()["session"] is False
         assert [s[1:3] for s in sessions(url) if s[1] == "logout-reader"] == [["logout-reader", "read"]]
         assert browser.post("/api/logout").status_code == 204
     assert replay(server, cookie) == 401  # the stolen cookie is worth nothing after logout

@@ -14,7 +14,7 @@ from fastapi.responses import FileResponse, JSONResponse, RedirectResponse, Resp
 from pydantic import BaseModel, Field
 from starlette.concurrency import run_in_threadpool
 
-from wmrlab.api.auth import COOKIE, presented_secret
+from wmrlab.api.auth import COOKIE, granted_scope, presented_secret
 from wmrlab.api.errors import error_response
 from wmrlab.api.login_attempts import admit_login
 from wmrlab.db.repositories.sessions import OPERATOR, SESSION_PREFIX
@@ -69,6 +69,18 @@ def login(request: Request, body: LoginBody) -> Response:
         return error_response(401, [{"field": "token", "value": None, "message": "not a valid API token"}])
     response = JSONResponse({"scope": token.scope, "name": token.name})
     return _open_session(request, response, token.name, token.scope, token.id)
+
+
+@api.get("/session", summary="Who this request is: the session's or token's name and scope, or auth off")
+def session(request: Request) -> dict:
+    """`{"auth": "off"}` when the server asks no credential; else the name and scope, and whether the
+    credential is the dashboard's session (which /api/logout ends)."""
+    name = getattr(request.state, "token_name", None)
+    if name is None:
+        return {"auth": "off"}
+    secret = getattr(request.state, "credential", "") or ""
+    return {"auth": "required", "name": name, "scope": granted_scope(request),
+            "session": secret.startswith(SESSION_PREFIX)}
 
 
 @api.post("/logout", summary="End the dashboard's session on the server and forget its cookie")

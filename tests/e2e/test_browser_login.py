@@ -1,0 +1,30 @@
+"""The browser's login and logout against a server that requires tokens: the page logged in through the
+one-time address shows "Log out"; logging out ends the session on the server, so the old cookie is refused
+and the dashboard sends the browser back to the login page."""
+
+from __future__ import annotations
+
+import httpx
+
+
+def test_logging_out_ends_the_session_on_the_server(page, server):
+    page.goto(server.url("/runs"))
+    logout = page.locator("#logout")
+    logout.wait_for()
+    assert logout.inner_text() == "Log out operator"
+    (cookie,) = [c["value"] for c in page.context.cookies(server.base_url) if c["name"] == "wmrlab_session"]
+    assert httpx.get(server.url("/api/runs"), cookies={"wmrlab_session": cookie}).status_code == 200
+    logout.click()
+    page.wait_for_url(server.url("/login"))
+    assert httpx.get(server.url("/api/runs"), cookies={"wmrlab_session": cookie}).status_code == 401
+    page.goto(server.url("/runs"))
+    page.wait_for_url(server.url("/login?next=%2Fruns"))
+
+
+def test_a_token_pasted_into_the_login_form_opens_a_session(page, server):
+    page.context.clear_cookies()
+    page.goto(server.url("/login?next=/jobs"))
+    page.fill("#token", server.http.headers["Authorization"].split()[1])
+    page.click("button[type=submit]")
+    page.wait_for_url(server.url("/jobs"))
+    assert page.locator("#logout").inner_text() == "Log out e2e"
