@@ -101,7 +101,9 @@ class Server:
 def running_server(workdir: Path) -> Iterator[Server]:
     """`wmrlab serve` on a fresh SQLite database in `workdir`, until the block ends."""
     db_url = f"sqlite:///{workdir / 'e2e.sqlite'}"
-    env = {**os.environ, "WMRLAB_DATABASE_URL": db_url, "WMRLAB_AUTH": "required", "PYTHONUNBUFFERED": "1"}
+    # every page logs in once, faster than the ten login attempts a minute an address is allowed by default
+    env = {**os.environ, "WMRLAB_DATABASE_URL": db_url, "WMRLAB_AUTH": "required",
+           "WMRLAB_LOGIN_ATTEMPTS_PER_MINUTE": "100000", "PYTHONUNBUFFERED": "1"}
     upgrade = subprocess.run([*_wmrlab(), "db", "upgrade"], env=env, capture_output=True, text=True, timeout=120)
     assert upgrade.returncode == 0, upgrade.stderr
     token = subprocess.run([*_wmrlab(), "token", "create", "--name", "e2e", "--scope", "admin"], env=env,
