@@ -4,7 +4,8 @@ KIND is one of
 - `model MODULE:CLASS [skip=FIELD,FIELD]`: the pydantic model's fields and every table it nests;
 - `openapi`: the REST reference from `wmrlab.api.app.create_app().openapi()`;
 - `controllers`, `trajectories`: the registries as tables; `controller-sections`: each controller's docstring
-  and gains; `packages`: wmrlab's top-level packages by their docstrings; `controller-names`, `trajectory-names`: inline lists.
+  and gains; `packages`: wmrlab's top-level packages by their docstrings; `controller-names`,
+  `trajectory-names`: inline lists.
 An unknown kind or a missing class fails the build.
 """
 

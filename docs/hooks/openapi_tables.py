@@ -1,4 +1,5 @@
-"""The REST reference in Markdown from the service's OpenAPI description (`wmrlab.api.app.create_app().openapi()`)."""
+"""The REST reference in Markdown from the service's OpenAPI description
+(`wmrlab.api.app.create_app().openapi()`)."""
 
 from __future__ import annotations
 

@@ -25,7 +25,7 @@ def trajectories_table() -> str:
 
     lines = ["| type | reference | parameters (unit, default) |", "|---|---|---|"]
     for t in trajectories.all():
-        parameters = ", ".join(f"`{p.name}` ({p.unit or '—'}, {p.default if p.default is not None else 'required'})"
+        parameters = ", ".join(f"`{p.name}` ({p.unit or '—'}, {'required' if p.default is None else p.default})"
                                for p in t.parameters)
         lines.append(f"| `{t.name}` | {_cell(t.description)} | {_cell(parameters)} |")
     return "\n".join(lines)
@@ -56,9 +56,10 @@ def controller_sections() -> str:
     for c in controllers.built_in():
         doc = importlib.import_module(c.law.__module__).__doc__ or ""
         gains = ["| gain | symbol | unit | default | bounds | what |", "|---|---|---|---|---|---|"]
-        gains += [f"| `{g.name}` | {_cell(g.title)} | {_cell(g.unit)} | {g.default:g} | [{g.bounds[0]:g}, {g.bounds[1]:g}] | "
-                  f"{_cell(g.description)} |" for g in c.gains]
-        options = f"Scenario options it reads: {', '.join(f'`{o}`' for o in c.options)}.\n\n" if c.options else ""
+        gains += [f"| `{g.name}` | {_cell(g.title)} | {_cell(g.unit)} | {g.default:g} | "
+                  f"[{g.bounds[0]:g}, {g.bounds[1]:g}] | {_cell(g.description)} |" for g in c.gains]
+        read = ", ".join(f"`{o}`" for o in c.options)
+        options = f"Scenario options it reads: {read}.\n\n" if c.options else ""
         sections.append(f"## `{c.name}`: {c.label}\n\n{doc.strip()}\n\n{options}" + "\n".join(gains))
     return "\n\n".join(sections)
 

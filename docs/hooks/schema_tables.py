@@ -1,4 +1,4 @@
-"""Markdown tables of a pydantic model's fields: name, type, default and the allowed values, read from the model."""
+"""Markdown tables of a pydantic model's fields: name, type, default and allowed values, read from the model."""
 
 from __future__ import annotations
 
@@ -100,7 +100,8 @@ def model_reference(model: type[BaseModel], skip: tuple[str, ...] = (), level: i
     """`model`'s table, then one section per table it nests (each model once, in the order first met)."""
     sections = [model_table(model, skip)]
     seen: set[type[BaseModel]] = {model}
-    queue = [(name, m) for name, f in model.model_fields.items() if name not in skip for m in _models_in(f.annotation)]
+    queue = [(name, m) for name, f in model.model_fields.items() if name not in skip
+             for m in _models_in(f.annotation)]
     while queue:
         key, nested = queue.pop(0)
         if nested in seen:
@@ -109,5 +110,6 @@ def model_reference(model: type[BaseModel], skip: tuple[str, ...] = (), level: i
         summary = _summary(nested)
         sections.append(f"{'#' * level} `{key}`: {nested.__name__}\n\n" + (f"{summary}\n\n" if summary else "")
                         + model_table(nested))
-        queue += [(f"{key}.{name}", m) for name, f in nested.model_fields.items() for m in _models_in(f.annotation)]
+        queue += [(f"{key}.{name}", m) for name, f in nested.model_fields.items()
+                  for m in _models_in(f.annotation)]
     return "\n\n".join(sections)

@@ -38,7 +38,8 @@ class Block:
 
 def blocks(pages: Path) -> list[Block]:
     """Every sh and python block under `pages`, in page and line order."""
-    return [block for path in sorted(pages.rglob("*.md")) for block in blocks_in(path, str(path.relative_to(pages)))]
+    return [block for path in sorted(pages.rglob("*.md"))
+            for block in blocks_in(path, str(path.relative_to(pages)))]
 
 
 def blocks_in(path: Path, page: str) -> list[Block]:

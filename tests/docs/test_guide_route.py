@@ -53,7 +53,8 @@ def test_the_page_policy_allows_exactly_its_inline_scripts(guide_client):
 def test_a_missing_page_is_the_sites_404_and_nothing_outside_the_site_is_served(guide_client):
     missing = guide_client.get("/guide/no/such/page/")
     assert missing.status_code == 404 and "text/html" in missing.headers["content-type"]
-    for path in ("/guide/../pyproject.toml", "/guide/%2e%2e/%2e%2e/pyproject.toml", "/guide/..%2F..%2Fpyproject.toml"):
+    outside = ("/guide/../pyproject.toml", "/guide/%2e%2e/%2e%2e/pyproject.toml", "/guide/..%2F..%2Fpyproject.toml")
+    for path in outside:
         assert guide_client.get(path).status_code == 404, path
 
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-# What `tune` and `campaign` take as `progress`: True for a bar, a callback of the caller's, or None/False for none
+# What `tune` and `campaign` take as `progress`: True for a bar, a callback of the caller's, None/False for none
 Progress = bool | Callable[..., object] | None
 
 

@@ -20,7 +20,7 @@ if TYPE_CHECKING:
     from wmrlab.scenario import ScenarioSpec
 
 
-# A metric's value: a number, whether the run diverged, or None where it is undefined (a settling time never reached)
+# A metric's value: a number, whether the run diverged, or None where undefined (a settling time never reached)
 Metric = float | int | bool | None
 FigureKind = Literal["path", "errors", "velocities", "torques", "machine"]
 
@@ -149,7 +149,8 @@ def simulate(scenario: Source, *, controller: str | None = None, gains: Mapping[
     return Simulation(spec, run(spec.to_setup()))
 
 
-def plot(runs: Sequence[Simulation], kind: FigureKind = "path", labels: Sequence[str] | None = None) -> go.Figure:
+def plot(runs: Sequence[Simulation], kind: FigureKind = "path", labels: Sequence[str] | None = None
+         ) -> go.Figure:
     """One figure of several simulations, as the dashboard and `wmrlab export figure` draw it.
 
     Parameters

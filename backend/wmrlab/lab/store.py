@@ -40,8 +40,8 @@ class Store:
     def submit(self, scenario: Source | None = None, *, controllers: Sequence[str] | None = None,
                gains: Mapping[str, Mapping[str, float]] | None = None, tune: Source | None = None,
                name: str | None = None, tags: Sequence[str] = (), force: bool = False) -> int:
-        """Queue a simulation or a tuning as the service's `POST /api/jobs` does; the arguments and the result are
-        `Client.submit`'s. A `wmrlab serve` or `wmrlab worker` on the same database runs the job."""
+        """Queue a simulation or a tuning as the service's `POST /api/jobs` does; the arguments and the result
+        are `Client.submit`'s. A `wmrlab serve` or `wmrlab worker` on the same database runs the job."""
         from wmrlab.db.repositories import JobStore, RunStore
         from wmrlab.db.job_states import JobKind
         from wmrlab.jobs.submission import Labels, simulate_payload, simulation_specs, submit, tune_payload
@@ -98,22 +98,27 @@ class Store:
                **params: str | int | float | None) -> bytes:
         """What `wmrlab export WHAT --db …` writes, with the command's options by name; as `Client.export`."""
         from wmrlab.reports import exports
-        from wmrlab.reports.selection import RunSelection, parse_run_ids
+        from wmrlab.reports.selection import (RunSelection, gain_records, parse_run_ids, run_series, select_runs,
+                                              tuning_for)
 
         if what not in EXPORTS:
             raise UsageError(f"export: got {what!r}; allowed: {', '.join(EXPORTS)}")
         fmt = params.pop("format", None)
         options = {"fmt": fmt} if fmt is not None else {}
         if what == "timeseries":
-            result = exports.export_timeseries(self.db, run, **options, **params)
+            result = exports.export_timeseries(run_series(self.db, run), **options, **params)
         elif what == "history":
-            result = exports.export_history(self.db, **options, **params)
+            which = {k: params.pop(k, None) for k in ("tuning", "job")}
+            result = exports.export_history(tuning_for(self.db, **which), **options, **params)
         else:
             picked = {k: params.pop(k, None) for k in ("runs", "job", "tag", "scenario")}
             selection = RunSelection(runs=parse_run_ids(picked["runs"]), job=picked["job"], tag=picked["tag"],
                                      scenario=picked["scenario"])
-            export = exports.export_tables if what == "tables" else exports.export_gains
-            result = export(self.db, selection, **options, **params)
+            if what == "tables":
+                result = exports.export_tables(select_runs(self.db, selection), selection, **options, **params)
+            else:
+                records = gain_records(self.db, selection, params.pop("tuning", None))
+                result = exports.export_gains(*records, selection, **options, **params)
         if path is not None:
             Path(path).write_bytes(result.content)
         return result.content

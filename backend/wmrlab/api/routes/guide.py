@@ -2,7 +2,8 @@
 
 The site is built on demand from a checkout's `docs/` the first time `/guide` is asked for, with the `docs`
 dependency group's tools, into the user cache directory under a key of the docs' and the package's sources
-(so an edit builds afresh, replacing the earlier build, and an unchanged tree is served from the cache). An installed wheel has no `docs/`:
+(so an edit builds afresh, replacing the earlier build, and an unchanged tree is served from the cache).
+An installed wheel has no `docs/`:
 there `/guide` answers 404 with a page that says where the documentation comes from. The theme's scripts,
 styles and search index are files of the site; nothing is fetched from another host.
 """
@@ -27,7 +28,8 @@ from wmrlab.api.security_headers import content_security_policy
 from wmrlab.paths import checkout_root
 
 PREFIX = "/guide"
-_INLINE_SCRIPT = re.compile(rb"<script(?![^>]*\bsrc=)(?![^>]*type=\"application/json\")[^>]*>(.*?)</script>", re.S)
+# a <script> without src whose content runs (not the theme's JSON configuration)
+_INLINE_SCRIPT = re.compile(rb"<script(?![^>]*\bsrc=)(?![^>]*application/json)[^>]*>(.*?)</script>", re.S)
 _UNAVAILABLE = ("<!doctype html><title>wmrlab guide</title><h1>No documentation here</h1>"
                 "<p>{reason}</p><p>The API's own description is at <a href=\"/docs\">/docs</a>.</p>")
 
@@ -86,7 +88,8 @@ def site_dir() -> Path:
     try:
         import mkdocs  # noqa: F401
     except ImportError:
-        raise HTTPException(404, "the documentation needs the docs tools: pip install --group docs -e .") from None
+        raise HTTPException(404, "the documentation needs the docs tools: pip install --group docs -e .") \
+            from None
     with _lock:
         if root in _built:
             return _built[root]
@@ -114,9 +117,9 @@ def _script_hashes(html: bytes) -> str:
 def _page(path: Path) -> FileResponse:
     headers = {"Cache-Control": "no-cache"}
     if path.suffix == ".html":
-        policy = content_security_policy(PREFIX)
-        headers["Content-Security-Policy"] = policy.replace("script-src 'self'",
-                                                            "script-src 'self'" + _script_hashes(path.read_bytes()))
+        hashes = _script_hashes(path.read_bytes())
+        headers["Content-Security-Policy"] = content_security_policy(PREFIX).replace("script-src 'self'",
+                                                                                     "script-src 'self'" + hashes)
     return FileResponse(path, headers=headers)
 
 
