@@ -138,3 +138,35 @@ def test_fresh_directories_are_0700_files_0600_and_the_generated_module_loads(tm
     stamp = path.stat().st_mtime_ns
     specialise._load("bsc", "fedcba9876543210", source)
     assert path.stat().st_mtime_ns == stamp  # read back and checked, never rewritten
+
+
+def _import_core(numba_cache: Path) -> subprocess.CompletedProcess:
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(numba_cache)}
+    return subprocess.run([sys.executable, "-c", "import wmrlab.core"], capture_output=True, text=True,
+                          timeout=300, env=env)
+
+
+def test_a_planted_index_anywhere_in_numba_cache_dir_stops_wmrlab_before_any_cached_function_loads(tmp_path):
+    # numba keeps the caches of wmrlab's own compiled functions there too (trajectories, reference table)
+    numba_cache = tmp_path / "numba"
+    planted_dir = numba_cache / "trajectories_0123abcd"
+    planted_dir.mkdir(parents=True, mode=0o700)
+    numba_cache.chmod(0o700)
+    index = planted_dir / "linear.fill_linear-37.py311.nbi"
+    index.write_bytes(b"\x80\x04planted pickle")
+    index.chmod(0o646)
+    imported = _import_core(numba_cache)
+    assert imported.returncode != 0 and f"{index}: writable by group or others" in imported.stderr
+    index.chmod(0o644)
+    assert _import_core(numba_cache).returncode == 0
+
+
+@as_root
+def test_a_numba_cache_entry_of_another_user_stops_wmrlab(tmp_path):
+    numba_cache = tmp_path / "numba"
+    numba_cache.mkdir(mode=0o700)
+    index = numba_cache / "planted.nbi"
+    index.write_bytes(b"\x80\x04planted pickle")
+    os.chown(index, OTHER_UID, OTHER_UID)
+    imported = _import_core(numba_cache)
+    assert imported.returncode != 0 and f"{index}: owned by uid {OTHER_UID}" in imported.stderr

@@ -226,6 +226,27 @@ def _load(name: str, digest: str, source: str) -> ModuleType:
     return module
 
 
+def check_numba_caches() -> None:
+    """numba's cache outside the package, `NUMBA_CACHE_DIR` or else its user-wide directory (used where a
+    package's own `__pycache__` cannot be written): the user's own and written by no one else, every entry.
+    Run when this module is imported, before any cached numba function of wmrlab loads its index."""
+    from numba.core import config
+
+    if config.CACHE_DIR:
+        root = private_directory(Path(config.CACHE_DIR))
+    else:
+        from numba.misc.appdirs import AppDirs
+
+        root = Path(AppDirs(appname="numba", appauthor=False).user_cache_dir)
+        try:
+            root.mkdir(parents=True, exist_ok=True, mode=0o700)
+        except OSError:
+            return  # numba cannot cache there either
+        private_directory(root)
+    check_tree(root)
+
+
+check_numba_caches()
 _checked_caches: set[tuple[Path, str]] = set()
 
 
