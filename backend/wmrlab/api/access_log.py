@@ -7,7 +7,7 @@ import logging
 import re
 
 _CODE = re.compile(r"([?&]code=)[^&\s\"']*")
-_LOGGERS = ("uvicorn.access", "uvicorn.error", "uvicorn", "wmrlab")
+_LOGGERS = ("uvicorn.access", "uvicorn.error", "uvicorn", "")  # "": the root logger, whose handlers wmrlab's use
 
 
 def redacted(text: str) -> str:
@@ -28,8 +28,11 @@ class RedactLoginCodes(logging.Filter):
 
 
 def install() -> None:
-    """Add the filter to uvicorn's and wmrlab's loggers once (after uvicorn has configured its logging)."""
+    """Add the filter once to uvicorn's loggers and to their and the root logger's handlers (a logger's own
+    filter sees only the records made on it, a handler's every record it writes), after uvicorn has configured
+    its logging."""
     for name in _LOGGERS:
         logger = logging.getLogger(name)
-        if not any(isinstance(f, RedactLoginCodes) for f in logger.filters):
-            logger.addFilter(RedactLoginCodes())
+        for target in (logger, *logger.handlers):
+            if not any(isinstance(f, RedactLoginCodes) for f in target.filters):
+                target.addFilter(RedactLoginCodes())
