@@ -46,3 +46,24 @@ def test_closing_kills_a_worker_in_the_middle_of_a_long_computation():
     started = time.monotonic()
     results.close()
     assert time.monotonic() - started < 5 and not alive(worker)
+
+
+def test_the_thesis_realistic_route_computes_again_after_its_worker_was_killed(tmp_path):
+    from fastapi.testclient import TestClient
+
+    from tests.api.conftest import api_settings
+    from wmrlab.api import create_app
+
+    with TestClient(create_app(api_settings(tmp_path / "db.sqlite"), dispatch=False)) as client:
+        assert client.get("/api/thesis/realistic", params={"rate": 100}).status_code == 202
+        results = client.app.state.services.cached("background", BackgroundResults)
+        killed = _worker(results)
+        os.kill(killed, signal.SIGKILL)
+        deadline = time.monotonic() + 60
+        while (answer := client.get("/api/thesis/realistic", params={"rate": 100})).status_code == 202:
+            assert time.monotonic() < deadline, "still computing in a killed worker"
+            time.sleep(0.05)
+        assert answer.status_code == 500 and "BrokenProcessPool" in answer.text  # that computation was lost
+        again = client.get("/api/thesis/realistic", params={"rate": 100})
+        assert again.status_code == 202 and again.json()["status"] == "computing"  # a new worker took it
+        assert _worker(results) != killed

@@ -96,6 +96,8 @@ def test_a_signal_stops_it_within_seconds_and_hands_running_jobs_back(tmp_path, 
             stopped = LiveProcess(["worker", "--workers", "1"], db_url, tmp_path / "worker.log", env)
             wait_for(lambda: "worker " in stopped.log(), "ready")
         try:
+            if command == "serve":  # the first serve on a machine says that its first run compiles
+                assert ("first run on this machine" in api.log()) == cold
             job_id, stream = _bring_into(state, api, stopped)
             sid = stopped.process.pid
             started = time.monotonic()
