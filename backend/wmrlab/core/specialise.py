@@ -124,10 +124,9 @@ def compile_in_turn(setups: list, start: int = 0) -> None:
     for i in range(len(setups)):
         setup = setups[(start + i) % len(setups)]
         try:
-            short = replace(setup, duration=min(setup.duration, _TURN_SECONDS))
-        except ValueError:  # too short for its control period: its own run compiles it
+            simulate(replace(setup, duration=min(setup.duration, _TURN_SECONDS)))
+        except Exception:  # e.g. too short for its control period: its own run compiles it (or says what is wrong)
             continue
-        simulate(short)
 
 
 _TURN_SECONDS = 0.05  # of a setup, in compile_in_turn: enough steps for any control period it accepts
