@@ -20,7 +20,7 @@ from wmrlab.jobs.submission import Labels, simulate_payload, simulation_specs, s
 from wmrlab.reports import ComparedRun, comparison_table, render
 from wmrlab.reports.columns import REALISM_METRICS, resolve_metrics
 from wmrlab.reports.exports import export_tables
-from wmrlab.reports.selection import RunSelection
+from wmrlab.reports.selection import RunSelection, select_runs
 from wmrlab.settings import Settings
 from wmrlab.scenario import ScenarioSpec
 
@@ -29,6 +29,10 @@ MACHINE = {"duration": 1.0, "trajectory": {"type": "linear", "vx": 0.3, "vy": 0.
 PLAIN = {"duration": 1.0, "trajectory": {"type": "linear", "vx": 0.3, "vy": 0.4}}
 HEADINGS = ("peak current (A)", "peak voltage (V)", "electrical energy (J)", "τ_max active (fraction)",
             "I_max active (fraction)", "V_max active (fraction)")
+
+
+def _selected(db, selection):
+    return select_runs(db, selection), selection
 
 
 def _summary(run_id: int, metrics: dict) -> ComparedRun:
@@ -80,16 +84,16 @@ def stored(tmp_path_factory):
 
 def test_stored_machine_runs_export_their_costs_as_simulated(stored):
     db, machine, plain = stored
-    text = export_tables(db, RunSelection(runs=(machine, plain)), fmt="csv", precision=6).text
+    text = export_tables(*_selected(db, RunSelection(runs=(machine, plain))), fmt="csv", precision=6).text
     rows = list(csv.DictReader(io.StringIO(text)))
     direct = simulate(ScenarioSpec.parse({**MACHINE, "controller": "bsc_npid"}).to_setup()).metrics
     assert float(rows[0]["peak current (A)"]) == pytest.approx(direct.peak_current, abs=1e-6)
     assert float(rows[0]["electrical energy (J)"]) == pytest.approx(direct.electrical_energy, abs=1e-6)
     assert float(rows[0]["I_max active (fraction)"]) == pytest.approx(direct.current_limit_time, abs=1e-6)
     assert rows[1]["peak current (A)"] == ""  # the run without motors
-    thesis_only = export_tables(db, RunSelection(runs=(plain,)), fmt="markdown").text
+    thesis_only = export_tables(*_selected(db, RunSelection(runs=(plain,))), fmt="markdown").text
     assert not any(h in thesis_only for h in HEADINGS)
-    latex = export_tables(db, RunSelection(runs=(machine, plain)), fmt="latex").text
+    latex = export_tables(*_selected(db, RunSelection(runs=(machine, plain))), fmt="latex").text
     assert r"$I_\mathrm{max}$ active" in latex
 
 

@@ -137,8 +137,9 @@ def tables_command(
             "reduction": reduction, "label_by": label_by, "format": fmt, "precision": precision})
     else:
         from wmrlab.reports.exports import export_tables
+        from wmrlab.reports.selection import select_runs
 
-        export = export_tables(database, selection, metrics=metrics, group_by=group_by, reduction=reduction,
+        export = export_tables(select_runs(database, selection), selection, metrics=metrics, group_by=group_by, reduction=reduction,
                                label_by=label_by, fmt=fmt, precision=precision)
     _emit(export, output)
 
@@ -167,8 +168,9 @@ def gains_command(
             "format": fmt, "precision": precision})
     else:
         from wmrlab.reports.exports import export_gains
+        from wmrlab.reports.selection import gain_records
 
-        export = export_gains(database, selection, tuning=tuning, objective=objective, fmt=fmt,
+        export = export_gains(*gain_records(database, selection, tuning), selection, objective=objective, fmt=fmt,
                               precision=precision)
     _emit(export, output)
 
@@ -192,8 +194,9 @@ def timeseries_command(
                          {"format": fmt, "channels": channels, "precision": precision})
     else:
         from wmrlab.reports.exports import export_timeseries
+        from wmrlab.reports.selection import run_series
 
-        export = export_timeseries(database, run, fmt=fmt, channels=channels, precision=precision)
+        export = export_timeseries(run_series(database, run), fmt=fmt, channels=channels, precision=precision)
     _emit(export, output)
 
 
@@ -217,8 +220,9 @@ def history_command(
                          {"tuning": tuning, "job": job, "format": fmt, "precision": precision})
     else:
         from wmrlab.reports.exports import export_history
+        from wmrlab.reports.selection import tuning_for
 
-        export = export_history(database, tuning=tuning, job=job, fmt=fmt, precision=precision)
+        export = export_history(tuning_for(database, tuning=tuning, job=job), fmt=fmt, precision=precision)
     _emit(export, output)
 
 

@@ -1,27 +1,27 @@
 """The four exports of stored results — tables, gains, time series, tuning history — as bytes with their media
-type and a download name. `wmrlab export --db` and the REST routes both call these, so the same request
-gives the same bytes whichever way it is made.
+type and a download name, computed from the records they are handed (read by `reports.selection`).
+`wmrlab export --db` and the REST routes both call these, so the same request gives the same bytes whichever
+way it is made.
 """
 
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 
-from wmrlab.db.engine import Database
-from wmrlab.db.job_states import JobKind
-from wmrlab.db.repositories import JobStore
+from wmrlab.db.records import TuningRecord
 from wmrlab.errors import SpecError
 from wmrlab.reports.columns import metric_keys
+from wmrlab.reports.compared_run import ComparedRun
 from wmrlab.reports.comparison import REDUCTION_MODES, comparison_tables
 from wmrlab.reports.gains import gains_tables
 from wmrlab.reports.history import history_table
 from wmrlab.reports.mat import series_mat
 from wmrlab.reports.render import MEDIA_TYPES, SUFFIXES, check_table_format, render
 from wmrlab.reports.render.cells import check_precision
-from wmrlab.reports.selection import (RunSelection, run_gain_sets, run_series, select_runs, tuning_for,
-                                      tuning_gain_set)
-from wmrlab.reports.timeseries import check_timeseries_format, series_csv, series_json
+from wmrlab.reports.selection import RunSelection, run_gain_sets, tuning_gain_set
+from wmrlab.reports.timeseries import RunSeries, check_timeseries_format, series_csv, series_json
 
 LABEL_BY = ("auto", "controller", "name")
 GROUP_BY = ("scenario",)
@@ -68,59 +68,53 @@ def _choice(field: str, value: str | None, allowed: tuple[str, ...]) -> str | No
     return value
 
 
-def export_tables(db: Database, selection: RunSelection, *, metrics: str | None = None,
+def export_tables(runs: Sequence[ComparedRun], selection: RunSelection, *, metrics: str | None = None,
                   group_by: str | None = None, reduction: str = "auto", label_by: str = "auto",
                   fmt: str = "markdown", precision: int = 4) -> Export:
-    """Comparison tables of the selected runs (rows = runs, columns = metrics, a reduction row)."""
+    """Comparison tables of the runs handed (rows = runs, columns = metrics, a reduction row), read by
+    `selection.select_runs`; `selection` names the file."""
     check_table_format(fmt)
     check_precision(precision)
     _choice("group_by", group_by, GROUP_BY)
     _choice("reduction", reduction, REDUCTION_MODES)
     _choice("label_by", label_by, LABEL_BY)
-    runs = select_runs(db, selection)
     tables = comparison_tables(runs, metrics, group_by=group_by, reduction=reduction, label_by=label_by)
     return _export(render(tables, fmt, precision), fmt, "compare-" + selection_stem(selection))
 
 
-def export_gains(db: Database, selection: RunSelection, *, tuning: int | None = None, objective: str = "itae",
-                 fmt: str = "markdown", precision: int = 4) -> Export:
-    """Gain tables (Tables 5.1, 5.2, 5.9): a tuning's best gains and objective — by `tuning`, or by `job` when
-    that job is a tuning — else the gains of the selected runs, each with its value of `objective`."""
+def export_gains(tuning: TuningRecord | None, runs: Sequence[ComparedRun], selection: RunSelection, *,
+                 objective: str = "itae", fmt: str = "markdown", precision: int = 4) -> Export:
+    """Gain tables (Tables 5.1, 5.2, 5.9): the tuning's best gains and objective when a tuning record is handed,
+    else the gains of the runs, each with its value of `objective` (both read by `selection.gain_records`)."""
     check_table_format(fmt)
     check_precision(precision)
     _choice("objective", objective, metric_keys())
-    if tuning is not None or (selection.job is not None and not selection.runs and _is_tuning_job(db, selection)):
-        record = tuning_for(db, tuning=tuning, job=selection.job if tuning is None else None)
-        sets, stem = [tuning_gain_set(record)], f"gains-tuning-{record.id}"
+    if tuning is not None:
+        sets, stem = [tuning_gain_set(tuning)], f"gains-tuning-{tuning.id}"
     else:
-        sets, stem = run_gain_sets(select_runs(db, selection), objective), "gains-" + selection_stem(selection)
+        sets, stem = run_gain_sets(runs, objective), "gains-" + selection_stem(selection)
     return _export(render(gains_tables(sets), fmt, precision), fmt, stem)
 
 
-def _is_tuning_job(db: Database, selection: RunSelection) -> bool:
-    return JobStore(db).get(selection.job).kind == JobKind.TUNE
-
-
-def export_history(db: Database, *, tuning: int | None = None, job: int | None = None, fmt: str = "csv",
-                   precision: int = 4) -> Export:
-    """A tuning's per-generation history (by tuning id, or by the id of the job that ran it)."""
+def export_history(record: TuningRecord, *, fmt: str = "csv", precision: int = 4) -> Export:
+    """A tuning's per-generation history, from its record (read by `selection.tuning_for`)."""
     check_table_format(fmt)
     check_precision(precision)
-    record = tuning_for(db, tuning=tuning, job=job)
     objective = str(record.spec.get("objective", "itae"))
     entries = [g.as_dict() for g in record.history]
     table = history_table(entries, record.controller, objective, tuning_id=record.id)
     return _export(render(table, fmt, precision), fmt, f"tuning-{record.id}-history")
 
 
-def export_timeseries(db: Database, run_id: int, *, fmt: str = "csv", channels: str | None = None,
+def export_timeseries(series: RunSeries, *, fmt: str = "csv", channels: str | None = None,
                       precision: int | None = None) -> Export:
-    """One run's signals at full resolution: CSV, JSON or MATLAB .mat (see `wmrlab.reports.mat`)."""
+    """One run's signals at full resolution (read by `selection.run_series`): CSV, JSON or MATLAB .mat (see
+    `wmrlab.reports.mat`)."""
     check_timeseries_format(fmt)
     if precision is not None:
         check_precision(precision)
-    series = run_series(db, run_id).select(channels)
-    stem = f"run-{run_id}-timeseries"
+    series = series.select(channels)
+    stem = f"run-{series.run['id']}-timeseries"
     if fmt == "mat":
         return _export(series_mat(series), fmt, stem)
     text = series_csv(series, precision) if fmt == "csv" else series_json(series, precision)

@@ -16,6 +16,7 @@ from sqlalchemy import select
 
 from wmrlab.db.engine import Database
 from wmrlab.db.errors import NotFoundError
+from wmrlab.db.job_states import JobKind
 from wmrlab.db.models import Scenario, Tuning
 from wmrlab.db.records import RunRecord, TuningRecord
 from wmrlab.db.repositories import JobStore, RunFilter, RunStore, TuningStore
@@ -218,6 +219,16 @@ def tuning_for(db: Database, *, tuning: int | None = None, job: int | None = Non
     if tuning_id is None:
         raise NotFoundError("tuning of job", job)
     return store.get(tuning_id)
+
+
+def gain_records(db: Database, selection: RunSelection, tuning: int | None = None
+                 ) -> tuple[TuningRecord | None, list[ComparedRun]]:
+    """What a gains export shows: a tuning's record — by `tuning`, or by the selection's job when that job is a
+    tuning — else the selected runs."""
+    if tuning is not None or (selection.job is not None and not selection.runs
+                              and JobStore(db).get(selection.job).kind == JobKind.TUNE):
+        return tuning_for(db, tuning=tuning, job=selection.job if tuning is None else None), []
+    return None, select_runs(db, selection)
 
 
 def tuning_gain_set(record: TuningRecord) -> GainSet:

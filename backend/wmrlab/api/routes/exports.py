@@ -20,7 +20,8 @@ from wmrlab.reports.figures.export import export_figure
 from wmrlab.reports.stored_series import STREAMED_FORMATS, stream_timeseries
 from wmrlab.reports.figures.render import FigureSize
 from wmrlab.reports.figures.window import TimeWindow
-from wmrlab.reports.selection import RunSelection, SelectionError, figure_records, parse_run_ids, run_blocks
+from wmrlab.reports.selection import (RunSelection, SelectionError, figure_records, gain_records, parse_run_ids,
+                                      run_blocks, run_series, select_runs, tuning_for)
 
 router = APIRouter(prefix="/api/export", tags=["exports"])
 
@@ -52,7 +53,8 @@ def compare_download(services, *, runs: str | None = None, job: int | None = Non
                      scenario: str | None = None, metrics: str | None = None, group_by: str | None = None,
                      reduction: str = "auto", label_by: str = "auto", fmt: str = "markdown",
                      precision: int = 4) -> Response:
-    return download(export_tables(services.db, _selection(runs, job, tag, scenario), metrics=metrics,
+    selection = _selection(runs, job, tag, scenario)
+    return download(export_tables(select_runs(services.db, selection), selection, metrics=metrics,
                                   group_by=group_by, reduction=reduction, label_by=label_by, fmt=fmt,
                                   precision=precision))
 
@@ -63,7 +65,8 @@ def timeseries_download(services, run_id: int, *, fmt: str = "csv", channels: st
     if fmt in STREAMED_FORMATS:
         return streamed_download(stream_timeseries(*run_blocks(services.db, run_id), fmt=fmt, channels=channels,
                                                    precision=precision))
-    return download(export_timeseries(services.db, run_id, fmt=fmt, channels=channels, precision=precision))
+    return download(export_timeseries(run_series(services.db, run_id), fmt=fmt, channels=channels,
+                                      precision=precision))
 
 
 @router.get("/tables", responses=_RESPONSES)
@@ -90,15 +93,16 @@ def gains(
     selection = _selection(runs, job, tag, scenario)
     if tuning is None and selection.empty:
         raise SelectionError("selection", None, "name a tuning, or runs by runs, job, tag or scenario")
-    return download(export_gains(services.db, selection, tuning=tuning, objective=objective, fmt=format,
-                                 precision=precision))
+    return download(export_gains(*gain_records(services.db, selection, tuning), selection, objective=objective,
+                                 fmt=format, precision=precision))
 
 
 @router.get("/history", responses=_RESPONSES)
 def history(services: ServicesDep, tuning: Id = None, job: Id = None, format: TableFormat = "csv",
             precision: Precision = 4) -> Response:
     """A tuning's per-generation history (by tuning id or by its job's id)."""
-    return download(export_history(services.db, tuning=tuning, job=job, fmt=format, precision=precision))
+    return download(export_history(tuning_for(services.db, tuning=tuning, job=job), fmt=format,
+                                   precision=precision))
 
 
 @router.get("/timeseries/{run_id}", responses={**_RESPONSES, 200: {"content": {
