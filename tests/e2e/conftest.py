@@ -145,6 +145,14 @@ def server(tmp_path_factory) -> Iterator[Server]:
 
 
 @pytest.fixture(scope="session")
+def monte_carlo(server) -> dict:
+    """test_campaign.py's finished Monte Carlo campaign, run once for every test of the session that reads it."""
+    from tests.e2e.test_campaign import MONTE_CARLO, finished
+
+    return finished(server, MONTE_CARLO)
+
+
+@pytest.fixture(scope="session")
 def browser():
     from playwright.sync_api import sync_playwright
 

@@ -1,5 +1,6 @@
-"""Campaign pages: samples done of all and the time left while a campaign runs, the metric against each drawn
-parameter, a log axis for sweeps over positive values, a preset edited before it runs, Markdown downloads."""
+"""Campaign pages: samples done of all and the time left while a campaign runs and cancel stopping it, the metric
+against each drawn parameter, a log axis for sweeps over positive values, a preset edited before it runs,
+Markdown downloads."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import re
 
 import pytest
 
-from tests.e2e.test_campaign import MONTE_CARLO, TRACES, finished, submit
+from tests.e2e.test_campaign import TRACES, finished, submit
 
 LONG = {"name": "browser long Monte Carlo", "base": {"duration": 10.0}, "samples": 3000, "seed": 4,
         "vary": {"plant": {"mass": {"within_percent": 10}}}}
@@ -17,12 +18,8 @@ PROGRESS = re.compile(r"^(\d+) of 3000 samples \((\d+) of 9000 simulations\) · 
                       r" · (about .+ left \(an estimate from the rate so far\)|finishing)$")
 
 
-@pytest.fixture(scope="module")
-def monte_carlo(server):
-    return finished(server, MONTE_CARLO)
-
-
-def test_a_running_campaign_shows_samples_done_and_the_time_left_as_an_estimate(page, server, screenshot):
+def test_a_running_campaign_shows_samples_done_and_the_time_left_and_cancel_stops_it(page, server, screenshot):
+    """One long campaign watched on its page and on its job's, then cancelled from its page."""
     body = submit(server, LONG)
     try:
         page.goto(server.url(f"/campaigns/{body['campaign_id']}"))
@@ -40,6 +37,15 @@ def test_a_running_campaign_shows_samples_done_and_the_time_left_as_an_estimate(
         job_line = page.locator(".campaign-progress [data-progress=samples]")
         job_line.wait_for(timeout=30_000)
         assert PROGRESS.match(job_line.inner_text()), job_line.inner_text()
+
+        page.goto(server.url(f"/campaigns/{body['campaign_id']}"))
+        page.wait_for_function("() => { const bar = document.querySelector('.progress');"
+                               " return bar && Number(bar.getAttribute('aria-valuenow')) > 0; }", timeout=60_000)
+        page.click("[data-action=cancel]")
+        page.wait_for_selector(".view-head [data-status=cancelled]", timeout=30_000)
+        assert server.wait(body["job"]["id"])["status"] == "cancelled"
+        assert page.locator("[data-action=cancel]").is_hidden()
+        assert "Cancelled after" in page.inner_text("main")
     finally:
         server.http.post(f"/api/jobs/{body['job']['id']}/cancel", json={})
         server.wait(body["job"]["id"])

@@ -102,8 +102,8 @@ def test_a_grid_shows_one_heat_map_per_controller(page, server, screenshot):
                            " === document.querySelector('[data-figure=campaign-heatmap]').data[2].zmax")
 
 
-def test_a_monte_carlo_worst_case_opens_as_its_full_run(page, server, screenshot):
-    campaign = finished(server, MONTE_CARLO)
+def test_a_monte_carlo_worst_case_opens_as_its_full_run(page, server, monte_carlo, screenshot):
+    campaign = monte_carlo
     page.goto(server.url(f"/campaigns/{campaign['id']}"))
     page.wait_for_selector("[data-results=ready]")
     boxes = [t for t in page.evaluate(TRACES, "campaign-box") if t["type"] == "box"]
@@ -139,19 +139,6 @@ def test_progress_grows_while_the_campaign_runs_then_the_results_appear(page, se
     assert len(seen) >= 2 and seen == sorted(seen), seen  # it moved during the run, not only at the end
     assert any(re.match(r"\d+ of 3000 samples \(\d+ of 9000 simulations\) · elapsed", text) for text in lines), lines
     assert page.locator(".view-head [data-status=succeeded]").count() == 1
-
-
-def test_cancel_stops_a_running_campaign(page, server):
-    body = submit(server, {**MONTE_CARLO, "name": "cancelled", "base": {"duration": 10.0}, "samples": 3000,
-                           "seed": 13})
-    page.goto(server.url(f"/campaigns/{body['campaign_id']}"))
-    page.wait_for_function("() => { const bar = document.querySelector('.progress');"
-                           " return bar && Number(bar.getAttribute('aria-valuenow')) > 0; }", timeout=60_000)
-    page.click("[data-action=cancel]")
-    page.wait_for_selector(".view-head [data-status=cancelled]", timeout=30_000)
-    assert server.wait(body["job"]["id"])["status"] == "cancelled"
-    assert page.locator("[data-action=cancel]").is_hidden()
-    assert "Cancelled after" in page.inner_text("main")
 
 
 def test_a_missing_campaign_says_how_to_start_one(page, server):
