@@ -10,28 +10,14 @@ import re
 from pathlib import Path
 
 import pytest
-from fastapi.testclient import TestClient
 from typer.testing import CliRunner
 
-from tests.api.conftest import api_settings
-from tests.reports.stored import populate
-from wmrlab.api import create_app
+from tests.cli.test_export_figure import service, stored  # noqa: F401 - the stored runs and tuning, the service
 from wmrlab.cli.main import app
 from wmrlab.core.metric_definitions import METRIC_DEFINITIONS
 from wmrlab.reports.figures.style import BOTTOM_LEGEND, axis, base_layout
 
 FRONTEND = Path(__file__).resolve().parents[3] / "frontend" / "js"
-
-
-@pytest.fixture(scope="module")
-def stored(tmp_path_factory):
-    return populate(tmp_path_factory.mktemp("parity") / "wmrlab.sqlite")
-
-
-@pytest.fixture(scope="module")
-def service(stored):
-    with TestClient(create_app(api_settings(stored.url), dispatch=False)) as client:
-        yield client
 
 
 def exported(*args: str) -> dict:
