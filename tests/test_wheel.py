@@ -61,6 +61,9 @@ def test_the_wheel_carries_its_licence_types_and_data(installed):
     assert any(n.endswith(".dist-info/licenses/LICENSE") for n in names)
     assert "wmrlab/_experiments/tuning/bsc_npid.toml" in names and "wmrlab/_frontend/index.html" in names
     assert "wmrlab/_migrations/env.py" in names and not any(".wmrlab-checkout" in n for n in names)
+    # the wheel holds what users run: the test oracles (tests/oracles) stay in the checkout
+    assert not [n for n in names if n.startswith(("tests/", "wmrlab/tests/")) or "_ode" in n
+                or "monolithic" in n]
     metadata = zipfile.ZipFile(installed[3]).read(next(n for n in names if n.endswith("METADATA"))).decode()
     assert f"Version: {__version__}" in metadata and "License-Expression: MIT" in metadata
     assert "Requires-Dist: typer>=0.15.4" in metadata and "pytest" not in metadata
