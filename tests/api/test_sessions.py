@@ -93,6 +93,22 @@ def test_a_session_is_revoked_by_id_and_with_its_token(served):
     assert not [s for s in sessions(url) if s[1] == "revoked-writer"]
 
 
+def test_an_admin_lists_and_revokes_sessions_through_the_api(served):
+    server, url = served
+    admin = {"Authorization": f"Bearer {token(url, 'session-admin', 'admin')}"}
+    reader_secret = token(url, "listed-reader", "read")
+    browser, cookie = logged_in(server, reader_secret)
+    with closing(browser):
+        assert browser.get("/api/sessions").status_code == 403  # a read session may not see the others
+    with httpx.Client(base_url=server.url, timeout=30, headers=admin) as client:
+        listed = [s for s in client.get("/api/sessions").json() if s["name"] == "listed-reader"]
+        assert len(listed) == 1 and listed[0]["scope"] == "read" and "secret" not in str(listed[0])
+        assert cookie not in client.get("/api/sessions").text
+        assert client.delete(f"/api/sessions/{listed[0]['id']}").status_code == 204
+        assert client.delete(f"/api/sessions/{listed[0]['id']}").status_code == 404
+    assert replay(server, cookie) == 401
+
+
 def test_sessions_expire(served):
     server, url = served
     browser = httpx.Client(base_url=server.url, timeout=30)

@@ -18,6 +18,7 @@ from wmrlab.api.event_notifier import EventNotifier
 from wmrlab.api.login_attempts import LoginAttempts
 from wmrlab.api.lone_surrogates import LoneSurrogateMiddleware
 from wmrlab.api.request_guard import RequestGuardMiddleware
+from wmrlab.api.routes import sessions
 from wmrlab.api.routes import (benchmarks, campaigns, compare, controllers, deletions, docs, exports, figures, frontend,
                                guide, home, jobs, login, run_tags, runs, service, thesis_exports, thesis_realistic,
                                trajectories, tunings)
@@ -80,6 +81,7 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
     app.include_router(usage.router)
     app.include_router(login.router)
     app.include_router(login.api)
+    app.include_router(sessions.router)
     app.include_router(guide.router)
     docs.mount_docs(app)
     frontend.mount_frontend(app)
