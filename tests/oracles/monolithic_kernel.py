@@ -1,8 +1,8 @@
-"""The benchmark's reference: the RK4 loop as it was before controllers became a registry, kept verbatim.
+"""A test oracle: the RK4 loop as it was before controllers became a registry, kept verbatim.
 
 One loop for the three built-in controllers, choosing the control law at run time from P[P_CONTROLLER]
 (0, 1, 2: their registry indices) — the monolithic kernel that `wmrlab.core.specialise`'s per-controller loops
-replaced. `wmrlab bench --only core` times both side by side, and the tests check that the specialised loops
+replaced. `scripts/bench_oracles.py` times both side by side, and the tests check that the specialised loops
 give the same numbers bit for bit. Same parameter, state, channel and metric layouts as `wmrlab.core.kernel`.
 """
 

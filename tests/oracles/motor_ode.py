@@ -14,6 +14,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from tests.oracles.reference_ode import ClosedLoop
+from tests.oracles.wheel_terms import accelerations
 from wmrlab.core.robot import reduced_matrices
 from wmrlab.core.setup import SimulationSetup
 
@@ -55,9 +56,8 @@ class MotorLoop:
         disturbance = self.setup.disturbance.amplitude * math.sin(self.setup.disturbance.frequency * t)
         tau = a.gear_ratio * a.torque_constant * current + disturbance
         theta, v, omega = s[2], s[3], s[4]
-        H_bar, C_bar, E_bar = reduced_matrices(p, theta, v, omega, self.setup.dynamics)
         w = np.array([v, omega])
-        w_dot = np.linalg.solve(H_bar, E_bar @ tau - C_bar @ w)
+        w_dot = accelerations(p, reduced_matrices(p, theta, v, omega, self.setup.dynamics), v, omega, tau)
         S = np.array([[math.cos(theta), -p.com_offset * math.sin(theta)],
                       [math.sin(theta), p.com_offset * math.cos(theta)], [0.0, 1.0]])
         return np.concatenate([S @ w, w_dot, out["controller_rates"], current_dot])

@@ -3,11 +3,12 @@
 It shares with the compiled kernel only the parameter records, the matrices of Appendix A1 and the
 trajectories' exact derivatives (which are checked against finite differences on their own): the plant's
 accelerations are solved from H̄ ẇ + C̄ w = Ē τ with `np.linalg.solve` (not the closed form),
-the torque of eq. 4.42 likewise from the nominal model's matrices, the controllers are written again from
+the torque of eq. 4.42 likewise from the nominal model's matrices (both with the wheels' inertia and gear
+friction of `wheel_terms`), the controllers are written again from
 the thesis's equations, the reference is evaluated from the trajectory's derivatives at the solver's own
 times (no half-step table), and the metrics are computed from the sampled series with numpy
 (`metrics_from_series`), not from running sums. Slow (plain Python per right-hand side); it exists to check
-the kernel and to serve as the baseline of `wmrlab bench`.
+the kernel (and to time it against, in scripts/bench_oracles.py).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import math
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from tests.oracles.wheel_terms import accelerations, inverse_torque
 from wmrlab.core.controllers import bsc, bsc_npid, bsc_pid
 from wmrlab.core.kernel import CHANNELS
 from wmrlab.core.metrics import Metrics, metrics_from_series
@@ -92,8 +94,7 @@ class ClosedLoop:
         theta, v, omega = s[2], s[3], s[4]
         if matrices is None:
             matrices = reduced_matrices(self.nominal, theta, v, omega, self.setup.dynamics)
-        H_bar, C_bar, E_bar = matrices
-        tau = np.linalg.solve(E_bar, H_bar @ u + C_bar @ np.array([v, omega]))
+        tau = inverse_torque(self.nominal, matrices, v, omega, u)
         limit = self.plant.torque_limit
         if limit is not None:
             tau = np.clip(tau, -limit, limit)
@@ -113,7 +114,7 @@ class ClosedLoop:
         else:
             H_bar, C_bar, E_bar = reduced_matrices(p, theta, v, omega, self.setup.dynamics)
         w = np.array([v, omega])
-        w_dot = np.linalg.solve(H_bar, E_bar @ tau - C_bar @ w)
+        w_dot = accelerations(p, (H_bar, C_bar, E_bar), v, omega, tau)
         # eq. 3.34: q̇ = S(q) w
         S = np.array([[math.cos(theta), -p.com_offset * math.sin(theta)],
                       [math.sin(theta), p.com_offset * math.cos(theta)],
@@ -184,7 +185,8 @@ def _velocity_law(controller: str):
 
 
 def _physical(p: RobotParams) -> tuple[float, ...]:
-    return p.mass, p.inertia, p.wheel_radius, p.half_track, p.com_offset
+    return (p.mass, p.inertia, p.wheel_radius, p.half_track, p.com_offset, p.wheel_inertia, p.wheel_friction,
+            p.friction_smoothing)
 
 
 def simulate_reference(setup: SimulationSetup, method: str = "DOP853", rtol: float = 1e-10,

@@ -16,6 +16,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from tests.oracles.reference_ode import ClosedLoop
+from tests.oracles.wheel_terms import accelerations
 from wmrlab.core.robot import reduced_matrices
 from wmrlab.core.setup import SimulationSetup
 from wmrlab.core.simulate import noise_table
@@ -35,8 +36,7 @@ def _plant_rates(setup: SimulationSetup, t: float, s: np.ndarray, command: np.nd
     else:
         current_dot, tau = np.zeros(2), command
     tau = tau + setup.disturbance.amplitude * math.sin(setup.disturbance.frequency * t)
-    H_bar, C_bar, E_bar = reduced_matrices(p, theta, v, omega, setup.dynamics)
-    w_dot = np.linalg.solve(H_bar, E_bar @ tau - C_bar @ np.array([v, omega]))
+    w_dot = accelerations(p, reduced_matrices(p, theta, v, omega, setup.dynamics), v, omega, tau)
     pose_dot = [v * math.cos(theta) - p.com_offset * omega * math.sin(theta),
                 v * math.sin(theta) + p.com_offset * omega * math.cos(theta), omega]
     return np.concatenate([pose_dot, w_dot, current_dot, speeds])
