@@ -23,7 +23,7 @@ from wmrlab.core.kernel import N_METRICS
 
 STEPS_PER_CHUNK = 4_000_000  # simulated RK4 steps per chunk
 MIN_CHUNK, MAX_CHUNK = 16, 8192  # simulations per chunk
-CHUNK_SECONDS = 1.0  # a chunk's time aimed at (between two polls of should_stop), whatever the machine's speed
+CHUNK_SECONDS = 0.5  # a chunk's time aimed at (between two polls of should_stop), whatever the machine's speed
 
 Progress = Callable[[int, int, float], None]
 
@@ -53,7 +53,7 @@ def run_campaign(spec: CampaignSpec, on_progress: Progress | None = None,
     total = n * c
     per_chunk = target = max(1, (chunk or chunk_size(spec)) // c)
     if chunk is None:  # the first chunk, which may load the compiled loops too, is a short one
-        per_chunk = max(1, target // 2)
+        per_chunk = max(1, target // 4)
     metrics = np.full((c, n, len(REALISTIC_NAMES)), np.nan)  # the realism columns stay NaN without the layers
     done_samples, stopped_by = 0, "completed"
     while done_samples < n:

@@ -36,8 +36,8 @@ from wmrlab.tuning.pareto import front_entries
 from wmrlab.tuning.result import GenerationReport, TuningResult
 from wmrlab.tuning.spec import TuningSpec
 
-STEPS_PER_CHECK = 2_000_000  # simulated steps between two polls of `should_stop` (well under a second)
-CHECK_SECONDS = 0.5  # ... and at most about this long, whatever one row costs
+STEPS_PER_CHECK = 1_000_000  # simulated steps between two polls of `should_stop` (well under a second)
+CHECK_SECONDS = 0.25  # ... and at most about this long, whatever one row costs
 
 
 class _Stopped(Exception):
