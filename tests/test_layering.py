@@ -1,6 +1,7 @@
 """The layering of wmrlab's top-level packages, read from every module's imports (including those inside
 functions): no two packages import each other, directly or round a longer cycle, and the core imports nothing
-but the standard library, numpy, scipy, numba, `wmrlab.errors` and itself."""
+but the standard library, numpy, scipy, numba, `wmrlab.errors` and itself (and, in the modules of
+`wmrlab.core.engines` only, the optional physics engine each runs)."""
 
 from __future__ import annotations
 
@@ -13,6 +14,8 @@ import wmrlab
 
 PACKAGE = Path(wmrlab.__file__).resolve().parent
 CORE_ALLOWED = {"numpy", "scipy", "numba", "wmrlab.errors", "wmrlab.core"}
+# optional engines, each imported only by its own module of wmrlab.core.engines (an extra: wmrlab[mujoco])
+CORE_ENGINES = {"mujoco": "wmrlab.core.engines."}
 
 
 def _module_name(path: Path) -> tuple[str, bool]:
@@ -123,7 +126,8 @@ def test_the_core_imports_only_the_standard_library_numpy_scipy_numba_and_errors
         for line, imported in imports(path.read_text(encoding="utf-8"), name, is_package):
             root = imported.split(".")[0]
             allowed = root in sys.stdlib_module_names or root in CORE_ALLOWED or root == "__future__" or any(
-                imported == a or imported.startswith(a + ".") for a in CORE_ALLOWED)
+                imported == a or imported.startswith(a + ".") for a in CORE_ALLOWED) or (
+                root in CORE_ENGINES and name.startswith(CORE_ENGINES[root]))
             if not allowed:
                 offending.append(f"{name}:{line} imports {imported}")
     assert not offending, "\n".join(offending)

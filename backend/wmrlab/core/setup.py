@@ -6,6 +6,7 @@ from dataclasses import dataclass, field, replace
 
 from wmrlab.core import controllers
 from wmrlab.core.control_rate import CONTINUOUS, SampledControl
+from wmrlab.core.engines.spec import PlantEngine
 from wmrlab.core.gains import Gains
 from wmrlab.core.motor import IDEAL, Actuator
 from wmrlab.core.robot import DYNAMICS_VARIANTS, RobotParams
@@ -34,7 +35,7 @@ class SimulationSetup:
     `robot` is the controller's nominal model and, unless `plant` is given, also the simulated robot.
     The actuator limit is the plant's `torque_limit`. `control`, `sensors` and `actuator` are the realism
     layers (sampled control, encoders and pose noise, DC motors), each off by default; `seed` draws the pose
-    noise.
+    noise. `engine` simulates the plant in another physics engine (None: wmrlab's equations).
     """
 
     controller: str
@@ -55,6 +56,7 @@ class SimulationSetup:
     sensors: Sensors = NO_SENSORS
     actuator: Actuator = IDEAL
     seed: int = 0
+    engine: PlantEngine | None = None
 
     def __post_init__(self):
         controller = controllers.get(self.controller)
@@ -69,6 +71,9 @@ class SimulationSetup:
         if self.sensors.active and not self.control.sampled:
             raise SpecError("sensors", self.sensors.as_dict(), "sensors need a sampled controller (control.rate)")
         self.actuator.check_step(self.dt)
+        self.plant_params.check_step(self.dt)
+        if self.engine is not None:
+            self.engine.steps_per_sample(self.dt)
         if controller.validate is not None:
             controller.validate(self)
 

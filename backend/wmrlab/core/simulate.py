@@ -151,6 +151,8 @@ def simulate(setup: SimulationSetup) -> SimulationResult:
 
     A run too long for the table cache takes its reference a span of steps at a time (`_simulate_in_spans`)."""
     steps = setup.steps
+    if setup.engine is not None:
+        return _simulate_in_engine(setup)
     if steps > _CACHED_STEPS and not setup.realistic:
         result = _simulate_in_spans(setup)
         if result is not None:
@@ -213,12 +215,27 @@ def _simulate_realistic(setup: SimulationSetup, ref: np.ndarray) -> SimulationRe
                             channel_names=realistic_kernel.REALISTIC_CHANNELS)
 
 
+def _simulate_in_engine(setup: SimulationSetup) -> SimulationResult:
+    """A run whose plant is another physics engine's (`wmrlab.core.engines`)."""
+    from wmrlab.core.engines import engine_module
+
+    engine = engine_module(setup.engine.name)
+    series, metrics = engine.simulate(setup, reference_table(setup.trajectory, setup.dt, setup.steps))
+    return SimulationResult(setup=setup, series=series, metrics=metrics, channel_names=engine.CHANNELS)
+
+
 def simulate_batch(setup: SimulationSetup, gain_rows: np.ndarray) -> BatchMetrics:
     """Metrics of `setup` for each row of `gain_rows` (kernel layout, see `gains.gains_matrix`), in parallel."""
     gain_rows = np.ascontiguousarray(np.atleast_2d(gain_rows), dtype=float)
     width = controllers.get(setup.controller).gain_width
     if gain_rows.shape[1] != width:
         raise ValueError(f"gain_rows: expected {width} columns in kernel layout, got {gain_rows.shape[1]}")
+    if setup.engine is not None:  # one run per row: an engine's plant has no compiled batch
+        from wmrlab.core.engines import engine_module
+
+        engine, ref = engine_module(setup.engine.name), reference_table(setup.trajectory, setup.dt, setup.steps)
+        return BatchMetrics(values=np.array([engine.metric_vector(engine.simulate(setup, ref, row)[1])
+                                             for row in gain_rows]))
     ref = reference_table(setup.trajectory, setup.dt, setup.steps)
     if setup.realistic:
         out = np.empty((gain_rows.shape[0], realistic_kernel.N_REALISTIC_METRICS))
