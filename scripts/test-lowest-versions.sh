@@ -10,7 +10,7 @@ VENV="${WMRLAB_LOWEST_VENV:-.venv-lowest}"
 
 # The venv is made afresh when what decides its contents (the bounds, this script, the interpreter) changed since
 # it was made; otherwise only wmrlab is reinstalled from this checkout.
-INPUTS="$(cat pyproject.toml scripts/lowest_constraints.py "$0" | sha256sum | cut -c1-16) $("$PYTHON" -V 2>&1)"
+INPUTS="$(cat pyproject.toml scripts/lowest_constraints.py scripts/test-lowest-versions.sh | sha256sum | cut -c1-16) $("$PYTHON" -V 2>&1)"
 if [ "$(cat "$VENV/inputs" 2>/dev/null)" != "$INPUTS" ]; then
     "$PYTHON" -m venv --clear "$VENV"
     "$VENV/bin/pip" install --quiet --upgrade pip
