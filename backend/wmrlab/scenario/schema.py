@@ -10,12 +10,14 @@ from pydantic import BaseModel, ConfigDict, Field, Strict, ValidationError, fiel
 
 from wmrlab import MODEL_VERSION
 from wmrlab.core import controllers
+from wmrlab.core.control_rate import DEFAULT_DT, divides, nearest_steps, step_for
 from wmrlab.core.gains import gain_names
 from wmrlab.core.setup import Disturbance, SimulationSetup
 from wmrlab.errors import SpecError
 from wmrlab.scenario import robots
 from wmrlab.scenario.controller_name import ControllerName
 from wmrlab.scenario.errors import SpecValidationError, describe_errors, field_error
+from wmrlab.scenario.as_built import as_built
 from wmrlab.scenario.realism import ActuatorSpec, ControlSpec, SensorsSpec
 from wmrlab.scenario.reference_check import check_reference
 from wmrlab.scenario.robot import PlantSpec, RobotSpec
@@ -47,7 +49,7 @@ class ScenarioSpec(BaseModel):
     controller: ControllerName
     name: str | None = Field(None, max_length=200)
     duration: float = Field(10.0, gt=0, le=3600)
-    dt: float = Field(0.001, ge=1e-5, le=0.1)
+    dt: float = Field(DEFAULT_DT, ge=1e-5, le=0.1)  # with a control.rate and no dt: step_for(rate)
     initial_pose: Pose = (0.0, 0.0, 0.0)
     initial_velocity: Velocity = (0.0, 0.0)
     npid_delta: float = Field(1.0, gt=0, le=1e4)
@@ -60,6 +62,7 @@ class ScenarioSpec(BaseModel):
     plant: PlantSpec | None = None
     # the realism layers, each off by default; `robot_preset` records `robot = "name"` (spec.robots)
     robot_preset: str | None = None
+    as_built: bool = False  # beside `robot = "name"`: its motors, controller rate and encoders too
     control: ControlSpec = Field(default_factory=ControlSpec)
     sensors: SensorsSpec = Field(default_factory=SensorsSpec)
     actuator: ActuatorSpec = Field(default_factory=ActuatorSpec)
@@ -68,7 +71,15 @@ class ScenarioSpec(BaseModel):
     @model_validator(mode="before")
     @classmethod
     def _robot_preset(cls, data):
-        """`robot = "turtlebot3_burger"`: the preset's body, and its motor as the `dc_motor` defaults."""
+        """`robot = "turtlebot3_burger"`: the preset's body, and its motor as the `dc_motor` defaults;
+        with `as_built = true` also its motor, controller rate and encoders (scenario.as_built)."""
+        if isinstance(data, dict) and data.get("control") == {}:
+            raise field_error("control", {}, "an empty [control] table: set control.rate [Hz] (and "
+                                             "control.delay), or leave the table out for continuous control")
+        if isinstance(data, dict) and data.get("as_built") is True and not isinstance(data.get("robot"), str) \
+                and data.get("robot_preset") is None:
+            raise field_error("as_built", True, f"needs a robot preset beside it: robot = one of "
+                                                f"{', '.join(robots.names())}")
         if not isinstance(data, dict) or not isinstance(data.get("robot"), str):
             return data
         name = data["robot"]
@@ -78,6 +89,8 @@ class ScenarioSpec(BaseModel):
             raise field_error("robot_preset", data["robot_preset"], f"must name the same robot as robot = {name!r}")
         preset = robots.get(name)
         data = dict(data, robot=preset.robot.as_dict(), robot_preset=name)
+        if data.get("as_built") is True:
+            return as_built(data, preset)
         actuator = data.get("actuator")
         if isinstance(actuator, dict) and actuator.get("type") == "dc_motor":
             motor = preset.motor.as_dict()
@@ -102,6 +115,8 @@ class ScenarioSpec(BaseModel):
 
     @model_validator(mode="after")
     def _check(self):
+        if self.control.rate is not None and "dt" not in self.model_fields_set:
+            self.__dict__["dt"] = step_for(self.control.rate)  # frozen: set once, while validating
         allowed = gain_names(self.controller)
         for name, value in self.gains.items():
             if name not in allowed:
@@ -136,15 +151,30 @@ class ScenarioSpec(BaseModel):
         if self.robot_preset is not None and self.robot_preset not in robots.names():
             raise field_error("robot_preset", self.robot_preset, f"allowed: {', '.join(robots.names())}")
         control, sensors, actuator = self.control.build(), self.sensors.build(), self.actuator.build()
+        if control.sampled and not divides(control.rate, self.dt):
+            steps = " or ".join(f"{dt:.6g} s ({1 / (control.rate * dt):.0f} steps)"
+                                for dt in nearest_steps(control.rate, self.dt))
+            raise field_error("dt", self.dt, f"must divide the {control.rate:g} Hz control sample period "
+                                             f"1/rate = {control.period * 1e3:.6g} ms into whole steps; nearest: "
+                                             f"{steps}, or leave dt out to take the largest step <= "
+                                             f"{DEFAULT_DT * 1e3:g} ms that does")
         try:
-            if control.sampled:
-                control.steps_per_sample(self.dt)
             actuator.check_step(self.dt)
         except SpecError as exc:
             raise field_error(exc.field, exc.value, exc.allowed) from None
         if sensors.active and not control.sampled:
             raise field_error("sensors", self.sensors.model_dump(mode="json"),
                               "encoders and pose noise are read by a sampled controller: set control.rate")
+
+    def step_note(self) -> str | None:
+        """Which dt a sampled controller runs with and why, in words (None for continuous control)."""
+        if self.control.rate is None:
+            return None
+        steps = round(1.0 / (self.control.rate * self.dt))
+        why = ("the largest step <= 1 ms that divides the sample period" if "dt" not in self.model_fields_set
+               else "as set")
+        return (f"dt = {self.dt * 1e3:.6g} ms = 1/{steps} of the {self.control.rate:g} Hz control sample period "
+                f"({why})")
 
     def realism_fields(self) -> dict:
         """The realism tables that differ from their defaults (all of them absent for a thesis scenario)."""
@@ -154,6 +184,8 @@ class ScenarioSpec(BaseModel):
                if getattr(self, name) != default}
         if self.robot_preset is not None:
             out["robot_preset"] = self.robot_preset
+        if self.as_built:
+            out["as_built"] = True
         if self.seed != 0:
             out["seed"] = self.seed
         return out
@@ -173,7 +205,7 @@ class ScenarioSpec(BaseModel):
     def normalised(self) -> dict:
         """Every field explicit (gains complete, plant resolved), for storage and hashing."""
         data = self.model_dump(mode="json")
-        for name in ("robot_preset", "control", "sensors", "actuator", "seed"):
+        for name in ("robot_preset", "as_built", "control", "sensors", "actuator", "seed"):
             del data[name]
         data.update(self.realism_fields())  # absent when off: a thesis scenario's hash stays what it was
         data["gains"] = self.full_gains()
