@@ -86,15 +86,21 @@ def _output_paths(output: Path | None, labels: list[str], several: bool) -> list
 
 
 def _print_table(scenario, result, metrics: dict, label: str | None) -> None:
-    """The scenario's title (after its file, for several), then one row per metric; divergence on stderr."""
+    """The scenario's title (after its file, for several), the step a sampled controller runs at, one row per
+    metric and the run's verdicts; divergence on stderr."""
+    from wmrlab.cli.run_verdicts import verdict_lines
     from wmrlab.core.gains import CONTROLLER_LABELS
 
     spec = scenario.spec
     title = spec.name or f"{CONTROLLER_LABELS[spec.controller]} on {spec.trajectory.type}"
     typer.echo(title if label is None else f"{label}: {title}")
+    if spec.step_note() is not None:
+        typer.echo(spec.step_note())
     units = {**METRIC_UNITS, **REALISM_UNITS} if result.setup.realistic else METRIC_UNITS
     rows = [[name, unit, metrics[name]] for name, unit in units.items()]
     typer.echo(format_table(["metric", "unit", "value"], rows, align_left=2))
+    for line in verdict_lines(spec, result):
+        typer.echo(f"verdict: {line}")
     if result.metrics.diverged:
         where = "" if label is None else f"{label}: "
         typer.echo(f"{where}diverged at t = {result.metrics.diverged_at:g} s", err=True)
