@@ -83,7 +83,7 @@ class Store:
     def compare(self, ids: Sequence[int]) -> pd.DataFrame:
         """The runs' metrics side by side, the best run per metric in `.attrs["best"]`; as `Client.compare`."""
         from wmrlab.core.gains import CONTROLLER_LABELS
-        from wmrlab.db.comparison import compare
+        from wmrlab.reports.best_run import compare
         from wmrlab.db.records import RUN_METRICS
         from wmrlab.db.repositories import RunStore
 

@@ -11,7 +11,7 @@ from wmrlab.api.routes import exports
 from wmrlab.api.schemas.common import ERRORS
 from wmrlab.api.schemas.runs import ComparisonPublic, ComparisonRow, DifferencePublic
 from wmrlab.core.gains import CONTROLLER_LABELS
-from wmrlab.db.comparison import compare
+from wmrlab.reports.best_run import compare
 from wmrlab.db.records import RUN_METRICS, RUN_REALISM_METRICS
 from wmrlab.reports.compared_run import ComparedRun
 from wmrlab.reports.differences import differences, run_labels

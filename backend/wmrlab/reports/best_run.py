@@ -1,8 +1,8 @@
-"""Comparing stored runs metric by metric, as the thesis's Tables 5.10–5.15 do.
+"""The best of the run records handed, metric by metric, as the thesis's Tables 5.10–5.15 mark it.
 
 For every ranked metric (lower is better; the time of the peak and the settling time are not ranked, see
 `wmrlab.core.metric_definitions`) the best run is marked and its improvement over each other run is given as
-the reduction (other − best)/other in percent.
+the reduction (other − best)/other in percent (`reports.reduction`, the tables' own).
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 from wmrlab.core.metric_definitions import ranked_metrics
 from wmrlab.db.records import RUN_METRICS, RunRecord
+from wmrlab.reports.reduction import reduction
 
 RANKED = frozenset(ranked_metrics())
 
@@ -25,14 +26,8 @@ class Comparison:
     improvement: dict[str, dict[int, float | None]]  # metric -> run id -> % reduction by the best run
 
 
-def improvement(best: float, other: float) -> float | None:
-    """(other − best)/other in percent; None when `other` is 0 (no reduction is defined)."""
-    if other == 0:
-        return None
-    return 100.0 * (other - best) / other
-
-
 def compare(runs: Sequence[RunRecord], metrics: Sequence[str] = RUN_METRICS) -> Comparison:
+    """The best run of each metric and its improvement over the others, in the order the runs are handed."""
     best: dict[str, int | None] = {}
     gains: dict[str, dict[int, float | None]] = {}
     for metric in metrics:
@@ -43,5 +38,5 @@ def compare(runs: Sequence[RunRecord], metrics: Sequence[str] = RUN_METRICS) -> 
             continue
         winner = min(finite, key=lambda i: (finite[i], list(values).index(i)))
         best[metric] = winner
-        gains[metric] = {i: improvement(finite[winner], v) for i, v in finite.items() if i != winner}
+        gains[metric] = {i: reduction(finite[winner], v) for i, v in finite.items() if i != winner}
     return Comparison(runs=list(runs), metrics=list(metrics), best=best, improvement=gains)
