@@ -4,7 +4,8 @@ The generated model reproduces wmrlab's `appendix` dynamics as rigid bodies: a c
 mass, centre of mass (`com_offset` ahead of the axle) and yaw inertia give the whole robot the mass m and the
 inertia I − m d² about the axle midpoint; two wheels of radius r at ±L on hinge joints (axis +y, so that a
 positive turn of either drives forward) with `wheel_inertia` as armature and `wheel_friction` as friction loss
-and damping; a frictionless sphere caster on the side of the centre of mass; a ground plane. A wheel touches
+and damping (the friction loss made stiff, solimpfriction 0.999, so that it holds a wheel under a
+smaller torque instead of letting it creep); a frictionless sphere caster on the side of the centre of mass; a ground plane. A wheel touches
 the ground as a sphere of its radius (one contact point, as a thin wheel) with the sliding friction given;
 the plane and the caster have none, so that each contact's friction is the wheel's. The wheels weigh 1 % of
 the robot each and have a small rotational inertia of their own (1e-3 m_w r²) beside the armature.
@@ -50,7 +51,7 @@ def generated_model(p: RobotParams, friction: float = 1.0, timestep: float = 0.0
     wheels = []
     for side_name, y in (("right", -L), ("left", L)):
         wheels.append(f'''      <body name="wheel_{side_name}_link" pos="0 {y:.9g} 0">
-        <joint name="wheel_{side_name}" type="hinge" axis="0 1 0" armature="{inertia:.9g}" frictionloss="{coulomb:.9g}" damping="{viscous:.9g}"/>
+        <joint name="wheel_{side_name}" type="hinge" axis="0 1 0" armature="{inertia:.9g}" frictionloss="{coulomb:.9g}" solimpfriction="0.999 0.9999 0.001" damping="{viscous:.9g}"/>
         <inertial pos="0 0 0" mass="{m_w:.9g}" diaginertia="{own:.9g} {own:.9g} {own:.9g}"/>
         <geom name="wheel_{side_name}_contact" type="sphere" size="{r:.9g}" friction="{friction:.9g} 0 0" condim="3" rgba="0.2 0.2 0.2 1"/>
         <geom type="cylinder" size="{r:.9g} {wheel_width:.9g}" zaxis="0 1 0" contype="0" conaffinity="0" mass="0" rgba="0.1 0.1 0.1 1"/>

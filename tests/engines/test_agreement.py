@@ -1,0 +1,52 @@
+"""MuJoCo and wmrlab's own model of the same TurtleBot3 Burger under the same sampled controller: they agree
+where the wheels roll and disagree where they must slip."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from wmrlab.core.control_rate import SampledControl
+from wmrlab.core.engines.spec import PlantEngine
+from wmrlab.core.gains import gains_for
+from wmrlab.core.setup import SimulationSetup
+from wmrlab.core.simulate import simulate
+from wmrlab.core.trajectories import Circle
+from wmrlab.scenario.robots.turtlebot3_burger import PRESET
+
+DT = 1.0 / 990.0  # 33 steps per sample of the 30-Hz controller
+GENTLE = Circle(radius=0.5, omega=0.2)  # 0.1 m/s, half the Burger's top speed
+
+
+def _pair(friction: float, gains):
+    own = SimulationSetup("bsc", gains=gains, duration=10.0, dt=DT, robot=PRESET.robot, trajectory=GENTLE,
+                          control=SampledControl(30.0))
+    return simulate(replace(own, engine=PlantEngine(friction=friction))), simulate(own)
+
+
+def _gap_over_distance(a, b) -> float:
+    """The largest distance between the two robots over the run, over the distance the second travels."""
+    n = min(len(a.series), len(b.series))
+    gap = np.hypot(a["x"][:n] - b["x"][:n], a["y"][:n] - b["y"][:n]).max()
+    return gap / np.hypot(np.diff(b["x"]), np.diff(b["y"])).sum()
+
+
+def test_on_a_gentle_reference_with_friction_1_the_two_plants_agree_within_1_percent_of_the_distance():
+    mj, own = _pair(1.0, gains_for("bsc"))
+    assert not mj.metrics.diverged and len(mj.series) == len(own.series)
+    assert _gap_over_distance(mj, own) < 0.01
+    assert mj.metrics.rms_epose == pytest.approx(own.metrics.rms_epose, rel=0.2)
+    # the wheels carry the weight the caster does not: the centre of mass is behind the axle
+    load = mj["load_r"][-1] + mj["load_l"][-1]
+    assert 0.2 * 9.81 * PRESET.robot.mass < load < 0.9 * 9.81 * PRESET.robot.mass
+
+
+def test_with_friction_0_1_and_aggressive_gains_the_wheels_slip_and_the_plants_part():
+    aggressive = gains_for("bsc", kx=100.0, ky=100.0, kth=100.0, k1=100.0, k2=100.0)
+    slipping, own = _pair(0.1, aggressive)
+    rolling, _ = _pair(1.0, gains_for("bsc"))
+    assert np.median(slipping["slip_r"] + slipping["slip_l"]) > 10 * np.median(rolling["slip_r"] + rolling["slip_l"])
+    assert np.percentile(slipping["slip_r"], 95) > 0.5
+    assert _gap_over_distance(slipping, own) > 0.1
