@@ -32,3 +32,18 @@ def as_built(data: dict, preset: RobotPreset) -> dict:
             data[name] = {**table, **own}
         # anything else is left for the table's own validation to refuse
     return data
+
+
+def as_built_words(preset: RobotPreset) -> str:
+    """What `as_built = true` adds to the preset's body, in words (for `wmrlab robots`)."""
+    from wmrlab.core.control_rate import step_for
+
+    tables = as_built_tables(preset)
+    parts = [f"[actuator] its DC motors (V_max {preset.motor.voltage_limit:g} V, I_max "
+             f"{preset.motor.current_limit:g} A, N_g {preset.motor.gear_ratio:.4g})"]
+    if "control" in tables:
+        rate = tables["control"]["rate"]
+        parts.append(f"[control] rate {rate:g} Hz (dt {step_for(rate) * 1e3:.6g} ms unless set)")
+    if "sensors" in tables:
+        parts.append(f"[sensors] encoder_ticks {tables['sensors']['encoder_ticks']}")
+    return "; ".join(parts)
