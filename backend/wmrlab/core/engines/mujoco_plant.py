@@ -50,6 +50,10 @@ def driven_model(text: str, wheels: tuple[str, str]) -> str:
     """`text` with torque motors `wmrlab_right`, `wmrlab_left` on the wheel joints in place of any actuator on
     them (the model's other actuators kept)."""
     root = check_self_contained(text)
+    hinges = [j.get("name") for j in root.iter("joint") if j.get("type", "hinge") == "hinge" and j.get("name")]
+    for name in wheels:
+        if name not in hinges:
+            raise SpecError("plant.wheels", name, f"no hinge joint of that name; the model's: {', '.join(hinges)}")
     actuators = root.find("actuator")
     if actuators is None:
         actuators = ET.SubElement(root, "actuator")
@@ -66,8 +70,9 @@ class _Robot:
 
     def __init__(self, setup: SimulationSetup):
         engine = setup.engine
+        text = driven_model(model_text(setup), engine.wheels)
         try:
-            self.model = mujoco.MjModel.from_xml_string(driven_model(model_text(setup), engine.wheels))
+            self.model = mujoco.MjModel.from_xml_string(text)
         except ValueError as exc:
             raise SpecError("plant.model", "MJCF", f"MuJoCo cannot compile it: {exc}") from None
         m = self.model
