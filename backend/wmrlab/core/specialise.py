@@ -252,15 +252,16 @@ _checked_caches: set[tuple[Path, str]] = set()
 def _check_numba_cache(directory: Path) -> None:
     """numba's cache of the loops in `directory` (its index files are pickles): under `NUMBA_CACHE_DIR` if
     set, else `directory/__pycache__`; created 0700 and every entry checked, once per process."""
-    from numba.core import config
-    from numba.core.caching import UserProvidedCacheLocator
+    from numba.core import caching, config
 
+    # numba 0.59 (the lower bound) names it with a leading underscore
+    locator = getattr(caching, "UserProvidedCacheLocator", None) or caching._UserProvidedCacheLocator
     key = (directory, config.CACHE_DIR or "")
     if key in _checked_caches:
         return
     if config.CACHE_DIR:
         root = private_directory(Path(config.CACHE_DIR))
-        subpath = UserProvidedCacheLocator.get_suitable_cache_subpath(str(directory / "kernel.py"))
+        subpath = locator.get_suitable_cache_subpath(str(directory / "kernel.py"))
         private_directory(root / subpath)
         check_tree(root)
     else:
