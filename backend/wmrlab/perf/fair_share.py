@@ -3,7 +3,8 @@
 - A victim's 0.01-s job while another client's two long tunings hold both workers, against the same job on the
   idle server: the hog yields a worker at its next chunk of steps (target ≤ 2 s).
 - Cancel latency of each job kind, each cancelled while it computes a large batch, cell or chunk: the seconds
-  from the cancel request until the job reads cancelled (target ≤ 2 s).
+  from the cancel request until the job reads cancelled (target ≤ 2 s); as the first job of its kind (its pool
+  process may still load its loops) and once small jobs of the kind loaded them in both pool processes.
 - Forged clients: 200 submissions, each with an X-Forwarded-For of its own, on a server with no trusted proxy
   and a queue cap of 5; and 30 concurrent submissions of one client at that cap. Accepted beyond the cap: 0.
 
@@ -90,11 +91,40 @@ def victim_behind_tunings(server: _Server) -> tuple[float, float]:
     return behind, idle
 
 
-def cancel_latency(server: _Server) -> dict[str, float]:
-    """Seconds from the cancel request until the job reads cancelled, for each job kind."""
+# a small job of each kind: two at once load its loops in both pool processes before the measured one
+WARM_JOBS = {
+    "simulate": {"kind": "simulate", "controllers": ["bsc", "bsc_pid", "bsc_npid"], "scenario": {"duration": 1.0}},
+    "tune": {"kind": "tune", "spec": {"controller": "bsc", "population": 4, "generations": 1,
+                                      "scenario": {"duration": 200.0}}},
+    "campaign": {"spec": {"base": {"duration": 100.0}, "samples": 2,
+                          "vary": {"initial_pose": {"y": {"uniform": [-0.5, 0.5]}}}}},
+    "benchmark": {"spec": {"controllers": ["bsc"], "optimizers": ["ga"], "seeds": 1, "budget": 10,
+                           "population": 5, "scenarios": ["eight-origin"]}},
+}
+
+
+def _warm(client: httpx.Client, kind: str, route: str) -> None:
+    body = WARM_JOBS[kind]
+    jobs = [_job_id(client.post(route, json=_varied(body, i))) for i in range(2)]
+    for job in jobs:
+        _wait(client, job)
+
+
+def _varied(body: dict, i: int) -> dict:
+    """`body` made a job of its own (a simulation with the same scenario would reuse the first one's run)."""
+    if "scenario" in body:
+        return {**body, "scenario": {**body["scenario"], "initial_pose": [0.01 * i, 0.0, 0.0]}}
+    return {**body, "name": f"warm {i}"}
+
+
+def cancel_latency(server: _Server, warm: bool = False) -> dict[str, float]:
+    """Seconds from the cancel request until the job reads cancelled, for each job kind; with `warm`, after
+    small jobs of that kind loaded its loops in both pool processes (else the first one may still load them)."""
     out = {}
     with _client(server, "127.0.0.1") as client:
         for kind, (route, body) in CANCELLED_JOBS.items():
+            if warm:
+                _warm(client, kind, route)
             job = _job_id(client.post(route, json=body))
             _wait(client, job, ("running",))
             time.sleep(1.5)  # well inside its first batch, cell or chunk
@@ -128,6 +158,7 @@ def figures() -> list[dict]:
         try:
             behind, idle = victim_behind_tunings(server)
             cancels = cancel_latency(server)
+            warm_cancels = cancel_latency(server, warm=True)
         finally:
             server.stop()
     with tempfile.TemporaryDirectory(prefix="wmrlab-bench-forged-") as directory:
@@ -146,6 +177,10 @@ def figures() -> list[dict]:
            "note": "target ≤ 2 s; from the cancel request to the job reading cancelled, cancelled 1.5 s into its "
                    "first batch, cell or chunk"}
           for kind, seconds in cancels.items()),
+        *({"name": f"cancel latency, loops loaded: {kind}", "value": round(seconds, 2), "unit": "s",
+           "note": "target ≤ 2 s; the same, after two small jobs of its kind loaded its loops in both pool "
+                   "processes"}
+          for kind, seconds in warm_cancels.items()),
         {"name": f"30 concurrent submissions of one client at a queue cap of {QUEUE_CAP}: accepted",
          "value": concurrent, "unit": "jobs", "note": f"target: {QUEUE_CAP}"},
         {"name": f"200 submissions with forged X-Forwarded-For clients, cap {QUEUE_CAP}: accepted", "value": forged,
