@@ -7,6 +7,7 @@ import tomllib
 from pathlib import Path
 
 from wmrlab.errors import UsageError
+from wmrlab.scenario.engine import inline_model_file
 from wmrlab.scenario.presets import resolve
 
 
@@ -56,7 +57,7 @@ def load_document(path: str | Path) -> dict:
                          "another); a scenario or tuning document needs a few")
     if not isinstance(data, dict):
         raise UsageError(f"{path}: expected an object at the top level, got {type(data).__name__}")
-    return data
+    return inline_model_file(data, path.parent)
 
 
 def load_scenario(path: str | Path):

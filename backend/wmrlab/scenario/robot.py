@@ -5,6 +5,7 @@ from __future__ import annotations
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from wmrlab.core.robot import RobotParams
+from wmrlab.scenario.engine import PlantEngineFields
 from wmrlab.scenario.errors import field_error
 
 _DEFAULT = RobotParams()
@@ -35,8 +36,9 @@ class RobotSpec(BaseModel):
         return RobotParams(**self.model_dump())
 
 
-class PlantSpec(BaseModel):
-    """Parameters of the simulated robot where they differ from the controller's nominal `[robot]`."""
+class PlantSpec(PlantEngineFields):
+    """Parameters of the simulated robot where they differ from the controller's nominal `[robot]`, and the
+    engine that simulates it (`wmrlab.scenario.engine`)."""
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
 
@@ -50,5 +52,6 @@ class PlantSpec(BaseModel):
     def over(self, nominal: RobotSpec) -> RobotSpec:
         """The plant: `nominal` with this table's values put in (validated as a whole robot)."""
         values = nominal.model_dump()
-        values.update({k: v for k, v in self.model_dump().items() if v is not None})
+        values.update({k: v for k, v in self.model_dump(include=set(type(nominal).model_fields)).items()
+                       if v is not None})
         return RobotSpec(**values)

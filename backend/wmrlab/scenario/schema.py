@@ -143,6 +143,10 @@ class ScenarioSpec(BaseModel):
             except ValidationError as exc:
                 first = describe_errors(exc)[0]
                 raise field_error(f"plant.{first['field']}", first.get("value"), first["message"]) from None
+            try:
+                self.plant.engine_setup(self.dt)
+            except SpecError as exc:
+                raise field_error(exc.field, exc.value, exc.allowed) from None
         return self
 
     def _check_realism(self, steps: int) -> None:
@@ -210,6 +214,8 @@ class ScenarioSpec(BaseModel):
         data.update(self.realism_fields())  # absent when off: a thesis scenario's hash stays what it was
         data["gains"] = self.full_gains()
         data["plant"] = self.plant.over(self.robot).model_dump(mode="json") if self.plant else None
+        if self.plant is not None and self.plant.engine_fields():  # absent for wmrlab's own equations
+            data["plant"].update(self.plant.engine_fields())
         return data
 
     def content_hash(self) -> str:
@@ -237,6 +243,7 @@ class ScenarioSpec(BaseModel):
             initial_velocity=tuple(self.initial_velocity),
             robot=self.robot.build(),
             plant=self.plant.over(self.robot).build() if self.plant else None,
+            engine=self.plant.engine_setup(self.dt) if self.plant else None,
             disturbance=Disturbance(self.disturbance.amplitude, self.disturbance.frequency),
             npid_delta=self.npid_delta,
             derivative_filter=self.derivative_filter,
