@@ -1,4 +1,5 @@
-"""`wmrlab simulate` on a scenario with `[control] rate` and no dt: the step it chose, used and said; refusals."""
+"""`wmrlab simulate` on a scenario with `[control] rate` and no dt: the step it chose, used and said; the
+refusals."""
 
 from __future__ import annotations
 
@@ -54,7 +55,7 @@ def _refusal(tmp_path, monkeypatch, capsys, control: str, dt: str = "") -> str:
     return lines[0]
 
 
-def test_a_dt_that_does_not_divide_the_sample_period_is_refused_with_the_nearest(tmp_path, monkeypatch, capsys):
+def test_a_dt_that_does_not_divide_the_period_is_refused_with_the_nearest(tmp_path, monkeypatch, capsys):
     line = _refusal(tmp_path, monkeypatch, capsys, "[control]\nrate = 30.0", "dt = 0.001")
     assert "dt" in line and "0.001" in line and "30 Hz control sample period" in line
     assert "nearest: 0.0010101 s (33 steps) or 0.000980392 s (34 steps)" in line

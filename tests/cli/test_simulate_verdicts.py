@@ -30,8 +30,8 @@ def test_a_peak_torque_beyond_table_3_1_is_said_with_its_ratio(tmp_path):
     verdicts = _verdicts(_simulate(tmp_path, LINEAR))
     assert metrics["peak_torque"] > THESIS_TORQUE_MAX
     ratio = metrics["peak_torque"] / THESIS_TORQUE_MAX
-    assert verdicts == [f"peak torque {metrics['peak_torque']:.4g} N·m is {ratio:.3g} × the actuators' limit of "
-                        "20.45 N·m (Table 3.1 τ_max)"]
+    assert verdicts == [f"peak torque {metrics['peak_torque']:.4g} N·m is {ratio:.3g} × the actuators' "
+                        "limit of 20.45 N·m (Table 3.1 τ_max)"]
 
 
 def test_lost_tracking_is_said_when_the_run_ends_far_off(tmp_path):

@@ -1,4 +1,5 @@
-"""`as_built = true` beside `robot = "name"`: the preset's motors, controller rate and encoders, each overridable."""
+"""`as_built = true` beside `robot = "name"`: the preset's motors, controller rate and encoders, each
+overridable."""
 
 import pytest
 

@@ -1,4 +1,5 @@
-"""A scenario with `[control] rate` and no `dt` runs at the largest step <= 1 ms that divides the sample period."""
+"""A scenario with `[control] rate` and no `dt` runs at the largest step <= 1 ms that divides the sample
+period."""
 
 from fractions import Fraction
 

@@ -14,7 +14,8 @@ def _error(data: dict) -> dict:
 
 
 @pytest.mark.parametrize("extra, field, words", [
-    ({"control": {"rate": 300.0}, "dt": 0.001}, "dt", "nearest: 0.00111111 s (3 steps) or 0.000833333 s (4 steps)"),
+    ({"control": {"rate": 300.0}, "dt": 0.001}, "dt",
+     "nearest: 0.00111111 s (3 steps) or 0.000833333 s (4 steps)"),
     ({"control": {}}, "control", "an empty [control] table"),
     ({"control": {"rate": -5.0}}, "control.rate", "greater than 0"),
     ({"control": {"rate": 100.0, "delay": -1}}, "control.delay", "greater than or equal to 0"),

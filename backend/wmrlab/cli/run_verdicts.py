@@ -1,9 +1,9 @@
 """The verdicts `wmrlab simulate` prints under a run's metrics: why a run failed, in words.
 
 The rules are wmrlab.core.limits' (the API's run verdict): lost tracking, a peak torque beyond the actuators'
-limit (divergence is the line `simulate` prints on stderr); then the share of the run at each limit of the realism layers, and the reference's top speed
-against the robot's where the robot's is known (a preset's published top speed, else its DC motor's no-load
-speed).
+limit (divergence is the line `simulate` prints on stderr); then the share of the run at each limit of the
+realism layers, and the reference's top speed against the robot's where the robot's is known (a preset's
+published top speed, else its DC motor's no-load speed).
 """
 
 from __future__ import annotations
@@ -25,7 +25,8 @@ def verdict_lines(spec, result) -> list[str]:
                      f"(above {LOST_TRACKING_EPOSE:g} m)")
     limit = actuator_torque_limit(spec.normalised())
     if exceeds_torque_limit(metrics.peak_torque, limit):
-        lines.append(f"peak torque {metrics.peak_torque:.4g} N·m is {metrics.peak_torque / limit.value:.3g} × "
+        ratio = metrics.peak_torque / limit.value
+        lines.append(f"peak torque {metrics.peak_torque:.4g} N·m is {ratio:.3g} × "
                      f"the actuators' limit of {limit.value:g} N·m ({limit.source})")
     for name, words in _LIMITS:
         share = getattr(metrics, name, 0.0)

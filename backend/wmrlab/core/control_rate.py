@@ -2,7 +2,8 @@
 
 Realism interpretation 1: T_s = 1/rate must be a whole multiple m ≥ 1 of dt (within 1e-9 relative); the
 command computed at t_k is applied on [t_{k+delay}, t_{k+delay+1}), zero before the first one arrives.
-A scenario that sets a rate and no dt takes `step_for(rate)`: the largest step ≤ the default 1 ms that divides T_s.
+A scenario that sets a rate and no dt takes `step_for(rate)`: the largest step ≤ the default 1 ms that
+divides T_s.
 """
 
 from __future__ import annotations

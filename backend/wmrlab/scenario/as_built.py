@@ -1,9 +1,9 @@
 """`as_built = true` beside `robot = "name"`: the robot as built, not only its body.
 
-The preset's motors become the `[actuator]` (a `dc_motor`; no preset has a velocity servo modelled yet), its
-controller rate the `[control]` rate and its encoders the `[sensors]` encoder_ticks. Every value the scenario's
-own tables set wins, field by field, so `as_built = true` with `[control] rate = 50` runs the preset's motors and
-encoders at 50 Hz. A preset without a rate (the thesis's robot) adds its motors only.
+The preset's motors become the `[actuator]` (a `dc_motor`; no preset has a velocity servo modelled yet),
+its controller rate the `[control]` rate and its encoders the `[sensors]` encoder_ticks. Every value the
+scenario's own tables set wins, field by field, so `as_built = true` with `[control] rate = 50` runs the
+preset's motors and encoders at 50 Hz. A preset without a rate (the thesis's robot) adds its motors only.
 """
 
 from __future__ import annotations
@@ -22,7 +22,8 @@ def as_built_tables(preset: RobotPreset) -> dict[str, dict]:
 
 
 def as_built(data: dict, preset: RobotPreset) -> dict:
-    """`data` (a scenario's fields, its robot already the preset's body) with the preset's tables under its own."""
+    """`data` (a scenario's fields, its robot already the preset's body) with the preset's tables under its
+    own."""
     data = dict(data)
     for name, table in as_built_tables(preset).items():
         own = data.get(name)

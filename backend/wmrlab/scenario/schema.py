@@ -76,8 +76,8 @@ class ScenarioSpec(BaseModel):
         if isinstance(data, dict) and data.get("control") == {}:
             raise field_error("control", {}, "an empty [control] table: set control.rate [Hz] (and "
                                              "control.delay), or leave the table out for continuous control")
-        if isinstance(data, dict) and data.get("as_built") is True and not isinstance(data.get("robot"), str) \
-                and data.get("robot_preset") is None:
+        if (isinstance(data, dict) and data.get("as_built") is True
+                and not isinstance(data.get("robot"), str) and data.get("robot_preset") is None):
             raise field_error("as_built", True, f"needs a robot preset beside it: robot = one of "
                                                 f"{', '.join(robots.names())}")
         if not isinstance(data, dict) or not isinstance(data.get("robot"), str):
@@ -158,10 +158,10 @@ class ScenarioSpec(BaseModel):
         if control.sampled and not divides(control.rate, self.dt):
             steps = " or ".join(f"{dt:.6g} s ({1 / (control.rate * dt):.0f} steps)"
                                 for dt in nearest_steps(control.rate, self.dt))
-            raise field_error("dt", self.dt, f"must divide the {control.rate:g} Hz control sample period "
-                                             f"1/rate = {control.period * 1e3:.6g} ms into whole steps; nearest: "
-                                             f"{steps}, or leave dt out to take the largest step <= "
-                                             f"{DEFAULT_DT * 1e3:g} ms that does")
+            raise field_error("dt", self.dt,
+                              f"must divide the {control.rate:g} Hz control sample period 1/rate = "
+                              f"{control.period * 1e3:.6g} ms into whole steps; nearest: {steps}, or leave dt "
+                              f"out to take the largest step <= {DEFAULT_DT * 1e3:g} ms that does")
         try:
             actuator.check_step(self.dt)
         except SpecError as exc:
@@ -177,8 +177,8 @@ class ScenarioSpec(BaseModel):
         steps = round(1.0 / (self.control.rate * self.dt))
         why = ("the largest step <= 1 ms that divides the sample period" if "dt" not in self.model_fields_set
                else "as set")
-        return (f"dt = {self.dt * 1e3:.6g} ms = 1/{steps} of the {self.control.rate:g} Hz control sample period "
-                f"({why})")
+        return (f"dt = {self.dt * 1e3:.6g} ms = 1/{steps} of the {self.control.rate:g} Hz control sample "
+                f"period ({why})")
 
     def realism_fields(self) -> dict:
         """The realism tables that differ from their defaults (all of them absent for a thesis scenario)."""
