@@ -1,5 +1,5 @@
 """`wmrlab export tables|gains|timeseries|history|campaign|benchmark|figure`: stored results as CSV, Markdown,
-LaTeX, JSON, .mat, and figures as SVG, PDF, PNG.
+LaTeX, JSON, .mat, and figures as SVG, PDF, PNG; `wmrlab export mjcf`: a robot preset as a MuJoCo model.
 
 Reads the local database (`--db URL`, default the service's `WMRLAB_DATABASE_URL` or `db/wmrlab.sqlite`) or
 asks a running service (`--server URL`, over its REST API); writes to stdout or `-o FILE`. Without
@@ -331,3 +331,26 @@ def figure_command(
         export = export_figure(*figure_records(database, selection, tuning), selection, kinds=kind, fmt=fmt,
                                size=size, window=window, group=group)
     _emit(export, output)
+
+
+@app.command("mjcf")
+def mjcf_command(
+    robot: str = typer.Option(..., "--robot", help="A robot preset (wmrlab robots lists them)."),
+    friction: float = typer.Option(1.0, "--friction", help="Wheel–ground sliding friction."),
+    timestep: float = typer.Option(0.001, "--timestep", help="MuJoCo's step [s]."),
+    output: Path | None = OUTPUT,
+) -> None:
+    """The MJCF model wmrlab generates for a robot preset (what [plant] engine = "mujoco" runs by default):
+    chassis, wheels with the preset's wheel inertia and friction, caster, ground, torque motors."""
+    from wmrlab.core.engines.mjcf import generated_model
+    from wmrlab.core.engines.spec import PlantEngine
+    from wmrlab.scenario import robots
+
+    if robot not in robots.names():
+        raise SpecError("--robot", robot, f"allowed: {', '.join(robots.names())}")
+    PlantEngine(timestep=timestep, friction=friction)  # the same bounds as a scenario's
+    text = generated_model(robots.get(robot).robot, friction, timestep, name=robot)
+    if output is None:
+        sys.stdout.write(text)
+    else:
+        write_output(output, text)
