@@ -52,9 +52,10 @@ CONTROLLER = Controller(
 
 
 @contextlib.contextmanager
-def registered():
-    controllers.register(CONTROLLER)
+def registered(controller: Controller = CONTROLLER):
+    """`controller` (default: this one) in the registry for the block."""
+    controllers.register(controller)
     try:
-        yield CONTROLLER
+        yield controller
     finally:
-        controllers.unregister(NAME)
+        controllers.unregister(controller.name)

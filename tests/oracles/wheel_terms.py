@@ -1,8 +1,8 @@
-"""The wheels' inertia and gear friction in the twins, written from energy and virtual work, not from the kernel.
+"""The wheels' inertia and gear friction in the twins, from energy and virtual work, not from the kernel.
 
-The wheel angles' rates are φ̇ = Ēᵀ w (the transpose of the input matrix: the virtual work of the wheel torques
-τᵀ δφ equals (Ē τ)ᵀ δw). Each wheel's kinetic energy ½ J_w φ̇_j² then adds J_w Ē Ēᵀ to H̄, and the gear friction
-τ_f,j = c tanh(φ̇_j/ω_ε) + b φ̇_j is subtracted from each wheel torque.
+The wheel angles' rates are φ̇ = Ēᵀ w (the transpose of the input matrix: the virtual work of the wheel
+torques τᵀ δφ equals (Ē τ)ᵀ δw). Each wheel's kinetic energy ½ J_w φ̇_j² then adds J_w Ē Ēᵀ to H̄, and the
+gear friction τ_f,j = c tanh(φ̇_j/ω_ε) + b φ̇_j is subtracted from each wheel torque.
 """
 
 from __future__ import annotations

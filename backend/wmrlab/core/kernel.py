@@ -22,7 +22,11 @@ P_NOMINAL = 4  # m, I, r, L, d of the controller's model (indices 4..8)
 P_PLANT = 9  # m, I, r, L, d of the simulated robot (indices 9..13)
 P_TORQUE_LIMIT, P_DIST_AMP, P_DIST_FREQ, P_NPID_DELTA, P_FILTER_N, P_BOUND = 14, 15, 16, 17, 18, 19
 P_SETTLE_FRACTION, P_SETTLE_FLOOR = 20, 21
-P_SIZE = 22
+# The wheels of the controller's model (22..25) and of the simulated robot (26..29): J_w, then the gear
+# friction's Coulomb c and viscous b, then its smoothing ω_ε (0 entries leave the thesis's model unchanged)
+P_NOMINAL_WHEEL, P_PLANT_WHEEL = 22, 26
+W_INERTIA, W_COULOMB, W_VISCOUS, W_SMOOTHING = 0, 1, 2, 3
+P_SIZE = 30
 
 # State: pose, body velocities, the controller's own states c0..c3 (integrators, filters).
 N_STATE = 9
@@ -176,20 +180,65 @@ def _control(x, y, th, v, w, c0, c1, c2, c3, ref, j, t, G, P):
 
 
 @njit(inline="always")
+def _gear_friction(wheel_speed, wheels, P):
+    """τ_f = c tanh(φ̇/ω_ε) + b φ̇ of one wheel turning at φ̇, with the wheel parameters at P[wheels:]."""
+    return (P[wheels + W_COULOMB] * math.tanh(wheel_speed / P[wheels + W_SMOOTHING])
+            + P[wheels + W_VISCOUS] * wheel_speed)
+
+
+@njit(inline="always")
+def _has_friction(wheels, P):
+    return P[wheels + W_COULOMB] != 0.0 or P[wheels + W_VISCOUS] != 0.0
+
+
+@njit(inline="always")
+def _inertias(base, wheels, P):
+    """The diagonal of H̄ with the wheels' inertia: (m_t + 2 J_w/r², I − m_t d² + 2 J_w L²/r²) for `appendix`,
+    (m_t + 2 J_w/r², I + 2 J_w L²/r²) for eq. 3.88."""
+    m, inertia, r, half_track, d = P[base], P[base + 1], P[base + 2], P[base + 3], P[base + 4]
+    wheel = 2.0 * P[wheels + W_INERTIA] / (r * r)
+    if P[P_DYNAMICS] == 0.0:
+        return m + wheel, inertia - m * d * d + wheel * half_track * half_track
+    return m + wheel, inertia + wheel * half_track * half_track
+
+
+@njit(inline="always")
 def _computed_torque(u1, u2, v, w, P):
     """Wheel torques for the commanded accelerations u at (v, ω), saturated by the torque limit."""
-    m, inertia, r, half_track, d = P[P_NOMINAL], P[P_NOMINAL + 1], P[P_NOMINAL + 2], P[P_NOMINAL + 3], P[P_NOMINAL + 4]
+    m, r, half_track, d = P[P_NOMINAL], P[P_NOMINAL + 2], P[P_NOMINAL + 3], P[P_NOMINAL + 4]
+    h1, h2 = _inertias(P_NOMINAL, P_NOMINAL_WHEEL, P)
     # eq. 4.42: τ = Ē⁻¹ (H̄ u + C̄ w) with the nominal model
     if P[P_DYNAMICS] == 0.0:
-        f1 = m * u1
-        f2 = (inertia - m * d * d) * u2
+        f1 = h1 * u1
+        f2 = h2 * u2
     else:
-        f1 = m * u1 - m * d * w * w
-        f2 = inertia * u2 + m * d * w * v
+        f1 = h1 * u1 - m * d * w * w
+        f2 = h2 * u2 + m * d * w * v
     tau_r = 0.5 * r * (f1 + f2 / half_track)
     tau_l = 0.5 * r * (f1 - f2 / half_track)
+    if _has_friction(P_NOMINAL_WHEEL, P):
+        # the nominal model's gear friction, fed forward at the wheel speeds (v ± L ω)/r
+        tau_r += _gear_friction((v + half_track * w) / r, P_NOMINAL_WHEEL, P)
+        tau_l += _gear_friction((v - half_track * w) / r, P_NOMINAL_WHEEL, P)
     limit = P[P_TORQUE_LIMIT]
     return min(max(tau_r, -limit), limit), min(max(tau_l, -limit), limit)
+
+
+@njit(inline="always")
+def _accelerations(v, w, tr, tl, P):
+    """(v̇, ω̇) of the simulated robot under the wheel torques τ_r, τ_l:
+    (m_t + 2 J_w/r²) v̇ = (τ'_r + τ'_l)/r, (I − m_t d² + 2 J_w L²/r²) ω̇ = L (τ'_r − τ'_l)/r with
+    τ'_j = τ_j − τ_f(φ̇_j) (Appendix A1), or eq. 3.88 with the same additions."""
+    m, r, half_track, d = P[P_PLANT], P[P_PLANT + 2], P[P_PLANT + 3], P[P_PLANT + 4]
+    if _has_friction(P_PLANT_WHEEL, P):
+        tr -= _gear_friction((v + half_track * w) / r, P_PLANT_WHEEL, P)
+        tl -= _gear_friction((v - half_track * w) / r, P_PLANT_WHEEL, P)
+    h1, h2 = _inertias(P_PLANT, P_PLANT_WHEEL, P)
+    if P[P_DYNAMICS] == 0.0:
+        # Appendix A1: v̇ = (τ_r + τ_l)/(r m), ω̇ = L (τ_r − τ_l)/(r (I − m d²)), wheels added
+        return (tr + tl) / (r * h1), half_track * (tr - tl) / (r * h2)
+    # eq. 3.88, wheels added
+    return ((tr + tl) / r + m * d * w * w) / h1, (half_track * (tr - tl) / r - m * d * w * v) / h2
 
 
 @njit(inline="always")
@@ -197,21 +246,13 @@ def _derivative(x, y, th, v, w, c0, c1, c2, c3, ref, j, t, G, P):
     """(ṡ as a 9-tuple, the controller's outputs at s); the state travels as scalars, never through memory."""
     tau_r, tau_l, vc, wc, ex, ey, eth, e1, e2, dc0, dc1, dc2, dc3 = _control(x, y, th, v, w, c0, c1, c2, c3,
                                                                            ref, j, t, G, P)
-    m, inertia, r, half_track, d = P[P_PLANT], P[P_PLANT + 1], P[P_PLANT + 2], P[P_PLANT + 3], P[P_PLANT + 4]
+    d = P[P_PLANT + 4]
     # Section 5.2.3: τ_d = A sin(f t) on both wheels, plant only
     dist = P[P_DIST_AMP] * math.sin(P[P_DIST_FREQ] * t)
-    tr, tl = tau_r + dist, tau_l + dist
     # eq. 3.34: kinematics with the centre of mass offset d
     dx = v * math.cos(th) - d * w * math.sin(th)
     dy = v * math.sin(th) + d * w * math.cos(th)
-    if P[P_DYNAMICS] == 0.0:
-        # Appendix A1: v̇ = (τ_r + τ_l)/(r m), ω̇ = L (τ_r − τ_l)/(r (I − m d²))
-        dv = (tr + tl) / (r * m)
-        dw = half_track * (tr - tl) / (r * (inertia - m * d * d))
-    else:
-        # eq. 3.88
-        dv = ((tr + tl) / r + m * d * w * w) / m
-        dw = (half_track * (tr - tl) / r - m * d * w * v) / inertia
+    dv, dw = _accelerations(v, w, tau_r + dist, tau_l + dist, P)
     return (dx, dy, w, dv, dw, dc0, dc1, dc2, dc3), (tau_r, tau_l, vc, wc, ex, ey, eth, e1, e2)
 
 

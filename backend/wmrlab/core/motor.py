@@ -1,8 +1,10 @@
 """The wheel actuators: ideal torque sources (the thesis) or DC motors with a current- and voltage-limited drive.
 
 A DC motor per wheel follows eqs. 3.92–3.95 with the load on the wheel side of a gear N_g:
-L_a di/dt = u − R_a i − k_b ω_m, ω_m = N_g φ̇, wheel torque τ = N_g k_m i. Motor inertia and damping are lumped
-into the robot's. The drive turns a wheel-torque command into a voltage by the static inverse with limits:
+L_a di/dt = u − R_a i − k_b ω_m, ω_m = N_g φ̇, wheel torque τ = N_g k_m i. The rotor's inertia reflected
+through the gear and the gear's friction are the robot's `wheel_inertia` and `wheel_friction`
+(`wmrlab.core.robot`).
+The drive turns a wheel-torque command into a voltage by the static inverse with limits:
 i_c = clip(τ_c/(N_g k_m), ±I_max), u = clip(R_a i_c + k_b N_g φ̂, ±V_max) (realism interpretation 3.3).
 """
 

@@ -53,7 +53,8 @@ Q_TORQUE, Q_CURRENT, Q_VOLTAGE, Q_TAU, Q_SIZE = 2, 3, 4, 5, 7
 
 # ---------------------------------------------------------------------------------------------------------------
 # The loop: everything below LOOP_START is appended by `wmrlab.core.specialise` to the kernel's loop source in each
-# controller's generated module (where `_control`, `_computed_torque`, `law` and `sampled_law` are defined).
+# controller's generated module (where `_control`, `_computed_torque`, `_accelerations`, `law` and
+# `sampled_law` are defined).
 LOOP_START = "# --- realistic loop source ---"
 # --- realistic loop source ---
 
@@ -84,7 +85,7 @@ def _drive(tau_c, wheel_speed, R):
 def _plant(x, y, th, v, w, i_r, i_l, cmd_r, cmd_l, t, P, R):
     """The plant's rates under the applied command (wheel torques, or motor voltages), and the wheel torques
     (N_g k_m i for motors) without the disturbance: ((ẋ, ẏ, θ̇, v̇, ω̇, di_R, di_L, φ̇_R, φ̇_L), τ_R, τ_L)."""
-    m, inertia, r, half_track, d = P[P_PLANT], P[P_PLANT + 1], P[P_PLANT + 2], P[P_PLANT + 3], P[P_PLANT + 4]
+    r, half_track, d = P[P_PLANT + 2], P[P_PLANT + 3], P[P_PLANT + 4]
     speed_r = (v + half_track * w) / r  # φ̇_R
     speed_l = (v - half_track * w) / r  # φ̇_L
     if R[R_MOTOR] != 0.0:
@@ -104,14 +105,8 @@ def _plant(x, y, th, v, w, i_r, i_l, cmd_r, cmd_l, t, P, R):
     c, sn = math.cos(th), math.sin(th)
     dx = v * c - d * w * sn
     dy = v * sn + d * w * c
-    if P[P_DYNAMICS] == 0.0:
-        # Appendix A1
-        dv = (tr + tl) / (r * m)
-        dw = half_track * (tr - tl) / (r * (inertia - m * d * d))
-    else:
-        # eq. 3.88
-        dv = ((tr + tl) / r + m * d * w * w) / m
-        dw = (half_track * (tr - tl) / r - m * d * w * v) / inertia
+    # Appendix A1 or eq. 3.88, with the wheels' inertia and gear friction (the kernel's `_accelerations`)
+    dv, dw = _accelerations(v, w, tr, tl, P)
     return (dx, dy, w, dv, dw, di_r, di_l, speed_r, speed_l), tau_r, tau_l
 
 
