@@ -18,7 +18,9 @@ _TORQUE_TOLERANCE = 0.02
 class RobotPreset:
     """`robot` is the body and its torque limit, `motor` a `dc_motor` actuator; `control_rate` [Hz] and
     `encoder_ticks` what the robot's own velocity loop runs at and reads (None: not applicable); `max_speed`
-    [m/s] its published top speed; `assumed` names the numbers that are not published."""
+    [m/s] its published top speed; `simulation_model` names the manufacturer's own simulation model (MJCF,
+    URDF) and the numbers taken from it, for what the specifications do not publish; `assumed` names the
+    numbers that have no source at all."""
 
     name: str
     label: str
@@ -30,6 +32,7 @@ class RobotPreset:
     source: str
     assumed: tuple[str, ...] = ()
     note: str = ""
+    simulation_model: str = ""
 
     def __post_init__(self):
         check(self)
@@ -53,6 +56,9 @@ def check(preset: RobotPreset) -> None:
     if a.current_limit > a.voltage_limit / a.resistance * (1 + 1e-3):
         raise SpecError(f"{field}.current_limit", a.current_limit,
                         f"exceeds V_max/R_a = {a.voltage_limit / a.resistance:.4g} A: unreachable at stall")
+    if not p.wheel_inertia >= 0 or not all(part >= 0 for part in p.wheel_friction):
+        raise SpecError(f"{field}.wheel_friction", (p.wheel_inertia, p.wheel_friction),
+                        "wheel_inertia and both friction coefficients must be >= 0")
     if preset.control_rate is not None and not preset.control_rate > 0:
         raise SpecError(f"{field}.control_rate", preset.control_rate, "must be > 0")
 

@@ -25,7 +25,8 @@ PRESET = RobotPreset(
     encoder_ticks=round(78_000 * 2 * 3.141592653589793 * _RADIUS),  # 78,000 per metre of wheel circumference
     max_speed=1.0,
     source="Clearpath Robotics, Husky A200 datasheet",
-    assumed=("inertia: uniform plate", "com_offset = 0", "gear 78.71:1", "k_m = k_b from 1.2 × top speed at 24 V",
+    assumed=("inertia: uniform plate", "com_offset = 0", "wheel_inertia = 0, wheel_friction = 0",
+             "gear 78.71:1", "k_m = k_b from 1.2 × top speed at 24 V",
              "R_a = 0.5 Ω", "L_a = 0.5 mH", "I_max = 20 A", "control rate 50 Hz"),
     note="A four-wheel skid-steer robot, modelled as a differential drive (no wheel slip).",
 )

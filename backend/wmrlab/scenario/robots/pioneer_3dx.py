@@ -26,5 +26,6 @@ PRESET = RobotPreset(
     max_speed=1.2,
     source="Adept MobileRobots, Pioneer 3-DX datasheet",
     assumed=("half_track 0.165 m", "inertia: uniform plate", "com_offset = 0",
+             "wheel_inertia = 0, wheel_friction = 0",
              "k_m = k_b from the top speed at 12 V", "R_a = 1 Ω", "L_a = 1 mH", "I_max = 4 A"),
 )

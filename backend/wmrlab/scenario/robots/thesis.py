@@ -17,7 +17,8 @@ PRESET = RobotPreset(
     encoder_ticks=None,
     max_speed=None,
     source="Fufa 2022, Table 3.1",
-    assumed=("gear_ratio = τ_max/(k_m I_max) ≈ 22.75 (not given)",),
+    assumed=("gear_ratio = τ_max/(k_m I_max) ≈ 22.75 (not given)",
+             "wheel_inertia = 0, wheel_friction = 0 (the thesis's model has neither)"),
     note="k_b = 0.02 V·s/rad is printed beside k_m = 0.2247 N·m/A; in SI units they should be equal. The printed "
          "values are kept.",
 )

@@ -19,5 +19,6 @@ PRESET = RobotPreset(
     encoder_ticks=4096,
     max_speed=0.26,
     source="ROBOTIS e-manual: TurtleBot3 specifications; Dynamixel XM430-W210-T",
-    assumed=("inertia: uniform plate", "com_offset = 0", "inductance: L_a/R_a = 1 ms"),
+    assumed=("inertia: uniform plate", "com_offset = 0", "wheel_inertia = 0, wheel_friction = 0",
+             "inductance: L_a/R_a = 1 ms"),
 )
