@@ -66,7 +66,9 @@ def test_the_wheel_carries_its_licence_types_and_data(installed):
                 or "monolithic" in n]
     metadata = zipfile.ZipFile(installed[3]).read(next(n for n in names if n.endswith("METADATA"))).decode()
     assert f"Version: {__version__}" in metadata and "License-Expression: MIT" in metadata
-    assert "Requires-Dist: typer>=0.15.4" in metadata and "pytest" not in metadata
+    requirements = [line for line in metadata.splitlines() if line.startswith("Requires-Dist:")]
+    assert "Requires-Dist: typer>=0.15.4" in requirements
+    assert not [r for r in requirements if "pytest" in r]  # the test tools are a dependency group, no requirement
     assert "Project-URL" not in metadata and "Home-page" not in metadata  # no public home is claimed
 
 
