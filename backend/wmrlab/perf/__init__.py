@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import importlib
 
-MODULES = ("core", "tuning", "service", "campaign", "cli", "plugins", "realism", "scaleout", "benchmark",
-           "reliability")
+MODULES = ("core", "tuning", "service", "campaign", "cli", "plugins", "realism", "engine", "scaleout",
+           "benchmark", "reliability")
 # slow modules that run only when named (`wmrlab bench --only scaleout`)
 ON_REQUEST = ("scaleout", "benchmark", "reliability")
 

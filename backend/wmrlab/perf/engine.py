@@ -1,0 +1,88 @@
+"""MuJoCo as the plant: speed of a run and how far it agrees with wmrlab's own model, beside this run's baseline.
+
+- A 10-s TurtleBot3 Burger run in MuJoCo at a 0.98-ms step (34 steps per sample of its 30-Hz controller: the
+  step nearest 1 ms that divides the period) against the same run in wmrlab's own model (target ≤ 0.2 s);
+  the note gives MuJoCo's own steps alone, without wmrlab's controller, sensors and recording.
+- Agreement: the largest distance between the MuJoCo robot and wmrlab's over the run, over the distance
+  travelled, on a gentle circle (0.1 m/s) with wheel–ground friction 1 (target < 1 %), and with friction 0.1
+  and aggressive gains (all five BSC gains at 100), where the wheels must slip; the median slip of each.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+
+import numpy as np
+
+from wmrlab.core import SimulationSetup, simulate
+from wmrlab.core.control_rate import SampledControl, step_for
+from wmrlab.core.engines.spec import PlantEngine
+from wmrlab.core.gains import gains_for
+from wmrlab.core.trajectories import Circle
+from wmrlab.scenario import robots
+
+RATE = 30.0  # Hz, the Burger's OpenCR velocity loop
+GENTLE = Circle(radius=0.5, omega=0.2)
+
+
+def figures(quick: bool) -> list[dict]:
+    try:
+        import mujoco  # noqa: F401
+    except ImportError:
+        return [{"name": "MuJoCo as the plant", "value": float("nan"), "unit": "s",
+                 "note": "not measured: needs the mujoco package, pip install 'wmrlab[mujoco]'"}]
+    return [_speed(quick), *_agreement()]
+
+
+def _burger(gains=None) -> SimulationSetup:
+    return SimulationSetup("bsc", gains=gains, duration=10.0, dt=step_for(RATE), trajectory=GENTLE,
+                           robot=robots.get("turtlebot3_burger").robot, control=SampledControl(RATE))
+
+
+def _speed(quick: bool) -> dict:
+    own = _burger()
+    engine = replace(own, engine=PlantEngine(friction=1.0))
+    simulate(own), simulate(engine)  # warm: the loops compiled or loaded, the sampled law compiled
+    best = {"own": np.inf, "engine": np.inf, "steps": np.inf}
+    for _ in range(3 if quick else 7):  # interleaved: both see the same machine load
+        for name, setup in (("own", own), ("engine", engine)):
+            start = time.perf_counter()
+            simulate(setup)
+            best[name] = min(best[name], time.perf_counter() - start)
+        best["steps"] = min(best["steps"], _bare_steps(own))
+    return {"name": "MuJoCo plant: TurtleBot3 Burger, 10 s at 0.98 ms, controller at 30 Hz", "value": best["engine"],
+            "unit": "s", "baseline": best["own"], "ratio": best["engine"] / best["own"],
+            "note": f"target <= 0.2 s; baseline: the same run in wmrlab's own model (realistic loop); MuJoCo's "
+                    f"{own.steps} steps alone take {best['steps']:.3f} s"}
+
+
+def _bare_steps(setup: SimulationSetup) -> float:
+    import mujoco
+
+    from wmrlab.core.engines.mjcf import generated_model
+
+    model = mujoco.MjModel.from_xml_string(generated_model(setup.robot, 1.0, setup.dt))
+    data = mujoco.MjData(model)
+    start = time.perf_counter()
+    for _ in range(setup.steps):
+        mujoco.mj_step(model, data)
+    return time.perf_counter() - start
+
+
+def _agreement() -> list[dict]:
+    out = []
+    aggressive = gains_for("bsc", kx=100.0, ky=100.0, kth=100.0, k1=100.0, k2=100.0)
+    for label, friction, gains, target in (("gentle circle, friction 1", 1.0, None, "target < 1 %"),
+                                           ("friction 0.1, aggressive gains", 0.1, aggressive,
+                                            "where the wheels must slip")):
+        own = _burger(gains)
+        in_engine, in_own = simulate(replace(own, engine=PlantEngine(friction=friction))), simulate(own)
+        n = min(len(in_engine.series), len(in_own.series))
+        gap = np.hypot(in_engine["x"][:n] - in_own["x"][:n], in_engine["y"][:n] - in_own["y"][:n]).max()
+        distance = np.hypot(np.diff(in_own["x"]), np.diff(in_own["y"])).sum()
+        slip = np.median(0.5 * (in_engine["slip_r"] + in_engine["slip_l"]))
+        out.append({"name": f"MuJoCo against wmrlab's model, TurtleBot3 Burger, {label}", "value": 100 * gap / distance,
+                    "unit": "% of the distance", "note": f"{target}; the largest gap {1000 * gap:.1f} mm over "
+                                                         f"{distance:.3f} m; median wheel slip {slip:.3f}"})
+    return out
