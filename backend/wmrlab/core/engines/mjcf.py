@@ -4,11 +4,12 @@ The generated model reproduces wmrlab's `appendix` dynamics as rigid bodies: a c
 mass, centre of mass (`com_offset` ahead of the axle) and yaw inertia give the whole robot the mass m and the
 inertia I − m d² about the axle midpoint; two wheels of radius r at ±L on hinge joints (axis +y, so that a
 positive turn of either drives forward) with `wheel_inertia` as armature and `wheel_friction` as friction loss
-and damping (the friction loss made stiff, solimpfriction 0.999, so that it holds a wheel under a
-smaller torque instead of letting it creep); a frictionless sphere caster on the side of the centre of mass; a ground plane. A wheel touches
-the ground as a sphere of its radius (one contact point, as a thin wheel) with the sliding friction given;
-the plane and the caster have none, so that each contact's friction is the wheel's. The wheels weigh 1 % of
-the robot each and have a small rotational inertia of their own (1e-3 m_w r²) beside the armature.
+and damping (the friction loss made stiff, solimpfriction 0.999, so that it holds a wheel under a smaller
+torque instead of letting it creep); a frictionless sphere caster on the side of the centre of mass; a ground
+plane; torque motors on the wheel joints. A wheel touches the ground as a sphere of its radius (one contact
+point, as a thin wheel) with the sliding friction given; the plane and the caster have none, so that each
+contact's friction is the wheel's. The wheels weigh 1 % of the robot each and have a small rotational inertia
+of their own (1e-3 m_w r²) beside the armature.
 """
 
 from __future__ import annotations
@@ -27,13 +28,15 @@ _FILE_ATTRIBUTES = ("file", "dir")
 
 
 def wheel_terms(p: RobotParams) -> tuple[float, float, float]:
-    """J_w [kg·m²], Coulomb c [N·m] and viscous b [N·m·s/rad] of a wheel (0 for a robot without them)."""
-    coulomb, viscous = getattr(p, "wheel_friction", (0.0, 0.0))
-    return float(getattr(p, "wheel_inertia", 0.0)), float(coulomb), float(viscous)
+    """J_w [kg·m²], Coulomb c [N·m] and viscous b [N·m·s/rad] of a wheel."""
+    coulomb, viscous = p.wheel_friction
+    return float(p.wheel_inertia), float(coulomb), float(viscous)
 
 
-def generated_model(p: RobotParams, friction: float = 1.0, timestep: float = 0.001, name: str = "robot") -> str:
-    """The MJCF text of robot `p` (see the module's docstring); joints `wheel_right`, `wheel_left`, body `base`."""
+def generated_model(p: RobotParams, friction: float = 1.0, timestep: float = 0.001,
+                    name: str = "robot") -> str:
+    """The MJCF text of robot `p` (the module's docstring): joints `wheel_right`, `wheel_left`, chassis
+    `base`."""
     m, r, L, d = p.mass, p.wheel_radius, p.half_track, p.com_offset
     inertia, coulomb, viscous = wheel_terms(p)
     m_w = WHEEL_MASS_FRACTION * m
@@ -44,41 +47,45 @@ def generated_model(p: RobotParams, friction: float = 1.0, timestep: float = 0.0
         raise SpecError("robot.inertia", p.inertia, "too small for a rigid chassis with these wheels: "
                                                     f"I − m d² must exceed {p.inertia - yaw:.4g} kg·m²")
     caster_r = 0.5 * r
-    side = 1.0 if d > 0 else -1.0
-    caster_x = side * max(2.0 * abs(d), 2.0 * r)
-    wheel_width = 0.2 * r
-    limit = "" if p.torque_limit is None else f' ctrllimited="true" ctrlrange="{-p.torque_limit:.9g} {p.torque_limit:.9g}"'
-    wheels = []
-    for side_name, y in (("right", -L), ("left", L)):
-        wheels.append(f'''      <body name="wheel_{side_name}_link" pos="0 {y:.9g} 0">
-        <joint name="wheel_{side_name}" type="hinge" axis="0 1 0" armature="{inertia:.9g}" frictionloss="{coulomb:.9g}" solimpfriction="0.999 0.9999 0.001" damping="{viscous:.9g}"/>
-        <inertial pos="0 0 0" mass="{m_w:.9g}" diaginertia="{own:.9g} {own:.9g} {own:.9g}"/>
-        <geom name="wheel_{side_name}_contact" type="sphere" size="{r:.9g}" friction="{friction:.9g} 0 0" condim="3" rgba="0.2 0.2 0.2 1"/>
-        <geom type="cylinder" size="{r:.9g} {wheel_width:.9g}" zaxis="0 1 0" contype="0" conaffinity="0" mass="0" rgba="0.1 0.1 0.1 1"/>
-      </body>''')
-    wheel_text = "\n".join(wheels)
-    return f'''<mujoco model="{name}">
-  <option timestep="{timestep:.9g}" integrator="implicitfast" cone="elliptic" impratio="10"/>
-  <worldbody>
-    <geom name="ground" type="plane" size="0 0 1" friction="0 0 0" condim="3" rgba="0.8 0.8 0.8 1"/>
-    <body name="base" pos="0 0 {r:.9g}">
-      <freejoint name="base_free"/>
-      <inertial pos="{d:.9g} 0 0" mass="{m_c:.9g}" diaginertia="{yaw:.9g} {yaw:.9g} {yaw:.9g}"/>
-      <geom name="caster" type="sphere" size="{caster_r:.9g}" pos="{caster_x:.9g} 0 {caster_r - r:.9g}" friction="0 0 0" condim="1" mass="0" rgba="0.5 0.5 0.5 1"/>
-{wheel_text}
-    </body>
-  </worldbody>
-  <actuator>
-    <motor name="motor_right" joint="wheel_right" gear="1"{limit}/>
-    <motor name="motor_left" joint="wheel_left" gear="1"{limit}/>
-  </actuator>
-</mujoco>
-'''
+    caster_x = (1.0 if d > 0 else -1.0) * max(2.0 * abs(d), 2.0 * r)
+    root = ET.Element("mujoco", model=name)
+    ET.SubElement(root, "option", timestep=_n(timestep), integrator="implicitfast", cone="elliptic",
+                  impratio="10")
+    world = ET.SubElement(root, "worldbody")
+    ET.SubElement(world, "geom", name="ground", type="plane", size="0 0 1", friction="0 0 0", condim="3")
+    base = ET.SubElement(world, "body", name="base", pos=_n(0, 0, r))
+    ET.SubElement(base, "freejoint", name="base_free")
+    ET.SubElement(base, "inertial", pos=_n(d, 0, 0), mass=_n(m_c), diaginertia=_n(yaw, yaw, yaw))
+    ET.SubElement(base, "geom", name="caster", type="sphere", size=_n(caster_r),
+                  pos=_n(caster_x, 0, caster_r - r), friction="0 0 0", condim="1", mass="0")
+    actuators = ET.Element("actuator")
+    for side, y in (("right", -L), ("left", L)):
+        wheel = ET.SubElement(base, "body", name=f"wheel_{side}_link", pos=_n(0, y, 0))
+        ET.SubElement(wheel, "joint", name=f"wheel_{side}", type="hinge", axis="0 1 0", armature=_n(inertia),
+                      frictionloss=_n(coulomb), solimpfriction="0.999 0.9999 0.001", damping=_n(viscous))
+        ET.SubElement(wheel, "inertial", pos="0 0 0", mass=_n(m_w), diaginertia=_n(own, own, own))
+        ET.SubElement(wheel, "geom", name=f"wheel_{side}_contact", type="sphere", size=_n(r),
+                      friction=_n(friction, 0, 0), condim="3")
+        ET.SubElement(wheel, "geom", type="cylinder", size=_n(r, 0.2 * r), zaxis="0 1 0", contype="0",
+                      conaffinity="0", mass="0")  # what it looks like
+        motor = ET.SubElement(actuators, "motor", name=f"motor_{side}", joint=f"wheel_{side}", gear="1")
+        if p.torque_limit is not None:
+            motor.set("ctrllimited", "true")
+            motor.set("ctrlrange", _n(-p.torque_limit, p.torque_limit))
+    root.append(actuators)
+    ET.indent(root)
+    return ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _n(*values: float) -> str:
+    """Numbers as MJCF writes them, space-separated."""
+    return " ".join(f"{float(v):.9g}" for v in values)
 
 
 def check_self_contained(text: str, field: str = "plant.model") -> ET.Element:
-    """The parsed root of MJCF `text`, or SpecError (`field`) when it is too large, not MJCF, or reads anything
-    from the disk: an `<include>`, a plug-in, or any `file…`/`…dir` attribute (meshes, textures, height fields)."""
+    """The parsed root of MJCF `text`, or SpecError (`field`) when it is too large, not MJCF, or reads
+    anything from the disk: an `<include>`, a plug-in, or any `file…`/`…dir` attribute (meshes, textures,
+    height fields)."""
     if not isinstance(text, str):
         raise SpecError(field, type(text).__name__, "allowed: MJCF text")
     size = len(text.encode("utf-8"))
@@ -94,8 +101,8 @@ def check_self_contained(text: str, field: str = "plant.model") -> ET.Element:
         raise SpecError(field, f"<{root.tag}>", "allowed: an MJCF document, <mujoco> at the top")
     for element in root.iter():
         if element.tag in _FILE_ELEMENTS:
-            raise SpecError(field, f"<{element.tag}>", "allowed: a self-contained model; no <include>, plug-ins "
-                                                       "or files read from the disk")
+            raise SpecError(field, f"<{element.tag}>",
+                            "allowed: a self-contained model; no <include>, plug-ins or files read from the disk")
         for attribute in element.attrib:
             if attribute.startswith(_FILE_ATTRIBUTES[0]) or attribute.endswith(_FILE_ATTRIBUTES[1]):
                 raise SpecError(field, f'<{element.tag} {attribute}="…">',
