@@ -1,8 +1,9 @@
-"""MuJoCo as the plant: speed of a run and how far it agrees with wmrlab's own model, beside this run's baseline.
+"""MuJoCo as the plant: speed of a run and how far it agrees with wmrlab's own model, beside this run's
+baseline.
 
 - A 10-s TurtleBot3 Burger run in MuJoCo at a 0.98-ms step (34 steps per sample of its 30-Hz controller: the
-  step nearest 1 ms that divides the period) against the same run in wmrlab's own model (target ≤ 0.2 s);
-  the note gives MuJoCo's own steps alone, without wmrlab's controller, sensors and recording.
+  step nearest 1 ms that divides the period) against the same run in wmrlab's own model (target ≤ 0.2 s); the
+  note gives MuJoCo's own steps alone, without wmrlab's controller, sensors and recording.
 - Agreement: the largest distance between the MuJoCo robot and wmrlab's over the run, over the distance
   travelled, on a gentle circle (0.1 m/s) with wheel–ground friction 1 (target < 1 %), and with friction 0.1
   and aggressive gains (all five BSC gains at 100), where the wheels must slip; the median slip of each.
@@ -51,10 +52,11 @@ def _speed(quick: bool) -> dict:
             simulate(setup)
             best[name] = min(best[name], time.perf_counter() - start)
         best["steps"] = min(best["steps"], _bare_steps(own))
-    return {"name": "MuJoCo plant: TurtleBot3 Burger, 10 s at 0.98 ms, controller at 30 Hz", "value": best["engine"],
-            "unit": "s", "baseline": best["own"], "ratio": best["engine"] / best["own"],
-            "note": f"target <= 0.2 s; baseline: the same run in wmrlab's own model (realistic loop); MuJoCo's "
-                    f"{own.steps} steps alone take {best['steps']:.3f} s"}
+    return {"name": "MuJoCo plant: TurtleBot3 Burger, 10 s at 0.98 ms, controller at 30 Hz",
+            "value": best["engine"], "unit": "s", "baseline": best["own"],
+            "ratio": best["engine"] / best["own"],
+            "note": f"target <= 0.2 s; baseline: the same run in wmrlab's own model (realistic loop); "
+                    f"MuJoCo's {own.steps} steps alone take {best['steps']:.3f} s"}
 
 
 def _bare_steps(setup: SimulationSetup) -> float:
@@ -82,7 +84,8 @@ def _agreement() -> list[dict]:
         gap = np.hypot(in_engine["x"][:n] - in_own["x"][:n], in_engine["y"][:n] - in_own["y"][:n]).max()
         distance = np.hypot(np.diff(in_own["x"]), np.diff(in_own["y"])).sum()
         slip = np.median(0.5 * (in_engine["slip_r"] + in_engine["slip_l"]))
-        out.append({"name": f"MuJoCo against wmrlab's model, TurtleBot3 Burger, {label}", "value": 100 * gap / distance,
-                    "unit": "% of the distance", "note": f"{target}; the largest gap {1000 * gap:.1f} mm over "
-                                                         f"{distance:.3f} m; median wheel slip {slip:.3f}"})
+        out.append({"name": f"MuJoCo against wmrlab's model, TurtleBot3 Burger, {label}",
+                    "value": 100 * gap / distance, "unit": "% of the distance",
+                    "note": f"{target}; the largest gap {1000 * gap:.1f} mm over {distance:.3f} m; median "
+                            f"wheel slip {slip:.3f}"})
     return out

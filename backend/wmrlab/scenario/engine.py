@@ -12,8 +12,8 @@ friction = 1.0             # wheel–ground sliding friction of a generated mode
 ```
 
 `model` is MJCF text, self-contained (no `<include>`, no files read from the disk), at most
-`mjcf.MAX_MODEL_BYTES`. In a scenario file it may name a file instead, read by the command line relative to the
-scenario file (`inline_model_file`); the REST API takes the text only. A scenario without these fields is
+`mjcf.MAX_MODEL_BYTES`. In a scenario file it may name a file instead, read by the command line relative to
+the scenario file (`inline_model_file`); the REST API takes the text only. A scenario without these fields is
 normalised and hashed exactly as before they existed.
 """
 
@@ -49,8 +49,8 @@ class PlantEngineFields(BaseModel):
         if value is None:
             return value
         if not value.lstrip().startswith("<"):
-            raise ValueError("allowed: MJCF text; a file is named only in a scenario file read by the command "
-                             "line (relative to that file)")
+            raise ValueError("allowed: MJCF text; a file is named only in a scenario file read by the "
+                             "command line (relative to that file)")
         try:
             check_self_contained(value, "plant.model")
         except SpecError as exc:
@@ -71,7 +71,8 @@ class PlantEngineFields(BaseModel):
         if self.engine != "mujoco":
             for name in ENGINE_FIELDS[1:]:
                 if getattr(self, name) is not None:
-                    raise field_error(name, getattr(self, name), 'a field of the MuJoCo plant: set engine = "mujoco"')
+                    raise field_error(name, getattr(self, name),
+                                      'a field of the MuJoCo plant: set engine = "mujoco"')
         return self
 
     def engine_fields(self) -> dict:
@@ -98,8 +99,8 @@ ENGINE_FIELDS = tuple(PlantEngineFields.model_fields)  # engine first
 
 
 def inline_model_file(data: dict, directory: Path) -> dict:
-    """A scenario document whose `plant.model` names a file: the file's text put in its place (read relative to
-    `directory`, the scenario file's). SpecError (field `plant.model`) when it cannot be read."""
+    """A scenario document whose `plant.model` names a file: the file's text put in its place (read relative
+    to `directory`, the scenario file's). SpecError (field `plant.model`) when it cannot be read."""
     plant = data.get("plant")
     model = plant.get("model") if isinstance(plant, dict) else None
     if not isinstance(model, str) or model.lstrip().startswith("<"):

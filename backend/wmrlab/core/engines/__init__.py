@@ -21,12 +21,14 @@ __all__ = ["ENGINES", "PlantEngine", "engine_module"]
 
 
 def engine_module(name: str):
-    """The module that runs plant engine `name` (its `simulate(setup)`), or SpecError (field `plant.engine`)."""
+    """The module that runs plant engine `name` (its `simulate(setup, ref)`), or SpecError (field
+    `plant.engine`) naming the extra to install."""
     if name not in _MODULES:
         raise SpecError("plant.engine", name, f"allowed: {', '.join(ENGINES)}")
     module, package, extra = _MODULES[name]
     try:
         importlib.import_module(package)
     except ImportError:
-        raise SpecError("plant.engine", name, f"needs the {package} package: pip install 'wmrlab[{extra}]'") from None
+        raise SpecError("plant.engine", name,
+                        f"needs the {package} package: pip install 'wmrlab[{extra}]'") from None
     return importlib.import_module(module)

@@ -2,13 +2,13 @@
 rigid bodies with wheel–ground contact in between.
 
 The model is the setup's MJCF (`PlantEngine.model`) or one generated from the plant's parameters
-(`mjcf.generated_model`). Torque motors drive the wheel joints: any actuator the model has on them is replaced,
-its other actuators stay (at zero command). A wheel joint's positive direction is the engine spec's sign, else
-the one whose turn rolls the robot forward (its axis along the robot's left). The pose is the point `com_offset`
-ahead of the axle midpoint (the midpoint of the two wheel joints' anchors), the heading is perpendicular to the
-axle, v is the midpoint's forward speed and ω the chassis's yaw rate: wmrlab's own coordinates of the robot, read
-from whatever the user's model calls its frames. The sensors are the realism layer's: encoders read the wheel
-joints' angles, pose noise is added to the pose at each sample.
+(`mjcf.generated_model`). Torque motors drive the wheel joints: any actuator the model has on them is
+replaced, its other actuators stay (at zero command). A wheel joint's positive direction is the engine spec's
+sign, else the one whose turn rolls the robot forward (its axis along the robot's left). The pose is the point
+`com_offset` ahead of the axle midpoint (the midpoint of the two wheel joints' anchors), the heading is
+perpendicular to the axle, v is the midpoint's forward speed and ω the chassis's yaw rate: wmrlab's own
+coordinates of the robot, read from whatever the user's model calls its frames. The sensors are the realism
+layer's: encoders read the wheel joints' angles, pose noise is added to the pose at each sample.
 
 Recorded at every dt sample: the kernel's channels, plus per wheel the slip (the speed of the wheel's material
 at its contact point, taken under the axle on flat ground, over the rim speed r|φ̇| floored at SLIP_FLOOR) and
@@ -50,10 +50,12 @@ def driven_model(text: str, wheels: tuple[str, str]) -> str:
     """`text` with torque motors `wmrlab_right`, `wmrlab_left` on the wheel joints in place of any actuator on
     them (the model's other actuators kept)."""
     root = check_self_contained(text)
-    hinges = [j.get("name") for j in root.iter("joint") if j.get("type", "hinge") == "hinge" and j.get("name")]
+    hinges = [joint.get("name") for joint in root.iter("joint")
+              if joint.get("type", "hinge") == "hinge" and joint.get("name")]
     for name in wheels:
         if name not in hinges:
-            raise SpecError("plant.wheels", name, f"no hinge joint of that name; the model's: {', '.join(hinges)}")
+            raise SpecError("plant.wheels", name,
+                            f"no hinge joint of that name; the model's: {', '.join(hinges)}")
     actuators = root.find("actuator")
     if actuators is None:
         actuators = ET.SubElement(root, "actuator")
@@ -83,17 +85,20 @@ class _Robot:
         self.base = self._base(engine.base)
         self.qadr = [int(m.jnt_qposadr[j]) for j in self.joints]
         self.dofadr = [int(m.jnt_dofadr[j]) for j in self.joints]
-        self.actuators = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"wmrlab_{s}") for s in ("right", "left")]
+        self.actuators = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"wmrlab_{side}")
+                          for side in ("right", "left")]
         mujoco.mj_forward(m, self.data)
         self.signs = engine.wheel_signs or self._forward_signs()
         self.layout = _Layout(m)
 
     def _hinge(self, name: str) -> int:
-        j = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_JOINT, name)
-        if j < 0 or self.model.jnt_type[j] != mujoco.mjtJoint.mjJNT_HINGE:
-            hinges = [mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_JOINT, i) for i in range(self.model.njnt)
-                      if self.model.jnt_type[i] == mujoco.mjtJoint.mjJNT_HINGE]
-            raise SpecError("plant.wheels", name, f"no hinge joint of that name; the model's: {', '.join(map(str, hinges))}")
+        m, hinge = self.model, mujoco.mjtJoint.mjJNT_HINGE
+        j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, name)
+        if j < 0 or m.jnt_type[j] != hinge:
+            hinges = [str(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, i)) for i in range(m.njnt)
+                      if m.jnt_type[i] == hinge]
+            raise SpecError("plant.wheels", name,
+                            f"no hinge joint of that name; the model's: {', '.join(hinges)}")
         return j
 
     def _base(self, name: str | None) -> int:
@@ -101,13 +106,15 @@ class _Robot:
         if name is None:
             parents = {int(m.body_parentid[b]) for b in self.wheel_bodies}
             if len(parents) != 1:
-                raise SpecError("plant.base", None, "the wheels have different parent bodies: name the chassis body")
+                raise SpecError("plant.base", None,
+                                "the wheels have different parent bodies: name the chassis body")
             body = parents.pop()
         else:
             body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name)
             if body < 0:
                 names = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, i) for i in range(1, m.nbody)]
-                raise SpecError("plant.base", name, f"no body of that name; the model's: {', '.join(map(str, names))}")
+                raise SpecError("plant.base", name,
+                                f"no body of that name; the model's: {', '.join(map(str, names))}")
         joint = int(m.body_jntadr[body])
         if joint < 0 or m.jnt_type[joint] != mujoco.mjtJoint.mjJNT_FREE:
             raise SpecError("plant.base", name, "the chassis body must have a free joint")
@@ -146,7 +153,8 @@ class _Robot:
             right, left = (data.xanchor[j] for j in self.joints)
             mid, th = 0.5 * (right + left), pose[2]
             arm = data.xpos[self.base] - mid
-            data.qvel[self.free_v: self.free_v + 3] = v * np.array([math.cos(th), math.sin(th), 0.0]) + np.cross(w * _Z, arm)
+            heading = np.array([math.cos(th), math.sin(th), 0.0])
+            data.qvel[self.free_v: self.free_v + 3] = v * heading + np.cross(w * _Z, arm)
             data.qvel[self.free_v + 3: self.free_v + 6] = data.xmat[self.base].reshape(3, 3).T @ (w * _Z)
             for sign, dof, speed in zip(self.signs, self.dofadr, ((v + half_track * w) / wheel_radius,
                                                                   (v - half_track * w) / wheel_radius)):
@@ -181,7 +189,8 @@ class _Robot:
 
 class _Layout:
     """Columns of the raw rows recorded at each sample: the joints' anchors, the bodies' positions, the
-    velocities, the bodies' vertical external forces, then the 6-D velocities of the base and the two wheels."""
+    velocities, the bodies' vertical external forces, then the 6-D velocities of the base and the two
+    wheels."""
 
     def __init__(self, model):
         self.anchor = 0
@@ -194,7 +203,8 @@ class _Layout:
 
 
 def _channels(raw: np.ndarray, robot: _Robot, d: float, r: float, theta0: float):
-    """(x, y, θ, v, ω, slip_R, slip_L, load_R, load_L) per raw row (module docstring), θ continuous from θ₀."""
+    """(x, y, θ, v, ω, slip_R, slip_L, load_R, load_L) per raw row (the module's docstring), θ continuous
+    from θ₀."""
     lay = robot.layout
     anchors = [raw[:, lay.anchor + 3 * j: lay.anchor + 3 * j + 3] for j in robot.joints]
     lateral = anchors[1] - anchors[0]
@@ -256,7 +266,8 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
     tick = sensors.tick_angle
     amplitude, frequency = setup.disturbance.amplitude, setup.disturbance.frequency
     n = setup.steps
-    bound = P[kernel.P_BOUND] + math.hypot(ref[0, 0] - setup.initial_pose[0], ref[0, 1] - setup.initial_pose[1])
+    x0, y0 = setup.initial_pose[:2]
+    bound = P[kernel.P_BOUND] + math.hypot(ref[0, 0] - x0, ref[0, 1] - y0)
     raw = np.zeros((n + 1, robot.layout.width))
     commands = np.zeros((n + 1, 4))  # v_c, ω_c and the wheel torques being applied
     states = (0.0, 0.0, 0.0, 0.0)
@@ -272,7 +283,8 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
             x, y, heading = robot.pose(d)
             th += (heading - th + math.pi) % (2.0 * math.pi) - math.pi  # continuous, as the kernel's
             v, w = robot.velocity(d)
-            if not (math.isfinite(x + y + th + v + w) and math.hypot(ref[2 * k, 0] - x, ref[2 * k, 1] - y) <= bound
+            error = math.hypot(ref[2 * k, 0] - x, ref[2 * k, 1] - y)
+            if not (math.isfinite(x + y + th + v + w) and error <= bound
                     and data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number == 0):
                 break
             x_m, y_m, th_m, v_m, w_m = x, y, th, v, w
@@ -285,8 +297,8 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
                 v_m = nominal.wheel_radius * (speeds[0] + speeds[1]) / 2.0
                 w_m = nominal.wheel_radius * (speeds[0] - speeds[1]) / (2.0 * nominal.half_track)
             row = ref[2 * k]
-            u1, u2, vc, wc, *states = loop.sampled_law(t, x_m, y_m, th_m, v_m, w_m, *states, row[0], row[1], row[2],
-                                                       row[3], row[4], row[5], row[6], G, P, period)
+            u1, u2, vc, wc, *states = loop.sampled_law(t, x_m, y_m, th_m, v_m, w_m, *states, *row[:7], G, P,
+                                                       period)
             queue.append(loop._computed_torque(u1, u2, v_m, w_m, P))
             if sample >= delay:
                 cmd_r, cmd_l = queue.pop(0)
@@ -306,16 +318,16 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
 def _series(setup, ref, robot, raw, commands, bound):
     """The series (CHANNELS) and metrics of the recorded rows, cut at the first sample that diverged."""
     plant = setup.plant_params
-    x, y, th, v, w, slip_r, slip_l, load_r, load_l = _channels(raw, robot, plant.com_offset, plant.wheel_radius,
-                                                               setup.initial_pose[2])
+    x, y, th, v, w, slip_r, slip_l, load_r, load_l = _channels(raw, robot, plant.com_offset,
+                                                               plant.wheel_radius, setup.initial_pose[2])
     rows = np.arange(len(raw))
     xr, yr, thr = ref[2 * rows, 0], ref[2 * rows, 1], ref[2 * rows, 2]
     c, s = np.cos(th), np.sin(th)
     ex, ey = c * (xr - x) + s * (yr - y), -s * (xr - x) + c * (yr - y)
     eth = (thr - th + np.pi) % (2.0 * np.pi) - np.pi
     vc, wc, tau_r, tau_l = commands.T
-    series = np.stack([rows * setup.dt, x, y, th, xr, yr, thr, v, w, vc, wc, ex, ey, eth, vc - v, wc - w, tau_r,
-                       tau_l, slip_r, slip_l, load_r, load_l], axis=1)
+    series = np.stack([rows * setup.dt, x, y, th, xr, yr, thr, v, w, vc, wc, ex, ey, eth, vc - v, wc - w,
+                       tau_r, tau_l, slip_r, slip_l, load_r, load_l], axis=1)
     bad = ~(np.isfinite(series).all(axis=1) & (np.hypot(ex, ey) <= bound))
     diverged_at = None
     if bad.any() or len(raw) < setup.steps + 1:

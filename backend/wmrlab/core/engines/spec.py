@@ -31,13 +31,15 @@ class PlantEngine:
 
     def __post_init__(self):
         if self.name not in ENGINES or self.name == "wmrlab":
-            raise SpecError("plant.engine", self.name, f"allowed: {', '.join(e for e in ENGINES if e != 'wmrlab')}")
+            others = ", ".join(e for e in ENGINES if e != "wmrlab")
+            raise SpecError("plant.engine", self.name, f"allowed: {others}")
         if self.timestep is not None and not 0 < self.timestep <= 0.1:
             raise SpecError("plant.timestep", self.timestep, "allowed: 0 < timestep <= 0.1 s")
         if not 0 <= self.friction <= 10:
             raise SpecError("plant.friction", self.friction, "allowed: 0 <= friction <= 10")
         if len(self.wheels) != 2 or self.wheels[0] == self.wheels[1]:
-            raise SpecError("plant.wheels", list(self.wheels), "allowed: two different hinge joints, right then left")
+            raise SpecError("plant.wheels", list(self.wheels),
+                            "allowed: two different hinge joints, right then left")
         if self.wheel_signs is not None and (len(self.wheel_signs) != 2
                                              or any(s not in (1, -1) for s in self.wheel_signs)):
             raise SpecError("plant.wheel_signs", self.wheel_signs, "allowed: [±1, ±1], right then left")
@@ -49,7 +51,8 @@ class PlantEngine:
         ratio = dt / self.timestep
         n = round(ratio)
         if n < 1 or abs(ratio - n) > 1e-9 * ratio:
-            raise SpecError("plant.timestep", self.timestep, f"allowed: dt = {dt:g} s divided by a whole number")
+            raise SpecError("plant.timestep", self.timestep,
+                            f"allowed: dt = {dt:g} s divided by a whole number")
         return n
 
     def as_dict(self) -> dict:
