@@ -50,3 +50,18 @@ def test_with_friction_0_1_and_aggressive_gains_the_wheels_slip_and_the_plants_p
     assert np.median(slipping["slip_r"] + slipping["slip_l"]) > 10 * np.median(rolling["slip_r"] + rolling["slip_l"])
     assert np.percentile(slipping["slip_r"], 95) > 0.5
     assert _gap_over_distance(slipping, own) > 0.1
+
+
+def test_a_sampled_run_in_mujoco_has_the_realistic_runs_metrics_and_a_batch_their_layout():
+    from wmrlab.core.gains import gains_vector
+    from wmrlab.core.metrics import MachineMetrics
+    from wmrlab.core.simulate import simulate_batch
+
+    setup = replace(SimulationSetup("bsc", duration=1.0, dt=DT, robot=PRESET.robot, trajectory=GENTLE,
+                                    control=SampledControl(30.0)), engine=PlantEngine())
+    single = simulate(setup)
+    assert isinstance(single.metrics, MachineMetrics) and single.metrics.peak_current == 0.0
+    rows = np.stack([gains_vector(setup.gains), gains_vector(gains_for("bsc", kx=5.0))])
+    batch = simulate_batch(setup, rows)
+    assert batch["rms_epose"][0] == pytest.approx(single.metrics.rms_epose, rel=1e-12)
+    assert batch["rms_epose"][1] != batch["rms_epose"][0] and "torque_limit_time" in batch.names

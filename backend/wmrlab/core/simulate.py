@@ -235,9 +235,8 @@ def simulate_batch(setup: SimulationSetup, gain_rows: np.ndarray) -> BatchMetric
     if setup.engine is not None:  # one run per row: an engine's plant has no compiled batch
         from wmrlab.core.engines import engine_module
 
-        engine, ref = engine_module(setup.engine.name), reference_table(setup.trajectory, setup.dt, setup.steps)
-        return BatchMetrics(values=np.array([engine.metric_vector(engine.simulate(setup, ref, row)[1])
-                                             for row in gain_rows]))
+        ref = reference_table(setup.trajectory, setup.dt, setup.steps)
+        return BatchMetrics(*engine_module(setup.engine.name).simulate_batch(setup, ref, gain_rows))
     ref = reference_table(setup.trajectory, setup.dt, setup.steps)
     if setup.realistic:
         out = np.empty((gain_rows.shape[0], realistic_kernel.N_REALISTIC_METRICS))

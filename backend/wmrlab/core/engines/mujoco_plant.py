@@ -24,10 +24,10 @@ import xml.etree.ElementTree as ET
 import mujoco
 import numpy as np
 
-from wmrlab.core import kernel
+from wmrlab.core import kernel, realistic_kernel
 from wmrlab.core.engines.mjcf import check_self_contained, generated_model
 from wmrlab.core.gains import gains_vector
-from wmrlab.core.metrics import metrics_from_series
+from wmrlab.core.metrics import MachineMetrics, metrics_from_series
 from wmrlab.core.setup import SimulationSetup
 from wmrlab.core.specialise import kernel_for
 from wmrlab.errors import SpecError
@@ -236,11 +236,16 @@ def _refuse_unsupported(setup: SimulationSetup) -> None:
         raise SpecError("dynamics", setup.dynamics, "with plant.engine = mujoco: allowed: appendix")
 
 
-def metric_vector(metrics) -> np.ndarray:
-    """`metrics` in the kernel's layout (M_NAMES; diverged_at −1 for a run that did not diverge)."""
-    values = metrics.as_dict()
-    values["diverged_at"] = -1.0 if values["diverged_at"] is None else values["diverged_at"]
-    return np.array([float(values[name]) for name in kernel.M_NAMES])
+def simulate_batch(setup: SimulationSetup, ref: np.ndarray, gain_rows: np.ndarray):
+    """The metrics of `setup` for each row of `gain_rows` (kernel layout), one run after another: (values,
+    names), the layout of `simulate.BatchMetrics` (the realistic loop's names when a realism layer is on)."""
+    names = realistic_kernel.REALISTIC_M_NAMES if setup.realistic else kernel.M_NAMES
+    rows = []
+    for row in gain_rows:
+        values = simulate(setup, ref, row)[1].as_dict()
+        values["diverged_at"] = -1.0 if values["diverged_at"] is None else values["diverged_at"]
+        rows.append([float(values[name]) for name in names])
+    return np.array(rows).reshape(len(gain_rows), len(names)), names
 
 
 def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | None = None):
@@ -334,4 +339,11 @@ def _series(setup, ref, robot, raw, commands, bound):
         first = int(np.argmax(bad)) if bad.any() else len(raw)
         series = series[:first]
         diverged_at = first * setup.dt
-    return series, metrics_from_series(series[:, :kernel.N_CHANNELS], diverged_at)
+    metrics = metrics_from_series(series[:, :kernel.N_CHANNELS], diverged_at)
+    if not setup.realistic:
+        return series, metrics
+    # as the realistic loop's with ideal actuators: no currents or voltages; the samples the torque limit clips
+    limit = plant.torque_limit if plant.torque_limit is not None else math.inf
+    peak = np.maximum(np.abs(tau_r), np.abs(tau_l))[:len(series)]
+    clipped = float(np.mean(peak >= limit)) if len(series) else 0.0
+    return series, MachineMetrics(**metrics.as_dict(), torque_limit_time=clipped)
