@@ -58,6 +58,7 @@ nav:
       - The wmrlab command: how-to/commands.md
       - Write a scenario: how-to/scenarios.md
       - The robot as it is built: how-to/realism.md
+      - Validate in MuJoCo: how-to/mujoco.md
       - Tune gains: how-to/tuning.md
       - Robustness campaigns: how-to/campaigns.md
       - A fair benchmark: how-to/benchmark.md
