@@ -10,7 +10,8 @@ perpendicular to the axle, v is the midpoint's forward speed and ω the chassis'
 coordinates of the robot, read from whatever the user's model calls its frames. The sensors are the realism
 layer's: encoders read the wheel joints' angles, pose noise is added to the pose at each sample.
 
-Recorded at every dt sample: the kernel's channels, plus per wheel the slip (the speed of the wheel's material
+Recorded at every dt sample: the realistic loop's channels (currents and voltages 0 with torque motors, the
+measured velocities and applied torque commands as held), plus per wheel the slip (the speed of the wheel's material
 at its contact point, taken under the axle on flat ground, over the rim speed r|φ̇| floored at SLIP_FLOOR) and
 the vertical load (the contact forces on the wheel body). The metrics are computed from the series
 (`metrics.metrics_from_series`), as for any series.
@@ -32,8 +33,9 @@ from wmrlab.core.setup import SimulationSetup
 from wmrlab.core.specialise import kernel_for
 from wmrlab.errors import SpecError
 
+# the realistic loop's channels (no currents or voltages with torque motors: zero), then slip and wheel loads
 EXTRA_CHANNELS = ("slip_r", "slip_l", "load_r", "load_l")
-CHANNELS = kernel.CHANNELS + EXTRA_CHANNELS
+CHANNELS = realistic_kernel.REALISTIC_CHANNELS + EXTRA_CHANNELS
 SLIP_FLOOR = 0.01  # m/s: the rim speed below which slip is taken relative to this speed
 _Z = np.array([0.0, 0.0, 1.0])
 
@@ -274,11 +276,11 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
     x0, y0 = setup.initial_pose[:2]
     bound = P[kernel.P_BOUND] + math.hypot(ref[0, 0] - x0, ref[0, 1] - y0)
     raw = np.zeros((n + 1, robot.layout.width))
-    commands = np.zeros((n + 1, 4))  # v_c, ω_c and the wheel torques being applied
+    commands = np.zeros((n + 1, 6))  # v_c, ω_c, the wheel torques being applied, the measured v, ω
     states = (0.0, 0.0, 0.0, 0.0)
     queue: list[tuple[float, float]] = []
     read = robot.angles()
-    vc = wc = cmd_r = cmd_l = 0.0
+    vc = wc = cmd_r = cmd_l = v_m = w_m = 0.0
     th = setup.initial_pose[2]
     count = 0
     for k in range(n + 1):
@@ -308,7 +310,7 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
             if sample >= delay:
                 cmd_r, cmd_l = queue.pop(0)
         robot.record(raw[k])
-        commands[k] = vc, wc, cmd_r, cmd_l
+        commands[k] = vc, wc, cmd_r, cmd_l, v_m, w_m
         count += 1
         if k == n:
             break
@@ -330,9 +332,11 @@ def _series(setup, ref, robot, raw, commands, bound):
     c, s = np.cos(th), np.sin(th)
     ex, ey = c * (xr - x) + s * (yr - y), -s * (xr - x) + c * (yr - y)
     eth = (thr - th + np.pi) % (2.0 * np.pi) - np.pi
-    vc, wc, tau_r, tau_l = commands.T
+    vc, wc, tau_r, tau_l, v_m, w_m = commands.T
+    zero = np.zeros_like(vc)
     series = np.stack([rows * setup.dt, x, y, th, xr, yr, thr, v, w, vc, wc, ex, ey, eth, vc - v, wc - w,
-                       tau_r, tau_l, slip_r, slip_l, load_r, load_l], axis=1)
+                       tau_r, tau_l, zero, zero, zero, zero, v_m, w_m, tau_r, tau_l, slip_r, slip_l, load_r,
+                       load_l], axis=1)
     bad = ~(np.isfinite(series).all(axis=1) & (np.hypot(ex, ey) <= bound))
     diverged_at = None
     if bad.any() or len(raw) < setup.steps + 1:
