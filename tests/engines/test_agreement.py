@@ -47,7 +47,10 @@ def test_with_friction_0_1_and_aggressive_gains_the_wheels_slip_and_the_plants_p
     aggressive = gains_for("bsc", kx=100.0, ky=100.0, kth=100.0, k1=100.0, k2=100.0)
     slipping, own = _pair(0.1, aggressive)
     rolling, _ = _pair(1.0, gains_for("bsc"))
-    assert np.median(slipping["slip_r"] + slipping["slip_l"]) > 10 * np.median(rolling["slip_r"] + rolling["slip_l"])
+    def median_slip(run):
+        return np.median(run["slip_r"] + run["slip_l"])
+
+    assert median_slip(slipping) > 10 * median_slip(rolling)
     assert np.percentile(slipping["slip_r"], 95) > 0.5
     assert _gap_over_distance(slipping, own) > 0.1
 

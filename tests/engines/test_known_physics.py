@@ -33,7 +33,8 @@ def _run(robot: RobotParams, torque: float, seconds: float, friction: float = 1.
 def test_a_torque_step_accelerates_as_the_wheels_inertia_says():
     tau = 0.02  # N·m per wheel: a traction force of 0.05 N against ~5 N on the wheels, far from slip
     t, x, v = _run(ROBOT, tau, 1.0)
-    expected = 2.0 * tau / (ROBOT.wheel_radius * (ROBOT.mass + 2.0 * ROBOT.wheel_inertia / ROBOT.wheel_radius**2))
+    r = ROBOT.wheel_radius
+    expected = 2.0 * tau / (r * (ROBOT.mass + 2.0 * ROBOT.wheel_inertia / r**2))
     window = t > 0.1  # after the contacts settle
     measured = np.polyfit(t[window], v[window], 1)[0]
     assert measured == pytest.approx(expected, rel=0.01)

@@ -17,7 +17,8 @@ BASE = {"controller": "bsc", "robot": "turtlebot3_burger", "duration": 1.0, "dt"
 
 def test_a_plant_without_engine_fields_normalises_as_before_they_existed():
     spec = ScenarioSpec.parse({**BASE, "plant": {"mass": 1.2}})
-    assert set(spec.normalised()["plant"]).isdisjoint({"engine", "model", "base", "wheels", "timestep", "friction"})
+    engine_fields = {"engine", "model", "base", "wheels", "timestep", "friction"}
+    assert set(spec.normalised()["plant"]).isdisjoint(engine_fields)
     assert spec.to_setup().engine is None
 
 
@@ -27,7 +28,8 @@ def test_the_engine_fields_reach_the_setup_and_the_hash():
     other = ScenarioSpec.parse({**BASE, "plant": {"engine": "mujoco", "friction": 0.4, "timestep": 0.0005}})
     assert len({plain.content_hash(), mujoco.content_hash(), other.content_hash()}) == 3
     engine = mujoco.to_setup().engine
-    assert (engine.name, engine.friction, engine.timestep, engine.steps_per_sample(0.001)) == ("mujoco", 0.5, 0.0005, 2)
+    assert (engine.name, engine.friction, engine.timestep) == ("mujoco", 0.5, 0.0005)
+    assert engine.steps_per_sample(0.001) == 2
     assert mujoco.with_controller("bsc_pid").to_setup().engine == engine
     assert ScenarioSpec.parse(mujoco.normalised()).content_hash() == mujoco.content_hash()
 
@@ -38,7 +40,8 @@ def test_the_engine_fields_reach_the_setup_and_the_hash():
     ({"engine": "mujoco", "timestep": 0.0003}, "plant.timestep"),  # does not divide dt
     ({"engine": "mujoco", "wheels": ["a", "a"]}, "plant.wheels"),
     ({"engine": "mujoco", "model": "robot.xml"}, "plant.model"),  # a path: the command line's only
-    ({"engine": "mujoco", "model": '<mujoco><asset><texture file="/etc/passwd"/></asset></mujoco>'}, "plant.model"),
+    ({"engine": "mujoco", "model": '<mujoco><asset><texture file="/etc/passwd"/></asset></mujoco>'},
+     "plant.model"),
 ])
 def test_bad_engine_fields_are_named(plant, field):
     with pytest.raises(SpecValidationError) as caught:
@@ -51,11 +54,10 @@ def test_a_model_file_is_read_relative_to_the_scenario_file(tmp_path):
     text = generated_model(RobotParams(mass=1.0, inertia=0.0042, wheel_radius=0.033, half_track=0.08,
                                        com_offset=0.0), name="from_file")
     (tmp_path / "models" / "robot.xml").write_text(text, encoding="utf-8")
-    (tmp_path / "run.toml").write_text('controller = "bsc"\n[plant]\nengine = "mujoco"\nmodel = "models/robot.xml"\n',
-                                       encoding="utf-8")
+    scenario = 'controller = "bsc"\n[plant]\nengine = "mujoco"\nmodel = "{}"\n'
+    (tmp_path / "run.toml").write_text(scenario.format("models/robot.xml"), encoding="utf-8")
     assert load_scenario(tmp_path / "run.toml").to_setup().engine.model == text
-    (tmp_path / "missing.toml").write_text('controller = "bsc"\n[plant]\nengine = "mujoco"\nmodel = "none.xml"\n',
-                                           encoding="utf-8")
+    (tmp_path / "missing.toml").write_text(scenario.format("none.xml"), encoding="utf-8")
     with pytest.raises(SpecError) as caught:
         load_scenario(tmp_path / "missing.toml")
     assert caught.value.field == "plant.model"

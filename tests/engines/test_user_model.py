@@ -19,8 +19,8 @@ from wmrlab.core.simulate import simulate
 from wmrlab.core.trajectories import Circle
 from wmrlab.errors import SpecError
 
-# A lab's own model: the chassis frame ahead of the axle, the right wheel's joint axis pointing right (-y), the
-# left one's left, velocity servos on the wheels and a position servo on a sensor mast.
+# A lab's own model: the chassis frame ahead of the axle, the right wheel's joint axis pointing right (-y),
+# the left one's left, velocity servos on the wheels and a position servo on a sensor mast.
 LAB_MODEL = """<mujoco model="lab_robot">
   <option timestep="0.001"/>
   <worldbody>
@@ -56,7 +56,8 @@ LAB_ROBOT = RobotParams(mass=2.3, inertia=0.02, wheel_radius=0.06, half_track=0.
 
 
 def _setup(**engine) -> SimulationSetup:
-    return SimulationSetup("bsc", duration=10.0, dt=0.002, robot=LAB_ROBOT, trajectory=Circle(radius=0.5, omega=0.3),
+    return SimulationSetup("bsc", duration=10.0, dt=0.002, robot=LAB_ROBOT,
+                           trajectory=Circle(radius=0.5, omega=0.3),
                            initial_pose=(0.0, -0.05, 0.1), control=SampledControl(50.0),
                            engine=PlantEngine(model=LAB_MODEL, wheels=("drive_r", "drive_l"), **engine))
 
@@ -69,7 +70,8 @@ def test_a_users_model_with_other_names_and_a_reversed_axis_runs_and_tracks():
     assert not result.metrics.diverged
     # it starts 5 cm off a 0.15-m/s circle, never strays further than 6 cm and ends closer
     assert result.metrics.peak_epose < 0.06 and result.metrics.final_epose < 0.04
-    assert result["y"][0] == pytest.approx(-0.05, abs=1e-9) and result["theta"][0] == pytest.approx(0.1, abs=1e-9)
+    assert result["y"][0] == pytest.approx(-0.05, abs=1e-9)
+    assert result["theta"][0] == pytest.approx(0.1, abs=1e-9)
 
 
 def test_the_given_signs_are_the_ones_used():
