@@ -22,11 +22,12 @@ P_NOMINAL = 4  # m, I, r, L, d of the controller's model (indices 4..8)
 P_PLANT = 9  # m, I, r, L, d of the simulated robot (indices 9..13)
 P_TORQUE_LIMIT, P_DIST_AMP, P_DIST_FREQ, P_NPID_DELTA, P_FILTER_N, P_BOUND = 14, 15, 16, 17, 18, 19
 P_SETTLE_FRACTION, P_SETTLE_FLOOR = 20, 21
-# The wheels of the controller's model (22..25) and of the simulated robot (26..29): J_w, then the gear
-# friction's Coulomb c and viscous b, then its smoothing ω_ε (0 entries leave the thesis's model unchanged)
-P_NOMINAL_WHEEL, P_PLANT_WHEEL = 22, 26
-W_INERTIA, W_COULOMB, W_VISCOUS, W_SMOOTHING = 0, 1, 2, 3
-P_SIZE = 30
+# The wheels of the controller's model (22..26) and of the simulated robot (27..31): their inertia's share of
+# H̄, 2 J_w/r² [kg] and 2 J_w L²/r² [kg·m²], then the gear friction's Coulomb c, viscous b and smoothing ω_ε
+# (zeros leave the thesis's model unchanged)
+P_NOMINAL_WHEEL, P_PLANT_WHEEL = 22, 27
+W_MASS, W_SPIN, W_COULOMB, W_VISCOUS, W_SMOOTHING = 0, 1, 2, 3, 4
+P_SIZE = 32
 
 # State: pose, body velocities, the controller's own states c0..c3 (integrators, filters).
 N_STATE = 9
@@ -188,18 +189,18 @@ def _gear_friction(wheel_speed, wheels, P):
 
 @njit(inline="always")
 def _has_friction(wheels, P):
-    return P[wheels + W_COULOMB] != 0.0 or P[wheels + W_VISCOUS] != 0.0
+    """Whether the gear friction at P[wheels:] is on (c, b >= 0: one comparison, no second branch)."""
+    return P[wheels + W_COULOMB] + P[wheels + W_VISCOUS] != 0.0
 
 
 @njit(inline="always")
 def _inertias(base, wheels, P):
     """The diagonal of H̄ with the wheels' inertia: (m_t + 2 J_w/r², I − m_t d² + 2 J_w L²/r²) for `appendix`,
     (m_t + 2 J_w/r², I + 2 J_w L²/r²) for eq. 3.88."""
-    m, inertia, r, half_track, d = P[base], P[base + 1], P[base + 2], P[base + 3], P[base + 4]
-    wheel = 2.0 * P[wheels + W_INERTIA] / (r * r)
+    m, inertia, d = P[base], P[base + 1], P[base + 4]
     if P[P_DYNAMICS] == 0.0:
-        return m + wheel, inertia - m * d * d + wheel * half_track * half_track
-    return m + wheel, inertia + wheel * half_track * half_track
+        return m + P[wheels + W_MASS], inertia - m * d * d + P[wheels + W_SPIN]
+    return m + P[wheels + W_MASS], inertia + P[wheels + W_SPIN]
 
 
 @njit(inline="always")

@@ -47,9 +47,19 @@ class RobotParams:
         return self.wheel_friction != (0.0, 0.0)
 
     @property
+    def wheel_mass(self) -> float:
+        """2 J_w/r²: the wheels' inertia as a mass along v [kg]."""
+        return 2.0 * self.wheel_inertia / (self.wheel_radius * self.wheel_radius)
+
+    @property
+    def wheel_spin_inertia(self) -> float:
+        """2 J_w L²/r²: the wheels' inertia about the vertical as the robot turns [kg·m²]."""
+        return self.wheel_mass * self.half_track * self.half_track
+
+    @property
     def effective_mass(self) -> float:
         """m_t + 2 J_w/r²: the mass that the wheel torques accelerate along v [kg]."""
-        return self.mass + 2.0 * self.wheel_inertia / self.wheel_radius**2
+        return self.mass + self.wheel_mass
 
     def wheel_speeds(self, v: float, omega: float) -> tuple[float, float]:
         """φ̇_R, φ̇_L = (v ± L ω)/r [rad/s]."""
@@ -63,8 +73,7 @@ class RobotParams:
         coulomb, viscous = self.wheel_friction
         slope = coulomb / self.friction_smoothing + viscous
         r, L = self.wheel_radius, self.half_track
-        spin = 2.0 * self.wheel_inertia * L * L / (r * r)
-        about = self.inertia - self.mass * self.com_offset**2 + spin
+        about = self.inertia - self.mass * self.com_offset**2 + self.wheel_spin_inertia
         return max(2.0 * slope / (r * r * self.effective_mass), 2.0 * slope * L * L / (r * r * about))
 
     def check_step(self, dt: float) -> None:
@@ -124,8 +133,7 @@ def accelerations_closed_form(p: RobotParams, v: float, omega: float, tau_r: flo
     if p.has_friction:
         speed_r, speed_l = p.wheel_speeds(v, omega)
         tau_r, tau_l = tau_r - p.friction_torque(speed_r), tau_l - p.friction_torque(speed_l)
-    m_v = p.effective_mass
-    spin = 2.0 * p.wheel_inertia * L * L / (r * r)  # the wheels' share of the inertia about the vertical
+    m_v, spin = p.effective_mass, p.wheel_spin_inertia
     if variant == "appendix":
         return (tau_r + tau_l) / (r * m_v), L * (tau_r - tau_l) / (r * (I - m * d * d + spin))
     # eq. 3.88: m v̇ − m d ω² = (τ_r + τ_l)/r,  I ω̇ + m d ω v = L (τ_r − τ_l)/r

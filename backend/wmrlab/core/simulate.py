@@ -100,7 +100,7 @@ def _parameters(setup: SimulationSetup) -> np.ndarray:
     for base, p in ((kernel.P_NOMINAL, nominal), (kernel.P_PLANT, plant)):
         P[base: base + 5] = (p.mass, p.inertia, p.wheel_radius, p.half_track, p.com_offset)
     for wheels, p in ((kernel.P_NOMINAL_WHEEL, nominal), (kernel.P_PLANT_WHEEL, plant)):
-        P[wheels: wheels + 4] = (p.wheel_inertia, *p.wheel_friction, p.friction_smoothing)
+        P[wheels: wheels + 5] = (p.wheel_mass, p.wheel_spin_inertia, *p.wheel_friction, p.friction_smoothing)
     P[kernel.P_TORQUE_LIMIT] = math.inf if plant.torque_limit is None else plant.torque_limit
     P[kernel.P_DIST_AMP] = setup.disturbance.amplitude
     P[kernel.P_DIST_FREQ] = setup.disturbance.frequency
