@@ -68,3 +68,13 @@ def test_a_sampled_run_in_mujoco_has_the_realistic_runs_metrics_and_a_batch_thei
     batch = simulate_batch(setup, rows)
     assert batch["rms_epose"][0] == pytest.approx(single.metrics.rms_epose, rel=1e-12)
     assert batch["rms_epose"][1] != batch["rms_epose"][0] and "torque_limit_time" in batch.names
+
+
+def test_the_thesis_robot_agrees_too_its_centre_of_mass_ahead_of_the_axle():
+    from wmrlab.core.robot import RobotParams
+
+    robot = RobotParams(torque_limit=20.45)  # Table 3.1, d = 0.1 m ahead, with the motor's stall torque
+    own = SimulationSetup("bsc_npid", duration=20.0, robot=robot, trajectory=Circle(radius=2.0, omega=0.1))
+    mj = simulate(replace(own, engine=PlantEngine()))
+    assert not mj.metrics.diverged
+    assert _gap_over_distance(mj, simulate(own)) < 0.01
