@@ -19,6 +19,7 @@ the vertical load (the contact forces on the wheel body). The metrics are comput
 
 from __future__ import annotations
 
+import logging
 import math
 import xml.etree.ElementTree as ET
 
@@ -38,6 +39,16 @@ EXTRA_CHANNELS = ("slip_r", "slip_l", "load_r", "load_l")
 CHANNELS = realistic_kernel.REALISTIC_CHANNELS + EXTRA_CHANNELS
 SLIP_FLOOR = 0.01  # m/s: the rim speed below which slip is taken relative to this speed
 _Z = np.array([0.0, 0.0, 1.0])
+_log = logging.getLogger(__name__)
+
+
+def _log_warning(message: str) -> None:
+    """MuJoCo's warnings go to logging instead of a MUJOCO_LOG.TXT in the working directory; a run tells its own
+    divergence from its data's warning counters."""
+    _log.warning("mujoco: %s", message)
+
+
+mujoco.set_mju_user_warning(_log_warning)
 
 
 def model_text(setup: SimulationSetup) -> str:
