@@ -16,7 +16,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from wmrlab.core import SimulationSetup, simulate
+from wmrlab.core import SimulationSetup, controllers, simulate
 from wmrlab.core.control_rate import SampledControl, step_for
 from wmrlab.core.engines.spec import PlantEngine
 from wmrlab.core.gains import gains_for
@@ -25,6 +25,7 @@ from wmrlab.scenario import robots
 
 RATE = 30.0  # Hz, the Burger's OpenCR velocity loop
 GENTLE = Circle(radius=0.5, omega=0.2)
+BSC = controllers.thesis()[0].name
 
 
 def figures(quick: bool) -> list[dict]:
@@ -37,7 +38,7 @@ def figures(quick: bool) -> list[dict]:
 
 
 def _burger(gains=None) -> SimulationSetup:
-    return SimulationSetup("bsc", gains=gains, duration=10.0, dt=step_for(RATE), trajectory=GENTLE,
+    return SimulationSetup(BSC, gains=gains, duration=10.0, dt=step_for(RATE), trajectory=GENTLE,
                            robot=robots.get("turtlebot3_burger").robot, control=SampledControl(RATE))
 
 
@@ -74,7 +75,7 @@ def _bare_steps(setup: SimulationSetup) -> float:
 
 def _agreement() -> list[dict]:
     out = []
-    aggressive = gains_for("bsc", kx=100.0, ky=100.0, kth=100.0, k1=100.0, k2=100.0)
+    aggressive = gains_for(BSC, kx=100.0, ky=100.0, kth=100.0, k1=100.0, k2=100.0)
     for label, friction, gains, target in (("gentle circle, friction 1", 1.0, None, "target < 1 %"),
                                            ("friction 0.1, aggressive gains", 0.1, aggressive,
                                             "where the wheels must slip")):

@@ -20,20 +20,24 @@ from pathlib import Path
 
 import httpx
 
+from wmrlab.core import controllers
 from wmrlab.perf.service import _Server
+
+THESIS = [c.name for c in controllers.thesis()]  # BSC, BSC+PID, BSC+NPID
+BSC = THESIS[0]
 
 FINISHED = ("succeeded", "failed", "cancelled")
 QUEUE_CAP = 5
 
 # one batch, cell or chunk of each is far longer than the 2-s target: only a check inside it meets the target
 CANCELLED_JOBS = {
-    "simulate": ("/api/jobs", {"kind": "simulate", "controllers": ["bsc", "bsc_pid", "bsc_npid"],
+    "simulate": ("/api/jobs", {"kind": "simulate", "controllers": THESIS,
                                "scenario": {"duration": 1000.0}}),
-    "tune": ("/api/jobs", {"kind": "tune", "spec": {"controller": "bsc", "population": 3000, "generations": 2,
+    "tune": ("/api/jobs", {"kind": "tune", "spec": {"controller": BSC, "population": 3000, "generations": 2,
                                                     "scenario": {"duration": 200.0}}}),
     "campaign": ("/api/campaigns", {"spec": {"base": {"duration": 100.0}, "samples": 2000,
                                              "vary": {"initial_pose": {"y": {"uniform": [-0.5, 0.5]}}}}}),
-    "benchmark": ("/api/benchmarks", {"spec": {"controllers": ["bsc"], "optimizers": ["ga"], "seeds": 1,
+    "benchmark": ("/api/benchmarks", {"spec": {"controllers": [BSC], "optimizers": ["ga"], "seeds": 1,
                                                "budget": 60000, "population": 3000, "scenarios": ["eight-origin"]}}),
 }
 
@@ -64,7 +68,7 @@ def _job_id(answer: httpx.Response) -> int:
 def _short_job(client: httpx.Client) -> float:
     start = time.perf_counter()
     job = _job_id(client.post("/api/jobs", json={"kind": "simulate", "scenario": {
-        "controller": "bsc", "duration": 0.01, "initial_pose": [round(time.time() % 1, 6), 0, 0]}}))
+        "controller": BSC, "duration": 0.01, "initial_pose": [round(time.time() % 1, 6), 0, 0]}}))
     if _wait(client, job) != "succeeded":
         raise RuntimeError(f"the short job {job} did not succeed")
     return time.perf_counter() - start
@@ -72,7 +76,7 @@ def _short_job(client: httpx.Client) -> float:
 
 def victim_behind_tunings(server: _Server) -> tuple[float, float]:
     """(the victim's short job behind two long tunings of another client, the same on the idle server)."""
-    tuning = {"kind": "tune", "spec": {"controller": "bsc", "population": 30, "generations": 2000,
+    tuning = {"kind": "tune", "spec": {"controller": BSC, "population": 30, "generations": 2000,
                                        "scenario": {"duration": 3.0}}}
     with _client(server, "127.0.0.1") as hog, _client(server, "127.0.0.2") as victim:
         for _ in range(2):  # each pool process loads the loops at its first job
@@ -93,12 +97,12 @@ def victim_behind_tunings(server: _Server) -> tuple[float, float]:
 
 # a small job of each kind: two at once load its loops in both pool processes before the measured one
 WARM_JOBS = {
-    "simulate": {"kind": "simulate", "controllers": ["bsc", "bsc_pid", "bsc_npid"], "scenario": {"duration": 1.0}},
-    "tune": {"kind": "tune", "spec": {"controller": "bsc", "population": 4, "generations": 1,
+    "simulate": {"kind": "simulate", "controllers": THESIS, "scenario": {"duration": 1.0}},
+    "tune": {"kind": "tune", "spec": {"controller": BSC, "population": 4, "generations": 1,
                                       "scenario": {"duration": 200.0}}},
     "campaign": {"spec": {"base": {"duration": 100.0}, "samples": 2,
                           "vary": {"initial_pose": {"y": {"uniform": [-0.5, 0.5]}}}}},
-    "benchmark": {"spec": {"controllers": ["bsc"], "optimizers": ["ga"], "seeds": 1, "budget": 10,
+    "benchmark": {"spec": {"controllers": [BSC], "optimizers": ["ga"], "seeds": 1, "budget": 10,
                            "population": 5, "scenarios": ["eight-origin"]}},
 }
 
@@ -149,7 +153,7 @@ def forged_floods(server: _Server) -> tuple[int, int]:
 
 
 def _queued(i: int) -> dict:
-    return {"kind": "simulate", "scenario": {"controller": "bsc", "duration": 0.1, "initial_pose": [i, 0, 0]}}
+    return {"kind": "simulate", "scenario": {"controller": BSC, "duration": 0.1, "initial_pose": [i, 0, 0]}}
 
 
 def figures() -> list[dict]:
