@@ -63,12 +63,13 @@ def run_benchmark(spec: BenchmarkSpec, on_cell: Callable[[CellResult, int, int],
         if should_stop is not None and should_stop():
             cancelled = True
             break
-        results = map_chunk(spec, chunk)
-        for result in results:
+        returned = 0  # map_chunk may yield its results as they finish (CellPool)
+        for result in map_chunk(spec, chunk):
+            returned += 1
             finished[result.key] = result
             if on_cell is not None:
                 on_cell(result, len(finished), total)
-        if len(results) < len(chunk):  # stopped inside a cell
+        if returned < len(chunk):  # stopped inside a cell
             cancelled = True
             break
     ordered = [finished[cell_key(*cell)] for cell in spec.cells() if cell_key(*cell) in finished]
