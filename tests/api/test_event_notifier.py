@@ -4,6 +4,7 @@ database is read once per look whatever the number of streams."""
 from __future__ import annotations
 
 import asyncio
+from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
@@ -12,6 +13,13 @@ from wmrlab.db import Database
 from wmrlab.db.job_states import JobKind
 from wmrlab.db.repositories import JobStore
 from wmrlab.api.event_notifier import EventNotifier
+
+
+def run_alone(coroutine):
+    """`asyncio.run` in a thread of its own: the test worker's main thread may already run a loop (Playwright's
+    sync API runs one for as long as a browser test's session fixture lives)."""
+    with ThreadPoolExecutor(1) as thread:
+        return thread.submit(asyncio.run, coroutine).result()
 
 
 @pytest.fixture(params=backend_params())
@@ -66,7 +74,7 @@ def test_a_hundred_streams_each_get_their_jobs_events_from_one_read_per_look(job
         finally:
             await notifier.stop()
 
-    notifier, got = asyncio.run(scenario())
+    notifier, got = run_alone(scenario())
     steps_of_first = [[e.data["step"] for e in events] for events in [got[0], *got[2:]]]
     assert steps_of_first == [[0, 1, 2, 3, 4]] * 99
     assert [e.data["step"] for e in got[1]] == [0, -1, -2, -3, -4]
@@ -93,7 +101,7 @@ def test_an_event_found_by_both_the_backlog_and_the_notifier_is_delivered_once(j
         finally:
             await notifier.stop()
 
-    backlog, later = asyncio.run(scenario())
+    backlog, later = run_alone(scenario())
     assert [e.event for e in backlog] == ["status", "status", "progress"]  # queued, running, progress
     assert [e.data["step"] for e in later] == [2]
 
