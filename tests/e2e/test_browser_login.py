@@ -5,13 +5,13 @@ and the dashboard sends the browser back to the login page."""
 from __future__ import annotations
 
 import httpx
+from playwright.sync_api import expect
 
 
 def test_logging_out_ends_the_session_on_the_server(page, server):
     page.goto(server.url("/runs"))
     logout = page.locator("#logout")
-    logout.wait_for()
-    assert logout.inner_text() == "Log out operator"
+    expect(logout).to_have_text("Log out operator")  # filled once the page has read its session
     (cookie,) = [c["value"] for c in page.context.cookies(server.base_url) if c["name"] == "wmrlab_session"]
     assert httpx.get(server.url("/api/runs"), cookies={"wmrlab_session": cookie}).status_code == 200
     logout.click()
@@ -27,4 +27,4 @@ def test_a_token_pasted_into_the_login_form_opens_a_session(page, server):
     page.fill("#token", server.http.headers["Authorization"].split()[1])
     page.click("button[type=submit]")
     page.wait_for_url(server.url("/jobs"))
-    assert page.locator("#logout").inner_text() == "Log out e2e"
+    expect(page.locator("#logout")).to_have_text("Log out e2e")
