@@ -8,7 +8,7 @@ STAMP := $(VENV)/.installed
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet --group test --group docs -e '.[postgres,dask,notebook,mujoco]'
+	$(BIN)/pip install --quiet --group test --group docs -e '.[postgres,dask,notebook,mujoco,logs]'
 	touch $(STAMP)
 
 .PHONY: serve test bench reproduce
