@@ -25,15 +25,19 @@ def create_command(name: str = typer.Option(..., "--name", help="What the token 
     typer.echo(secret)
 
 
+def _moment(when) -> str:
+    """A stored time to the second, or "never" for one that has not happened."""
+    return when.isoformat(timespec="seconds") if when else "never"
+
+
 @app.command("list")
 def list_command(db: str = DB_OPTION) -> None:
     """Every token's name, scope, creation and last use (never the secrets)."""
     from wmrlab.db.repositories.tokens import TokenStore
 
     for record in TokenStore(open_database(db, schema=True)).list():
-        used = record.last_used_at.isoformat(timespec="seconds") if record.last_used_at else "never"
-        typer.echo(f"{record.name}\t{record.scope}\tcreated {record.created_at.isoformat(timespec='seconds')}"
-                   f"\tlast used {used}")
+        typer.echo(f"{record.name}\t{record.scope}\tcreated {_moment(record.created_at)}"
+                   f"\tlast used {_moment(record.last_used_at)}")
 
 
 @app.command("revoke")
@@ -51,9 +55,8 @@ def sessions_command(db: str = DB_OPTION) -> None:
     from wmrlab.db.repositories.sessions import SessionStore
 
     for s in SessionStore(open_database(db, schema=True)).list():
-        used = s.last_used_at.isoformat(timespec="seconds") if s.last_used_at else "never"
-        typer.echo(f"{s.id}\t{s.name}\t{s.scope}\topened {s.created_at.isoformat(timespec='seconds')}"
-                   f"\texpires {s.expires_at.isoformat(timespec='seconds')}\tlast used {used}")
+        typer.echo(f"{s.id}\t{s.name}\t{s.scope}\topened {_moment(s.created_at)}"
+                   f"\texpires {_moment(s.expires_at)}\tlast used {_moment(s.last_used_at)}")
 
 
 @app.command("revoke-session")
