@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from datetime import datetime
 from typing import Any
 
 from pydantic import BaseModel, Field
 
 from wmrlab.api.schemas.common import JobStatusName
 from wmrlab.api.schemas.jobs import JobPublic, Labelled
+from wmrlab.api.schemas.records import record_fields
 from wmrlab.campaigns.kind import campaign_kind
 from wmrlab.db.repositories.campaigns import CampaignRecord
 
@@ -35,35 +35,28 @@ class SampleRow(BaseModel):
     metrics: list[dict[str, Any] | None]
 
 
-class CampaignBrief(BaseModel):
-    id: int
-    job_id: int | None
-    name: str | None
+# A campaign's stored fields the index lists; its page adds those of _DETAIL (its status is its job's).
+_DETAIL = ("seed", "content_hash", "tuning_id", "elapsed", "spec", "layout")
+_BRIEF = record_fields(CampaignRecord, name="CampaignBriefFields", exclude=(*_DETAIL, "status", "summary"))
+
+
+class CampaignBrief(_BRIEF):
     status: JobStatusName
     kind: str = Field(description='"sweep", "2-D grid", "Monte Carlo" or "sweep × Monte Carlo"')
-    done: int
-    total: int
     labels: list[str]
-    created_at: datetime
-    finished_at: datetime | None
 
     @classmethod
     def of(cls, record: CampaignRecord, status: str) -> CampaignBrief:
         """`status` is its job's (`CampaignStore.state`)."""
-        return cls(id=record.id, job_id=record.job_id, name=record.name, status=str(status),
-                   kind=campaign_kind(record.spec), done=record.done,
-                   total=record.total, labels=record.labels, created_at=record.created_at,
-                   finished_at=record.finished_at)
+        stored = {name: getattr(record, name) for name in _BRIEF.model_fields}
+        return cls(**stored, status=str(status), kind=campaign_kind(record.spec), labels=record.labels)
 
 
-class CampaignPublic(CampaignBrief):
-    seed: int | None
-    content_hash: str
+class CampaignPublic(CampaignBrief, record_fields(CampaignRecord, include=_DETAIL, descriptions={
+        "tuning_id": "The robust tuning run before the campaign, if any",
+        "spec": "The normalised spec, every gain explicit",
+        "layout": "labels, controllers, varied quantities and grid axes"})):
     error: str | None = Field(description="Why its job failed")
-    tuning_id: int | None = Field(description="The robust tuning run before the campaign, if any")
-    elapsed: float | None
-    spec: dict[str, Any] = Field(description="The normalised spec, every gain explicit")
-    layout: dict[str, Any] | None = Field(description="labels, controllers, varied quantities and grid axes")
     summary: dict[str, Any] | None = Field(description="Per controller: statistics, worst cases; per grid point; "
                                                        "the band (wmrlab.campaigns.statistics.summarise)")
     samples: list[SampleRow] | None = None
@@ -72,8 +65,7 @@ class CampaignPublic(CampaignBrief):
     def of(cls, record: CampaignRecord, status: str, *, error: str | None = None, summary: dict | None = None,
            samples: list[dict[str, Any]] | None = None) -> CampaignPublic:
         brief = CampaignBrief.of(record, status)
-        return cls(**brief.model_dump(), seed=record.seed, content_hash=record.content_hash, error=error,
-                   tuning_id=record.tuning_id, elapsed=record.elapsed, spec=record.spec, layout=record.layout,
+        return cls(**brief.model_dump(), **{name: getattr(record, name) for name in _DETAIL}, error=error,
                    summary=summary, samples=samples)
 
 

@@ -8,6 +8,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, Field, field_validator
 
 from wmrlab.api.schemas.common import JobStatusName, Strict
+from wmrlab.api.schemas.records import record_fields
 from wmrlab.db.job_states import JobKind
 from wmrlab.db.records import JobRecord
 from wmrlab.scenario.controller_name import ControllerList, ControllerName
@@ -58,15 +59,17 @@ class CompilingPublic(BaseModel):
     elapsed_seconds: float
 
 
-class JobPublic(BaseModel):
-    id: int
+# The job record's fields the API serves as stored; what it leaves out is the queue's own bookkeeping (leases,
+# idempotency keys) and what it reads out of the payload and the result instead.
+_JOB_FIELDS = record_fields(JobRecord, name="JobFields", exclude=(
+    "kind", "status", "payload", "result", "lease_owner", "lease_expires_at", "idempotency_key"))
+
+
+class JobPublic(_JOB_FIELDS):
+    """A job: its record's fields, with what its payload and result say (runs, tuning, controllers)."""
+
     kind: str
     status: JobStatusName
-    progress: float
-    attempts: int
-    max_attempts: int
-    cancel_requested: bool
-    error: str | None
     run_ids: list[int]
     reused_run_ids: list[int]
     tuning_id: int | None
@@ -75,10 +78,6 @@ class JobPublic(BaseModel):
     name: str | None
     tags: list[str]
     controllers: list[str]
-    created_at: datetime
-    started_at: datetime | None
-    finished_at: datetime | None
-    updated_at: datetime
     compiling: CompilingPublic | None = Field(
         None, description="Set while the job waits for a loop to compile (the first run on this machine)")
 
@@ -92,14 +91,13 @@ class JobPublic(BaseModel):
         else:
             controllers = [r["scenario"]["controller"] for r in payload.get("runs", [])]
         # status as a plain str: pydantic 2.6 (the lower bound) refuses a StrEnum member for a Literal
+        stored = {name: getattr(job, name) for name in _JOB_FIELDS.model_fields}
         return cls(
-            id=job.id, kind=job.kind, status=str(job.status), progress=job.progress, attempts=job.attempts,
-            max_attempts=job.max_attempts, cancel_requested=job.cancel_requested, error=job.error,
+            **stored, kind=job.kind, status=str(job.status),
             run_ids=result.get("run_ids", []), reused_run_ids=result.get("reused_run_ids", []),
             tuning_id=result.get("tuning_id"), campaign_id=result.get("campaign_id"),
             benchmark_id=result.get("benchmark_id"), name=payload.get("name"), tags=payload.get("tags") or [],
-            controllers=[c for c in controllers if c], created_at=job.created_at, started_at=job.started_at,
-            finished_at=job.finished_at, updated_at=job.updated_at,
+            controllers=[c for c in controllers if c],
         )
 
 

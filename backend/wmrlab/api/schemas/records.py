@@ -11,14 +11,15 @@ from typing import Any, get_type_hints
 from pydantic import BaseModel, Field, create_model
 
 
-def record_fields(record: type, *, exclude: Collection[str] = (), descriptions: Mapping[str, str] | None = None,
-                  name: str | None = None) -> type[BaseModel]:
-    """A pydantic model with the fields of the dataclass `record` (types, defaults), less `exclude`, to derive a
-    public model from: `class RunSummary(record_fields(RunRecord, exclude=...)): label: str`."""
+def record_fields(record: type, *, exclude: Collection[str] = (), include: Collection[str] | None = None,
+                  descriptions: Mapping[str, str] | None = None, name: str | None = None) -> type[BaseModel]:
+    """A pydantic model with the fields of the dataclass `record` (types, defaults), only those of `include` when
+    given, less `exclude`, to derive a public model from:
+    `class RunSummary(record_fields(RunRecord, exclude=...)): label: str`."""
     hints = get_type_hints(record)
     fields: dict[str, Any] = {}
     for f in dataclasses.fields(record):
-        if f.name in exclude:
+        if f.name in exclude or (include is not None and f.name not in include):
             continue
         info: dict[str, Any] = {"description": (descriptions or {}).get(f.name)}
         if f.default is not dataclasses.MISSING:

@@ -1,0 +1,78 @@
+"""The API's job, run and tuning models take their stored fields from the db's record types (one declaration per
+field, `api.schemas.records.record_fields`), and no class name of the API's schemas names a second class of the
+db or the reports."""
+
+from __future__ import annotations
+
+import ast
+import dataclasses
+from datetime import datetime
+from pathlib import Path
+from typing import get_type_hints
+
+import pytest
+
+import wmrlab
+from wmrlab.api.schemas.jobs import JobDetail, JobPublic
+from wmrlab.api.schemas.records import record_fields
+from wmrlab.api.schemas.runs import RunSummary
+from wmrlab.api.schemas.tunings import TuningPublic
+from wmrlab.db.job_states import JobKind, JobStatus
+from wmrlab.db.records import JobRecord, RunRecord, TuningRecord
+
+PACKAGE = Path(wmrlab.__file__).resolve().parent
+
+
+@pytest.mark.parametrize("model, record, served_otherwise", [
+    (JobPublic, JobRecord, {"kind", "status"}),  # the enums as their text
+    (RunSummary, RunRecord, set()),
+    (TuningPublic, TuningRecord, set())])
+def test_a_model_s_stored_fields_have_the_record_s_types(model, record, served_otherwise):
+    hints = get_type_hints(record)
+    shared = [f.name for f in dataclasses.fields(record) if f.name in model.model_fields]
+    assert len(shared) >= 5
+    for name in shared:
+        if name not in served_otherwise:
+            assert model.model_fields[name].annotation == hints[name], name
+
+
+def test_record_fields_follows_the_record_and_leaves_out_what_it_is_told():
+    @dataclasses.dataclass(frozen=True)
+    class Toy:
+        id: int
+        secret: str
+        tags: list[str] = dataclasses.field(default_factory=list)
+
+    model = record_fields(Toy, exclude=("secret",), descriptions={"id": "the id"})
+    assert list(model.model_fields) == ["id", "tags"]
+    assert model.model_fields["id"].description == "the id" and model(id=3).tags == []
+
+
+def test_a_job_is_served_with_its_record_s_values_and_without_its_lease():
+    at = datetime(2026, 1, 2, 3, 4, 5)
+    job = JobRecord(id=7, kind=JobKind.TUNE, status=JobStatus.RUNNING, payload={"spec": {"controller": "bsc"},
+                    "name": "n", "tags": ["a"]}, progress=0.5, attempts=1, max_attempts=3, cancel_requested=False,
+                    error=None, result={"tuning_id": 4}, lease_owner="host:1", lease_expires_at=at,
+                    idempotency_key="k", created_at=at, started_at=at, finished_at=None, updated_at=at)
+    served = JobDetail.of(job).model_dump(mode="json")
+    assert {k: served[k] for k in ("id", "kind", "status", "progress", "attempts", "tuning_id", "controllers")} == \
+        {"id": 7, "kind": "tune", "status": "running", "progress": 0.5, "attempts": 1, "tuning_id": 4,
+         "controllers": ["bsc"]}
+    assert served["payload"] == job.payload and served["name"] == "n" and served["tags"] == ["a"]
+    assert not {"lease_owner", "lease_expires_at", "idempotency_key", "result"} & set(served)
+
+
+def _class_names(folder: Path) -> dict[str, str]:
+    names = {}
+    for path in folder.rglob("*.py"):
+        for node in ast.parse(path.read_text(encoding="utf-8")).body:
+            if isinstance(node, ast.ClassDef):
+                names[node.name] = str(path.relative_to(PACKAGE))
+    return names
+
+
+def test_no_class_of_the_api_s_schemas_shares_its_name_with_one_of_the_db_or_the_reports():
+    schemas = _class_names(PACKAGE / "api" / "schemas")
+    others = {**_class_names(PACKAGE / "db"), **_class_names(PACKAGE / "reports")}
+    assert len(schemas) > 20
+    assert {n: (schemas[n], others[n]) for n in set(schemas) & set(others)} == {}
