@@ -6,6 +6,8 @@ import json
 import tomllib
 
 import pytest
+
+import wmrlab
 from tests.cli_runner import cli_runner
 
 from wmrlab.cli.main import app
@@ -20,7 +22,10 @@ def test_every_shipped_file_but_the_table_list_is_a_preset_of_its_kind():
     files = {p.relative_to(experiments_dir()).with_suffix("").as_posix()
              for p in experiments_dir().rglob("*.toml")
              if "plugins" not in p.relative_to(experiments_dir()).parts}  # plug-in packages' own metadata
-    assert set(found) == files - {"thesis/tables"}
+    assert {name for name, kind in found.items() if kind != "result"} == files - {"thesis/tables"}
+    assert {name for name, kind in found.items() if kind == "result"} == {
+        p.relative_to(experiments_dir()).with_suffix("").as_posix() for p in experiments_dir().rglob("*.json")
+        if "plugins" not in p.relative_to(experiments_dir()).parts}  # tuning results (`wmrlab tune --out`)
     assert found["thesis/eight-origin-bsc_npid"] == "scenario"
     assert found["tuning/bsc_npid"] == "tuning" and found["tuning/bsc_npid-robust-linear"] == "tuning"
     assert {k for k, v in found.items() if v == "campaign"} == {
@@ -68,3 +73,24 @@ def test_list_show_and_copy(tmp_path):
 
     assert (TuningSpec.parse(load_document(target), base_dir=target.parent).normalised()
             == TuningSpec.parse(load_document(original), base_dir=original.parent).normalised())
+
+
+def test_a_copied_campaign_still_finds_the_tuning_results_it_names(tmp_path):
+    from wmrlab.campaigns import CampaignSpec
+
+    copied = cli_runner().invoke(app, ["presets", "copy", "campaigns/sample-rate-linear", str(tmp_path)])
+    assert copied.exit_code == 0, copied.output
+    target = tmp_path / "sample-rate-linear.toml"
+    tunings = [entry.get("tuning") for entry in tomllib.loads(target.read_text())["controllers"]]
+    assert "preset:campaigns/sample-rate-gains/bsc_npid" in tunings
+    original = preset_path("campaigns/sample-rate-linear")
+    copy = CampaignSpec.parse(load_document(target), base_dir=target.parent)
+    assert copy.model_dump() == CampaignSpec.parse(load_document(original), base_dir=original.parent).model_dump()
+
+
+def test_a_tuning_result_is_listed_as_a_result_and_is_not_a_scenario():
+    listed = cli_runner().invoke(app, ["presets", "list", "--kind", "result", "--json"])
+    assert listed.exit_code == 0, listed.output
+    assert "campaigns/sample-rate-gains/bsc" in {p["name"] for p in json.loads(listed.stdout)}
+    with pytest.raises(SpecError, match="tuning's result"):
+        wmrlab.preset("campaigns/sample-rate-gains/bsc")

@@ -23,8 +23,9 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field
 
 from wmrlab.core import controllers
-from wmrlab.errors import WmrlabError
+from wmrlab.errors import SpecError, WmrlabError
 from wmrlab.scenario.errors import SpecValidationError
+from wmrlab.scenario.presets import is_preset, preset_path
 from wmrlab.scenario.controller_name import ControllerName
 from wmrlab.scenario.schema import ScenarioSpec
 
@@ -41,7 +42,8 @@ class ControllerEntry(BaseModel):
     controller: ControllerName
     label: str | None = Field(None, min_length=1, max_length=60)
     gains: dict[str, float] = Field(default_factory=dict)
-    tuning: str | int | None = Field(None, description="A tuning result file, or a stored tuning's id")
+    tuning: str | int | None = Field(None, description="A tuning result file, a shipped one as `preset:NAME`, or a "
+                                                       "stored tuning's id")
 
 
 class CampaignController(BaseModel):
@@ -110,6 +112,8 @@ def _tuned_gains(field: str, ref: str | int, controller: str, base_dir: Path | N
             tuned_controller, gains = tunings(ref)
         except WmrlabError as exc:
             raise SpecValidationError([{"field": field, "value": ref, "message": str(exc)}]) from None
+    elif is_preset(ref):
+        tuned_controller, gains = _result_file(field, _shipped_result(field, ref))
     else:
         if base_dir is None:
             raise SpecValidationError([{"field": field, "value": ref,
@@ -121,6 +125,13 @@ def _tuned_gains(field: str, ref: str | int, controller: str, base_dir: Path | N
     if not gains:
         raise SpecValidationError([{"field": field, "value": ref, "message": "has no best gains (unfinished?)"}])
     return {name: float(value) for name, value in gains.items()}
+
+
+def _shipped_result(field: str, ref: str) -> Path:
+    try:
+        return preset_path(ref)
+    except SpecError as exc:
+        raise SpecValidationError([{"field": field, "value": ref, "message": exc.allowed}]) from None
 
 
 def _result_file(field: str, path: Path) -> tuple[str | None, dict[str, float]]:

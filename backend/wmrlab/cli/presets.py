@@ -24,7 +24,8 @@ NAME = typer.Argument(..., metavar="NAME", help="A preset's name, e.g. thesis/ei
 
 @app.command("list")
 def list_command(
-    kind: str | None = typer.Option(None, "--kind", help="Only this kind: scenario, tuning, campaign or benchmark."),
+    kind: str | None = typer.Option(None, "--kind", help="Only this kind: scenario, tuning, campaign, benchmark or result "
+                              "(a tuning's result)."),
     as_json: bool = typer.Option(False, "--json", help="Print name, kind, title and file of each as JSON."),
     output: Path | None = typer.Option(None, "--output", "-o", help="Write the list to this file."),
 ) -> None:

@@ -119,6 +119,9 @@ def preset(name: str) -> ScenarioSpec | TuningSpec | CampaignSpec:
         preset_path(name)  # raises with the closest names
         raise SpecError("preset", name, "not a scenario, tuning or campaign file")
     loader = {"scenario": scenario_spec, "tuning": tuning_spec, "campaign": campaign_spec}.get(kind)
+    if kind == "result":
+        raise SpecError("preset", name, "a tuning's result; a campaign names it as a controller's "
+                                        f"`tuning = \"preset:{name}\"`")
     if loader is None:
         raise SpecError("preset", name, f"a {kind} preset; run it with `wmrlab {kind} preset:{name}`")
     return loader(PRESET_PREFIX + name)

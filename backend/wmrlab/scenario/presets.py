@@ -20,7 +20,7 @@ from wmrlab.paths import experiments_dir
 
 PRESET_PREFIX = "preset:"
 _SUFFIXES = (".toml", ".json")
-PRESET_KINDS = ("scenario", "tuning", "campaign", "benchmark")
+PRESET_KINDS = ("scenario", "tuning", "campaign", "benchmark", "result")
 
 
 @dataclass(frozen=True)
@@ -35,9 +35,10 @@ class Preset:
 
 def _kind(document: dict) -> str | None:
     """campaign (a base and what varies), benchmark (optimizers over seeds), tuning (GA settings or scenarios
-    to tune on), scenario, or None."""
+    to tune on), scenario, result (a tuning's result, `wmrlab tune --out`, which campaigns name as a
+    controller's `tuning`), or None."""
     if "best_gains" in document:
-        return None  # a tuning's result (`wmrlab tune --out`), read by the campaigns that name it
+        return "result"
     if "base" in document or "vary" in document:
         return "campaign"
     if "seeds" in document or "optimizers" in document:
