@@ -63,3 +63,13 @@ def test_a_run_at_a_limit_says_the_share_of_time(tmp_path):
         said = f"at {words} {100 * metrics[name]:.3g} % of the time"
         assert (said in verdicts) == (metrics[name] > 0), (name, verdicts)
     assert metrics["current_limit_time"] > 0 or metrics["voltage_limit_time"] > 0
+
+
+def test_the_json_carries_the_verdicts_the_table_prints(tmp_path):
+    text = 'controller = "bsc"\nduration = 1.0\n[trajectory]\ntype = "linear"\n[control]\nrate = 50.0\n'
+    document = json.loads(_simulate(tmp_path, text, "--json"))
+    kinds = [v["kind"] for v in document["verdicts"]]
+    assert document["metrics"]["diverged"] and kinds[0] == "diverged"  # printed on stderr by the table
+    printed = _verdicts(_simulate(tmp_path, text))
+    assert printed == [v["text"] for v in document["verdicts"][1:]]
+    assert "sample_rate" in kinds  # BSC's k2 = 87.08 1/s held over 20 ms

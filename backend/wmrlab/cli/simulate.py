@@ -57,14 +57,24 @@ def simulate_command(
         except WmrlabError as error:
             raise in_file(scenario.label, error) from None
         document = {"scenario": scenario.spec.normalised(), "metrics": result.metrics.as_dict()}
+        document["verdicts"] = [{"kind": v.kind, "text": v.text} for v in run_verdicts(document, result)]
         if as_json:
             documents.append({"file": scenario.label, **document} if several else document)
             continue
         if number:
             typer.echo()
-        _print_table(scenario, result, document["metrics"], scenario.label if several else None)
+        _print_table(scenario, result, document, scenario.label if several else None)
     if as_json:
         print_json(documents if several else documents[0])
+
+
+def run_verdicts(document: dict, result) -> list:
+    """The verdicts of one run (wmrlab.scenario.verdicts, as GET /api/runs/{id}/verdicts serves them)."""
+    from wmrlab.scenario.verdicts import reference_top_speed, run_verdicts as verdicts
+
+    metrics = document["metrics"]
+    speed = reference_top_speed(result["t"], result["x_r"], result["y_r"])
+    return verdicts(document["scenario"], metrics, bool(metrics.get("diverged")), metrics.get("diverged_at"), speed)
 
 
 def _output_paths(output: Path | None, labels: list[str], several: bool) -> list[Path]:
@@ -85,10 +95,9 @@ def _output_paths(output: Path | None, labels: list[str], several: bool) -> list
     return [Path(str(output).replace("{stem}", stem)) for stem in stems]
 
 
-def _print_table(scenario, result, metrics: dict, label: str | None) -> None:
+def _print_table(scenario, result, document: dict, label: str | None) -> None:
     """The scenario's title (after its file, for several), the step a sampled controller runs at, one row per
     metric and the run's verdicts; divergence on stderr."""
-    from wmrlab.cli.run_verdicts import verdict_lines
     from wmrlab.core.gains import CONTROLLER_LABELS
 
     spec = scenario.spec
@@ -97,10 +106,11 @@ def _print_table(scenario, result, metrics: dict, label: str | None) -> None:
     if spec.step_note() is not None:
         typer.echo(spec.step_note())
     units = {**METRIC_UNITS, **REALISM_UNITS} if result.setup.realistic else METRIC_UNITS
-    rows = [[name, unit, metrics[name]] for name, unit in units.items()]
+    rows = [[name, unit, document["metrics"][name]] for name, unit in units.items()]
     typer.echo(format_table(["metric", "unit", "value"], rows, align_left=2))
-    for line in verdict_lines(spec, result):
-        typer.echo(f"verdict: {line}")
+    for verdict in document["verdicts"]:
+        if verdict["kind"] != "diverged":  # said on stderr below
+            typer.echo(f"verdict: {verdict['text']}")
     if result.metrics.diverged:
         where = "" if label is None else f"{label}: "
         typer.echo(f"{where}diverged at t = {result.metrics.diverged_at:g} s", err=True)

@@ -2,7 +2,8 @@
 
 For every ranked metric (lower is better; the time of the peak and the settling time are not ranked, see
 `wmrlab.core.metric_definitions`) the best run is marked and its improvement over each other run is given as
-the reduction (other − best)/other in percent (`reports.reduction`, the tables' own).
+the reduction (other − best)/other in percent (`reports.reduction`, the tables' own). Diverged and lost runs
+(wmrlab.core.limits) are never ranked, nor improved on.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from wmrlab.core.limits import lost_tracking
 from wmrlab.core.metric_definitions import ranked_metrics
 from wmrlab.db.records import RUN_METRICS, RunRecord
 from wmrlab.reports.reduction import reduction
@@ -30,9 +32,11 @@ def compare(runs: Sequence[RunRecord], metrics: Sequence[str] = RUN_METRICS) -> 
     """The best run of each metric and its improvement over the others, in the order the runs are handed."""
     best: dict[str, int | None] = {}
     gains: dict[str, dict[int, float | None]] = {}
+    # a diverged run's metrics stop where it stopped, and a lost one ends far off: neither is ranked
+    failed = {r.id for r in runs if r.diverged or lost_tracking(r.metrics.get("final_epose"), r.diverged)}
     for metric in metrics:
         values = {r.id: r.metrics.get(metric) for r in runs}
-        finite = {i: v for i, v in values.items() if v is not None and math.isfinite(v)}
+        finite = {i: v for i, v in values.items() if v is not None and math.isfinite(v) and i not in failed}
         if not finite or metric not in RANKED:
             best[metric], gains[metric] = None, {}
             continue

@@ -16,6 +16,7 @@ from wmrlab.api.schemas.common import ERRORS
 from wmrlab.api.routes.compare import parse_ids
 from wmrlab.api.schemas.run_ranges import MAX_RANGES, RANGE_HELP, parse_ranges
 from wmrlab.api.schemas.runs import RunPage, RunPublic, RunSummary, RunUpdate
+from wmrlab.api.schemas.verdict_lines import RunVerdicts, VerdictLine
 from wmrlab.core import trajectories
 from wmrlab.core.realistic_kernel import EXTRA_CHANNELS
 from wmrlab.core.simulate import CHANNELS
@@ -24,6 +25,7 @@ from wmrlab.db.repositories.deletions import MAX_BULK_RUNS
 from wmrlab.reports.selection import run_blocks
 from wmrlab.reports.stored_series import StoredRunSeries, stored_run_series
 from wmrlab.scenario.controller_name import ControllerName
+from wmrlab.scenario.verdicts import reference_top_speed, run_verdicts
 
 router = APIRouter(prefix="/api/runs", tags=["runs"])
 
@@ -67,6 +69,17 @@ def list_runs(
 def get_run(services: ServicesDep, run_id: RunId) -> RunPublic:
     run = services.runs.get(run_id)
     return RunPublic.of(run, served_channels(run))
+
+
+@router.get("/{run_id}/verdicts", response_model=RunVerdicts, responses={404: ERRORS[404]})
+def get_verdicts(services: ServicesDep, run_id: RunId) -> RunVerdicts:
+    """Why the run failed, in words, as `wmrlab simulate` prints it (wmrlab.scenario.verdicts)."""
+    run = services.runs.get(run_id)
+    names, data = services.runs.series(run_id)
+    speed = (reference_top_speed(*(data[:, names.index(c)] for c in ("t", "x_r", "y_r")))
+             if {"t", "x_r", "y_r"} <= set(names) else None)
+    found = run_verdicts(run.scenario or {}, run.metrics, run.diverged, run.diverged_at, speed)
+    return RunVerdicts(run_id=run.id, verdicts=[VerdictLine(kind=v.kind, text=v.text) for v in found])
 
 
 @router.get("/{run_id}/timeseries", responses={404: ERRORS[404], 422: ERRORS[422],
