@@ -4,6 +4,8 @@ budget, over how many seeds. Written as TOML or JSON (see `experiments/benchmark
     name = "fair benchmark"
     controllers = ["bsc_pid", "bsc_npid"]   # default: every registered controller
     scenarios = ["linear-origin", "eight-p1_2_90+disturbance"]   # default: the whole suite (`suite.py`)
+                                  # also "suite:machine", "preset:NAME", inline tables with a name and, on
+                                  # the command line, scenario files (`scenario_sources.py`)
     optimizers = ["ga", "de", "cmaes", "tpe", "random"]          # names, or tables as a tuning spec's [optimizer]
     budget = 900                  # simulations per tuning, the same for every optimizer (30 × 30, Table 4.1)
     population = 30               # every optimizer's batch
@@ -25,7 +27,8 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationEr
 
 from wmrlab.errors import SpecError, WmrlabError
 from wmrlab.benchmark.controllers import registered_controllers
-from wmrlab.benchmark.suite import suite_names, suite_scenario
+from wmrlab.benchmark.scenario_sources import name_problem, scenario_document, split_entries
+from wmrlab.benchmark.suite import suite_names
 from wmrlab.scenario.errors import SpecValidationError, describe_errors, field_error
 from wmrlab.tuning.optimizer_spec import OPTIMIZERS, NSGA2Settings, OptimizerSettings, optimizer_table
 from wmrlab.tuning.spec import Objective, TuningSpec
@@ -43,6 +46,7 @@ class BenchmarkSpec(BaseModel):
     name: str | None = Field(None, max_length=200)
     controllers: list[str] = Field(default_factory=lambda: list(registered_controllers()), min_length=1)
     scenarios: list[str] = Field(default_factory=lambda: list(suite_names()), min_length=1)
+    scenario_tables: dict[str, dict] = Field(default_factory=dict)  # the inline scenarios, by name
     optimizers: list[Annotated[OptimizerSettings, BeforeValidator(optimizer_table)]] = Field(
         default_factory=lambda: [optimizer_table(name) for name in OPTIMIZERS], min_length=1, validate_default=True)
     budget: int = Field(900, ge=1, le=1_000_000)
@@ -63,10 +67,13 @@ class BenchmarkSpec(BaseModel):
                               ("optimizers", self.optimizer_names)):
             if len(set(values)) != len(values):
                 raise field_error(field, values, "each at most once")
-        suite = suite_names()
         for i, name in enumerate(self.scenarios):
-            if name not in suite:
-                raise field_error(f"scenarios.{i}", name, f"allowed: {', '.join(suite)}")
+            problem = name_problem(name, self.scenario_tables)
+            if problem:
+                raise field_error(f"scenarios.{i}", name, problem)
+        unused = sorted(set(self.scenario_tables) - set(self.scenarios))
+        if unused:
+            raise field_error("scenario_tables", unused, "every inline scenario must be one of `scenarios`")
         for i, optimizer in enumerate(self.optimizers):
             if optimizer.type not in OPTIMIZERS:
                 raise field_error(f"optimizers.{i}", optimizer.type,
@@ -81,10 +88,26 @@ class BenchmarkSpec(BaseModel):
         if not isinstance(data, dict):
             raise SpecValidationError([{"field": "body", "value": type(data).__name__,
                                         "message": "expected an object"}])
+        data = dict(data)
+        if isinstance(data.get("scenarios"), list):
+            tables = data.get("scenario_tables")
+            tables = tables if isinstance(tables, dict) else None
+            names, tables, errors = split_entries(data["scenarios"], tables)
+            if errors:
+                raise SpecValidationError(errors)
+            data["scenarios"] = names
+            if tables:
+                data["scenario_tables"] = tables
         try:
             spec = cls.model_validate(data)
         except ValidationError as exc:
             raise SpecValidationError(describe_errors(exc)) from None
+        for i, scenario in enumerate(spec.scenarios):  # every scenario as the first controller's tuning
+            try:
+                spec.cell_spec(spec.controllers[0], scenario, spec.optimizer_names[0], spec.first_seed)
+            except SpecValidationError as exc:
+                errors = [{**e, "field": _scenario_field(i, e["field"])} for e in exc.errors]
+                raise SpecValidationError(errors) from None
         for optimizer in spec.optimizers:  # each optimizer's settings against the shared budget and batch
             for controller in spec.controllers:
                 try:
@@ -122,13 +145,26 @@ class BenchmarkSpec(BaseModel):
             settings = NSGA2Settings(type=PARETO, against=self.pareto)
         else:
             settings = next(o for o in self.optimizers if o.type == optimizer)
-        try:
-            document = suite_scenario(scenario)
-        except SpecError as exc:
-            raise WmrlabError(str(exc)) from None
+        document = self.scenario_document(scenario)
         return TuningSpec.parse({"controller": controller, "objective": self.objective,
                                  "population": self.population, "budget": self.budget, "seed": seed,
                                  "optimizer": settings.model_dump(), "scenario": document})
 
+    def scenario_document(self, scenario: str) -> dict:
+        """The scenario document of one of `scenarios` (a suite's, a preset's or an inline one)."""
+        try:
+            return scenario_document(scenario, self.scenario_tables)
+        except SpecError as exc:
+            raise WmrlabError(str(exc)) from None
+
     def normalised(self) -> dict:
-        return self.model_dump(mode="json")
+        """The spec as JSON values, inline scenarios included (none: no `scenario_tables`, as before them)."""
+        return self.model_dump(mode="json", exclude=set() if self.scenario_tables else {"scenario_tables"})
+
+
+def _scenario_field(index: int, field: str) -> str:
+    """A cell's tuning error (`scenario.dt`) as the benchmark's field (`scenarios.2.dt`)."""
+    head, _, rest = field.partition(".")
+    if head in ("scenario", "scenarios"):
+        return f"scenarios.{index}" + (f".{rest}" if rest and head == "scenario" else "")
+    return f"scenarios.{index}.{field}"

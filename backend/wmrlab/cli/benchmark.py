@@ -35,7 +35,7 @@ class CellProgress(StatusLine):
 
 def benchmark_command(
     spec_file: Path = typer.Argument(..., metavar="SPEC", help="Benchmark spec (.toml or .json) or "
-                                     "preset:NAME."),
+                                     "preset:NAME; its scenario files are read relative to it."),
     as_json: bool = typer.Option(False, "--json", help="Print the whole result (cells, per-cell statistics, "
                                  "anytime curves, tests) as JSON on stdout."),
     out: Path | None = typer.Option(None, "--output", "-o", "--out", help="Write the whole result as JSON to "
@@ -51,16 +51,18 @@ def benchmark_command(
     """Tune every controller with every optimizer at the same budget over seeds, and compare them."""
     from wmrlab.benchmark import BenchmarkSpec, benchmark_report
     from wmrlab.benchmark.pool import run_on_workers
+    from wmrlab.benchmark.scenario_sources import inline_scenario_files
     from wmrlab.benchmark.tables import BENCHMARK_TABLES, render_benchmark
     from wmrlab.reports.render import check_table_format
     from wmrlab.scenario import load_document
+    from wmrlab.scenario.presets import resolve
 
     check_table_format(fmt)
     if table not in BENCHMARK_TABLES:
         raise SpecError("--table", table, f"allowed: {', '.join(BENCHMARK_TABLES)}")
     if workers is not None and workers < 1:
         raise SpecError("--workers", workers, "at least 1")
-    spec = BenchmarkSpec.parse(load_document(spec_file))
+    spec = BenchmarkSpec.parse(inline_scenario_files(load_document(spec_file), resolve(spec_file).parent))
     progress = CellProgress(enabled=not quiet)
     start = time.perf_counter()
     try:

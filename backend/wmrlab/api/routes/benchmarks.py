@@ -93,7 +93,7 @@ def best_run(services: ServicesDep, response: Response, benchmark_id: BenchmarkI
              body: Annotated[BestRunCreate, Body()]) -> JobPublic:
     """Simulate the best seed's gains of one (controller, scenario, optimizer) cell on its scenario as a
     stored run with its full series; a run stored already is returned at once."""
-    from wmrlab.benchmark.suite import suite_scenario
+    from wmrlab.benchmark import BenchmarkSpec
 
     store = _store(services)
     record = store.get(benchmark_id)
@@ -104,8 +104,9 @@ def best_run(services: ServicesDep, response: Response, benchmark_id: BenchmarkI
         raise HTTPException(404, detail=[{"field": "body", "value": body.model_dump(),
                                           "message": f"benchmark {benchmark_id} has no finished cell like this"}])
     name = f"{summary['controller']} tuned by {summary['optimizer']} (seed {summary['best_seed']})"
-    scenario = suite_scenario(body.scenario)
-    spec = ScenarioSpec.parse({**scenario, "name": f"{scenario['name']}: {name}", "controller": body.controller,
+    scenario = BenchmarkSpec.parse(record.spec).scenario_document(body.scenario)
+    title = scenario.get("name") or body.scenario
+    spec = ScenarioSpec.parse({**scenario, "name": f"{title}: {name}", "controller": body.controller,
                                "gains": summary["best_gains"]})
     payload = simulate_payload([spec], Labels(tags=["benchmark", f"benchmark-{benchmark_id}"]))
     job, created = submit(services.jobs, services.runs, JobKind.SIMULATE, payload,
