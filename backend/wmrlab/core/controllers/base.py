@@ -72,6 +72,8 @@ class Controller:
     refuse a setup with a SpecError. `gains_class` names the generated gains type (default: from `name`).
     `gains_table` groups the gains into the column groups of a gains table, in column order (default: one
     group, `label`, in gain order), under the caption `gains_caption` (default: "<label> gains").
+    `python_law(setup)`, when given, makes the law that runs instead of `law`, in Python at the control rate
+    (`wmrlab.core.controllers.python_law`); `law` is then a placeholder the compiled loop never calls.
     """
 
     name: str
@@ -88,6 +90,7 @@ class Controller:
     gains_class: str = ""
     gains_table: tuple[tuple[str, tuple[str, ...]], ...] = ()
     gains_caption: str = ""
+    python_law: Callable | None = None
     gains_type: type = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
@@ -110,6 +113,12 @@ class Controller:
         if self.gains_table and sorted(grouped) != sorted(names):
             raise SpecError(f"{self.name}.gains_table", grouped, f"each of the gains {', '.join(names)} once")
         object.__setattr__(self, "gains_type", _gains_type(self))
+
+    @property
+    def compiled(self) -> bool:
+        """Whether the law runs inside the compiled loop; False for a Python-level law (`python_law`), whose
+        runs call its `step` from Python at the control rate and are slower."""
+        return self.python_law is None
 
     @property
     def gain_names(self) -> tuple[str, ...]:
