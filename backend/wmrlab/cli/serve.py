@@ -47,6 +47,9 @@ def serve_command(
     configure_logging(settings.log_level)
     database = connect(settings.database_url, settings.sqlite_busy_timeout)
     revision = ensure_schema(database)
+    from wmrlab.db.schema_objects import require_migrations_schema
+
+    require_migrations_schema(database, revision, "serving it")  # a planted trigger runs on every write
     from wmrlab.db.repositories.tokens import TokenStore
 
     check_access(settings, TokenStore(database).count(), insecure)

@@ -10,6 +10,7 @@ views, rules and functions of the schema and the tables no migration names are r
 from __future__ import annotations
 
 import functools
+import logging
 import re
 import sqlite3
 import tempfile
@@ -101,9 +102,13 @@ def expected_sqlite_objects(revision: str) -> frozenset[SchemaObject]:
     with tempfile.TemporaryDirectory() as directory:
         path = Path(directory) / "expected.sqlite"
         database = Database(f"sqlite:///{path}")
+        alembic = logging.getLogger("alembic")
+        level = alembic.level
+        alembic.setLevel(logging.WARNING)  # a scratch database's migrations are no news to the log
         try:
             upgrade(database, revision)
         finally:
+            alembic.setLevel(level)
             database.dispose()
         connection = open_untrusted(path)
         try:
@@ -161,3 +166,26 @@ def schema_difference(db: Database, revision: str) -> SchemaDifference:
         return sqlite_difference(connection, revision)
     finally:
         connection.close()
+
+
+def require_migrations_schema(db: Database, revision: str, refused: str) -> None:
+    """Raise SchemaError unless `db`'s schema objects are exactly those the migrations create at `revision`.
+
+    Parameters
+    ----------
+    db
+        The database about to be served or worked on.
+    revision
+        Its schema revision (checked current already).
+    refused
+        What is refused, for the message ("serving it", "running its jobs").
+    """
+    from wmrlab.db.engine import sqlite_file
+
+    if db.is_sqlite and sqlite_file(db.url) is None:
+        return  # in memory: this process's own, no one else's objects in it
+    difference = schema_difference(db, revision)
+    if difference:
+        raise SchemaError(f"{db.describe()}: schema revision {revision}, but {difference.describe()}; {refused} "
+                          "is refused: restore a trusted backup (`wmrlab db restore`) or remove them, then check it "
+                          f"with `wmrlab db check --db {db.describe()}`")

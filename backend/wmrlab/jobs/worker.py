@@ -8,6 +8,7 @@ import threading
 
 from wmrlab.db.engine import connect
 from wmrlab.db.migrate import check_schema
+from wmrlab.db.schema_objects import require_migrations_schema
 from wmrlab.jobs.dispatcher import Dispatcher
 from wmrlab.jobs.executor import make_executor
 from wmrlab.settings import Settings
@@ -19,7 +20,7 @@ def run_worker(settings: Settings, *, burst: bool = False, stop: threading.Event
     """Execute jobs until stopped (SIGINT/SIGTERM, or `stop`); with `burst`, until the queue is empty.
     Returns the number of executions."""
     db = connect(settings.database_url, settings.sqlite_busy_timeout)
-    check_schema(db)
+    require_migrations_schema(db, check_schema(db), "running its jobs")
     stop = stop or threading.Event()
     if threading.current_thread() is threading.main_thread():
         for sig in (signal.SIGINT, signal.SIGTERM):
