@@ -8,9 +8,11 @@ sign, else the one whose turn rolls the robot forward (its axis along the robot'
 `com_offset` ahead of the axle midpoint (the midpoint of the two wheel joints' anchors), the heading is
 perpendicular to the axle, v is the midpoint's forward speed and ω the chassis's yaw rate: wmrlab's own
 coordinates of the robot, read from whatever the user's model calls its frames. The sensors are the realism
-layer's: encoders read the wheel joints' angles, pose noise is added to the pose at each sample.
+layer's: encoders read the wheel joints' angles, pose noise is added to the pose at each sample. With the
+realism layer's DC motors (`[actuator] type = "dc_motor"`) the drive turns each torque command into a voltage
+and the motors' currents give the joint torques (`motors.WheelMotors`, stepped at MuJoCo's step).
 
-Recorded at every dt sample: the realistic loop's channels (currents and voltages 0 with torque motors, the
+Recorded at every dt sample: the realistic loop's channels (currents and voltages, 0 with ideal actuators; the
 measured velocities and applied torque commands as held), plus per wheel the slip (the speed of the wheel's material
 at its contact point, taken under the axle on flat ground, over the rim speed r|φ̇| floored at SLIP_FLOOR) and
 the vertical load (the contact forces on the wheel body). The metrics are computed from the series
@@ -28,6 +30,8 @@ import numpy as np
 
 from wmrlab.core import kernel, realistic_kernel
 from wmrlab.core.engines.mjcf import check_self_contained, generated_model
+from wmrlab.core.engines.motors import WheelMotors, drive
+from wmrlab.core.engines.spec import ENGINE_CHANNELS
 from wmrlab.core.gains import gains_vector
 from wmrlab.core.metrics import MachineMetrics, metrics_from_series
 from wmrlab.core.setup import SimulationSetup
@@ -35,7 +39,7 @@ from wmrlab.core.specialise import kernel_for
 from wmrlab.errors import SpecError
 
 # the realistic loop's channels (no currents or voltages with torque motors: zero), then slip and wheel loads
-EXTRA_CHANNELS = ("slip_r", "slip_l", "load_r", "load_l")
+EXTRA_CHANNELS = ENGINE_CHANNELS["mujoco"]
 CHANNELS = realistic_kernel.REALISTIC_CHANNELS + EXTRA_CHANNELS
 SLIP_FLOOR = 0.01  # m/s: the rim speed below which slip is taken relative to this speed
 _Z = np.array([0.0, 0.0, 1.0])
@@ -188,6 +192,10 @@ class _Robot:
     def angles(self) -> tuple[float, float]:
         return tuple(s * self.data.qpos[a] for s, a in zip(self.signs, self.qadr))
 
+    def wheel_speeds(self) -> tuple[float, float]:
+        """φ̇_R, φ̇_L: the wheel joints' speeds, positive forward."""
+        return tuple(s * self.data.qvel[a] for s, a in zip(self.signs, self.dofadr))
+
     def record(self, row: np.ndarray) -> None:
         """Write the raw state that `_channels` reads into `row` (layout `_Layout`)."""
         m, data, lay = self.model, self.data, self.layout
@@ -242,9 +250,6 @@ def _channels(raw: np.ndarray, robot: _Robot, d: float, r: float, theta0: float)
 
 
 def _refuse_unsupported(setup: SimulationSetup) -> None:
-    if setup.actuator.is_motor:
-        raise SpecError("actuator.type", setup.actuator.type,
-                        "with plant.engine = mujoco the wheels are driven by torque motors: allowed: ideal")
     if setup.dynamics != "appendix":
         raise SpecError("dynamics", setup.dynamics, "with plant.engine = mujoco: allowed: appendix")
 
@@ -287,11 +292,15 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
     x0, y0 = setup.initial_pose[:2]
     bound = P[kernel.P_BOUND] + math.hypot(ref[0, 0] - x0, ref[0, 1] - y0)
     raw = np.zeros((n + 1, robot.layout.width))
-    commands = np.zeros((n + 1, 6))  # v_c, ω_c, the wheel torques being applied, the measured v, ω
+    commands = np.zeros((n + 1, len(_COMMANDS)))
     states = (0.0, 0.0, 0.0, 0.0)
-    queue: list[tuple[float, float]] = []
+    queue: list[tuple[float, ...]] = []
     read = robot.angles()
-    vc = wc = cmd_r = cmd_l = v_m = w_m = 0.0
+    motors = WheelMotors(setup.actuator, m.opt.timestep) if setup.actuator.is_motor else None
+    if motors is not None:
+        m.dof_damping[robot.dofadr] += motors.damping
+    vc = wc = v_m = w_m = 0.0
+    held = (0.0,) * 6  # torque commands, voltages, whether the current and the voltage limit clip them
     th = setup.initial_pose[2]
     count = 0
     for k in range(n + 1):
@@ -314,23 +323,46 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
                 read = now
                 v_m = nominal.wheel_radius * (speeds[0] + speeds[1]) / 2.0
                 w_m = nominal.wheel_radius * (speeds[0] - speeds[1]) / (2.0 * nominal.half_track)
+            else:
+                speeds = robot.wheel_speeds()
             row = ref[2 * k]
             u1, u2, vc, wc, *states = loop.sampled_law(t, x_m, y_m, th_m, v_m, w_m, *states, *row[:7], G, P,
                                                        period)
-            queue.append(loop._computed_torque(u1, u2, v_m, w_m, P))
+            queue.append(_command(loop._computed_torque(u1, u2, v_m, w_m, P), speeds, setup.actuator, motors))
             if sample >= delay:
-                cmd_r, cmd_l = queue.pop(0)
+                held = queue.pop(0)
         robot.record(raw[k])
-        commands[k] = vc, wc, cmd_r, cmd_l, v_m, w_m
+        wheel = motors.wheel_torques() if motors is not None else held[:2]
+        currents = motors.currents if motors is not None else (0.0, 0.0)
+        commands[k] = vc, wc, *held[:2], v_m, w_m, *currents, *held[2:4], *wheel, *held[4:]
         count += 1
         if k == n:
             break
         for _ in range(substeps):
             dist = amplitude * math.sin(frequency * data.time) if amplitude else 0.0
-            data.ctrl[robot.actuators[0]] = robot.signs[0] * (cmd_r + dist)
-            data.ctrl[robot.actuators[1]] = robot.signs[1] * (cmd_l + dist)
+            if motors is None:
+                torques = held[:2]
+            else:
+                torques = [motors.step(j, held[2 + j], speed) for j, speed in enumerate(robot.wheel_speeds())]
+            data.ctrl[robot.actuators[0]] = robot.signs[0] * (torques[0] + dist)
+            data.ctrl[robot.actuators[1]] = robot.signs[1] * (torques[1] + dist)
             mujoco.mj_step(m, data)
     return _series(setup, ref, robot, raw[:count], commands[:count], bound)
+
+
+# the columns of the commands recorded at each sample beside the raw state
+_COMMANDS = ("v_c", "omega_c", "tau_c_r", "tau_c_l", "v_m", "omega_m", "i_r", "i_l", "u_r", "u_l", "tau_r",
+             "tau_l", "current_limited", "voltage_limited")
+
+
+def _command(torques, speeds, actuator, motors) -> tuple[float, ...]:
+    """What a sample sends: the torque commands, and with motors the drive's voltages for them at the measured
+    wheel speeds and whether the current and the voltage limit clip them (0.0 each with ideal actuators)."""
+    if motors is None:
+        return (*torques, 0.0, 0.0, 0.0, 0.0)
+    (u_r, cur_r, volt_r), (u_l, cur_l, volt_l) = (drive(actuator, tau, speed)
+                                                  for tau, speed in zip(torques, speeds))
+    return (*torques, u_r, u_l, float(cur_r or cur_l), float(volt_r or volt_l))
 
 
 def _series(setup, ref, robot, raw, commands, bound):
@@ -343,10 +375,10 @@ def _series(setup, ref, robot, raw, commands, bound):
     c, s = np.cos(th), np.sin(th)
     ex, ey = c * (xr - x) + s * (yr - y), -s * (xr - x) + c * (yr - y)
     eth = (thr - th + np.pi) % (2.0 * np.pi) - np.pi
-    vc, wc, tau_r, tau_l, v_m, w_m = commands.T
-    zero = np.zeros_like(vc)
+    vc, wc, tau_cr, tau_cl, v_m, w_m, i_r, i_l, u_r, u_l, tau_r, tau_l, current_limited, voltage_limited = (
+        commands.T)
     series = np.stack([rows * setup.dt, x, y, th, xr, yr, thr, v, w, vc, wc, ex, ey, eth, vc - v, wc - w,
-                       tau_r, tau_l, zero, zero, zero, zero, v_m, w_m, tau_r, tau_l, slip_r, slip_l, load_r,
+                       tau_r, tau_l, i_r, i_l, u_r, u_l, v_m, w_m, tau_cr, tau_cl, slip_r, slip_l, load_r,
                        load_l], axis=1)
     bad = ~(np.isfinite(series).all(axis=1) & (np.hypot(ex, ey) <= bound))
     diverged_at = None
@@ -357,8 +389,22 @@ def _series(setup, ref, robot, raw, commands, bound):
     metrics = metrics_from_series(series[:, :kernel.N_CHANNELS], diverged_at)
     if not setup.realistic:
         return series, metrics
-    # as the realistic loop's with ideal actuators: no currents or voltages; the samples the torque limit clips
-    limit = plant.torque_limit if plant.torque_limit is not None else math.inf
-    peak = np.maximum(np.abs(tau_r), np.abs(tau_l))[:len(series)]
-    clipped = float(np.mean(peak >= limit)) if len(series) else 0.0
-    return series, MachineMetrics(**metrics.as_dict(), torque_limit_time=clipped)
+    return series, MachineMetrics(**metrics.as_dict(), **_machine_metrics(series, commands[:len(series)], setup))
+
+
+def _machine_metrics(series, commands, setup) -> dict[str, float]:
+    """The realistic loop's metrics beyond the thesis's, from the series and the recorded commands: peak |i|,
+    peak |u|, ∫ Σ u_j i_j dt (trapezoids over the samples), the fractions of the samples that the torque, the
+    current and the voltage limit clip."""
+    if not len(series):
+        return {}
+    col = {name: commands[:, i] for i, name in enumerate(_COMMANDS)}
+    limit = setup.plant_params.torque_limit
+    limit = limit if limit is not None else math.inf
+    power = col["u_r"] * col["i_r"] + col["u_l"] * col["i_l"]
+    peak = {name: np.maximum(np.abs(col[f"{name}_r"]), np.abs(col[f"{name}_l"])) for name in ("i", "u", "tau_c")}
+    return {"peak_current": float(peak["i"].max()), "peak_voltage": float(peak["u"].max()),
+            "electrical_energy": float(0.5 * setup.dt * (power[1:] + power[:-1]).sum()),
+            "torque_limit_time": float(np.mean(peak["tau_c"] >= limit)),
+            "current_limit_time": float(np.mean(col["current_limited"])),
+            "voltage_limit_time": float(np.mean(col["voltage_limited"]))}

@@ -7,6 +7,8 @@ from dataclasses import asdict, dataclass
 from wmrlab.errors import SpecError
 
 ENGINES = ("wmrlab", "mujoco")
+# the channels a run in that engine records beyond the realistic loop's: wheel slip and vertical wheel loads
+ENGINE_CHANNELS = {"mujoco": ("slip_r", "slip_l", "load_r", "load_l")}
 DEFAULT_FRICTION = 1.0  # wheel–ground sliding friction of a generated model
 
 
