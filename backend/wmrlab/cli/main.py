@@ -31,7 +31,7 @@ COMMANDS = (("simulate", "simulate", "simulate_command"), ("reproduce", "reprodu
             ("campaign", "campaign", "campaign_command"), ("robots", "robots", "robots_command"),
             ("benchmark", "benchmark", "benchmark_command"), ("controllers", "controllers", "controllers_command"),
             ("serve", "serve", "serve_command"), ("worker", "worker", "worker_command"))
-GROUPS = (("export", "export"), ("presets", "presets"), ("db", "db"), ("token", "token"))
+GROUPS = (("export", "export"), ("presets", "presets"), ("db", "db"), ("token", "token"), ("log", "log"))
 
 
 def _print_version(value: bool) -> None:
