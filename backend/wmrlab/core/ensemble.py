@@ -14,11 +14,11 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from wmrlab.core import kernel, realistic_kernel
+from wmrlab.core import controllers, kernel, realistic_kernel
 from wmrlab.core.gains import gains_vector
 from wmrlab.core.setup import SimulationSetup
 from wmrlab.core.simulate import (BatchMetrics, kernel_initial_state, kernel_parameters, noise_table, realism_vector,
-                                  reference_table)
+                                  reference_table, simulate_batch)
 from wmrlab.core.specialise import kernel_for
 
 
@@ -40,6 +40,10 @@ def simulate_ensemble(setups: Sequence[SimulationSetup]) -> BatchMetrics:
     for i, setup in enumerate(setups):
         groups.setdefault(_group_key(setup), []).append(i)
     for (trajectory, dt, steps, controller, layers), rows in groups.items():
+        if not controllers.get(controller).compiled:  # a law in Python: one run per setup
+            batch = [simulate_batch(setups[i], gains_vector(setups[i].gains)[None, :]) for i in rows]
+            out[rows, :batch[0].values.shape[1]] = np.concatenate([m.values for m in batch])
+            continue
         ref = reference_table(trajectory, dt, steps)
         S0 = np.stack([kernel_initial_state(setups[i]) for i in rows])
         G = np.stack([gains_vector(setups[i].gains) for i in rows])

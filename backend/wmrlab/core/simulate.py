@@ -28,6 +28,7 @@ class SimulationResult:
     series: np.ndarray
     metrics: Metrics
     channel_names: tuple[str, ...] = CHANNELS  # realistic runs add `realistic_kernel.EXTRA_CHANNELS`
+    notes: tuple[str, ...] = ()  # e.g. that the law ran in Python, outside the compiled loop (slower)
 
     def __getitem__(self, channel: str) -> np.ndarray:
         return self.series[:, self.channel_names.index(channel)]
@@ -155,6 +156,10 @@ def simulate(setup: SimulationSetup) -> SimulationResult:
     steps = setup.steps
     if setup.engine is not None:
         return _simulate_in_engine(setup)
+    if not controllers.get(setup.controller).compiled:
+        from wmrlab.core.python_loop import simulate_python
+
+        return simulate_python(setup)
     if steps > _CACHED_STEPS and not setup.realistic:
         result = _simulate_in_spans(setup)
         if result is not None:
@@ -237,6 +242,8 @@ def simulate_batch(setup: SimulationSetup, gain_rows: np.ndarray) -> BatchMetric
 
         ref = reference_table(setup.trajectory, setup.dt, setup.steps)
         return BatchMetrics(*engine_module(setup.engine.name).simulate_batch(setup, ref, gain_rows))
+    if not controllers.get(setup.controller).compiled:
+        return _simulate_python_batch(setup, gain_rows)
     ref = reference_table(setup.trajectory, setup.dt, setup.steps)
     if setup.realistic:
         out = np.empty((gain_rows.shape[0], realistic_kernel.N_REALISTIC_METRICS))
@@ -247,3 +254,15 @@ def simulate_batch(setup: SimulationSetup, gain_rows: np.ndarray) -> BatchMetric
     kernel_for(setup.controller).run_batch(_initial_state(setup), ref, gain_rows, _parameters(setup), out)
     return BatchMetrics(values=out)
 
+
+def _simulate_python_batch(setup: SimulationSetup, gain_rows: np.ndarray) -> BatchMetrics:
+    """One run per gain row of a controller whose law runs in Python (no compiled batch)."""
+    names = realistic_kernel.REALISTIC_M_NAMES if setup.realistic else kernel.M_NAMES
+    gains_type = controllers.get(setup.controller).gains_type
+    count = len(gains_type.__dataclass_fields__)
+    out = np.empty((gain_rows.shape[0], len(names)))
+    for i, row in enumerate(gain_rows):
+        metrics = simulate(setup.with_gains(gains_type(*(float(g) for g in row[:count])))).metrics.as_dict()
+        metrics["diverged_at"] = -1.0 if metrics["diverged_at"] is None else metrics["diverged_at"]
+        out[i] = [float(metrics[name]) for name in names]
+    return BatchMetrics(values=out, names=names)

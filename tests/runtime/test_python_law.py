@@ -1,0 +1,82 @@
+"""A controller whose law runs in Python: registered like the others, marked as outside the compiled loop, and
+simulated by the realistic loop's plant with its `step` called at the control rate — BSC stepped from Python
+gives the compiled BSC's run."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from wmrlab.core import controllers
+from wmrlab.core.control_rate import SampledControl
+from wmrlab.core.ensemble import simulate_ensemble
+from wmrlab.core.gains import gains_vector
+from wmrlab.core.motor import Actuator
+from wmrlab.core.robot import RobotParams
+from wmrlab.core.sensors import Sensors
+from wmrlab.core.setup import SimulationSetup
+from wmrlab.core.simulate import simulate, simulate_batch
+from wmrlab.core.trajectories import Eight
+from tests.runtime import python_bsc
+
+
+@pytest.fixture(scope="module", autouse=True)
+def registered():
+    controllers.register(python_bsc.CONTROLLER)
+    yield
+    controllers.unregister(python_bsc.CONTROLLER.name)
+
+
+def pair(**layers):
+    """The same sampled scenario with the compiled BSC and with BSC stepped from Python."""
+    common = dict(trajectory=Eight(), duration=0.4, initial_pose=(0.02, -0.01, 2.4),
+                  robot=RobotParams(torque_limit=1000.0), **layers)
+    return SimulationSetup("bsc", **common), SimulationSetup("python_bsc", **common)  # the same default gains
+
+
+def test_it_is_marked_as_running_outside_the_compiled_loop():
+    assert controllers.get("python_bsc").compiled is False
+    assert all(c.compiled for c in controllers.built_in())
+    assert "slower" in controllers.get("python_bsc").description
+
+
+@pytest.mark.parametrize("layers", [
+    dict(control=SampledControl(250.0, delay=1), sensors=Sensors(encoder_ticks=4096)),
+    dict(control=SampledControl(250.0), actuator=Actuator("dc_motor")),
+], ids=["encoders-delay", "dc-motor"])
+def test_bsc_stepped_from_python_runs_as_the_compiled_bsc(layers):
+    compiled, stepped = pair(**layers)
+    a, b = simulate(compiled), simulate(stepped)
+    assert b.channel_names == a.channel_names and b.series.shape == a.series.shape
+    np.testing.assert_allclose(b.series, a.series, rtol=1e-12, atol=1e-12)
+    for name, value in a.metrics.as_dict().items():
+        expected = value if value is None or isinstance(value, bool) else pytest.approx(value, rel=1e-9, abs=1e-12)
+        assert b.metrics.as_dict()[name] == expected, name
+    assert b.notes and "slower" in b.notes[0] and not a.notes
+
+
+def test_continuous_setup_steps_it_every_dt():
+    law_calls = []
+    original = python_bsc.SteppedBSC.step
+
+    def counting(self, *args):
+        law_calls.append(args[0])
+        return original(self, *args)
+
+    python_bsc.SteppedBSC.step = counting
+    try:
+        run = simulate(SimulationSetup("python_bsc", duration=0.01))
+    finally:
+        python_bsc.SteppedBSC.step = original
+    assert len(law_calls) == 11 and run.channel_names == simulate(SimulationSetup("bsc", duration=0.01)).channel_names
+
+
+def test_batch_and_ensemble_run_it_row_by_row():
+    compiled, stepped = pair(control=SampledControl(250.0))
+    rows = np.stack([gains_vector(stepped.gains), gains_vector(stepped.gains) * 0.5])
+    batch = simulate_batch(stepped, rows)
+    reference = simulate_batch(compiled, rows)
+    assert batch.names == reference.names
+    np.testing.assert_allclose(batch.values, reference.values, rtol=1e-9, atol=1e-12)
+    ensemble = simulate_ensemble([stepped, compiled])
+    np.testing.assert_allclose(ensemble.values[0], ensemble.values[1], rtol=1e-9, atol=1e-12)
