@@ -1,9 +1,11 @@
-"""A benchmark's whole result: its cells, per-cell statistics, anytime curves and the significance tests."""
+"""A benchmark's whole result: its cells, per-cell statistics, anytime curves, the significance tests and their
+findings in words."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 
+from wmrlab.benchmark.findings import benchmark_findings
 from wmrlab.benchmark.result import CellResult
 from wmrlab.benchmark.spec import BenchmarkSpec
 from wmrlab.benchmark.statistics import anytime_curves, cell_summaries, controller_tests, optimizer_tests
@@ -17,7 +19,7 @@ def benchmark_report(spec: BenchmarkSpec, results: Sequence[CellResult], cancell
     simulations = sum(r.evaluations for r in results)
     results = [r for r in results if r.front is None]  # the statistics compare single-objective tunings
     summaries = cell_summaries(results)
-    return {
+    report = {
         "spec": spec.normalised(),
         "complete": done == spec.cell_count and not cancelled,
         "cells_done": done,
@@ -33,3 +35,5 @@ def benchmark_report(spec: BenchmarkSpec, results: Sequence[CellResult], cancell
                     "against": spec.pareto, "front": r.front} for r in fronts],
         "cells": [r.as_dict() for r in results + fronts],
     }
+    report["findings"] = benchmark_findings(report)
+    return report

@@ -82,7 +82,7 @@ def holm(p_values: Sequence[float]) -> list[float]:
 def compare(samples: dict[str, np.ndarray], alpha: float) -> dict:
     """Friedman's test over the groups (rows of every array are the same blocks) and pairwise two-sided
     Wilcoxon signed-rank tests, Holm-corrected; a pair's `better` is the group of lower median, `significant`
-    when its adjusted p < alpha."""
+    when its adjusted p < alpha, `wins_a` and `wins_b` the blocks where a, b is the lower."""
     names = list(samples)
     blocks = len(next(iter(samples.values()))) if samples else 0
     friedman = None
@@ -92,7 +92,8 @@ def compare(samples: dict[str, np.ndarray], alpha: float) -> dict:
     pairs = []
     for a, b in combinations(names, 2):
         pairs.append({"a": a, "b": b, "median_a": float(np.median(samples[a])),
-                      "median_b": float(np.median(samples[b])), **_wilcoxon(samples[a], samples[b])})
+                      "median_b": float(np.median(samples[b])), "wins_a": int(np.sum(samples[a] < samples[b])),
+                      "wins_b": int(np.sum(samples[b] < samples[a])), **_wilcoxon(samples[a], samples[b])})
     for pair, adjusted in zip(pairs, holm([pair["p"] for pair in pairs])):
         pair["p_holm"] = adjusted
         pair["better"] = pair["a"] if pair["median_a"] < pair["median_b"] else (

@@ -76,6 +76,8 @@ def benchmark_command(
         print_json(report)
         return
     typer.echo(render_benchmark(report, table, fmt, precision))
+    if fmt == "markdown" and report["findings"]:
+        typer.echo("\n" + "\n".join(f"- {finding['text']}" for finding in report["findings"]))
     typer.echo(f"\n{report['cells_done']} tunings, {report['simulations']:,} simulations in "
                f"{report['elapsed']:.1f} s ({report['simulations'] / max(report['elapsed'], 1e-9):,.0f} "
                "simulations per second)")

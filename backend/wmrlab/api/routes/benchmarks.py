@@ -59,12 +59,17 @@ def create_benchmark(
 @router.get("/{benchmark_id}", response_model=BenchmarkPublic, responses={404: ERRORS[404], 422: ERRORS[422]})
 def get_benchmark(services: ServicesDep, benchmark_id: BenchmarkId) -> BenchmarkPublic:
     """The benchmark's spec, state and the report of its finished cells."""
+    from wmrlab.benchmark.findings import benchmark_findings
+
     store = _store(services)
     record = store.get(benchmark_id)
     status, error = _status(services, record)
+    report = stored_report(store, record)
+    if report is not None and "findings" not in report:  # stored before the findings were reported
+        report = {**report, "findings": benchmark_findings(report)}
     return BenchmarkPublic(id=record.id, job_id=record.job_id, name=record.name, status=status, error=error,
                            done=record.done, total=record.total, spec=record.spec, elapsed=record.elapsed,
-                           report=stored_report(store, record), created_at=record.created_at,
+                           report=report, created_at=record.created_at,
                            finished_at=record.finished_at)
 
 
