@@ -18,6 +18,7 @@ from wmrlab.api.schemas.run_ranges import MAX_RANGES, RANGE_HELP, parse_ranges
 from wmrlab.api.schemas.runs import RunPage, RunPublic, RunSummary, RunUpdate
 from wmrlab.api.schemas.verdict_lines import RunVerdicts, VerdictLine
 from wmrlab.core import trajectories
+from wmrlab.core.engines.spec import ENGINE_CHANNELS
 from wmrlab.core.realistic_kernel import EXTRA_CHANNELS
 from wmrlab.core.simulate import CHANNELS
 from wmrlab.db.repositories import SORTABLE, RunFilter
@@ -38,6 +39,9 @@ REALISM_CHANNELS = SERVED_CHANNELS + list(EXTRA_CHANNELS)
 
 
 def served_channels(run) -> list[str]:
+    engine = ((run.scenario or {}).get("plant") or {}).get("engine")
+    if engine in ENGINE_CHANNELS:  # a run in another engine records the realistic loop's and its own channels
+        return REALISM_CHANNELS + list(ENGINE_CHANNELS[engine])
     return REALISM_CHANNELS if run.metrics.get("peak_current") is not None else SERVED_CHANNELS
 
 
