@@ -40,3 +40,16 @@ export function trajectoryCatalog() {
   }
   return trajectoriesPending;
 }
+
+let robotsPending = null;
+
+/** [{name, label, robot, motor, control_rate, encoder_ticks, max_speed, as_built, as_built_words}] */
+export function robotCatalog() {
+  if (!robotsPending) {
+    robotsPending = get("/robots").catch((err) => {
+      robotsPending = null;
+      throw err;
+    });
+  }
+  return robotsPending;
+}

@@ -4,6 +4,7 @@ import { get, query } from "../api.js";
 import { controllerLabel, runStyles } from "../controllers.js";
 import { h, link, notice, replace, section } from "../dom.js";
 import { annotateMetricHeadings } from "../metric_info.js";
+import { layersLine } from "../layers.js";
 import { verdictNotice } from "../verdicts.js";
 import { deletedNotice, storedRuns } from "../run_presence.js";
 import { differencesTable } from "./differences_table.js";
@@ -135,6 +136,7 @@ function runChips(items, labels) {
     h("span", { class: "muted" },
       ` · #${run.id} · ${trajectoryLabel(trajectoryOf(run))} · from ${pose(initialPoseOf(run))} · τ_d ${disturbanceLabel(disturbanceOf(run))}`),
     run.scenario && run.scenario.duration ? h("span", { class: "muted" }, ` · ${num(run.scenario.duration, 4)} s`) : null,
+    h("span", { class: "muted small chip-layers" }, " · ", layersLine(run)),
     run.tuning_id ? h("span", { class: "muted", "data-run-tuning": run.tuning_id }, " · gains of ", link(`/tunings/${run.tuning_id}`, `tuning ${run.tuning_id}`)) : null,
     h("span", { class: "sr-only" }, controllerLabel(run.controller)),
   )));

@@ -3,6 +3,7 @@
 
 import { ApiError, get, post, query } from "../api.js";
 import { controllerColour, controllerLabel } from "../controllers.js";
+import { layersLine } from "../layers.js";
 import { runTitle } from "../runs_data.js";
 import { deletedNotice, storedRuns } from "../run_presence.js";
 import { h, link, notice, replace, section } from "../dom.js";
@@ -126,11 +127,12 @@ async function simulationResults(job) {
     : [];
   const reused = new Set(job.reused_run_ids || []);
   const table = h("table", { class: "data compact", "data-table": "job-runs" },
-    h("thead", {}, h("tr", {}, ["run", "controller", "name", "RMS e_pose [m]", "ITAE", "peak |τ| [N·m]", "state", ""].map((t) => h("th", {}, t)))),
+    h("thead", {}, h("tr", {}, ["run", "controller", "name", "layers", "RMS e_pose [m]", "ITAE", "peak |τ| [N·m]", "state", ""].map((t) => h("th", {}, t)))),
     h("tbody", {}, runs.map((r) => h("tr", { "data-run": r.id },
       h("td", { class: "num" }, String(r.id)),
       h("td", { class: "nowrap" }, h("span", { class: "swatch", style: { background: controllerColour(r.controller) } }), " ", controllerLabel(r.controller)),
       h("td", {}, runTitle(r)),
+      h("td", { class: "small" }, layersLine(r)),
       h("td", { class: "num" }, num(r.metrics.rms_epose)), h("td", { class: "num" }, num(r.metrics.itae)),
       h("td", { class: "num" }, num(r.metrics.peak_torque), " ", torqueFlag(r)),
       h("td", {}, stateBadge(r)),

@@ -3,7 +3,7 @@
 // Validation messages from the API appear next to the field they name.
 
 import { get, query } from "../api.js";
-import { controllerCatalog, orderedControllers, trajectoryCatalog } from "../catalog.js";
+import { controllerCatalog, orderedControllers, robotCatalog, trajectoryCatalog } from "../catalog.js";
 import { controllerColour, controllerLabel } from "../controllers.js";
 import { h, notice, replace, section } from "../dom.js";
 import { isTerminal, jobLine } from "../jobs.js";
@@ -18,7 +18,7 @@ export async function render(root, { navigate, query: search }) {
   document.title = "wmrlab · new experiment";
   const catalog = await controllerCatalog();
   const controllers = orderedControllers(catalog);
-  const scenario = new ScenarioForm(await trajectoryCatalog());
+  const scenario = new ScenarioForm(await trajectoryCatalog(), await robotCatalog());
   const gains = new GainsForm(catalog);
   const tuning = new TuningForm();
 

@@ -3,6 +3,8 @@
 // left out of the request and takes the service's default (shown as the placeholder).
 
 import { h } from "../dom.js";
+import { num } from "../format.js";
+import { RealismForm } from "./realism_form.js";
 
 const ROBOT_FIELDS = [
   ["mass", "m_t [kg]", 120.0], ["inertia", "I [kg·m²]", 15.0656], ["wheel_radius", "r [m]", 0.135],
@@ -32,8 +34,9 @@ function field(path, label, control, hint) {
 }
 
 export class ScenarioForm {
-  /** `trajectories`: the registry's reference types (GET /api/trajectories), their parameters and equations. */
-  constructor(trajectories) {
+  /** `trajectories`: the registry's reference types (GET /api/trajectories), their parameters and equations;
+   * `robots`: the robot presets (GET /api/robots). */
+  constructor(trajectories, robots = []) {
     this.trajectories = Object.fromEntries(trajectories.map((t) => [t.type, t]));
     this.trajectoryType = h("select", { name: "trajectory.type" }, trajectories.map((t) => h("option", { value: t.type }, t.type)));
     this.trajectoryBox = h("div", { class: "field-row" });
@@ -44,6 +47,7 @@ export class ScenarioForm {
       this.inputs[path] = input(path, placeholder, "", extra);
       return field(path, label, this.inputs[path], hint);
     };
+    this.realism = new RealismForm(robots, (path, placeholder) => input(path, placeholder, ""), parseNumber);
     this.dynamics = h("select", { name: "dynamics" }, h("option", { value: "appendix" }, "appendix (A1, default)"), h("option", { value: "text" }, "text (eq. 3.88)"));
     this.node = h("div", { class: "scenario-form" },
       h("div", { class: "field-row" }, add("name", "Name", "optional", "each run's name starts with its controller's", { size: 36, inputmode: "text", maxlength: 200 })),
@@ -58,6 +62,7 @@ export class ScenarioForm {
           add("initial_velocity.0", "v₀ [m/s]", 0), add("initial_velocity.1", "ω₀ [rad/s]", 0))),
       h("fieldset", {}, h("legend", {}, "Disturbance τ_d = A·sin(f t) on both wheels"),
         h("div", { class: "field-row" }, add("disturbance.amplitude", "A [N·m]", 0, "the thesis uses 4"), add("disturbance.frequency", "f [rad/s]", 2))),
+      this.realism.node,
       h("details", {}, h("summary", {}, "Robot (nominal model, Table 3.1)"),
         h("div", { class: "field-row" }, ROBOT_FIELDS.map(([k, label, p]) => add(`robot.${k}`, label, p, k === "torque_limit" ? "blank: no saturation; thesis lists 20.45" : null)))),
       h("details", {}, h("summary", {}, "Plant (the simulated robot, where it differs: model uncertainty)"),
@@ -68,6 +73,15 @@ export class ScenarioForm {
           field("dynamics", "dynamics", this.dynamics))),
     );
     this.showTrajectory({});
+    // A preset gives the body: the robot table shows its figures and is not typed over.
+    this.realism.onPreset = (preset) => {
+      for (const [k, , p] of ROBOT_FIELDS) {
+        const el = this.inputs[`robot.${k}`];
+        el.disabled = Boolean(preset);
+        el.placeholder = preset ? (preset.robot[k] === null || preset.robot[k] === undefined ? "off" : num(preset.robot[k], 4)) : (p === "" ? "off" : String(p));
+      }
+    };
+    this.realism.refresh();
   }
 
   showTrajectory(values) {
@@ -101,9 +115,11 @@ export class ScenarioForm {
     (scenario.initial_pose || []).forEach((v, i) => put(`initial_pose.${i}`, v));
     (scenario.initial_velocity || []).forEach((v, i) => put(`initial_velocity.${i}`, v));
     for (const [k, v] of Object.entries(scenario.disturbance || {})) put(`disturbance.${k}`, v);
-    for (const [k, v] of Object.entries(scenario.robot || {})) put(`robot.${k}`, v);
+    const preset = scenario.robot_preset || typeof scenario.robot === "string";
+    if (!preset) for (const [k, v] of Object.entries(scenario.robot || {})) put(`robot.${k}`, v);
     for (const [k, v] of Object.entries(scenario.plant || {})) put(`plant.${k}`, v);
     this.dynamics.value = scenario.dynamics || "appendix";
+    this.realism.load(scenario);
   }
 
   /** The scenario as a request body: only the fields that were filled in (no controller, no gains). */
@@ -148,6 +164,6 @@ export class ScenarioForm {
     const plant = table("plant", ROBOT_FIELDS.map(([k]) => k));
     if (plant) out.plant = plant;
     if (this.dynamics.value !== "appendix") out.dynamics = this.dynamics.value;
-    return out;
+    return this.realism.apply(out);
   }
 }

@@ -14,6 +14,9 @@ class RunLayers(BaseModel):
     encoder_ticks: int | None = Field(description="Encoder ticks per wheel revolution; null: exact speeds")
     pose_noise: list[float] | None = Field(description="[σ_x m, σ_y m, σ_θ rad] of the measured pose; null: none")
     actuator: str = Field(description='"ideal" (torque sources, the thesis) or "dc_motor"')
+    robot_preset: str | None = Field(None, description='The robot preset (robot = "name"); null: a robot table')
+    as_built: bool = Field(False, description="The preset as built: its motors, controller rate and encoders")
+    engine: str = Field("wmrlab", description='The plant engine: "wmrlab" (its own equations) or "mujoco"')
 
     @classmethod
     def of(cls, scenario: dict[str, Any]) -> RunLayers:
@@ -23,4 +26,6 @@ class RunLayers(BaseModel):
         noise = sensors.get("pose_noise")
         return cls(control_rate=control.get("rate"), control_delay=int(control.get("delay") or 0),
                    encoder_ticks=sensors.get("encoder_ticks"), pose_noise=list(noise) if noise else None,
-                   actuator=(scenario.get("actuator") or {}).get("type", "ideal"))
+                   actuator=(scenario.get("actuator") or {}).get("type", "ideal"),
+                   robot_preset=scenario.get("robot_preset"), as_built=bool(scenario.get("as_built")),
+                   engine=(scenario.get("plant") or {}).get("engine") or "wmrlab")

@@ -1,0 +1,57 @@
+"""/new with the robot as built: a 30-Hz TurtleBot3 Burger run started from the form, the API's dt message by
+its field first, then the run's layers in its job's header."""
+
+from __future__ import annotations
+
+import re
+
+from wmrlab.core.control_rate import step_for
+from wmrlab.scenario import robots
+
+BURGER = robots.get("turtlebot3_burger")
+
+
+def fill(page, field: str, value: str) -> None:
+    page.fill(f"[data-field='{field}'] input", value)
+
+
+def test_a_30_hz_turtlebot3_run_from_the_form(page, server, screenshot):
+    page.goto(server.url("/new"))
+    page.wait_for_selector("form.experiment-form")
+    page.get_by_role("button", name="only BSC+NPID", exact=True).click()
+    page.select_option("select[name=robot]", BURGER.name)
+    page.check("input[name=as_built]")
+    # as built: the preset's rate, encoders and motors are the placeholders; its body fills the robot table
+    assert page.get_attribute("[data-field='control.rate'] input", "placeholder") == f"{BURGER.control_rate:g}"
+    assert page.get_attribute("[data-field='sensors.encoder_ticks'] input", "placeholder") == str(BURGER.encoder_ticks)
+    assert page.is_disabled("[data-field='robot.mass'] input")
+    assert page.locator("[data-part=motor]").is_visible()
+    page.select_option("select[name='trajectory.type']", "circle")
+    fill(page, "trajectory.radius", "0.5")
+    fill(page, "trajectory.omega", "0.2")  # 0.1 m/s, within the Burger's 0.22 m/s
+    fill(page, "duration", "2")
+    fill(page, "dt", "0.001")  # does not divide 1/30 s: the API names the steps that do
+    page.click("button[data-action=submit]")
+    dt_error = page.locator("[data-field='dt'] .field-error")
+    dt_error.wait_for()
+    nearest = f"{1 / (BURGER.control_rate * 34):.6g}"
+    assert "30 Hz" in dt_error.inner_text() and nearest in dt_error.inner_text(), dt_error.inner_text()
+    screenshot(page, "new-experiment-as-built-dt-refused")
+
+    fill(page, "dt", "")
+    page.click("button[data-action=submit]")
+    page.wait_for_url(re.compile(r".*/jobs/\d+$"))
+    page.wait_for_selector(".run-links li", timeout=120_000)
+    run_id = int(page.get_attribute(".run-links li", "data-run"))
+    scenario = server.http.get(f"/api/runs/{run_id}").json()["scenario"]
+    assert scenario["robot_preset"] == BURGER.name and scenario["as_built"] is True
+    assert scenario["control"]["rate"] == BURGER.control_rate and scenario["dt"] == step_for(BURGER.control_rate)
+    assert scenario["sensors"]["encoder_ticks"] == BURGER.encoder_ticks
+    assert scenario["actuator"]["type"] == "dc_motor"
+    assert scenario["actuator"]["current_limit"] == BURGER.motor.current_limit
+
+    layers = page.locator(f"[data-table=job-runs] tr[data-run='{run_id}'] [data-layers]")
+    text = layers.inner_text()
+    assert f"{BURGER.name} as built" in text and "30 Hz" in text and f"encoders {BURGER.encoder_ticks}/rev" in text
+    assert "DC motors" in text and f"dt {step_for(30.0) * 1e3:.4g} ms" in text
+    screenshot(page, "job-as-built-30-hz")
