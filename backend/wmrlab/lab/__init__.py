@@ -13,6 +13,7 @@ line does, and nothing imports it. DataFrames need pandas (`pip install 'wmrlab[
 
 from wmrlab.lab.campaign import Campaign, Summary, campaign
 from wmrlab.lab.client import Client, connect
+from wmrlab.lab.deploy import controller
 from wmrlab.lab.frames import MissingExtraError
 from wmrlab.lab.inputs import preset, presets
 from wmrlab.lab.simulation import Simulation, plot, simulate
@@ -20,4 +21,4 @@ from wmrlab.lab.store import Store, open
 from wmrlab.lab.tuning import History, Tuning, tune
 
 __all__ = ["Campaign", "Client", "History", "MissingExtraError", "Simulation", "Store", "Summary", "Tuning",
-           "campaign", "connect", "open", "plot", "preset", "presets", "simulate", "tune"]
+           "campaign", "connect", "controller", "open", "plot", "preset", "presets", "simulate", "tune"]

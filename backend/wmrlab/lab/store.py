@@ -94,6 +94,14 @@ class Store:
                      for r in table.runs],
             "best": table.best, "improvement": table.improvement})
 
+    def controller(self, *, run: int | None = None, tuning: int | None = None,
+                   gains: Mapping[str, float] | None = None, output: str = "torque"):
+        """The stepping runtime of a stored run (its scenario and gains) or tuning (its first scenario with the
+        best gains); as `wmrlab.controller`."""
+        from wmrlab.lab.deploy import stored_runtime
+
+        return stored_runtime(self.db, run=run, tuning=tuning, gains=gains, output=output)
+
     def export(self, what: str = "tables", *, run: int | None = None, path: str | Path | None = None,
                **params: str | int | float | None) -> bytes:
         """What `wmrlab export WHAT --db …` writes, with the command's options by name; as `Client.export`."""

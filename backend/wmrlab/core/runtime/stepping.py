@@ -39,12 +39,15 @@ class SteppingController:
     ----------
     period : float
         T_s [s]: the interval at which `step` is meant to be called.
+    provenance : str
+        Where the law and its gains came from (a scenario, a run, a tuning), for exports.
     """
 
     def __init__(self, setup: SimulationSetup, output: str = "torque"):
         if output not in OUTPUTS:
             raise SpecError("output", output, f"allowed: {', '.join(OUTPUTS)}")
         self.setup, self.output = setup, output
+        self.provenance = f"controller {setup.controller}"
         self.controller = controllers.get(setup.controller)
         self.period = setup.control.period if setup.control.sampled else setup.dt
         from wmrlab.core.simulate import kernel_parameters
@@ -99,6 +102,10 @@ class SteppingController:
         if self.output == "wheel_speed":
             return wheel_speeds(vc, wc, self._radius, self._half_track)
         return self._torque(u1, u2, v, w, self._P)
+
+    def reference_at(self, t: float) -> tuple[float, ...]:
+        """The reference row of the setup's trajectory at t [s] (`reference_at`)."""
+        return reference_at(self.setup.trajectory, t)
 
     @property
     def torque_limit(self) -> float:
