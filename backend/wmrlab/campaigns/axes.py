@@ -7,16 +7,19 @@ draw per sample (uniform, normal truncated to bounds, uniform within ±p % of th
     within_percent = 10                 # random: uniform in ±10 % of the base scenario's mass
     [vary.initial_pose.theta]
     normal = { mean = 0.0, std = 0.5, low = -1.5, high = 1.5 }
+    [vary.plant.engine]
+    values = ["wmrlab", "mujoco"]       # grid: every sample in wmrlab's own model and in MuJoCo
 """
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 from scipy.stats import truncnorm
 
+from wmrlab.core.engines.spec import ENGINES
 from wmrlab.scenario.errors import field_error
 
 MAX_AXIS_VALUES = 10_000
@@ -121,3 +124,29 @@ class AxisSpec(BaseModel):
             return truncnorm.ppf(rng.random(count), (low - mean) / std, (high - mean) / std, loc=mean, scale=std)
         low, high = self.support(base)
         return rng.uniform(low, high, count)
+
+
+class EngineAxisSpec(BaseModel):
+    """`plant.engine` as a grid axis: the physics engines every sample runs in, by name. On the grid (and in
+    a result's parameters) an engine is its index in `ENGINES`: 0 wmrlab's own model, 1 MuJoCo."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
+
+    values: list[Literal[ENGINES]] = Field(min_length=1, max_length=len(ENGINES))  # type: ignore[valid-type]
+
+    @model_validator(mode="after")
+    def _distinct(self):
+        if len(set(self.values)) != len(self.values):
+            raise field_error("values", self.values, f"each engine once; allowed: {', '.join(ENGINES)}")
+        return self
+
+    form: ClassVar[str] = "values"
+    kind: ClassVar[str] = "grid"
+    relative: ClassVar[bool] = False
+
+    def grid_values(self, base: float | None) -> np.ndarray:
+        return np.array([ENGINES.index(name) for name in self.values], dtype=float)
+
+    def support(self, base: float | None) -> tuple[float, float]:
+        values = self.grid_values(base)
+        return float(values.min()), float(values.max())

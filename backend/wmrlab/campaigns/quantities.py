@@ -5,7 +5,8 @@ of τ_d = A sin(f t) (section 5.2.3); `initial_pose.x`, `.y` [m] and `.theta` [r
 `plant.inertia`, `plant.com_offset`, `plant.wheel_radius`, `plant.half_track` of the simulated robot
 (Table 3.1) while the controller keeps its nominal model (interpretation 9), and `plant.torque_limit`, the
 actuator limit τ_max; `control.rate` [Hz], the sampled controller's rate (realism interpretation 1; 1/rate a whole
-multiple of dt). Ranges are those a scenario file accepts (`wmrlab.scenario`).
+multiple of dt); `plant.engine`, the physics engine of the plant, an index into `ENGINES` (0 wmrlab's own
+model, 1 MuJoCo; its axis lists the engines by name). Ranges are those a scenario file accepts (`wmrlab.scenario`).
 """
 
 from __future__ import annotations
@@ -15,7 +16,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 from wmrlab.core.control_rate import SampledControl
+from wmrlab.core.engines.spec import ENGINES, PlantEngine
 from wmrlab.core.setup import Disturbance, SimulationSetup
+from wmrlab.scenario.engine import ENGINE_FIELDS
 
 
 @dataclass(frozen=True)
@@ -50,6 +53,7 @@ QUANTITIES: dict[str, Quantity] = {q.name: q for q in (
     Quantity("plant.half_track", "m", 0.0, 10.0, low_open=True, relative=True),
     Quantity("plant.torque_limit", "N·m", 0.0, 1e5, low_open=True),
     Quantity("control.rate", "Hz", 0.0, 1e5, low_open=True),
+    Quantity("plant.engine", "", 0.0, len(ENGINES) - 1.0),  # last: the campaigns before it draw as they did
 )}
 
 # The order in which quantities are expanded and drawn, whatever the order of the document.
@@ -69,6 +73,8 @@ def base_value(name: str, scenario: Mapping) -> float | None:
         rate = (scenario.get("control") or {}).get("rate")
         return None if rate is None else float(rate)
     plant = scenario.get("plant") or scenario["robot"]
+    if key == "engine":
+        return float(ENGINES.index(plant.get("engine") or "wmrlab"))
     value = plant[key]
     return None if value is None else float(value)
 
@@ -87,6 +93,8 @@ def apply_to_setup(setup: SimulationSetup, values: Mapping[str, float]) -> Simul
             disturbance[key] = float(value)
         elif group == "control":
             changes["control"] = SampledControl(float(value), setup.control.delay)
+        elif key == "engine":  # the base's MuJoCo fields, if it has them, else a generated model
+            changes["engine"] = None if ENGINES[int(value)] == "wmrlab" else (setup.engine or PlantEngine())
         else:
             plant[key] = float(value)
     changes.update({"initial_pose": tuple(pose), "disturbance": Disturbance(**disturbance)})
@@ -107,9 +115,14 @@ def apply_to_scenario(scenario: Mapping, values: Mapping[str, float]) -> dict:
             out["disturbance"][key] = float(value)
         elif group == "control":
             out["control"] = {**(scenario.get("control") or {"rate": None, "delay": 0}), "rate": float(value)}
+        elif key == "engine":
+            plant[key] = ENGINES[int(value)]
         else:
             plant[key] = float(value)
     if plant:
         base = dict(scenario.get("plant") or scenario["robot"])
+        if plant.get("engine") == "wmrlab":  # wmrlab's own model: none of the MuJoCo plant's fields
+            base = {k: v for k, v in base.items() if k not in ENGINE_FIELDS}
+            del plant["engine"]
         out["plant"] = {**base, **plant}
     return out

@@ -8,13 +8,15 @@
     within_percent = 10
     [vary.control.rate]              # the sampled controller's rate [Hz]; 1/rate a whole multiple of dt
     values = [50, 100, 200]
+    [vary.plant.engine]              # the physics engine of the plant: the whole sweep in both
+    values = ["wmrlab", "mujoco"]
 """
 
 from __future__ import annotations
 
 from pydantic import BaseModel, ConfigDict, model_validator
 
-from wmrlab.campaigns.axes import AxisSpec
+from wmrlab.campaigns.axes import AxisSpec, EngineAxisSpec
 from wmrlab.campaigns.quantities import ORDER
 
 _CONFIG = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
@@ -44,6 +46,7 @@ class PlantAxes(BaseModel):
     wheel_radius: AxisSpec | None = None
     half_track: AxisSpec | None = None
     torque_limit: AxisSpec | None = None
+    engine: EngineAxisSpec | None = None
 
 
 class ControlAxes(BaseModel):

@@ -23,14 +23,14 @@ from wmrlab.core.specialise import kernel_for
 
 
 def _group_key(setup: SimulationSetup) -> tuple:
-    return setup.trajectory, setup.dt, setup.steps, setup.controller, setup.realistic
+    return setup.trajectory, setup.dt, setup.steps, setup.controller, setup.realistic, setup.engine
 
 
 def simulate_ensemble(setups: Sequence[SimulationSetup]) -> BatchMetrics:
     """Metrics of every setup, in order (one row each, columns `kernel.M_NAMES`), without time series.
 
     Setups are grouped by controller and reference (trajectory, dt, steps); each group is one parallel call
-    of the controller's kernel.
+    of the controller's kernel. A setup in another physics engine (`setup.engine`) runs there, one by one.
     Raises SpecError (field `trajectory`) when a reference is not finite, as `simulate` does.
     """
     realistic = any(setup.realistic for setup in setups)
@@ -39,8 +39,8 @@ def simulate_ensemble(setups: Sequence[SimulationSetup]) -> BatchMetrics:
     groups: dict[tuple, list[int]] = {}
     for i, setup in enumerate(setups):
         groups.setdefault(_group_key(setup), []).append(i)
-    for (trajectory, dt, steps, controller, layers), rows in groups.items():
-        if not controllers.get(controller).compiled:  # a law in Python: one run per setup
+    for (trajectory, dt, steps, controller, layers, engine), rows in groups.items():
+        if engine is not None or not controllers.get(controller).compiled:  # one run per setup
             batch = [simulate_batch(setups[i], gains_vector(setups[i].gains)[None, :]) for i in rows]
             out[rows, :batch[0].values.shape[1]] = np.concatenate([m.values for m in batch])
             continue
