@@ -20,7 +20,8 @@ from wmrlab.reports.describe import format_pose, trajectory_name
 IGNORED = ("name", "gains", "controller")  # labels, not conditions; gains are compared on their own
 UNITS = {"duration": "s", "dt": "s", "mass": "kg", "inertia": "kg·m²", "wheel_radius": "m", "half_track": "m",
          "com_offset": "m", "torque_limit": "N·m", "amplitude": "N·m", "frequency": "rad/s",
-         "derivative_filter": "rad/s"}
+         "derivative_filter": "rad/s", "rate": "Hz", "delay": "samples", "encoder_ticks": "ticks/rev",
+         "resistance": "Ω", "inductance": "H", "voltage_limit": "V", "current_limit": "A", "timestep": "s"}
 SHORT = {"robot.torque_limit": "τ_max", "plant.torque_limit": "plant τ_max", "disturbance.amplitude": "τ_d",
          "disturbance.frequency": "τ_d frequency", "initial_pose": "from", "trajectory.type": "", "duration": "",
          "npid_delta": "Δ", "derivative_filter": "N"}

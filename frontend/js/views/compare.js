@@ -7,6 +7,7 @@ import { annotateMetricHeadings } from "../metric_info.js";
 import { layersLine } from "../layers.js";
 import { verdictNotice } from "../verdicts.js";
 import { deletedNotice, storedRuns } from "../run_presence.js";
+import { verdictsSection, windowStart } from "./compare_verdicts.js";
 import { differencesTable } from "./differences_table.js";
 import { seriesDownloads, tableDownloads } from "./downloads.js";
 import { figureExport } from "./figure_export.js";
@@ -49,11 +50,12 @@ export async function render(root, { query: search }) {
 
   const grouping = ["controller", "scenario"].includes(search.get("group")) && ids.length >= 3 ? search.get("group") : null;
   const figuresOf = (group, kinds = "all") => get(`/figures${query({ runs: ids, kinds, max_points: MAX_POINTS, group })}`);
-  const [, compare, runs, served] = await Promise.all([
+  const [, compare, runs, served, verdicts] = await Promise.all([
     plotly(),
     get(`/compare${query({ runs: ids })}`),
     Promise.all(ids.map((id) => get(`/runs/${id}`))),
     figuresOf(grouping),
+    Promise.all(ids.map((id) => get(`/runs/${id}/verdicts`))),
   ]);
   const styles = runStyles(runs);
   const items = runs.map((run, i) => ({ run, style: styles[i] }));
@@ -62,6 +64,8 @@ export async function render(root, { query: search }) {
   const warning = verdictNotice(runs);
   if (warning) root.append(warning);
   root.append(runChips(items, compare.labels || {}));
+  const failures = verdictsSection(items, verdicts);
+  if (failures) root.append(failures);
   root.append(section("What differs", differencesTable(compare, items)));
   root.append(section("Metrics", durationWarning(runs, compare.metrics), metricTable(compare, items),
     h("p", { class: "small" }, "Download ", tableDownloads({ runs: ids }), "; ", seriesDownloads(ids))));
@@ -72,12 +76,13 @@ export async function render(root, { query: search }) {
 
   const group = new TimeAxisGroup();
   const horizon = Math.max(...items.map((i) => Number(i.run.scenario?.duration) || 0));
-  const after = Math.min(1, horizon / 10);
+  const timeWindow = windowStart(items, horizon);
+  const after = timeWindow.start;
   // By default the time axes start after the start transient, whose spike would flatten every panel; the
   // pressed button says so, and "whole run" brings the spike back.
   const wholeRun = h("button", { type: "button", "data-action": "whole-run", "aria-pressed": "false", onclick: () => group.apply(null) }, "whole run");
   const afterStart = h("button", { type: "button", "data-action": "after-start", "aria-pressed": "true", onclick: () => group.apply([after, horizon]) },
-    `from t = ${num(after)} s (after the start transient)`);
+    timeWindow.label);
   group.onRange((range) => {
     const isAfter = Boolean(range) && range[0] === after && range[1] === horizon;
     afterStart.setAttribute("aria-pressed", String(isAfter));
@@ -86,6 +91,7 @@ export async function render(root, { query: search }) {
   root.append(h("div", { class: "figure-tools" }, h("span", { class: "muted small" }, "Time axis:"),
     wholeRun, afterStart,
     h("span", { class: "muted small" }, "Zooming any time axis zooms all of them and fits each panel's y axis to what is in view; double-click resets.")));
+  if (timeWindow.note) root.append(h("p", { class: "small", "data-note": "window-start" }, timeWindow.note));
   // The motors' figure only when a compared run has DC motors.
   const shown = FIGURES.filter(([name]) => served.figures[name] && served.figures[name].data.length);
   // Many runs: each group's mean ± 1σ instead of every run, in the time figures (and their export).

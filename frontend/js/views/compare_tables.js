@@ -6,10 +6,12 @@ import { controllerLabel } from "../controllers.js";
 import { h } from "../dom.js";
 import { metricHeader, num, percent } from "../format.js";
 import { gainsOf } from "../runs_data.js";
+import { stateBadge } from "../verdicts.js";
 
 function runCell(item) {
   return h("th", { scope: "row", class: "nowrap" }, h("span", { class: "swatch", style: { background: item.style.colour } }), " ",
-    controllerLabel(item.run.controller), h("span", { class: "muted" }, ` #${item.run.id}`));
+    controllerLabel(item.run.controller), h("span", { class: "muted" }, ` #${item.run.id}`),
+    item.run.diverged || item.run.verdict?.lost_tracking ? [" ", stateBadge(item.run)] : null);
 }
 
 function valuesOf(compare, runId) {
@@ -29,7 +31,7 @@ export function metricTable(compare, items) {
         return h("td", { class: ["num", isBest && "best"], "data-metric": key, title: isBest ? "best in this column" : null }, num(values[key]));
       }));
     })))),
-  h("p", { class: "muted small" }, "Highlighted: the best (lowest) value of each ranked column; the time of the peak and the settling time describe a run and are not ranked. Hover a heading for its definition."));
+  h("p", { class: "muted small" }, "Highlighted: the best (lowest) value of each ranked column among the runs that neither diverged nor lost tracking; the time of the peak and the settling time describe a run and are not ranked. Hover a heading for its definition."));
 }
 
 /** Per run and metric: how much the column's best run reduces this run's value, 100·(this − best)/this. */
