@@ -1,5 +1,6 @@
-"""/api/benchmarks: submit a fair benchmark, read its progress and report, download its tables, and simulate
-a leaderboard cell's best gains as a run for the compare view. A benchmark runs as a `benchmark` job: follow
+"""/api/benchmarks: list the benchmarks, offer a form its choices and a spec's cost, submit a fair benchmark,
+read its progress, report and findings in words, download its tables, and simulate a leaderboard cell's best
+gains as a run for the compare view. A benchmark runs as a `benchmark` job: follow
 it with /api/jobs/{job_id}/events (a `progress` event per finished cell)."""
 
 from __future__ import annotations
@@ -11,7 +12,8 @@ from fastapi import APIRouter, Body, Header, HTTPException, Path, Query, Respons
 from wmrlab.api.admission import ClientDep
 from wmrlab.api.deps import ServicesDep
 from wmrlab.api.record_state import TABLE_CONTENT, answer_submitted, job_state
-from wmrlab.api.schemas.benchmarks import BenchmarkCreate, BenchmarkPublic, BenchmarkSubmitted, BestRunCreate
+from wmrlab.api.schemas.benchmarks import (BenchmarkBrief, BenchmarkChoices, BenchmarkCreate, BenchmarkEstimate,
+                                           BenchmarkPage, BenchmarkPublic, BenchmarkSubmitted, BestRunCreate)
 from wmrlab.api.schemas.common import ERRORS
 from wmrlab.api.schemas.jobs import JobPublic
 from wmrlab.db.errors import ConflictError
@@ -34,6 +36,53 @@ def _store(services) -> BenchmarkStore:
 
 def _status(services, record: BenchmarkRecord) -> tuple[str, str | None]:
     return job_state(services, record.job_id, record.status)
+
+
+@router.get("", response_model=BenchmarkPage, responses={422: ERRORS[422]})
+def list_benchmarks(services: ServicesDep, limit: Annotated[int, Query(ge=1, le=200)] = 20,
+                    offset: Annotated[int, Query(ge=0, le=10**9)] = 0) -> BenchmarkPage:
+    """Newest first, each with its state and shape."""
+    records, total = _store(services).list(limit=limit, offset=offset)
+    items = []
+    for record in records:
+        status, _ = _status(services, record)
+        spec = record.spec
+        items.append(BenchmarkBrief(
+            id=record.id, job_id=record.job_id, name=record.name, status=status, done=record.done,
+            total=record.total, controllers=spec["controllers"], scenarios=spec["scenarios"],
+            optimizers=[o["type"] for o in spec["optimizers"]], seeds=spec["seeds"], budget=spec["budget"],
+            created_at=record.created_at, finished_at=record.finished_at))
+    return BenchmarkPage(items=items, total=total, limit=limit, offset=offset)
+
+
+@router.get("/choices", response_model=BenchmarkChoices)
+def benchmark_choices() -> BenchmarkChoices:
+    """The controllers, the suites' scenarios (default, machine), the shipped scenario presets (as
+    preset:NAME) and the optimizers a benchmark spec may name."""
+    from wmrlab.benchmark.controllers import registered_controllers
+    from wmrlab.benchmark.scenario_sources import SUITES
+    from wmrlab.benchmark.tables import controller_label
+    from wmrlab.scenario.presets import PRESET_PREFIX, presets
+    from wmrlab.tuning.optimizer_spec import OPTIMIZERS
+
+    return BenchmarkChoices(
+        controllers=[{"name": c, "label": controller_label(c)} for c in registered_controllers()],
+        suites={name: list(names()) for name, names in SUITES.items()},
+        presets=[{"name": PRESET_PREFIX + p.name, "title": p.title} for p in presets("scenario")],
+        optimizers=list(OPTIMIZERS))
+
+
+@router.post("/estimate", response_model=BenchmarkEstimate, responses={413: ERRORS[413], 422: ERRORS[422]})
+def estimate_benchmark(services: ServicesDep, body: Annotated[BenchmarkCreate, Body()]) -> BenchmarkEstimate:
+    """What the spec will cost: tunings, simulations, simulated steps and the CPU seconds estimated from a
+    batch of each scenario and a short tuning of each optimizer timed here; refused as a submission would be."""
+    from wmrlab.benchmark.cost import benchmark_cost
+    from wmrlab.benchmark.pool import default_workers
+
+    settings = services.settings
+    spec = benchmark_spec(body.spec, settings.max_tuning_work, settings.max_benchmark_work)
+    cost = benchmark_cost(spec, measure=True)
+    return BenchmarkEstimate(**cost, cores=default_workers(), max_steps=settings.max_benchmark_work)
 
 
 @router.post("", status_code=202, response_model=BenchmarkSubmitted,

@@ -45,3 +45,51 @@ class BestRunCreate(BaseModel):
     controller: str = Field(max_length=64)
     scenario: str = Field(max_length=100)
     optimizer: str = Field(max_length=32)
+
+
+class BenchmarkBrief(BaseModel):
+    """A benchmark as the index lists it: its state and shape, without its report."""
+
+    id: int
+    job_id: int | None
+    name: str | None
+    status: Literal["queued", "running", "succeeded", "failed", "cancelled"]
+    done: int
+    total: int
+    controllers: list[str]
+    scenarios: list[str]
+    optimizers: list[str]
+    seeds: int
+    budget: int
+    created_at: datetime
+    finished_at: datetime | None
+
+
+class BenchmarkPage(BaseModel):
+    items: list[BenchmarkBrief]
+    total: int
+    limit: int
+    offset: int
+
+
+class BenchmarkEstimate(BaseModel):
+    """What a benchmark spec will cost (wmrlab.benchmark.cost.benchmark_cost), measured on this server."""
+
+    tunings: int
+    simulations: int
+    steps: int = Field(description="Simulated RK4 steps in all")
+    cpu_seconds: float = Field(description="Estimated CPU seconds: simulations and optimizers, timed here")
+    cores: int = Field(description="Cores of this server's process")
+    max_steps: float = Field(description="This service's limit of simulated steps per benchmark")
+    per_scenario: list[dict[str, Any]]
+    per_optimizer: list[dict[str, Any]]
+
+
+class BenchmarkChoices(BaseModel):
+    """What a benchmark form offers: controllers, the shipped suites' scenarios, the scenario presets and the
+    optimizers, each by the name a spec uses."""
+
+    controllers: list[dict[str, str]]
+    suites: dict[str, list[str]]
+    presets: list[dict[str, str | None]]
+    optimizers: list[str]

@@ -83,6 +83,22 @@ class BenchmarkStore:
                                    total=row.total, done=int(done or 0), report=row.report, elapsed=row.elapsed,
                                    created_at=row.created_at, finished_at=row.finished_at)
 
+    def list(self, limit: int = 50, offset: int = 0) -> tuple[list[BenchmarkRecord], int]:
+        """Newest first, without their reports (None), each with its count of finished cells."""
+        with self.db.read() as session:
+            total = session.scalar(select(func.count()).select_from(Benchmark))
+            done = (select(BenchmarkCell.benchmark_id, func.count().label("done"))
+                    .group_by(BenchmarkCell.benchmark_id).subquery())
+            rows = session.execute(select(Benchmark.id, Benchmark.job_id, Benchmark.name, Benchmark.spec,
+                                          Benchmark.status, Benchmark.total, done.c.done, Benchmark.elapsed,
+                                          Benchmark.created_at, Benchmark.finished_at)
+                                   .outerjoin(done, done.c.benchmark_id == Benchmark.id)
+                                   .order_by(Benchmark.id.desc()).limit(limit).offset(offset)).all()
+            return [BenchmarkRecord(id=r.id, job_id=r.job_id, name=r.name, spec=r.spec, status=r.status,
+                                    total=r.total, done=int(r.done or 0), report=None, elapsed=r.elapsed,
+                                    created_at=r.created_at, finished_at=r.finished_at) for r in rows], \
+                int(total or 0)
+
     def cells(self, benchmark_id: int) -> list[dict[str, Any]]:
         """Every stored cell's CellResult dict, in storing order of their keys."""
         with self.db.read() as session:
