@@ -23,6 +23,9 @@ Written as JSON or TOML (see `experiments/tuning/`):
     budget = 900                  # simulations (gain sets evaluated) for the run; required but for the GA
     [constraints]                 # penalties for the machine: see wmrlab.tuning.constraints
     peak_current = 3.5
+    [validate]                    # re-simulate the best distinct gain sets in MuJoCo: see
+    engine = "mujoco"             # wmrlab.tuning.validate_spec (not part of the content hash)
+    top = 10
     [stop]
     target = 0.05                 # stop once the best objective is <= target
     stall_generations = 10        # ... or has not improved for this many generations
@@ -57,6 +60,7 @@ from wmrlab.scenario.schema import MAX_GAIN, ScenarioSpec
 from wmrlab.tuning.bounds import default_bounds
 from wmrlab.tuning.constraints import REALISM_ONLY, ConstraintsSpec
 from wmrlab.tuning.optimizer_spec import GASettings, OptimizerSettings, optimizer_table
+from wmrlab.tuning.validate_spec import ValidateSpec
 
 # Simulated RK4 steps one tuning may cost: population × (generations + 1) × Σ steps of its scenarios.
 # About a quarter of an hour on two cores. The default budget of `parse`, and of the service
@@ -123,6 +127,7 @@ class _Settings(BaseModel):
     optimizer: Annotated[OptimizerSettings, BeforeValidator(optimizer_table)] = Field(default_factory=GASettings)
     budget: int | None = Field(None, ge=1, le=MAX_BUDGET)
     constraints: ConstraintsSpec | None = None
+    validate_in: ValidateSpec | None = Field(None, alias="validate")
 
     @model_validator(mode="after")
     def _check(self):
@@ -214,7 +219,7 @@ class TuningSpec(_Settings):
         if errors:
             raise SpecValidationError(errors)
         try:
-            document = {**settings_model.model_dump(exclude_unset=True), "scenarios": scenarios}
+            document = {**settings_model.model_dump(exclude_unset=True, by_alias=True), "scenarios": scenarios}
             return cls.model_validate(document, context={"max_work": max_work})
         except ValidationError as exc:
             raise SpecValidationError(describe_errors(exc)) from None
@@ -267,6 +272,9 @@ class TuningSpec(_Settings):
         data = self.model_dump(mode="json", exclude={"scenarios", "bounds"})
         if self.constraints is None:
             del data["constraints"]  # absent: a spec without them hashes as before they existed
+        data.pop("validate_in")
+        if self.validate_in is not None:
+            data["validate"] = self.validate_in.model_dump(mode="json")
         data["bounds"] = {name: list(b) for name, b in self.full_bounds().items()}
         data["parents_mating"] = self.mating_parents
         data["elitism"] = self.elites
@@ -286,6 +294,7 @@ class TuningSpec(_Settings):
         """Hash of the normalised spec and the model version (names do not count)."""
         data = self.normalised()
         data.pop("name", None)
+        data.pop("validate", None)  # what is checked afterwards, not what the tuning does
         for entry in data["scenarios"]:
             entry["scenario"].pop("name", None)
         blob = json.dumps({"tuning": data, "model": MODEL_VERSION}, sort_keys=True, separators=(",", ":"))
