@@ -2,8 +2,9 @@
 
 Three duties, two threads: the claim loop fills the executor's free slots (woken at once by a submission in
 the same process, else polling), and the heartbeat renews the leases of running jobs, ends cancelled
-non-cooperative jobs (and has the executor stop their execution, freeing the slot) and reaps the expired
-leases of dispatchers that died. Execution is at least once;
+non-cooperative jobs at once and cooperative ones that have not stopped `CANCEL_GRACE_SECONDS` after their cancel
+was seen (a pool process still compiling or loading its loops polls nothing), has the executor stop their
+execution (freeing the slot), and reaps the expired leases of dispatchers that died. Execution is at least once;
 every result write is fenced by the lease, so a second execution never stores a second result.
 """
 
@@ -28,6 +29,10 @@ from wmrlab.jobs.tasks import TASKS
 from wmrlab.settings import Settings
 
 log = logging.getLogger("wmrlab.jobs")
+
+# a cooperative job polls between chunks of steps (a fraction of a second each once its loops are loaded): one
+# that still runs this long after its cancel was seen is ended here and its execution stopped, storing nothing more
+CANCEL_GRACE_SECONDS = 1.0
 
 
 def owner_name() -> str:
@@ -55,6 +60,7 @@ class _Running:
     kind: str
     future: Future | None = None
     started: float = field(default_factory=time.monotonic)
+    cancel_seen: float | None = None  # when a heartbeat first found its cancel requested
 
 
 class Dispatcher:
@@ -194,9 +200,20 @@ class Dispatcher:
             log.exception("stopping the execution of job %s failed", entry.lease.job_id)
 
     # -- heartbeat, cancellation, reaping -----------------------------------------------------------------
+    @staticmethod
+    def _cancel_due(entry: _Running) -> bool:
+        """Whether a job whose cancel was requested is to be ended now: a non-cooperative one at once, a
+        cooperative one (which stops by itself, recording how far it got) once its grace has passed."""
+        if not TASKS[entry.kind].cooperative_cancel:
+            return True
+        now = time.monotonic()
+        if entry.cancel_seen is None:
+            entry.cancel_seen = now
+        return now - entry.cancel_seen >= CANCEL_GRACE_SECONDS
+
     def _heartbeat_loop(self) -> None:
         while not self._stop.is_set():
-            self._beat_now.wait(self.settings.heartbeat_seconds)
+            self._beat_now.wait(self._until_next_beat())
             self._beat_now.clear()
             if self._stop.is_set():
                 break
@@ -204,6 +221,15 @@ class Dispatcher:
                 self.beat()
             except Exception:
                 log.exception("heartbeat failed")
+
+    def _until_next_beat(self) -> float:
+        """The heartbeat's interval, shorter when a cancelled job's grace ends before it."""
+        with self._lock:
+            seen = [e.cancel_seen for e in self._running.values() if e.cancel_seen is not None]
+        wait = self.settings.heartbeat_seconds
+        if seen:
+            wait = min(wait, min(seen) + CANCEL_GRACE_SECONDS - time.monotonic())
+        return max(0.01, wait)
 
     def beat(self) -> None:
         with self._lock:
@@ -220,10 +246,13 @@ class Dispatcher:
                     log.warning("job %s: wall-time limit of %g s exceeded; failed", entry.lease.job_id, limit)
                     self._abort(entry)
                 continue
-            if entry.lease.job_id in cancel and not TASKS[entry.kind].cooperative_cancel:
-                # the computation cannot be interrupted: ending the job fences out its result, and the executor
-                # stops the execution so that its slot takes the next job
+            if entry.lease.job_id in cancel and self._cancel_due(entry):
+                # ending the job fences out whatever its execution writes later, and the executor stops the
+                # execution so that its slot takes the next job
                 if self.jobs.finish(entry.lease, JobStatus.CANCELLED):
+                    if TASKS[entry.kind].cooperative_cancel:
+                        log.info("job %s: not stopped %g s after its cancel; cancelled", entry.lease.job_id,
+                                 CANCEL_GRACE_SECONDS)
                     self._abort(entry)
         requeued, failed = self.jobs.reap()
         if requeued or failed:
