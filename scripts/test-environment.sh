@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # The test environment, then the command given (the test suite): the Debian packages the tests need
-# (Chromium for the browser tests, pdflatex with booktabs for the LaTeX exports, PostgreSQL for the second
-# database) are installed when missing, and a PostgreSQL server is started with a test role. Installing and
-# starting need root; without it, whatever is missing is named, and the tests that need it fail (browser
-# tests) or skip (LaTeX compilation; PostgreSQL outside CI).
+# (Chromium for the browser tests, pdflatex with booktabs for the LaTeX exports, a C compiler for the C export,
+# PostgreSQL for the second database) are installed when missing, and a PostgreSQL server is started with a test
+# role. Installing and starting need root; without it, whatever is missing is named, and the tests that need it
+# fail (browser tests) or skip (LaTeX compilation; PostgreSQL and the C compiler outside CI).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 if [ "$(id -u)" != 0 ]; then
-    for need in /usr/bin/chromium pdflatex pg_lsclusters; do
+    for need in /usr/bin/chromium pdflatex pg_lsclusters cc; do
         command -v "$need" >/dev/null 2>&1 || echo "test environment: $need is missing (install as root: chromium," \
-            "texlive-latex-base texlive-latex-recommended, postgresql)" >&2
+            "texlive-latex-base texlive-latex-recommended, postgresql, gcc)" >&2
     done
     exec "$@"
 fi
@@ -25,6 +25,11 @@ if ! command -v pdflatex >/dev/null 2>&1 || ! kpsewhich booktabs.sty >/dev/null 
     apt-get update
     DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
         texlive-latex-base texlive-latex-recommended
+fi
+# The C export's tests (tests/runtime) compile the generated C with the system compiler.
+if ! command -v cc >/dev/null 2>&1; then
+    apt-get update
+    DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends gcc libc6-dev
 fi
 # PostgreSQL for the storage, job and API tests on the second database (tests/databases.py): Debian's server,
 # its cluster started as root, a test role that may create a database per test. WMRLAB_TEST_POSTGRES_URL is

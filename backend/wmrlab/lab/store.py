@@ -98,7 +98,7 @@ class Store:
                    gains: Mapping[str, float] | None = None, output: str = "torque"):
         """The stepping runtime of a stored run (its scenario and gains) or tuning (its first scenario with the
         best gains); as `wmrlab.controller`."""
-        from wmrlab.lab.deploy import stored_runtime
+        from wmrlab.deploy import stored_runtime
 
         return stored_runtime(self.db, run=run, tuning=tuning, gains=gains, output=output)
 
