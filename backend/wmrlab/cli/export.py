@@ -295,9 +295,18 @@ def benchmark_command(
 @app.command("figure")
 def figure_command(
     runs: str | None = RUNS, job: int | None = JOB, tag: str | None = TAG, scenario: str | None = SCENARIO,
-    tuning: int | None = typer.Option(None, "--tuning", help="A tuning's convergence figure."),
-    kind: str = typer.Option("path", "--kind", "-k", help="path, errors, velocities, torques, convergence, "
-                             "several comma-separated or all (a .zip)."),
+    tuning: int | None = typer.Option(None, "--tuning", help="A tuning's figures: convergence, pareto (NSGA-II)."),
+    campaign: int | None = typer.Option(None, "--campaign", help="A campaign's figures: sweep, heatmap, box, "
+                                        "scatter (those it has: all)."),
+    kind: str | None = typer.Option(None, "--kind", "-k", help="path (default), errors, velocities, torques; "
+                                    "convergence, pareto; sweep, heatmap, box, scatter; several comma-separated "
+                                    "or all (a .zip)."),
+    metric: str | None = typer.Option(None, "--metric", help="A campaign's figures of this metric (default: "
+                                      "its spec's)."),
+    statistic: str = typer.Option("mean", "--statistic", help="A campaign's heat maps: mean, p50, p95, …"),
+    relative: bool = typer.Option(False, "--relative", help="A campaign's sweep relative to its first value."),
+    log_x: bool = typer.Option(False, "--log-x", help="A campaign's sweep on a log axis of the swept quantity."),
+    shared: bool = typer.Option(False, "--shared-scale", help="A campaign's heat maps on one colour scale."),
     fmt: str | None = typer.Option(None, "--format", "-f", help="svg (default), pdf, png, json (Plotly's)."),
     width: str = typer.Option("double", "--width", help="single (88.9 mm), double (181.9 mm) or mm."),
     height: float | None = typer.Option(None, "--height", help="mm; default: a height that suits the kind."),
@@ -317,6 +326,11 @@ def figure_command(
     suffix = output.suffix.lower().lstrip(".") if output is not None else ""
     fmt = fmt or (suffix if suffix in ("svg", "pdf", "png", "json") else "svg")
     size, window = FigureSize(width, height, dpi), TimeWindow(t0, t1)
+    if campaign is not None:
+        look = dict(metric=metric, statistic=statistic, relative=relative, log=log_x, shared=shared)
+        _emit(_campaign_figure(campaign, kind or "all", fmt, size, look, db, server, token), output)
+        return
+    kind = kind or ("convergence" if tuning is not None else "path")
     selection = _selection(runs, job, tag, scenario)
     if tuning is None and selection.empty:
         raise SelectionError("selection", None, "name runs with --runs, --job, --tag or --scenario, or --tuning")
@@ -331,6 +345,25 @@ def figure_command(
         export = export_figure(*figure_records(database, selection, tuning), selection, kinds=kind, fmt=fmt,
                                size=size, window=window, group=group)
     _emit(export, output)
+
+
+def _campaign_figure(campaign: int, kind: str, fmt: str, size, look: dict, db: str | None, server: str | None,
+                     token: str | None):
+    """A stored campaign's figures, as its page draws them, from the local database or from `server`."""
+    from wmrlab.reports.figures.campaign_catalog import CampaignLook
+    from wmrlab.reports.figures.export import export_campaign_figure
+
+    metric = look.pop("metric")
+    if (database := _source(db, server)) is None:
+        return _remote(server, token, "/api/export/figure", {
+            "campaign": campaign, "kind": kind, "metric": metric, "format": fmt, "width": size.width,
+            "height": size.height_mm, "dpi": size.dpi, **look})
+    from wmrlab.db.repositories.campaigns import CampaignStore
+    from wmrlab.reports.selection import campaign_records
+
+    record, arrays = campaign_records(database, campaign, metric)
+    return export_campaign_figure(record, arrays, lambda limit: CampaignStore(database).sample_rows(record, limit),
+                                  kinds=kind, metric=metric, look=CampaignLook(**look), fmt=fmt, size=size)
 
 
 @app.command("mjcf")

@@ -6,11 +6,12 @@ import { ApiError, get, post, query } from "../api.js";
 import { append, h, link, notice, replace, section } from "../dom.js";
 import { METRICS, duration, timestamp } from "../format.js";
 import { cancelJob, isTerminal, pollJob, progressBar, runThenCompare, setProgress, statusBadge } from "../jobs.js";
+import { controllerColour } from "../controllers.js";
 import { purge } from "../plots.js";
-import { drawBoxes, drawHeatmaps, drawSweep, slotStyles } from "./campaign_figures.js";
+import { drawFigure, redraw, servedFigures } from "./campaign_figures.js";
 import { bandTable, summaryTable, worstTable } from "./campaign_tables.js";
 import { followCampaign } from "./campaign_progress.js";
-import { drawnQuantities, drawScatter, logAxisToggle, sampleRows } from "./campaign_scatter.js";
+import { logAxisToggle, positiveX } from "./campaign_scatter.js";
 
 export async function render(root, { params, query: search, navigate }) {
   const id = Number(params.id);
@@ -110,8 +111,8 @@ function describe(c) {
 
 async function showResults(root, campaign, figures, { metric, onMetric, onOpen }) {
   const summary = campaign.summary;
-  const layout = campaign.layout || {};
-  const styles = slotStyles(layout.labels || summary.controllers.map((c) => c.label), layout.controllers || summary.controllers.map((c) => c.controller));
+  const styles = summary.controllers.map((c) => ({ colour: controllerColour(c.controller) }));  // the tables' swatches
+  const served = await servedFigures(campaign.id, { metric: summary.metric });
   const select = h("select", { "data-control": "metric", onchange: (e) => onMetric(e.target.value) },
     METRICS.map((m) => h("option", { value: m.key, selected: m.key === metric }, m.label)));
   const downloads = h("p", { class: "small" }, "Download: ",
@@ -123,13 +124,20 @@ async function showResults(root, campaign, figures, { metric, onMetric, onOpen }
   const grid = summary.grid;
   if (summary.band) body.push(section("Band", bandTable(summary, styles)));
   const drawn = [];
-  if (grid && grid.names.length === 1) {
-    const div = h("div", { class: "figure fig-medium", "data-figure": "campaign-sweep" });
+  const figure = (kind, extra = "fig-medium") => {
+    const div = h("div", { class: `figure ${extra}`.trim(), "data-figure": `campaign-${kind}` });
+    drawn.push(() => drawFigure(div, served.figures[kind]));
+    figures.push(div);
+    return div;
+  };
+  const again = (div, kind, look) => redraw(div, campaign.id, kind, { ...look, metric: summary.metric });
+  if (served.figures.sweep) {
+    const div = figure("sweep");
     const look = { relative: false, log: false };
     const toggle = h("button", { type: "button", class: "link", "data-action": "relative", onclick: () => {
       look.relative = !look.relative;
       toggle.textContent = look.relative ? "absolute values" : "relative to the first swept value";
-      drawSweep(div, summary, styles, look);
+      again(div, "sweep", look);
     } }, "relative to the first swept value");
     // A sweep over positive values (a torque limit, a rate, a mass) may span decades: a log axis on request.
     const positive = grid.values[0].every((v) => v > 0);
@@ -137,40 +145,26 @@ async function showResults(root, campaign, figures, { metric, onMetric, onOpen }
       look.log = !look.log;
       logToggle.setAttribute("aria-pressed", String(look.log));
       logToggle.textContent = look.log ? "linear axis" : `log axis for ${grid.names[0]}`;
-      drawSweep(div, summary, styles, look);
+      again(div, "sweep", look);
     } }, `log axis for ${grid.names[0]}`) : null;
     body.push(section(`Against ${grid.names[0]}`, div, h("p", { class: "small" }, "Show: ", toggle, logToggle ? [" · ", logToggle] : null)));
-    drawn.push(() => drawSweep(div, summary, styles));
-    figures.push(div);
-  } else if (grid && grid.names.length === 2) {
-    const div = h("div", { class: "figure fig-medium", "data-figure": "campaign-heatmap" });
-    let shared = false;
+  }
+  if (served.figures.heatmap) {
+    const div = figure("heatmap");
+    const look = { shared: false };
     const toggle = h("button", { type: "button", class: "link", "data-action": "shared-scale", onclick: () => {
-      shared = !shared;
-      toggle.textContent = shared ? "a colour scale per controller" : "one colour scale for all";
-      drawHeatmaps(div, summary, styles, { shared });
+      look.shared = !look.shared;
+      toggle.textContent = look.shared ? "a colour scale per controller" : "one colour scale for all";
+      again(div, "heatmap", look);
     } }, "one colour scale for all");
     body.push(section(`${grid.names[0]} × ${grid.names[1]}`, div, h("p", { class: "small" }, toggle)));
-    drawn.push(() => drawHeatmaps(div, summary, styles));
-    figures.push(div);
   }
-  const random = (summary.quantities || []).some((q) => !q.grid);
-  if (random || !grid || grid.names.length > 2) {
-    const div = h("div", { class: "figure fig-medium", "data-figure": "campaign-box" });
-    body.push(section("Distribution per controller", div));
-    drawn.push(() => drawBoxes(div, summary, styles));
-    figures.push(div);
-  }
-  const drawnNames = drawnQuantities(summary);
-  if (drawnNames.length) {  // Monte Carlo: the metric against each drawn parameter, from the sample rows
-    const div = h("div", { class: "figure", "data-figure": "campaign-scatter" });
-    const rows = (await sampleRows(campaign.id)).items;
-    const positive = rows.length > 0 && rows.every((r) => drawnNames.every((n) => r.parameters[n] > 0));
-    const logToggle = logAxisToggle(div, positive);
+  if (served.figures.box) body.push(section("Distribution per controller", figure("box")));
+  if (served.figures.scatter) {  // Monte Carlo: the metric against each drawn parameter, from the sample rows
+    const div = figure("scatter", "");
+    const logToggle = logAxisToggle(div, positiveX(served.figures.scatter));
     body.push(section("Against each drawn parameter", div, logToggle ? h("p", { class: "small" }, "Show: ", logToggle) : null,
-      rows.length < summary.samples ? h("p", { class: "muted small" }, `The first ${rows.length} of ${summary.samples} samples.`) : null));
-    drawn.push(() => drawScatter(div, summary, rows, styles));
-    figures.push(div);
+      served.rows < summary.samples ? h("p", { class: "muted small" }, `The first ${served.rows} of ${summary.samples} samples.`) : null));
   }
   body.push(section("Worst cases", worstTable(summary, styles, onOpen)));
   replace(root, body);

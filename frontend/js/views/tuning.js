@@ -1,14 +1,15 @@
 // A stored tuning: /tunings/{id} — its spec, per-generation history and best gains beside the thesis's.
 
 import { ApiError, get, query } from "../api.js";
-import { controllerColour, controllerLabel } from "../controllers.js";
+import { controllerLabel } from "../controllers.js";
 import { h, link, notice, replace, section } from "../dom.js";
 import { num, timestamp } from "../format.js";
 import { plot, purge } from "../plots.js";
 import { generationOf } from "./convergence.js";
 import { figureExport } from "./figure_export.js";
-import { drawFronts } from "./pareto_figure.js";
+import { drawTuningFront } from "./pareto_figure.js";
 import { gainsVersusThesis, runTunedAndThesis } from "./gains_compare.js";
+import { tuningReuse } from "./tuning_reuse.js";
 
 function scenarioOfSpec(spec) {
   if (spec.scenario && typeof spec.scenario === "object") return spec.scenario;
@@ -59,6 +60,7 @@ export async function render(root, { params, navigate }) {
     section("Convergence", figureExport({ tuning: id, kinds: ["convergence"] }), figure),
     section(`Best gains (${(spec.objective || "itae").toUpperCase()} ${num(tuning.best_objective)})`, await gainsVersusThesis(controller, tuning.best_gains, spec.bounds),
       h("div", { class: "form-actions" }, button, status)),
+    section("Use these gains on another scenario", await tuningReuse({ ...tuning, id, controller }, scenarioOfSpec(spec), navigate)),
   );
   // The stored history is drawn from the server's definition, the one its export renders.
   const served = await get(`/figures/tunings/${id}`);
@@ -66,10 +68,8 @@ export async function render(root, { params, navigate }) {
   const front = tuning.result && tuning.result.front;
   const frontFigure = h("div", { class: "figure fig-medium", "data-figure": "pareto" });
   if (front && front.length) {  // an NSGA-II tuning: its Pareto front
-    const optimizer = spec.optimizer || {};
     root.append(section(`Pareto front (${front.length} non-dominated gain sets)`, frontFigure));
-    await drawFronts(frontFigure, [{ label: controllerLabel(controller), colour: controllerColour(controller), objective: spec.objective || "itae",
-      against: optimizer.against || "control_energy", front }], `${(spec.objective || "itae").toUpperCase()} against ${(optimizer.against || "control_energy").replace("_", " ")}`);
+    await drawTuningFront(frontFigure, id);  // the server's definition, the one its export renders
   }
   return () => {
     purge(figure);

@@ -85,7 +85,7 @@ def test_a_bad_window_names_its_field(start, end, field):
 
 
 def test_kinds_are_checked_by_name():
-    assert check_kinds("all") == ["path", "errors", "velocities", "torques", "machine", "convergence"]
+    assert check_kinds("all") == ["path", "errors", "velocities", "torques", "machine", "convergence", "pareto"]
     assert check_kinds("torques,path,torques") == ["torques", "path"]
     with pytest.raises(SpecError, match="allowed: path, errors"):
         check_kinds("bode")

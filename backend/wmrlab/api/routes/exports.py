@@ -16,12 +16,14 @@ from wmrlab.api.deps import ServicesDep
 from wmrlab.api.schemas.common import ERRORS
 from wmrlab.api.series_stream import streamed_download
 from wmrlab.reports.exports import Export, export_gains, export_history, export_tables, export_timeseries
-from wmrlab.reports.figures.export import export_figure
+from wmrlab.reports.figures.campaign_catalog import CampaignLook
+from wmrlab.reports.figures.export import export_campaign_figure, export_figure
 from wmrlab.reports.stored_series import STREAMED_FORMATS, stream_timeseries
 from wmrlab.reports.figures.render import FigureSize
 from wmrlab.reports.figures.window import TimeWindow
-from wmrlab.reports.selection import (RunSelection, SelectionError, figure_records, gain_records, parse_run_ids,
-                                      run_blocks, run_series, select_runs, tuning_for)
+from wmrlab.core.metrics import METRIC_NAMES, REALISM_METRIC_NAMES
+from wmrlab.reports.selection import (RunSelection, SelectionError, campaign_records, figure_records, gain_records,
+                                      parse_run_ids, run_blocks, run_series, select_runs, tuning_for)
 
 router = APIRouter(prefix="/api/export", tags=["exports"])
 
@@ -36,6 +38,7 @@ Metrics = Annotated[str | None, Query(max_length=1000, description="rms (default
 Grouping = Annotated[Literal["controller", "scenario"] | None, Query(
     description="Time figures as each group's mean ± 1σ: a controller's runs on one reference, or on one scenario")]
 Precision = Annotated[int, Query(ge=0, le=12, description="Decimals of the values")]
+CampaignMetric = Literal[METRIC_NAMES + REALISM_METRIC_NAMES]  # type: ignore[valid-type]
 _RESPONSES = {404: ERRORS[404], 422: ERRORS[422], 200: {"content": {
     "text/csv": {}, "text/markdown": {}, "application/x-latex": {}, "application/json": {}}}}
 
@@ -120,9 +123,10 @@ def timeseries(
     "image/svg+xml": {}, "application/pdf": {}, "image/png": {}, "application/json": {}, "application/zip": {}}}})
 def figure(
     services: ServicesDep, runs: Runs = None, job: Id = None, tag: Tag = None, scenario: ScenarioHash = None,
-    tuning: Id = None,
-    kind: Annotated[str, Query(max_length=200, description="path, errors, velocities, torques, convergence, "
-                                                          "several comma-separated or all (a .zip)")] = "path",
+    tuning: Id = None, campaign: Id = None,
+    kind: Annotated[str | None, Query(max_length=200, description="path (default), errors, velocities, torques; "
+                                      "convergence, pareto (a tuning's); sweep, heatmap, box, scatter (a "
+                                      "campaign's, all by default); several comma-separated or all (a .zip)")] = None,
     format: Literal["svg", "pdf", "png", "json"] = "svg",
     width: Annotated[str, Query(max_length=16, description="single (88.9 mm), double (181.9 mm) or mm")] = "double",
     height: Annotated[float | None, Query(ge=20, le=1000, description="mm")] = None,
@@ -130,10 +134,22 @@ def figure(
     t0: Annotated[float | None, Query(ge=0, le=1e9, description="Time window from [s]")] = None,
     t1: Annotated[float | None, Query(ge=0, le=1e9, description="Time window until [s]")] = None,
     group: Grouping = None,
+    metric: CampaignMetric | None = None, statistic: Annotated[str, Query(max_length=8)] = "mean",
+    relative: bool = False, log: bool = False, shared: bool = False,
 ) -> Response:
-    """A figure as the dashboard draws it, rendered server-side (Chromium) at a printed size."""
+    """A figure as the dashboard draws it, rendered server-side (Chromium) at a printed size; a campaign's with
+    the look its page chose (`metric`, the sweep `relative` or on a `log` axis, the heat maps' `statistic` and
+    `shared` colour scale)."""
+    size = FigureSize(width, height, dpi)
+    if campaign is not None:
+        record, arrays = campaign_records(services.db, campaign, metric)
+        return download(export_campaign_figure(
+            record, arrays, lambda limit: services.campaigns.sample_rows(record, limit), kinds=kind or "all",
+            metric=metric, look=CampaignLook(relative=relative, log=log, statistic=statistic, shared=shared),
+            fmt=format, size=size))
+    kind = kind or ("convergence" if tuning is not None else "path")
     selection = _selection(runs, job, tag, scenario)
     if tuning is None and selection.empty:
         raise SelectionError("selection", None, "name runs by runs, job, tag or scenario, or a tuning")
     return download(export_figure(*figure_records(services.db, selection, tuning), selection, kinds=kind, fmt=format,
-                                  size=FigureSize(width, height, dpi), window=TimeWindow(t0, t1), group=group))
+                                  size=size, window=TimeWindow(t0, t1), group=group))

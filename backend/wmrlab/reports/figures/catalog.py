@@ -16,11 +16,13 @@ from wmrlab.reports.figures.convergence import convergence_figure
 from wmrlab.reports.figures.groups import GROUPED_KINDS, check_grouping, group_runs, grouped_figure
 from wmrlab.reports.figures.loading import MAX_POINTS, downsampled, figure_runs
 from wmrlab.reports.figures.runs import styled
+from wmrlab.reports.figures.pareto_fronts import pareto_figure, tuning_fronts
 from wmrlab.reports.figures.window import TimeWindow
 from wmrlab.reports.selection import StoredRun
 
 RUN_KINDS = tuple(RUN_FIGURES)
-KINDS = (*RUN_KINDS, "convergence")
+TUNING_KINDS = ("convergence", "pareto")
+KINDS = (*RUN_KINDS, *TUNING_KINDS)
 TIME_KINDS = ("errors", "velocities", "torques", "machine")
 FULL_RESOLUTION = 2**62  # samples per trace: every stored sample (group statistics are taken on them)
 
@@ -61,6 +63,23 @@ def tuning_figure(record: TuningRecord, log: bool = True) -> Figure:
     """The tuning's convergence: best and mean objective per generation."""
     return convergence_figure(record.history, str(record.spec.get("objective", "itae")),
                               record.spec.get("generations"), log=log)
+
+
+def tuning_pareto_figure(record: TuningRecord) -> Figure:
+    """The Pareto front of an NSGA-II tuning; SpecError naming `kind` for a tuning without one."""
+    fronts, objective, against = tuning_fronts(record.controller, record.spec, record.result)
+    if not fronts:
+        raise SpecError("kind", "pareto", f"tuning {record.id} has no Pareto front (its optimizer is not NSGA-II)")
+    return pareto_figure(fronts, objective, against)
+
+
+def tuning_figures(record: TuningRecord, kinds: Sequence[str] | str = "convergence") -> dict[str, Figure]:
+    """A tuning's figures by kind: its convergence and, after NSGA-II, its Pareto front (`all`: those it has)."""
+    if kinds == "all" or kinds == ["all"]:
+        has_front = bool(tuning_fronts(record.controller, record.spec, record.result)[0])
+        kinds = list(TUNING_KINDS) if has_front else ["convergence"]
+    builders = {"convergence": lambda: tuning_figure(record), "pareto": lambda: tuning_pareto_figure(record)}
+    return {kind: builders[kind]() for kind in check_kinds(kinds, TUNING_KINDS)}
 
 
 def windowed(figure: Figure, kind: str, window: TimeWindow) -> Figure:

@@ -1,14 +1,20 @@
-"""`wmrlab export figure` and `GET /api/export/figure`: figures of stored runs (or a tuning's convergence) as
-SVG, PDF, PNG or the Plotly JSON the dashboard draws; several kinds at once come as one .zip."""
+"""`wmrlab export figure` and `GET /api/export/figure`: figures of stored runs, of a tuning (convergence, Pareto
+front) or of a campaign as SVG, PDF, PNG or the Plotly JSON the dashboard draws; several kinds come as one .zip."""
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from typing import Any
 
+from wmrlab.campaigns.result_arrays import ResultArrays
 from wmrlab.db.records import TuningRecord
+from wmrlab.db.repositories.campaigns import CampaignRecord
 from wmrlab.errors import SpecError
+from wmrlab.reports.campaign_exports import campaign_summary
 from wmrlab.reports.exports import Export, download_name, selection_stem
-from wmrlab.reports.figures.catalog import KINDS, RUN_KINDS, check_kinds, run_figures, tuning_figure
+from wmrlab.reports.figures.campaign_catalog import CampaignLook, figures_reading_rows
+from wmrlab.reports.figures.catalog import KINDS, RUN_KINDS, TUNING_KINDS, check_kinds, run_figures, tuning_figures
+from wmrlab.reports.figures.compare import Figure
 from wmrlab.reports.figures.render import MEDIA_TYPES, FigureSize, check_figure_format, render_figures, zip_figures
 from wmrlab.reports.figures.window import TimeWindow
 from wmrlab.reports.selection import RunSelection, StoredRun
@@ -18,23 +24,44 @@ def export_figure(runs: Iterable[StoredRun], tuning: TuningRecord | None, select
                   kinds: Sequence[str] | str = "path", fmt: str = "svg", size: FigureSize = FigureSize(),
                   window: TimeWindow = TimeWindow(), group: str | None = None) -> Export:
     """One figure as one file; several kinds (or `all`) as a .zip of one file per kind: of the tuning's record
-    when one is handed, else of the runs (read by `selection.figure_records`; `selection` names the file);
-    `group` as in `run_figures` (the time figures as group mean ± 1σ)."""
+    when one is handed (its convergence, and its Pareto front after NSGA-II), else of the runs (read by
+    `selection.figure_records`; `selection` names the file); `group` as in `run_figures` (the time figures as
+    group mean ± 1σ)."""
     check_figure_format(fmt)
     wanted = check_kinds(kinds, KINDS)
     if tuning is not None:
-        if wanted != ["convergence"] and wanted != list(KINDS):
-            raise SpecError("kind", ",".join(wanted), "a tuning has one figure: convergence")
-        figures = {"convergence": tuning_figure(tuning)}
+        if wanted != list(KINDS) and not set(wanted) <= set(TUNING_KINDS):
+            raise SpecError("kind", ",".join(wanted), f"a tuning's figures: {', '.join(TUNING_KINDS)} or all")
+        figures = tuning_figures(tuning, "all" if wanted == list(KINDS) else wanted)
         stem = f"tuning-{tuning.id}"
     else:
-        if "convergence" in wanted and wanted != list(KINDS):
-            raise SpecError("kind", "convergence", "the convergence figure is a tuning's: name it with tuning")
+        tuning_kinds = [k for k in wanted if k in TUNING_KINDS]
+        if tuning_kinds and wanted != list(KINDS):
+            raise SpecError("kind", tuning_kinds[0], f"the {tuning_kinds[0]} figure is a tuning's: name it with "
+                            "tuning")
         figures = run_figures(runs, [k for k in wanted if k in RUN_KINDS], window, group=group)
         if kinds == "all":  # every figure of the view: the motors' one only when a run has DC motors
             figures = {k: f for k, f in figures.items() if k != "machine" or f["data"]}
         stem = selection_stem(selection)
-    files = render_figures(figures, fmt, size)
+    return figure_files(figures, stem, fmt, size)
+
+
+def export_campaign_figure(record: CampaignRecord, arrays: ResultArrays | None,
+                           read_rows: Callable[[int], Sequence[Mapping[str, Any]]], *,
+                           kinds: Sequence[str] | str = "all", metric: str | None = None,
+                           look: CampaignLook = CampaignLook(), fmt: str = "svg",
+                           size: FigureSize = FigureSize()) -> Export:
+    """A campaign's figures (`campaign_catalog`) of `metric` as one file, or several as a .zip; `arrays` are its
+    result rows when `campaign_exports.needs_rows` says so, `read_rows(limit)` its first sample rows."""
+    check_figure_format(fmt)
+    summary = campaign_summary(record, arrays, metric)
+    figures, _ = figures_reading_rows(record.layout, summary, read_rows, kinds, look)
+    return figure_files(figures, f"campaign-{record.id}", fmt, size)
+
+
+def figure_files(figures: Mapping[str, Figure], stem: str, fmt: str, size: FigureSize) -> Export:
+    """One figure as `<kind>-<stem>.<fmt>`, several as `figures-<stem>.zip`."""
+    files = render_figures(dict(figures), fmt, size)
     if len(files) == 1:
         (kind, data), = files.items()
         return Export(data, MEDIA_TYPES[fmt], download_name(f"{kind}-{stem}", f".{fmt}"))

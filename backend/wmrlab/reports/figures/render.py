@@ -29,7 +29,8 @@ MEDIA_TYPES = {"svg": "image/svg+xml", "pdf": "application/pdf", "png": "image/p
 # Column widths of IEEE Transactions (3.5 in and 7.16 in); Elsevier's 90 and 190 mm are close to them.
 WIDTHS_MM = {"single": 88.9, "double": 181.9}
 # Height / width of each kind at its printed size (the stacked time panels need height).
-ASPECT = {"path": 0.9, "errors": 1.25, "velocities": 0.8, "torques": 0.8, "convergence": 0.62}
+ASPECT = {"path": 0.9, "errors": 1.25, "velocities": 0.8, "torques": 0.8, "convergence": 0.62, "pareto": 0.7,
+          "sweep": 0.62, "heatmap": 0.5, "box": 0.62, "scatter": 0.8}
 PX_PER_MM = 96 / 25.4
 TEXT_PT = 8.0  # journal figures: 7–9 pt at the printed size
 MAX_MM = 1000.0
