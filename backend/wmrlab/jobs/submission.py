@@ -98,12 +98,37 @@ def check_series_budget(specs, budget: int, field: str = "scenario.duration",
                            f"of {budget:,} per run (WMRLAB_MAX_SERIES_SAMPLES); {remedy}"}])
 
 
-def simulate_payload(specs: list[ScenarioSpec], labels: Labels, force: bool = False) -> dict[str, Any]:
-    return {
+def simulate_payload(specs: list[ScenarioSpec], labels: Labels, force: bool = False,
+                     tuning_id: int | None = None) -> dict[str, Any]:
+    """`tuning_id`: the stored tuning whose gains these are; its runs are labelled with it."""
+    payload = {
         "runs": [{"scenario": s.normalised(), "content_hash": s.content_hash()} for s in specs],
         "force": force,
         **labels.as_dict(),
     }
+    if tuning_id is not None:
+        payload["tuning_id"] = tuning_id
+    return payload
+
+
+def tuned_simulation(tunings, tuning_id: int, controllers: list[str] | None, gains: dict | None):
+    """The controller and gains of a stored tuning for a simulate request that names it; errors name `tuning`
+    (not stored, no gains yet) or `controllers`/`gains` (the tuning chooses them)."""
+    from wmrlab.db.errors import NotFoundError
+
+    try:
+        record = tunings.get(tuning_id)
+    except NotFoundError:
+        raise SpecValidationError([{"field": "tuning", "value": tuning_id,
+                                    "message": "no tuning with this id is stored"}]) from None
+    if not record.best_gains:
+        raise SpecValidationError([{"field": "tuning", "value": tuning_id,
+                                    "message": "this tuning has no best gains yet (still running or failed)"}])
+    for name, value in (("controllers", controllers), ("gains", gains)):
+        if value is not None and (name == "gains" or value != [record.controller]):
+            raise SpecValidationError([{"field": name, "value": value, "message": (
+                f"the tuning {tuning_id} gives the controller ({record.controller}) and its gains: leave {name} out")}])
+    return [record.controller], {record.controller: dict(record.best_gains)}
 
 
 def tuning_spec(data: Any, max_work: float):

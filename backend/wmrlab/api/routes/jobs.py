@@ -20,7 +20,7 @@ from wmrlab.api.schemas.jobs import JobCreate, JobDetail, JobPage, JobPublic, Si
 from wmrlab.db.job_states import FINISHED, JobKind
 from wmrlab.db.records import EventRecord
 from wmrlab.jobs.submission import (Labels, check_series_budget, request_hash, simulate_payload, simulation_specs,
-                                    submit, tune_payload, tuning_spec)
+                                    submit, tune_payload, tuned_simulation, tuning_spec)
 
 router = APIRouter(prefix="/api/jobs", tags=["jobs"])
 
@@ -51,9 +51,12 @@ def create_job(
     labels = Labels(name=body.name, tags=body.tags, notes=body.notes)
     if isinstance(body, SimulateJobCreate):
         kind = JobKind.SIMULATE
-        specs = simulation_specs(body.scenario, body.controllers, body.gains)
+        controllers, gains = body.controllers, body.gains
+        if body.tuning is not None:
+            controllers, gains = tuned_simulation(services.tunings, body.tuning, controllers, gains)
+        specs = simulation_specs(body.scenario, controllers, gains)
         check_series_budget(specs, services.settings.max_series_samples)
-        payload = simulate_payload(specs, labels, body.force)
+        payload = simulate_payload(specs, labels, body.force, body.tuning)
     else:
         kind = JobKind.TUNE
         spec = tuning_spec(body.spec, services.settings.max_tuning_work)

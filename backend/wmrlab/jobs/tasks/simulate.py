@@ -21,7 +21,8 @@ def simulate_task(payload: dict[str, Any], ctx: TaskContext) -> str:
     for slot, spec in enumerate(specs):
         if ctx.should_stop():
             return "cancelled" if ctx.cancelled() else "fenced"
-        simulated = runs.add(slot, spec, reuse=not payload.get("force"), labels=payload)
+        simulated = runs.add(slot, spec, reuse=not payload.get("force"), labels=payload,
+                             tuning_id=payload.get("tuning_id"))
         if simulated and len(entries) > 1:
             ctx.report((slot + 1) / len(entries), "progress",
                        {"done": slot + 1, "of": len(entries), "controller": spec.controller})
