@@ -29,6 +29,7 @@ class JobKind(StrEnum):
     TUNE = "tune"  # a GA tuning, its history and the tuned gains' runs (POST /api/jobs)
     CAMPAIGN = "campaign"  # a robustness campaign, optionally after a robust tuning (POST /api/campaigns)
     BENCHMARK = "benchmark"  # a fair benchmark: every cell a tuning, stored as it finishes (POST /api/benchmarks)
+    VALIDATE = "validate"  # a tuning's best gain sets again in MuJoCo (POST /api/tunings/{id}/validate)
 
 
 JOB_STATUSES: tuple[str, ...] = tuple(s.value for s in JobStatus)

@@ -85,6 +85,13 @@ class TuningStore:
         tuning.result = result
         tuning.finished_at = utcnow()
 
+    def set_validation(self, session: Session, tuning_id: int, validation: dict[str, Any]) -> None:
+        """Store a tuning's validation in another engine (`wmrlab.tuning.validation`) in its result."""
+        tuning = session.get(Tuning, tuning_id)
+        if tuning is None:
+            raise NotFoundError("tuning", tuning_id)
+        tuning.result = {**(tuning.result or {}), "validation": validation}
+
     def get(self, tuning_id: int) -> TuningRecord:
         with self.db.read() as session:
             tuning = session.get(Tuning, tuning_id)

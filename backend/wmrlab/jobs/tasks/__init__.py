@@ -12,6 +12,7 @@ from wmrlab.jobs.tasks.benchmark import benchmark_task
 from wmrlab.jobs.tasks.campaign import campaign_task
 from wmrlab.jobs.tasks.simulate import simulate_task
 from wmrlab.jobs.tasks.tune import tune_task
+from wmrlab.jobs.tasks.validate import validate_task
 
 
 @dataclass(frozen=True)
@@ -28,4 +29,5 @@ TASKS: dict[str, Task] = {
     JobKind.TUNE.value: Task(JobKind.TUNE.value, tune_task, cooperative_cancel=True),
     JobKind.CAMPAIGN.value: Task(JobKind.CAMPAIGN.value, campaign_task, cooperative_cancel=True),
     JobKind.BENCHMARK.value: Task(JobKind.BENCHMARK.value, benchmark_task, cooperative_cancel=True),
+    JobKind.VALIDATE.value: Task(JobKind.VALIDATE.value, validate_task, cooperative_cancel=False),
 }

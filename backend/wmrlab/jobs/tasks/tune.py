@@ -48,6 +48,10 @@ def tune_task(payload: dict[str, Any], ctx: TaskContext) -> str:
     if result.stopped_by == "cancelled":  # a cancel request, or the lease was lost (then this write fails)
         ctx.complete([], {}, extra=extra, status=JobStatus.CANCELLED, before=finish_tuning)
         return "cancelled"
+    if spec.validate_in is not None:  # [validate]: the best distinct gain sets again in that engine
+        from wmrlab.tuning.validation import validate_tuning
+
+        summary["validation"] = validate_tuning(spec, [r.as_dict() for r in result.history], result.front)
     runs = StoredRuns(ctx)
     for slot, (scenario, _weight) in enumerate(spec.scenarios):
         runs.add(slot, scenario.with_controller(spec.controller, result.best_gains), labels=payload,
