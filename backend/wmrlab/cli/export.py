@@ -387,3 +387,8 @@ def mjcf_command(
         sys.stdout.write(text)
     else:
         write_output(output, text)
+
+
+from wmrlab.cli.export_controller import controller_command  # noqa: E402 - its own module, registered here
+
+app.command("controller")(controller_command)

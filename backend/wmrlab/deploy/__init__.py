@@ -5,6 +5,6 @@ It sits beside the service and the command line: it reads the core, the scenario
 database, and `wmrlab.lab` and `wmrlab.cli` use it.
 """
 
-from wmrlab.deploy.sources import runtime_of, stored_runtime
+from wmrlab.deploy.sources import runtime_of, scenario_runtime, stored_runtime
 
-__all__ = ["runtime_of", "stored_runtime"]
+__all__ = ["runtime_of", "scenario_runtime", "stored_runtime"]

@@ -54,3 +54,17 @@ def stored_runtime(db, *, run: int | None = None, tuning: int | None = None,
     spec = TuningSpec.parse(record.spec, max_work=None).scenarios[0][0]
     return runtime_of(spec.with_controller(record.controller, dict(record.best_gains)), gains, output,
                       f"tuning {record.id} (best objective {record.best_objective:.6g})")
+
+
+def scenario_runtime(source: str, gains: Mapping[str, float] | None = None,
+                     output: str = "torque") -> SteppingController:
+    """The runtime of a scenario file or shipped preset named by `source` (`thesis/linear-origin-bsc`)."""
+    from pathlib import Path
+
+    from wmrlab.scenario.loading import load_scenario
+    from wmrlab.scenario.presets import is_preset, preset_path
+
+    path = Path(source)
+    if is_preset(source) or (not path.exists() and not path.suffix):
+        path = preset_path(source)
+    return runtime_of(load_scenario(path), gains, output, f"scenario {source}")
