@@ -9,6 +9,7 @@ from pathlib import Path
 from wmrlab.errors import UsageError
 from wmrlab.scenario.engine import inline_model_file
 from wmrlab.scenario.presets import resolve
+from wmrlab.scenario.robot_file import inline_robot_file
 
 
 MAX_DEPTH = 32  # arrays and tables within one another in a document (the deepest shipped one has 6)
@@ -57,7 +58,7 @@ def load_document(path: str | Path) -> dict:
                          "another); a scenario or tuning document needs a few")
     if not isinstance(data, dict):
         raise UsageError(f"{path}: expected an object at the top level, got {type(data).__name__}")
-    return inline_model_file(data, path.parent)
+    return inline_robot_file(inline_model_file(data, path.parent), path.parent)
 
 
 def load_scenario(path: str | Path):

@@ -1,0 +1,96 @@
+"""`wmrlab identify LOG --robot NAME -o myrobot.toml` and `wmrlab replay LOG --robot NAME`: a torque-driven
+robot's parameters from its own log, and how well a robot's model reproduces a log."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import typer
+
+from wmrlab.cli.log_options import CMD_VEL, JOINT_STATES, LOG, ODOM, WHEELS, log_topics
+from wmrlab.cli.output import emit, format_table, write_output
+
+ROBOT = typer.Option("thesis", "--robot", "-r", help="The base robot: a preset's name (`wmrlab robots`) or a "
+                     "robot file (.toml or .json with a [robot] table, as `wmrlab identify -o` writes).")
+
+
+def base_robot(value: str):
+    """(name, RobotParams) of --robot: a preset's name or a robot file."""
+    from wmrlab.scenario import robots
+    from wmrlab.scenario.robot import RobotSpec
+    from wmrlab.scenario.robot_file import is_robot_file, read_robot_file
+    from wmrlab.scenario.errors import SpecValidationError, describe_errors
+    from pydantic import ValidationError
+
+    if is_robot_file(value):
+        try:
+            return value, RobotSpec(**read_robot_file(Path(value), "--robot")).build()
+        except ValidationError as exc:
+            raise SpecValidationError(describe_errors(exc, prefix="robot")) from None
+    return value, robots.get(value).robot
+
+
+def _figures_row(label: str, figures: dict) -> list:
+    return [label, figures["rms_v"], figures["rms_omega"], figures["rms_pose"], figures["rms_theta"],
+            figures["samples"]]
+
+
+def _report(result) -> str:
+    rows = [[e.name, e.value, e.low, e.high, e.unit, "" if e.identified else e.note] for e in result.estimates]
+    lines = [f"{result.source}: {result.log['duration']:.2f} s at {result.log['rate']:.4g} Hz, "
+             f"{result.log['gaps']} gaps, {result.log['outliers']} outliers; base robot {result.base_name}", "",
+             format_table(["parameter", "value", "95 % low", "95 % high", "unit", "note"], rows), ""]
+    lines += [f"not from this log: {note}" for note in result.notes]
+    held = result.heldout
+    refined = result.refinement
+    rows = [_figures_row("fit (simulated)", result.fit["simulated"]),
+            _figures_row("held-out, identified", held["identified"]), _figures_row("held-out, base", held["base"])]
+    if refined.get("heldout"):
+        rows.append(_figures_row("held-out, refined", refined["heldout"]))
+    lines += ["", f"prediction (held-out from {held['from']:.2f} s):",
+              format_table(["", "RMS v m/s", "RMS ω rad/s", "RMS pose m", "RMS θ rad", "samples"], rows)]
+    if refined.get("values"):
+        values = ", ".join(f"{k} {v:.6g}" for k, v in refined["values"].items())
+        lines += ["", f"refinement by simulation error (reported, not adopted): {values}; simulation error "
+                      f"{refined['simulation_error_before']:.4g} → {refined['simulation_error_after']:.4g}"]
+    return "\n".join(lines)
+
+
+def identify_command(log: Path = LOG, robot: str = ROBOT,
+                     output: Path | None = typer.Option(None, "--output", "-o", help="Write the identified robot "
+                                                        "to this file (TOML; use it as robot = \"FILE\")."),
+                     holdout: float = typer.Option(0.3, "--holdout", help="The last fraction of the log kept out "
+                                                   "of the fit and predicted."),
+                     joint_states: str = JOINT_STATES, odom: str = ODOM, cmd_vel: str = CMD_VEL,
+                     wheels: str = WHEELS,
+                     as_json: bool = typer.Option(False, "--json", help="Print the result as JSON.")) -> None:
+    """Identify a torque-driven robot from its log: the effective mass m + 2 J_w/r², the effective yaw inertia
+    and the wheels' Coulomb and viscous friction, with 95 % confidence intervals, by least squares on the
+    equations of motion; what the log cannot separate is said and kept at the base robot's value. Prints the
+    fit and the prediction of the held-out end of the log (identified against base robot)."""
+    from wmrlab.identification import identify, preset_text
+    from wmrlab.logs import read_log
+
+    name, base = base_robot(robot)
+    result = identify(read_log(log, log_topics(joint_states, odom, cmd_vel, wheels)), base, name, holdout)
+    if output is not None:
+        write_output(output, preset_text(result))
+    emit(json.dumps(result.as_dict(), indent=2) if as_json else _report(result))
+
+
+def replay_command(log: Path = LOG, robot: str = ROBOT, joint_states: str = JOINT_STATES, odom: str = ODOM,
+                   cmd_vel: str = CMD_VEL, wheels: str = WHEELS,
+                   as_json: bool = typer.Option(False, "--json", help="Print the figures as JSON.")) -> None:
+    """Drive a log's wheel torques through a robot's model from the logged state and compare with the logged
+    motion: RMS of v, ω, the pose and the heading (how wrong the model is)."""
+    from wmrlab.identification import motion, replay
+    from wmrlab.logs import read_log
+
+    name, params = base_robot(robot)
+    figures = replay(motion(read_log(log, log_topics(joint_states, odom, cmd_vel, wheels)), params), params).figures()
+    if as_json:
+        emit(json.dumps({"robot": name, **figures}, indent=2))
+        return
+    emit(format_table(["robot", "RMS v m/s", "RMS ω rad/s", "RMS pose m", "RMS θ rad", "samples"],
+                      [_figures_row(name, figures)]))

@@ -1,0 +1,44 @@
+"""A robot of one's own as a file: `robot = "myrobot.toml"` in a scenario file read by the command line names a
+TOML or JSON file (relative to the scenario file) whose `[robot]` table is put in its place, as
+`wmrlab identify -o myrobot.toml` writes it. The REST API takes the table itself, never a file."""
+
+from __future__ import annotations
+
+import json
+import tomllib
+from pathlib import Path
+
+from wmrlab.errors import SpecError
+
+ROBOT_FILE_SUFFIXES = (".toml", ".json")
+MAX_ROBOT_FILE_BYTES = 1 << 20
+
+
+def is_robot_file(value: object) -> bool:
+    return isinstance(value, str) and value.lower().endswith(ROBOT_FILE_SUFFIXES)
+
+
+def read_robot_file(path: Path, field: str = "robot") -> dict:
+    """The `[robot]` table of a robot file; a SpecError naming `field` when it cannot be read or has none."""
+    try:
+        if path.stat().st_size > MAX_ROBOT_FILE_BYTES:
+            raise SpecError(field, str(path), f"a robot file of at most {MAX_ROBOT_FILE_BYTES} bytes")
+        text = path.read_text(encoding="utf-8")
+        document = tomllib.loads(text) if path.suffix.lower() == ".toml" else json.loads(text)
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SpecError(field, str(path), f"a robot file (.toml or .json with a [robot] table) that can be read; "
+                                          f"{getattr(exc, 'strerror', None) or exc}") from None
+    except (tomllib.TOMLDecodeError, json.JSONDecodeError) as exc:
+        raise SpecError(field, str(path), f"a valid {path.suffix[1:].upper()} robot file: {exc}") from None
+    table = document.get("robot") if isinstance(document, dict) else None
+    if not isinstance(table, dict):
+        raise SpecError(field, str(path), "a robot file with a [robot] table of parameters (mass, inertia, …)")
+    return table
+
+
+def inline_robot_file(data: dict, directory: Path) -> dict:
+    """A scenario document whose `robot` names a robot file: that file's `[robot]` table in its place."""
+    value = data.get("robot")
+    if not is_robot_file(value):
+        return data
+    return {**data, "robot": read_robot_file((directory / value).expanduser())}
