@@ -31,7 +31,8 @@ COMMANDS = (("simulate", "simulate", "simulate_command"), ("reproduce", "reprodu
             ("campaign", "campaign", "campaign_command"), ("robots", "robots", "robots_command"),
             ("benchmark", "benchmark", "benchmark_command"), ("controllers", "controllers", "controllers_command"),
             ("serve", "serve", "serve_command"), ("worker", "worker", "worker_command"),
-            ("identify", "identify", "identify_command"), ("replay", "identify", "replay_command"))
+            ("identify", "identify", "identify_command"), ("replay", "identify", "replay_command"),
+            ("bound", "bound", "bound_command"))
 GROUPS = (("export", "export"), ("presets", "presets"), ("db", "db"), ("token", "token"), ("log", "log"))
 
 

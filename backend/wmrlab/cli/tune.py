@@ -123,6 +123,19 @@ def text_summary(result: TuningResult, thesis: dict[str, float]) -> str:
         lines += ["", f"{tuned['name']} (weight {tuned['weight']:g})"]
         rows = [[name, tuned["metrics"][name], baseline["metrics"][name]] for name in _SHOWN_METRICS]
         lines.append(format_table(["metric", "tuned", "thesis gains"], rows, align_left=1))
+        lines += bound_lines(tuned)
         if tuned["metrics"]["diverged"]:
             lines.append(f"the tuned gains diverge at t = {tuned['metrics']['diverged_at']:g} s")
     return "\n".join(lines)
+
+
+def bound_lines(entry: dict) -> list[str]:
+    """"physical bound ≥ 0.304 m; this run is 1.57× the bound" for a scenario under torque limits, else none."""
+    bound = entry.get("physical_bound") or {}
+    value = bound.get("rms_epose")
+    if value is None:
+        return []
+    line = f"physical bound ≥ {value:.3f} m (no controller does better under τ_max {bound['torque_limit']:g} N·m)"
+    if value > 0:
+        line += f"; the tuned gains are {entry['metrics']['rms_epose'] / value:.2f}× the bound"
+    return [line]

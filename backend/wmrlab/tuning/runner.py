@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from wmrlab.core import simulate
+from wmrlab.core.physical_bound import physical_bound
 from wmrlab.errors import SpecError
 from wmrlab.tuning.objective import PopulationObjective, PopulationScore, divergence_penalty
 from wmrlab.tuning.optimizer_spec import MULTI_OBJECTIVE
@@ -274,12 +275,14 @@ def scenario_metrics(spec: TuningSpec, gains: dict[str, float]) -> list[dict]:
     out = []
     for i, (scenario, weight) in enumerate(spec.scenarios):
         tuned = scenario.with_controller(spec.controller, gains)
-        metrics = simulate(tuned.to_setup()).metrics.as_dict()
+        setup = tuned.to_setup()
+        metrics = simulate(setup).metrics.as_dict()
         out.append({
             "name": scenario.name or f"scenario {i + 1}",
             "weight": weight,
             "content_hash": tuned.content_hash(),
             "objective": metrics[spec.objective],
             "metrics": metrics,
+            "physical_bound": physical_bound(setup).as_dict(),  # what no controller beats under the limits
         })
     return out
