@@ -4,6 +4,7 @@ and lands on its results; once runs are stored, / opens the runs."""
 from __future__ import annotations
 
 import re
+from urllib.parse import parse_qs, urlparse
 
 import pytest
 
@@ -28,17 +29,29 @@ def test_the_first_screen_runs_the_thesis_comparison_in_one_click(page, empty_se
     screenshot(page, "first-visit-empty")
 
     buttons.click()
-    page.wait_for_url(re.compile(r".*/compare\?runs=[\d,]+$"), timeout=180_000)
+    # one comparison per reference: the first opened, the other linked from it (?also=)
+    page.wait_for_url(re.compile(r".*/compare\?runs=[\d,]+&also=[\d,]+$"), timeout=180_000)
     page.wait_for_selector("[data-ready=true]", timeout=120_000)
-    ids = [int(i) for i in page.url.split("runs=")[1].split(",")]
-    runs = [empty_server.http.get(f"/api/runs/{i}").json() for i in ids]
+    query = parse_qs(urlparse(page.url).query)
+    shown = [int(i) for i in query["runs"][0].split(",")]
+    other = [int(i) for i in query["also"][0].split(",")]
+    runs = [empty_server.http.get(f"/api/runs/{i}").json() for i in shown + other]
     offered = {(c["reference"], controller) for c in home["comparison"] for controller in c["controllers"]}
     assert {(r["trajectory"], r["controller"]) for r in runs} == offered and len(runs) == 6
+    assert len({r["trajectory"] for r in runs[:len(shown)]}) == 1  # one reference per comparison
     labels = {c["name"]: c["label"] for c in empty_server.http.get("/api/controllers").json()}
     for run in runs:  # each run named for its own controller
         assert run["name"] == f"{labels[run['controller']]}, {run['trajectory']}, [0, 0, 0]"
-    assert page.locator(".chip").count() == 6
+    assert page.locator(".chip").count() == len(shown) == 3
+    # the legend says only what tells the runs apart: their controller
+    legend = page.evaluate("() => document.querySelector('[data-figure=errors]').data"
+                           ".filter(t => t.meta && t.meta.role === 'run' && t.showlegend !== false).map(t => t.name)")
+    assert sorted(legend) == sorted(labels[r["controller"]] for r in runs[:len(shown)])
     screenshot(page, "first-visit-comparison")
+    page.click("[data-part=sibling-comparisons] a")
+    page.wait_for_url(re.compile(rf".*/compare\?runs={query['also'][0]}&also={query['runs'][0]}$"))
+    page.wait_for_selector("[data-ready=true]", timeout=120_000)
+    assert page.locator(".chip").count() == len(other)
 
     page.goto(empty_server.url("/"))
     page.wait_for_url(re.compile(r".*/runs$"))

@@ -125,11 +125,15 @@ def run_labels(runs: Sequence[ComparedRun], found: Sequence[Difference] | None =
     """Per run: its controller, then up to MAX_LABEL_PARTS of what sets it apart (a value most runs share, or
     one that is unset, says nothing; gains by source); the run id when nothing tells two runs apart."""
     found = differences(runs) if found is None else found
+    # runs on different references: the type says it ("BSC+NPID · eight"), its parameters follow from it
+    types_differ = any(d.field == "trajectory.type" for d in found)
     labels = {}
     for run in runs:
         parts = [CONTROLLER_LABELS.get(run.controller, run.controller)]
         for diff in found:
             if diff.field == "controller" or diff.field.startswith("gains."):
+                continue
+            if types_differ and diff.field.startswith("trajectory.") and diff.field != "trajectory.type":
                 continue
             short = SHORT.get(diff.field, diff.field.replace(".", " ").replace("_", " "))
             value = diff.values[run.id]

@@ -7,6 +7,7 @@ import { annotateMetricHeadings } from "../metric_info.js";
 import { layersLine } from "../layers.js";
 import { verdictNotice } from "../verdicts.js";
 import { deletedNotice, storedRuns } from "../run_presence.js";
+import { siblingGroups, siblingLinks } from "./compare_siblings.js";
 import { verdictsSection, windowStart } from "./compare_verdicts.js";
 import { differencesTable } from "./differences_table.js";
 import { seriesDownloads, tableDownloads } from "./downloads.js";
@@ -63,6 +64,8 @@ export async function render(root, { query: search }) {
   status.remove();
   const warning = verdictNotice(runs);
   if (warning) root.append(warning);
+  const siblings = await siblingLinks(ids, siblingGroups(search)).catch(() => null);
+  if (siblings) root.append(siblings);
   root.append(runChips(items, compare.labels || {}));
   const failures = verdictsSection(items, verdicts);
   if (failures) root.append(failures);

@@ -1,6 +1,6 @@
 // The first screen: / — the runs once anything is stored; on an empty database a one-line description of
 // wmrlab and one button that runs the thesis's comparison (its three controllers on the linear and the eight
-// reference, GET /api/home) and opens the results in the compare view.
+// reference, GET /api/home) and opens one comparison per reference, each linking to the others.
 
 import { get, post, query } from "../api.js";
 import { controllerLabel } from "../controllers.js";
@@ -33,7 +33,9 @@ export async function render(root, { navigate }) {
       const done = await Promise.all(jobs.map((j, i) => waitForJob(j.id, (fresh) => replace(lines[i], jobLine(fresh)))));
       const bad = done.find((j) => j.status !== "succeeded");
       if (bad) throw new Error(`job ${bad.id} ${bad.status}${bad.error ? `: ${bad.error}` : ""}`);
-      navigate(`/compare${query({ runs: done.flatMap((j) => j.run_ids || []) })}`);
+      // one comparison per reference, the first opened, each linking to the others (?also=)
+      const groups = done.map((j) => (j.run_ids || []).join(","));
+      navigate(`/compare${query({ runs: groups[0], also: groups.slice(1).join(";") })}`);
     } catch (err) {
       status.dataset.status = "failed";
       replace(status, notice("error", err.message));
