@@ -59,6 +59,7 @@ nav:
       - Write a scenario: how-to/scenarios.md
       - The robot as it is built: how-to/realism.md
       - Validate in MuJoCo: how-to/mujoco.md
+      - Identify your robot from its logs: how-to/robot-logs.md
       - Tune gains: how-to/tuning.md
       - Robustness campaigns: how-to/campaigns.md
       - A fair benchmark: how-to/benchmark.md
