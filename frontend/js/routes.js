@@ -17,8 +17,10 @@ export const ROUTES = [
   // Robustness campaigns (sweeps, Monte Carlo): the list with the presets, and one campaign.
   { pattern: /^\/campaigns\/?$/, section: "campaigns", load: () => import("./views/campaigns.js") },
   { pattern: /^\/campaigns\/(?<id>\d+)\/?$/, section: "campaigns", load: () => import("./views/campaign.js") },
-  // A fair benchmark: controllers × optimizers × seeds, its leaderboard and tests.
-  { pattern: /^\/benchmarks\/(?<id>\d+)\/?$/, section: "campaigns", load: () => import("./views/benchmark.js") },
+  // Fair benchmarks (controllers × optimizers × seeds): the list, the start form, one's leaderboard and tests.
+  { pattern: /^\/benchmarks\/?$/, section: "benchmarks", load: () => import("./views/benchmarks_index.js") },
+  { pattern: /^\/benchmarks\/new\/?$/, section: "benchmarks", load: () => import("./views/benchmark_form.js") },
+  { pattern: /^\/benchmarks\/(?<id>\d+)\/?$/, section: "benchmarks", load: () => import("./views/benchmark.js") },
 ];
 
 export function match(pathname) {

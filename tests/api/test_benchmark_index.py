@@ -46,7 +46,10 @@ def test_a_benchmark_on_an_inline_robot_is_listed_explained_and_opens_its_best_r
     report = client.get(f"/api/benchmarks/{benchmark_id}").json()["report"]
     (controllers,) = [f for f in report["findings"] if f["kind"] == "controllers"]
     pair = report["controller_tests"][0]["pairs"][0]
-    assert controllers["better"] == pair["better"] and controllers["text"].startswith("On my burger, ")
+    leader = controllers["better"]
+    wins = pair["wins_a"] if leader == pair["a"] else pair["wins_b"]
+    assert wins >= pair["wins_a" if leader == pair["b"] else "wins_b"]  # named first: lower on more tunings
+    assert controllers["text"].startswith("On my burger, ") and f" in {wins} of 4 tunings " in controllers["text"]
     run = client.post(f"/api/benchmarks/{benchmark_id}/best-run",
                       json={"controller": "bsc_npid", "scenario": "my burger", "optimizer": "de"})
     job = wait_job(client, run.json()["id"])

@@ -47,5 +47,15 @@ def test_optimizer_and_controller_sentences_count_the_wins_and_quote_the_correct
     assert controllers["text"].endswith(f"after correction ({p_words(p)}).") and controllers["better"] == "bsc_npid"
 
 
+def test_the_side_lower_on_more_problems_is_named_first_even_when_its_median_is_higher():
+    # DE lower on 3 of 4 problems by a little, much higher on the fourth: the sentence follows the count
+    ga, de = np.array([1.0, 2.0, 3.0, 4.0]), np.array([0.9, 1.9, 5.0, 3.9])  # medians 2.5 and 2.9
+    cells = [_cell(c, s, o, 1, values[2 * k + i]) for k, s in enumerate(("a", "b")) for i, c in
+             enumerate(("bsc", "bsc_npid")) for o, values in (("ga", ga), ("de", de))]
+    spec = SPEC.model_copy(update={"optimizers": SPEC.optimizers[:1]})
+    (finding,) = [f for f in benchmark_report(spec, cells)["findings"] if f["kind"] == "optimizers"]
+    assert finding["text"].startswith("DE finds better gains than the GA on 3 of 4 problems; ")
+
+
 def test_p_values_in_words():
     assert [p_words(p) for p in (0.0031, 0.0004, 1.0, 0.05)] == ["p = 0.0031", "p < 0.001", "p = 1", "p = 0.05"]

@@ -38,9 +38,18 @@ def _verdict(pair: dict) -> str:
     return f"the difference is {held} after correction ({p_words(pair.get('p_holm'))})"
 
 
-def _counted(pair: dict, blocks: int, preposition: str, unit: str) -> str:
+def _leader(pair: dict) -> str | None:
+    """The side a sentence puts first: the one lower on more blocks; on equal counts (or in a report without
+    them) the one of lower median, the test's `better`."""
+    wins_a, wins_b = pair.get("wins_a"), pair.get("wins_b")
+    if wins_a is None or wins_a == wins_b:
+        return pair["better"]
+    return pair["a"] if wins_a > wins_b else pair["b"]
+
+
+def _counted(pair: dict, leader: str, blocks: int, preposition: str, unit: str) -> str:
     """`on 14 of 20 problems` from the pair's win counts; `over 20 problems` in a report without them."""
-    wins = pair.get("wins_a" if pair["a"] == pair["better"] else "wins_b")
+    wins = pair.get("wins_a" if pair["a"] == leader else "wins_b")
     return f"{preposition} {wins} of {blocks} {unit}" if wins is not None else f"over {blocks} {unit}"
 
 
@@ -59,16 +68,16 @@ def optimizer_findings(report: dict) -> list[dict]:
                     "text": f"Over {blocks} problems the {friedman['groups']} optimizers' ranks {differ} "
                             f"(Friedman, {p_words(friedman['p'])})."})
     for pair in tests["pairs"]:
-        a, b = optimizer_words(pair["a"]), optimizer_words(pair["b"])
-        if pair["better"] is None:
+        a, b, leader = optimizer_words(pair["a"]), optimizer_words(pair["b"]), _leader(pair)
+        if leader is None:
             text = f"{_capital(a)} and {b} tie: equal medians over {blocks} problems."
         else:
-            worse = pair["b"] if pair["better"] == pair["a"] else pair["a"]
-            where = _counted(pair, blocks, "on", "problems" if blocks != 1 else "problem")
-            text = (f"{_capital(optimizer_words(pair['better']))} finds better gains than "
-                    f"{optimizer_words(worse)} {where}; {_verdict(pair)}.")
+            other = pair["b"] if leader == pair["a"] else pair["a"]
+            where = _counted(pair, leader, blocks, "on", "problems" if blocks != 1 else "problem")
+            text = (f"{_capital(optimizer_words(leader))} finds better gains than "
+                    f"{optimizer_words(other)} {where}; {_verdict(pair)}.")
         out.append({"kind": "optimizers", "test": "wilcoxon", "a": pair["a"], "b": pair["b"],
-                    "better": pair["better"], "significant": pair["significant"], "text": text})
+                    "better": leader, "significant": pair["significant"], "text": text})
     return out
 
 
@@ -82,20 +91,21 @@ def controller_findings(report: dict) -> list[dict]:
         if not blocks:
             continue
         for pair in tests["pairs"]:
-            a, b = controller_label(pair["a"]), controller_label(pair["b"])
-            if pair["better"] is None:
+            a, b, leader = controller_label(pair["a"]), controller_label(pair["b"]), _leader(pair)
+            if leader is None:
                 text = f"On {scenario}, {a} and {b} tie: equal medians over {blocks} tunings."
             else:
-                worse = pair["b"] if pair["better"] == pair["a"] else pair["a"]
-                where = _counted(pair, blocks, "in", "tunings of equal effort")
-                text = (f"On {scenario}, {controller_label(pair['better'])} tracks better than "
-                        f"{controller_label(worse)} (lower {measure}) {where}; {_verdict(pair)}.")
+                other = pair["b"] if leader == pair["a"] else pair["a"]
+                where = _counted(pair, leader, blocks, "in", "tunings of equal effort")
+                text = (f"On {scenario}, {controller_label(leader)} tracks better than "
+                        f"{controller_label(other)} (lower {measure}) {where}; {_verdict(pair)}.")
             out.append({"kind": "controllers", "test": "wilcoxon", "scenario": scenario, "a": pair["a"],
-                        "b": pair["b"], "better": pair["better"], "significant": pair["significant"],
+                        "b": pair["b"], "better": leader, "significant": pair["significant"],
                         "text": text})
     return out
 
 
 def benchmark_findings(report: dict) -> list[dict]:
-    """Every statistical result of a report as {kind, test, …, significant, text}: the optimizers first."""
+    """Every statistical result of a report as {kind, test, …, better, significant, text}, the optimizers first;
+    `better` is the side the sentence names first (lower on more blocks)."""
     return optimizer_findings(report) + controller_findings(report)

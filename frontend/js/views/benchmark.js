@@ -1,7 +1,8 @@
 // A fair benchmark: /benchmarks/{id}[?optimizer=best&controller=bsc_npid&scenario=linear-origin] — its
-// progress live while its job runs (a cell per event), the leaderboard of the cells finished so far (median
-// and IQR over seeds, significant wins marked), the optimizers' ranks, anytime curves, downloads, and each
-// leaderboard cell one click from its best tuned gains simulated in the compare view.
+// progress live while its job runs (a cell per event), its statistical results in words, the leaderboard of
+// the cells finished so far (median and IQR over seeds, significant wins marked), the optimizers' ranks,
+// anytime curves, downloads, and each leaderboard cell one click from its best tuned gains simulated in the
+// compare view.
 
 import { ApiError, get, post, query } from "../api.js";
 import { controllerColour, controllerLabel } from "../controllers.js";
@@ -9,7 +10,7 @@ import { append, h, link, notice, replace, section } from "../dom.js";
 import { duration, timestamp } from "../format.js";
 import { cancelJob, isTerminal, pollJob, progressBar, runThenCompare, setProgress, statusBadge, streamJob } from "../jobs.js";
 import { purge } from "../plots.js";
-import { drawAnytime } from "./benchmark_figures.js";
+import { drawAnytime, drawRanks } from "./benchmark_figures.js";
 import { drawFronts } from "./pareto_figure.js";
 import { leaderboard, optimizerLabel, optimizerTable } from "./benchmark_tables.js";
 
@@ -21,7 +22,7 @@ export async function render(root, { params, query: search, navigate }) {
     benchmark = await get(`/benchmarks/${id}`);
   } catch (err) {
     root.append(h("h1", {}, `Benchmark ${id}`), notice(err instanceof ApiError && err.status === 404 ? "info" : "error",
-      err instanceof ApiError && err.status === 404 ? [`No benchmark ${id} is stored. Benchmarks run as jobs: POST /api/benchmarks with a spec, or run `,
+      err instanceof ApiError && err.status === 404 ? [`No benchmark ${id} is stored. `, link("/benchmarks/new", "Start a benchmark"), ", POST /api/benchmarks with a spec, or run ",
         h("code", {}, "wmrlab benchmark SPEC"), " without the service."] : err.message));
     return undefined;
   }
@@ -35,6 +36,7 @@ export async function render(root, { params, query: search, navigate }) {
   const cancelButton = h("button", { type: "button", class: "danger", "data-action": "cancel", onclick: () => cancel() }, "Cancel benchmark");
   const results = h("div", { "data-results": "pending" });
   const figure = h("div", { class: "figure fig-medium", "data-figure": "anytime" });
+  const ranksFigure = h("div", { class: "figure", "data-figure": "ranks" });
   const paretoFigure = h("div", { class: "figure fig-medium", "data-figure": "pareto" });
   const stops = [];
   const head = (b) => {
@@ -62,6 +64,7 @@ export async function render(root, { params, query: search, navigate }) {
     benchmark = fresh;
     head(benchmark);
     purge(figure);
+    purge(ranksFigure);
     purge(paretoFigure);
     const report = benchmark.report;
     if (!report) {
@@ -73,18 +76,20 @@ export async function render(root, { params, query: search, navigate }) {
       ["csv", "latex"].map((fmt) => h("a", { href: `/api/benchmarks/${id}/export${query({ table, format: fmt })}`, download: "", class: "download", "data-download": `${table}-${fmt}` },
         `${table} (${fmt === "latex" ? "LaTeX" : "CSV"})`))).flatMap((a, i) => (i ? [" · ", a] : [a])));
     replace(results,
+      section("In words", findingsList(report.findings || [])),
       section("Leaderboard", h("div", { class: "figure-tools" }, h("label", { class: "inline" }, "Optimizer ",
         select("optimizer", ["best", ...spec.optimizers.map((o) => o.type)], (v) => (v === "best" ? "each controller's best" : optimizerLabel(v))))),
       leaderboard(report, spec, choice.optimizer, (summary, button) => openBest(id, summary, button, navigate)),
       h("p", { class: "muted small" }, `median ± IQR of ${spec.objective.toUpperCase()} over seeds; bold: the lowest median of a scenario; ★: a significant win (Wilcoxon signed-rank over optimizer × seed, Holm-corrected, α = ${spec.alpha}); click a median to simulate its best gains and compare.`)),
-      section("Optimizers", optimizerTable(report.optimizer_tests)),
+      section("Optimizers", optimizerTable(report.optimizer_tests), report.optimizer_tests ? ranksFigure : null),
       section("Anytime curves", h("div", { class: "figure-tools" },
         h("label", { class: "inline" }, "Controller ", select("controller", spec.controllers, controllerLabel)), " ",
         h("label", { class: "inline" }, "Scenario ", select("scenario", spec.scenarios, (v) => v))), figure),
       fronts.length ? section("Pareto fronts", paretoFigure, h("p", { class: "muted small" },
         `NSGA-II at ${spec.budget} simulations (seed ${spec.first_seed}) on ${choice.scenario}: ${spec.objective.toUpperCase()} against ${spec.pareto.replace("_", " ")}; the scenario is the one chosen above.`)) : null,
       downloads);
-    await drawAnytime(figure, report, choice.controller, choice.scenario, spec.objective);
+    await drawAnytime(figure, id, choice.controller, choice.scenario);
+    if (report.optimizer_tests) await drawRanks(ranksFigure, id);
     if (fronts.length) {
       await drawFronts(paretoFigure, fronts.map((f) => ({ label: controllerLabel(f.controller), colour: controllerColour(f.controller),
         objective: f.objective, against: f.against, front: f.front })), `Pareto fronts on ${choice.scenario}`);
@@ -116,8 +121,16 @@ export async function render(root, { params, query: search, navigate }) {
   return () => {
     stops.forEach((stop) => stop());
     purge(figure);
+    purge(ranksFigure);
     purge(paretoFigure);
   };
+}
+
+/** One plain sentence per statistical result (wmrlab.benchmark.findings), the significant ones marked. */
+function findingsList(findings) {
+  if (!findings.length) return h("p", { class: "muted" }, "No test yet: the tests need two or more tunings to compare.");
+  return h("ul", { class: "findings", "data-role": "findings" }, findings.map((f) => h("li", {
+    "data-finding": f.kind, "data-significant": f.significant ? "yes" : "no", class: f.significant ? "win" : null }, f.text)));
 }
 
 /** Simulate a leaderboard cell's best gains as a stored run, then open it in the compare view. */

@@ -23,7 +23,7 @@ from wmrlab.jobs.benchmark_submission import benchmark_payload, benchmark_spec, 
 from wmrlab.db.job_states import JobKind
 from wmrlab.jobs.submission import Labels, request_hash, simulate_payload, submit
 from wmrlab.reports.render import MEDIA_TYPES, SUFFIXES
-from wmrlab.scenario import ScenarioSpec
+from wmrlab.scenario import ScenarioSpec, SpecValidationError
 
 router = APIRouter(prefix="/api/benchmarks", tags=["benchmarks"])
 
@@ -139,6 +139,39 @@ def export_benchmark(services: ServicesDep, benchmark_id: BenchmarkId,
     filename = f"benchmark-{benchmark_id}-{table}{SUFFIXES[format]}"
     return Response(render_benchmark(report, table, format, precision), media_type=MEDIA_TYPES[format],
                     headers={"Content-Disposition": f'attachment; filename="{filename}"'})
+
+
+@router.get("/{benchmark_id}/figures/{kind}", responses={404: ERRORS[404], 409: ERRORS[409], 422: ERRORS[422],
+                                                         200: {"content": {"application/json": {}}}})
+def benchmark_figure(services: ServicesDep, benchmark_id: BenchmarkId, kind: Literal["anytime", "ranks"],
+                     controller: Annotated[str | None, Query(max_length=64)] = None,
+                     scenario: Annotated[str | None, Query(max_length=100)] = None) -> Response:
+    """A figure of the report (`reports.figures.benchmark`): `anytime`, one controller's curves on one scenario
+    (default: the spec's last controller, first scenario), or `ranks`, the optimizers' mean ranks."""
+    from pydantic_core import to_json
+
+    from wmrlab.benchmark.tables import OPTIMIZER_LABELS
+    from wmrlab.reports.figures.benchmark import anytime_figure, ranks_figure
+
+    store = _store(services)
+    record = store.get(benchmark_id)
+    report = stored_report(store, record)
+    if report is None:
+        raise ConflictError(f"benchmark {benchmark_id} has no finished cell yet")
+    if kind == "ranks":
+        figure = ranks_figure(report["optimizer_tests"], OPTIMIZER_LABELS)
+    else:
+        spec = record.spec
+        controller = controller or spec["controllers"][-1]
+        scenario = scenario or spec["scenarios"][0]
+        for field, value, allowed in (("controller", controller, spec["controllers"]),
+                                      ("scenario", scenario, spec["scenarios"])):
+            if value not in allowed:
+                raise SpecValidationError([{"field": field, "value": value,
+                                            "message": f"one of the benchmark's {field}s: {', '.join(allowed)}"}])
+        curves = [c for c in report["anytime"] if (c["controller"], c["scenario"]) == (controller, scenario)]
+        figure = anytime_figure(curves, controller, scenario, spec["objective"], OPTIMIZER_LABELS)
+    return Response(to_json(figure, inf_nan_mode="null"), media_type="application/json")
 
 
 @router.post("/{benchmark_id}/best-run", status_code=202, response_model=JobPublic,

@@ -12,7 +12,8 @@ from fastapi.staticfiles import StaticFiles
 from wmrlab.paths import frontend_dir
 
 VIEWS = ("/", "/runs", "/new", "/compare", "/thesis", "/thesis/realistic", "/jobs", "/jobs/{job_id}", "/tunings",
-         "/tunings/{tuning_id}", "/campaigns", "/campaigns/{campaign_id}", "/benchmarks/{benchmark_id}")
+         "/tunings/{tuning_id}", "/campaigns", "/campaigns/{campaign_id}", "/benchmarks",
+         "/benchmarks/{benchmark_id}")
 
 router = APIRouter(include_in_schema=False)
 
