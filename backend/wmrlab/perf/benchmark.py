@@ -9,8 +9,9 @@ is the slice's times the ratio of their cells. `wmrlab bench --only benchmark` t
 and prints its measured wall and CPU time beside that estimate; with `--quick` only the slice runs, and the
 default's figure is the estimate, said so in its name.
 
-The machine's other load stretches every wall time; the CPU seconds the tunings took are printed beside
-them (on W otherwise idle cores the wall time is about CPU seconds / W).
+Then the machine benchmark's figures (`machine_benchmark.py`). The machine's other load stretches every wall
+time; the CPU seconds the tunings took are printed beside them (on W otherwise idle cores the wall time is
+about CPU seconds / W).
 """
 
 from __future__ import annotations
@@ -117,6 +118,9 @@ def figures(quick: bool = False) -> list[dict]:
                     "value": simulations / wall, "unit": "1/s", "baseline": single_rate,
                     "ratio": simulations / wall / single_rate,
                     "note": "the benchmark's 5-s scenarios step 5 ms, the thesis tuning's 1 ms"})
+    from wmrlab.perf.machine_benchmark import figures as machine_figures
+
+    out += machine_figures(workers, quick)
     scaling = sliced.model_copy(update={"scenarios": list(SLICE_SCENARIOS[:1])}) if quick else sliced
     return out + _scaling(scaling, workers)
 
