@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -28,6 +29,22 @@ CHUNK_SECONDS = 0.5  # a chunk's time aimed at (between two polls of should_stop
 Progress = Callable[[int, int, float], None]
 
 
+@dataclass(frozen=True)
+class CampaignProgress:
+    """How far a stopped run got: its seed, the samples done (every controller on each), their metrics
+    (controllers, samples, columns) and its seconds; `resume=` of `run_campaign` goes on after them."""
+
+    seed: int
+    samples: int
+    elapsed: float
+    metrics: np.ndarray
+
+    @classmethod
+    def of(cls, result: CampaignResult) -> CampaignProgress:
+        return cls(seed=result.seed, samples=result.arrays.samples, elapsed=result.elapsed,
+                   metrics=result.arrays.metrics)
+
+
 def chunk_size(spec: CampaignSpec) -> int:
     """Simulations per chunk for this horizon."""
     return int(np.clip(STEPS_PER_CHUNK // (spec.steps + 1), MIN_CHUNK, MAX_CHUNK))
@@ -38,15 +55,17 @@ def fresh_seed() -> int:
 
 
 def run_campaign(spec: CampaignSpec, on_progress: Progress | None = None,
-                 should_stop: Callable[[], bool] | None = None, chunk: int | None = None) -> CampaignResult:
+                 should_stop: Callable[[], bool] | None = None, chunk: int | None = None,
+                 resume: CampaignProgress | None = None) -> CampaignResult:
     """Evaluate every controller of `spec` on every sample.
 
     `on_progress(done, total, elapsed)` follows each chunk (simulations done, of total, seconds);
     `should_stop()` is polled before each chunk after the first and cancels the run when it returns True.
     Without `chunk`, chunks are sized to take about CHUNK_SECONDS each, so a cancel is seen that soon.
+    `resume`, the progress of a stopped run of this spec, goes on after its samples with its seed.
     """
-    start = time.monotonic()
-    seed = spec.seed if spec.seed is not None else fresh_seed()
+    start = time.monotonic() - (resume.elapsed if resume is not None else 0.0)
+    seed = resume.seed if resume is not None else spec.seed if spec.seed is not None else fresh_seed()
     samples = expand(spec, seed)
     setups = [c.scenario.to_setup() for c in spec.controllers]
     n, c = len(samples), len(setups)
@@ -56,6 +75,9 @@ def run_campaign(spec: CampaignSpec, on_progress: Progress | None = None,
         per_chunk = max(1, target // 4)
     metrics = np.full((c, n, len(REALISTIC_NAMES)), np.nan)  # the realism columns stay NaN without the layers
     done_samples, stopped_by = 0, "completed"
+    if resume is not None:
+        done_samples = resume.samples
+        metrics[:, :done_samples, :resume.metrics.shape[2]] = resume.metrics
     while done_samples < n:
         if done_samples and should_stop is not None and should_stop():
             stopped_by = "cancelled"

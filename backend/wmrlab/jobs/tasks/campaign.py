@@ -5,6 +5,10 @@ The campaign row exists from submission on (`CampaignStore.create`); an attempt 
 retried job stores its samples once. The worst samples' full runs are written one at a time as they are
 simulated (a retry finds the ones stored already in their slots). Cancellation is polled between chunks (and between GA generations); a
 cancelled campaign keeps its row, marked cancelled, with no samples.
+
+A campaign whose client holds more than its share of the workers yields between chunks (`Turns`): its samples
+done are saved as the job's checkpoint (with the tuned spec, so a robust tuning is not run again) and the job is
+queued again; the next attempt goes on after them with the same draws.
 """
 
 from __future__ import annotations
@@ -17,6 +21,7 @@ from wmrlab.db.repositories.campaigns import CampaignStore
 from wmrlab.jobs.context import TaskContext
 from wmrlab.jobs.tasks.stored_runs import StoredRuns
 from wmrlab.jobs.tasks.tuning_recorder import TuningRecorder
+from wmrlab.jobs.tasks.turns import Turns
 
 PROGRESS_SECONDS = 0.5  # at most one progress write per this interval (and the last one)
 
@@ -24,21 +29,32 @@ PROGRESS_SECONDS = 0.5  # at most one progress write per this interval (and the 
 def campaign_task(payload: dict[str, Any], ctx: TaskContext) -> str:
     from wmrlab.campaigns import CampaignSpec, run_campaign
     from wmrlab.campaigns.expansion import layout
+    from wmrlab.campaigns.runner import CampaignProgress
+    from wmrlab.jobs.tasks.campaign_checkpoint import campaign_checkpoint, resumed_progress
 
     spec = CampaignSpec.parse(payload["spec"])
     store = CampaignStore(ctx.db)
     campaign_id = ctx.write(lambda s: store.create(
         s, job_id=ctx.job_id, name=payload.get("name") or spec.name, spec=spec.normalised(),
         content_hash=spec.content_hash(), seed=spec.seed, total=spec.evaluations))
+    checkpoint = ctx.jobs.checkpoint(ctx.job_id)
+    tuning_phase, tuning_id, resume = 0.0, None, None
+    if checkpoint is not None:  # a yielded attempt's samples (its tuning, if any, is done and stored)
+        spec, tuning_id = CampaignSpec.parse(checkpoint["spec"]), checkpoint["tuning_id"]
+        resume = resumed_progress(checkpoint)
+        tuning_phase = 0.5 if tuning_id is not None else 0.0
     ctx.write(lambda s: store.start(s, campaign_id, layout(spec), spec.evaluations))
-    tuning_phase = 0.0
-    if payload.get("tune") and spec.tuning is not None:
+    if checkpoint is None and payload.get("tune") and spec.tuning is not None:
         tuning_phase = 0.5
-        spec = _tune(spec, ctx, store, campaign_id)
-        if spec is None:
+        tuned = _tune(spec, ctx, store, campaign_id)
+        if tuned is None:
             return "cancelled"
+        spec, tuning_id = tuned
     progress = _Progress(ctx, store, campaign_id, start=tuning_phase, slots=len(spec.controllers))
-    result = run_campaign(spec, on_progress=progress, should_stop=ctx.should_stop)
+    turns = Turns(ctx)
+    result = run_campaign(spec, on_progress=progress, should_stop=turns, resume=resume)
+    if not result.complete and turns.yielded:
+        return turns.hand_back(campaign_checkpoint(spec.normalised(), tuning_id, CampaignProgress.of(result)))
     extra = {"campaign_id": campaign_id}
     if not result.complete:  # a cancel request, or the lease was lost (then this write fails)
         ctx.complete([], {}, extra=extra, status=JobStatus.CANCELLED, before=lambda s: store.finish(
@@ -87,8 +103,8 @@ class _Progress:
 
 
 def _tune(spec, ctx: TaskContext, store: CampaignStore, campaign_id: int):
-    """The robust tuning, each generation stored and sent as a `generation` event; the campaign with the tuned
-    controller added, or None when cancelled."""
+    """The robust tuning, each generation stored and sent as a `generation` event; (the campaign with the tuned
+    controller added, the tuning's id), or None when cancelled."""
     from wmrlab.campaigns.expansion import layout
     from wmrlab.campaigns.robust import run_robust_tuning, with_tuned
 
@@ -113,7 +129,7 @@ def _tune(spec, ctx: TaskContext, store: CampaignStore, campaign_id: int):
     ctx.write(lambda s: (recorder.finish(s, result, summary),
                          store.set_tuning(s, campaign_id, recorder.tuning_id, extended.normalised(),
                                           layout(extended), extended.evaluations)))
-    return extended
+    return extended, recorder.tuning_id
 
 
 def _worst_runs(result, payload: dict[str, Any], ctx: TaskContext, campaign_id: int) -> StoredRuns:
