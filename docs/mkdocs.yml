@@ -64,6 +64,7 @@ nav:
       - Robustness campaigns: how-to/campaigns.md
       - A fair benchmark: how-to/benchmark.md
       - Export: how-to/export.md
+      - Run a controller on the robot: how-to/deploy.md
       - Run the service: how-to/service.md
       - Use the dashboard: how-to/dashboard.md
       - Tokens and fair use: how-to/tokens.md
