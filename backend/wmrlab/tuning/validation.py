@@ -1,8 +1,9 @@
 """A tuning validated in another physics engine: its best distinct gain sets re-simulated there and in
 wmrlab's own model, each set's objective in both and their ratio, and how well the two rankings agree.
 
-The candidates are the gain sets the tuning recorded — each generation's best and, for NSGA-II, its front —
-distinct, ordered by the objective they were found with, the best `top` kept. Each is simulated on every
+The candidates are the gain sets the tuning recorded — each generation's best, the best distinct sets it
+scored (`leaders.Leaders`, kept by the service's tune jobs) and, for NSGA-II, its front — distinct, ordered by
+the objective they were found with, the best `top` kept. Each is simulated on every
 scenario of the spec in wmrlab's own model and with the scenario's plant in the engine (a generated model
 unless the scenario gives its own), and scored by the spec's objective as the tuning scores it: the weighted
 sum over the scenarios, a diverged run penalised (`wmrlab.tuning.objective`), without the constraints'

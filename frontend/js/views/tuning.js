@@ -10,6 +10,7 @@ import { figureExport } from "./figure_export.js";
 import { drawTuningFront } from "./pareto_figure.js";
 import { gainsVersusThesis, runTunedAndThesis } from "./gains_compare.js";
 import { tuningReuse } from "./tuning_reuse.js";
+import { validationSection } from "./tuning_validation.js";
 
 function scenarioOfSpec(spec) {
   if (spec.scenario && typeof spec.scenario === "object") return spec.scenario;
@@ -61,6 +62,7 @@ export async function render(root, { params, navigate }) {
     section(`Best gains (${(spec.objective || "itae").toUpperCase()} ${num(tuning.best_objective)})`, await gainsVersusThesis(controller, tuning.best_gains, spec.bounds),
       h("div", { class: "form-actions" }, button, status)),
     section("Use these gains on another scenario", await tuningReuse({ ...tuning, id, controller }, scenarioOfSpec(spec), navigate)),
+    validationSection(tuning, id),
   );
   // The stored history is drawn from the server's definition, the one its export renders.
   const served = await get(`/figures/tunings/${id}`);

@@ -19,12 +19,18 @@ from wmrlab.jobs.tasks.turns import Turns
 
 def tune_task(payload: dict[str, Any], ctx: TaskContext) -> str:
     from wmrlab.tuning import TuningSpec, run_tuning
+    from wmrlab.tuning.leaders import Leaders
     from wmrlab.tuning.objective import PopulationObjective
+    from wmrlab.tuning.optimizer_spec import MULTI_OBJECTIVE
 
     spec = TuningSpec.parse(payload["spec"], max_work=None)  # admitted at submission, within that budget
     objective = None  # the spec's own, evaluated here
     if ctx.fan_out is not None:
         objective = ctx.fan_out.wrap(PopulationObjective.for_spec(spec))
+    leaders = None  # the best distinct gain sets, for a validation in another engine (a front has its own)
+    if spec.optimizer.type not in MULTI_OBJECTIVE:
+        objective = leaders = Leaders(objective or PopulationObjective.for_spec(spec), spec.controller,
+                                      spec.objective)
     total = spec.total_generations + 1
     budget = spec.simulation_budget  # progress in simulations when the run has a budget, else in generations
 
@@ -40,6 +46,8 @@ def tune_task(payload: dict[str, Any], ctx: TaskContext) -> str:
         return turns.hand_back(result.checkpoint)
     summary = {k: v for k, v in result.as_dict().items() if k not in ("history", "spec")}
     summary["best_objective"] = finite_or_none(summary["best_objective"])  # inf: cancelled before any batch
+    if leaders is not None:
+        summary["leaders"] = leaders.entries()
     extra = {"tuning_id": recorder.tuning_id}
 
     def finish_tuning(session) -> None:
@@ -51,7 +59,8 @@ def tune_task(payload: dict[str, Any], ctx: TaskContext) -> str:
     if spec.validate_in is not None:  # [validate]: the best distinct gain sets again in that engine
         from wmrlab.tuning.validation import validate_tuning
 
-        summary["validation"] = validate_tuning(spec, [r.as_dict() for r in result.history], result.front)
+        summary["validation"] = validate_tuning(spec, [r.as_dict() for r in result.history],
+                                                (result.front or []) + summary.get("leaders", []))
     runs = StoredRuns(ctx)
     for slot, (scenario, _weight) in enumerate(spec.scenarios):
         runs.add(slot, scenario.with_controller(spec.controller, result.best_gains), labels=payload,

@@ -17,8 +17,9 @@ def validate_task(payload: dict[str, Any], ctx: TaskContext) -> str:
     spec = TuningSpec.parse(record.spec, max_work=None)  # admitted when the tuning was
     validate = ValidateSpec.model_validate(payload.get("validate") or {})
     ctx.report(0.0)
+    result = record.result or {}
     validation = validate_tuning(spec, [report.as_dict() for report in record.history],
-                                 (record.result or {}).get("front"), validate)
+                                 (result.get("front") or []) + (result.get("leaders") or []), validate)
     ctx.complete([], {}, extra={"tuning_id": record.id, "validation": validation},
                  before=lambda session: ctx.tunings.set_validation(session, record.id, validation))
     return "succeeded"
