@@ -51,3 +51,20 @@ def test_each_set_is_scored_in_both_engines_as_its_own_runs_score_it_and_the_ran
     # gains from good to poor: both engines rank them alike
     assert [e["wmrlab"] for e in out["sets"]] == sorted(e["wmrlab"] for e in out["sets"])
     assert out["spearman"] == pytest.approx(1.0)
+
+
+def test_the_leaders_keep_the_best_distinct_converged_gain_sets_scored():
+    import numpy as np
+
+    from wmrlab.tuning.leaders import Leaders
+    from wmrlab.tuning.objective import PopulationScore
+
+    def objective(genes):  # J = the first gene; a row whose second gene is 9 diverges
+        return PopulationScore(objective=genes[:, 0].copy(), diverged=genes[:, 1] == 9.0)
+
+    leaders = Leaders(objective, "bsc", "itae", top=2)
+    rows = np.array([[3.0, 0, 0, 0, 0], [1.0, 9.0, 0, 0, 0], [2.0, 0, 0, 0, 0], [3.0, 0, 0, 0, 0]])
+    assert np.array_equal(leaders(rows).objective, rows[:, 0])
+    leaders(np.array([[2.5, 0, 0, 0, 0]]))
+    assert leaders.entries() == [{"gains": {"kx": 2.0, "ky": 0.0, "kth": 0.0, "k1": 0.0, "k2": 0.0}, "itae": 2.0},
+                                 {"gains": {"kx": 2.5, "ky": 0.0, "kth": 0.0, "k1": 0.0, "k2": 0.0}, "itae": 2.5}]
