@@ -40,8 +40,21 @@ def _open(path: Path):
     return reader
 
 
+def _damaged(path: Path, exc: Exception) -> UsageError:
+    return UsageError(f"{path}: a damaged or unreadable log ({type(exc).__name__}: {exc})")
+
+
 def topic_figures(path: Path) -> tuple[list[tuple[str, str, np.ndarray]], float]:
     """(topic, message type, log times [s] from the bag's start) of every topic, and the bag's start [s]."""
+    try:
+        return _topic_figures(path)
+    except UsageError:
+        raise
+    except Exception as exc:  # rosbags' own errors on a file that opened but does not read through
+        raise _damaged(path, exc) from None
+
+
+def _topic_figures(path: Path):
     reader = _open(path)
     try:
         start = reader.start_time * 1e-9
@@ -56,6 +69,15 @@ def topic_figures(path: Path) -> tuple[list[tuple[str, str, np.ndarray]], float]
 
 def read_streams(path: Path, topics: LogTopics) -> list[Stream]:
     """The streams of the topics wmrlab reads that the bag has (a topic of the wrong type is an error)."""
+    try:
+        return _read_streams(path, topics)
+    except UsageError:
+        raise
+    except Exception as exc:  # rosbags' own errors on a file that opened but does not read through
+        raise _damaged(path, exc) from None
+
+
+def _read_streams(path: Path, topics: LogTopics) -> list[Stream]:
     reader = _open(path)
     try:
         start = reader.start_time * 1e-9

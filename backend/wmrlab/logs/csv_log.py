@@ -33,6 +33,13 @@ def read_csv(path: Path) -> tuple[Stream, list[str]]:
     """The CSV's stream (its columns that are log channels) and the names of the columns it ignores."""
     if path.stat().st_size > MAX_CSV_BYTES:
         raise UsageError(f"{path}: larger than {MAX_CSV_BYTES // 2**20} MiB")
+    try:
+        return _read(path)
+    except (UnicodeDecodeError, csv.Error) as exc:
+        raise SpecError("log", path.name, f"allowed: a UTF-8 CSV with a header of named columns ({exc})") from None
+
+
+def _read(path: Path) -> tuple[Stream, list[str]]:
     with path.open(newline="", encoding="utf-8") as handle:
         rows = csv.reader(handle)
         header = [name.strip() for name in next(rows, [])]

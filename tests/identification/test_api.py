@@ -1,0 +1,63 @@
+"""POST /api/identifications: a log uploaded as the body (MCAP of known truth) is identified against a preset;
+a body that is no log, a wrong wheel name, an unknown preset and a body over the service's limit are 4xx
+naming the field."""
+
+from __future__ import annotations
+
+import pytest
+from fastapi.testclient import TestClient
+
+import wmrlab
+from tests.api.conftest import api_settings
+from tests.logs.bags import run_channels, write_bag2
+from wmrlab.api import create_app
+
+PLANT = {"mass": 132.0, "inertia": 18.08, "wheel_friction": [0.05, 0.01]}
+
+
+@pytest.fixture(scope="module")
+def service(tmp_path_factory):
+    directory = tmp_path_factory.mktemp("service")
+    settings = api_settings(directory / "api.sqlite", max_body_bytes=4_000_000)
+    with TestClient(create_app(settings, dispatch=False)) as client:
+        yield client
+
+
+@pytest.fixture(scope="module")
+def mcap(tmp_path_factory):
+    run = wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0}, "trajectory": {"type": "eight"},
+                           "duration": 20.0, "plant": PLANT})
+    directory = write_bag2(tmp_path_factory.mktemp("bag") / "log", run_channels(run, every=10), "mcap")
+    return next(directory.glob("*.mcap")).read_bytes()
+
+
+def test_an_uploaded_log_is_identified(service, mcap):
+    answer = service.post("/api/identifications?format=mcap&robot=thesis", content=mcap,
+                          headers={"Content-Type": "application/octet-stream"})
+    assert answer.status_code == 200, answer.text
+    body = answer.json()
+    estimates = {e["name"]: e for e in body["estimates"]}
+    assert estimates["effective_mass"]["value"] == pytest.approx(132.0, rel=0.03)
+    assert body["robot"]["mass"] == pytest.approx(132.0, rel=0.03)
+    assert body["heldout"]["identified"]["rms_v"] < body["heldout"]["base"]["rms_v"]
+    assert "\n[robot]\n" in body["robot_file"]
+    # the [robot] table is a scenario's robot as it is
+    scenario = wmrlab.simulate({"controller": "bsc", "duration": 0.5, "robot": body["robot"]})
+    assert scenario.spec.robot.mass == body["robot"]["mass"]
+
+
+def test_what_is_not_a_log_is_refused_naming_the_field(service, mcap):
+    post = service.post
+    headers = {"Content-Type": "application/octet-stream"}
+    answer = post("/api/identifications?format=mcap", content=b"not a bag at all", headers=headers)
+    assert answer.status_code == 422 and answer.json()["detail"][0]["field"] == "body"
+    answer = post("/api/identifications?format=csv", content=b"\xff\xfe\x00garbage", headers=headers)
+    assert answer.status_code == 422 and answer.json()["detail"][0]["field"] in ("log", "body", "t")
+    answer = post("/api/identifications?format=mcap&wheels=a,b", content=mcap, headers=headers)
+    assert answer.status_code == 422 and answer.json()["detail"][0]["field"] == "wheels"
+    answer = post("/api/identifications?format=mcap&robot=no_such_robot", content=mcap, headers=headers)
+    assert answer.status_code == 422 and answer.json()["detail"][0]["field"] == "robot"
+    answer = post("/api/identifications?format=bag", content=b"", headers=headers)
+    assert answer.status_code == 422 and answer.json()["detail"][0]["field"] == "body"
+    answer = post("/api/identifications?format=csv", content=b"t,v\n" + b"0,1\n" * 1_100_000, headers=headers)
+    assert answer.status_code == 413
