@@ -6,7 +6,10 @@ baseline.
   note gives MuJoCo's own steps alone, without wmrlab's controller, sensors and recording.
 - Agreement: the largest distance between the MuJoCo robot and wmrlab's over the run, over the distance
   travelled, on a gentle circle (0.1 m/s) with wheel–ground friction 1 (target < 1 %), and with friction 0.1
-  and aggressive gains (all five BSC gains at 100), where the wheels must slip; the median slip of each.
+  and aggressive gains (all five BSC gains at 100), where the wheels must slip; the median slip of each; and
+  with the Burger's DC motors on both plants (BSC with k1 = k2 = 5), with their RMS currents.
+- Validation of a tuning's 10 best gain sets in MuJoCo (`wmrlab.tuning.validation`, a 10-s Burger scenario
+  each; target ≤ 2 s) against the same 10 in wmrlab's own model; the note gives Spearman's rho of the two.
 """
 
 from __future__ import annotations
@@ -19,9 +22,11 @@ import numpy as np
 from wmrlab.core import SimulationSetup, controllers, simulate
 from wmrlab.core.control_rate import SampledControl, step_for
 from wmrlab.core.engines.spec import PlantEngine
-from wmrlab.core.gains import gains_for
+from wmrlab.core.gains import gains_dict, gains_for
 from wmrlab.core.trajectories import Circle
 from wmrlab.scenario import robots
+from wmrlab.tuning import TuningSpec
+from wmrlab.tuning.objective import PopulationObjective
 
 RATE = 30.0  # Hz, the Burger's OpenCR velocity loop
 GENTLE = Circle(radius=0.5, omega=0.2)
@@ -34,7 +39,7 @@ def figures(quick: bool) -> list[dict]:
     except ImportError:
         return [{"name": "MuJoCo as the plant", "value": float("nan"), "unit": "s",
                  "note": "not measured: needs the mujoco package, pip install 'wmrlab[mujoco]'"}]
-    return [_speed(quick), *_agreement()]
+    return [_speed(quick), *_agreement(), _motor_agreement(), _validation(quick)]
 
 
 def _burger(gains=None) -> SimulationSetup:
@@ -81,12 +86,59 @@ def _agreement() -> list[dict]:
                                             "where the wheels must slip")):
         own = _burger(gains)
         in_engine, in_own = simulate(replace(own, engine=PlantEngine(friction=friction))), simulate(own)
-        n = min(len(in_engine.series), len(in_own.series))
-        gap = np.hypot(in_engine["x"][:n] - in_own["x"][:n], in_engine["y"][:n] - in_own["y"][:n]).max()
-        distance = np.hypot(np.diff(in_own["x"]), np.diff(in_own["y"])).sum()
+        gap, distance = _gap(in_engine, in_own)
         slip = np.median(0.5 * (in_engine["slip_r"] + in_engine["slip_l"]))
         out.append({"name": f"MuJoCo against wmrlab's model, TurtleBot3 Burger, {label}",
                     "value": 100 * gap / distance, "unit": "% of the distance",
                     "note": f"{target}; the largest gap {1000 * gap:.1f} mm over {distance:.3f} m; median "
                             f"wheel slip {slip:.3f}"})
     return out
+
+
+def _gap(a, b) -> tuple[float, float]:
+    """The largest distance between the two runs' robots and the distance the second travels [m]."""
+    n = min(len(a.series), len(b.series))
+    gap = np.hypot(a["x"][:n] - b["x"][:n], a["y"][:n] - b["y"][:n]).max()
+    return float(gap), float(np.hypot(np.diff(b["x"]), np.diff(b["y"])).sum())
+
+
+def _motor_agreement() -> dict:
+    preset = robots.get("turtlebot3_burger")
+    own = replace(_burger(gains_for(BSC, k1=5.0, k2=5.0)), actuator=preset.motor)
+    in_engine, in_own = simulate(replace(own, engine=PlantEngine())), simulate(own)
+    gap, distance = _gap(in_engine, in_own)
+    rms = [float(np.sqrt(np.mean(run["i_r"] ** 2))) for run in (in_engine, in_own)]
+    return {"name": "MuJoCo against wmrlab's model, TurtleBot3 Burger with its DC motors, gentle circle",
+            "value": 100 * gap / distance, "unit": "% of the distance",
+            "note": f"target < 1 %; BSC with k1 = k2 = 5; RMS current {rms[0]:.4f} A in MuJoCo, {rms[1]:.4f} A in "
+                    f"wmrlab's model; electrical energy {in_engine.metrics.electrical_energy:.2f} J and "
+                    f"{in_own.metrics.electrical_energy:.2f} J"}
+
+
+VALIDATED = 10
+
+
+def _validation(quick: bool) -> dict:
+    from wmrlab.tuning.validation import validate_gains
+
+    scenario = {"robot": "turtlebot3_burger", "duration": 10.0, "control": {"rate": RATE},
+                "trajectory": {"type": "circle", "radius": GENTLE.radius, "omega": GENTLE.omega}}
+    spec = TuningSpec.parse({"controller": BSC, "objective": "rms_epose", "scenario": scenario})
+    sets = [gains_dict(gains_for(BSC, k1=float(k), k2=float(k))) for k in np.geomspace(2.0, 40.0, VALIDATED)]
+    rows = np.array([[g[name] for name in spec.gene_names] for g in sets])
+    own = PopulationObjective(spec.controller, spec.scenarios, spec.objective)
+    own(rows)  # warm
+    best, baseline, out = np.inf, np.inf, None
+    for _ in range(1 if quick else 3):
+        start = time.perf_counter()
+        out = validate_gains(spec, sets)
+        best = min(best, time.perf_counter() - start)
+        start = time.perf_counter()
+        own(rows)
+        baseline = min(baseline, time.perf_counter() - start)
+    rho = "—" if out["spearman"] is None else f"{out['spearman']:.3f}"
+    ratios = [e["ratio"] for e in out["sets"] if e["ratio"] is not None]
+    return {"name": f"Validation of {VALIDATED} gain sets in MuJoCo (TurtleBot3 Burger, 10 s each)",
+            "value": best, "unit": "s", "baseline": baseline, "ratio": best / baseline,
+            "note": f"target <= 2 s; baseline: the same {VALIDATED} sets in wmrlab's own model alone; Spearman's "
+                    f"rho {rho}; MuJoCo/wmrlab RMS e_pose ratio {min(ratios):.3f}–{max(ratios):.3f}"}
