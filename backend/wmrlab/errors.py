@@ -52,3 +52,7 @@ class SpecError(UsageError, ValueError):
 
 class FormulaError(UsageError, ValueError):
     """A trajectory formula that the safe parser rejects."""
+
+
+class ConflictError(WmrlabError):
+    """A state change, or a result asked for, that the record's current state does not allow (the API's 409)."""

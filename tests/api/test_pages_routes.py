@@ -14,7 +14,8 @@ from wmrlab.db import Database
 from wmrlab.db.migrate import upgrade
 from wmrlab.reports import render
 from wmrlab.reports.figures.catalog import run_figures
-from wmrlab.reports.selection import RunSelection, stored_runs
+from wmrlab.db.selection import stored_runs
+from wmrlab.records.selection import RunSelection
 from wmrlab.settings import Settings
 from wmrlab.scenario import ScenarioSpec
 from wmrlab.thesis import reproduce, reproduction_tables

@@ -18,7 +18,8 @@ from wmrlab.db import series as codec
 from wmrlab.db.repositories import RunStore
 from wmrlab.jobs.tasks.runs import new_run
 from wmrlab.reports.exports import export_timeseries
-from wmrlab.reports.selection import run_series
+from wmrlab.db.selection import stored_run
+from wmrlab.reports.run_series import run_series
 from wmrlab.reports.timeseries import BLOCK_SAMPLES
 from wmrlab.scenario import ScenarioSpec
 
@@ -61,7 +62,7 @@ def test_full_series_streams_the_same_values_as_the_answer_built_whole(stored):
                                     {"format": "csv", "channels": "x,e_pose,tau_d", "precision": 3}])
 def test_downloads_stream_the_bytes_of_wmrlab_export(stored, params):
     client, db, run_id, _ = stored
-    expected = export_timeseries(run_series(db, run_id), fmt=params["format"], channels=params.get("channels"),
+    expected = export_timeseries(run_series(stored_run(db, run_id)), fmt=params["format"], channels=params.get("channels"),
                                  precision=params.get("precision"))
     for url in (f"/api/runs/{run_id}/timeseries", f"/api/export/timeseries/{run_id}"):
         response = client.get(url, params=params)

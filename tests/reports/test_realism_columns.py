@@ -20,7 +20,8 @@ from wmrlab.jobs.submission import Labels, simulate_payload, simulation_specs, s
 from wmrlab.reports import ComparedRun, comparison_table, render
 from wmrlab.reports.columns import REALISM_METRICS, resolve_metrics
 from wmrlab.reports.exports import export_tables
-from wmrlab.reports.selection import RunSelection, select_runs
+from wmrlab.db.selection import select_records
+from wmrlab.records.selection import RunSelection
 from wmrlab.settings import Settings
 from wmrlab.scenario import ScenarioSpec
 
@@ -32,7 +33,7 @@ HEADINGS = ("peak current (A)", "peak voltage (V)", "electrical energy (J)", "τ
 
 
 def _selected(db, selection):
-    return select_runs(db, selection), selection
+    return [ComparedRun.of(r) for r in select_records(db, selection)], selection
 
 
 def _summary(run_id: int, metrics: dict) -> ComparedRun:

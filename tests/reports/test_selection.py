@@ -7,7 +7,7 @@ import pytest
 from wmrlab.errors import SpecError
 from wmrlab.reports import ComparedRun
 from wmrlab.reports.comparison import run_labels
-from wmrlab.reports.selection import RunSelection, SelectionError, parse_run_ids
+from wmrlab.records.selection import RunSelection, SelectionError, parse_run_ids
 
 
 def test_run_ids_keep_order_and_drop_repeats():

@@ -6,9 +6,9 @@ from __future__ import annotations
 
 from typing import Any
 
+from wmrlab.db.selection import campaign_arrays
 from wmrlab.reports.campaign_exports import campaign_summary, needs_rows
 from wmrlab.reports.figures.campaign_catalog import CampaignLook, figures_reading_rows
-from wmrlab.reports.selection import campaign_arrays
 
 
 def campaign_figures_of(services, campaign_id: int, kinds: str, metric: str | None,
@@ -18,7 +18,7 @@ def campaign_figures_of(services, campaign_id: int, kinds: str, metric: str | No
     record = store.get(campaign_id)
     if needs_rows(record, metric):
         summary = services.cached(f"campaign-summary:{record.id}:{metric}",
-                                  lambda: campaign_summary(record, campaign_arrays(store, record), metric))
+                                  lambda: campaign_summary(record, lambda: campaign_arrays(store, record), metric))
     else:
         summary = campaign_summary(record, None, metric)
     return figures_reading_rows(record.layout, summary, lambda limit: store.sample_rows(record, limit), kinds, look)

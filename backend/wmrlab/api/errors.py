@@ -19,7 +19,7 @@ from wmrlab.db.engine import database_error_message
 from wmrlab.db.errors import ConflictError, NotFoundError, SchemaError
 from wmrlab.errors import SpecError, short_value
 from wmrlab.reports.figures.render import RendererMissing
-from wmrlab.reports.selection import EmptySelection
+from wmrlab.records.selection import EmptySelection
 from wmrlab.scenario import SpecValidationError, describe_errors
 
 log = logging.getLogger("wmrlab.api")

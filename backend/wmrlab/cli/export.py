@@ -44,7 +44,7 @@ def _format(fmt: str | None, output: Path | None, default: str) -> str:
 
 
 def _selection(runs: str | None, job: int | None, tag: str | None, scenario: str | None):
-    from wmrlab.reports.selection import RunSelection, parse_run_ids
+    from wmrlab.records.selection import RunSelection, parse_run_ids
 
     return RunSelection(runs=parse_run_ids(runs), job=job, tag=tag, scenario=scenario)
 
@@ -137,9 +137,9 @@ def tables_command(
             "reduction": reduction, "label_by": label_by, "format": fmt, "precision": precision})
     else:
         from wmrlab.reports.exports import export_tables
-        from wmrlab.reports.selection import select_runs
+        from wmrlab.db.selection import select_records
 
-        export = export_tables(select_runs(database, selection), selection, metrics=metrics, group_by=group_by, reduction=reduction,
+        export = export_tables(select_records(database, selection), selection, metrics=metrics, group_by=group_by, reduction=reduction,
                                label_by=label_by, fmt=fmt, precision=precision)
     _emit(export, output)
 
@@ -157,7 +157,7 @@ def gains_command(
     fmt = _format(fmt, output, "markdown")
     selection = _selection(runs, job, tag, scenario)
     if tuning is None and selection.empty:
-        from wmrlab.reports.selection import SelectionError
+        from wmrlab.records.selection import SelectionError
 
         raise SelectionError("selection", None, "name a tuning with --tuning, or runs with --runs, --job, --tag, "
                         "--scenario")
@@ -168,7 +168,7 @@ def gains_command(
             "format": fmt, "precision": precision})
     else:
         from wmrlab.reports.exports import export_gains
-        from wmrlab.reports.selection import gain_records
+        from wmrlab.db.selection import gain_records
 
         export = export_gains(*gain_records(database, selection, tuning), selection, objective=objective, fmt=fmt,
                               precision=precision)
@@ -194,9 +194,10 @@ def timeseries_command(
                          {"format": fmt, "channels": channels, "precision": precision})
     else:
         from wmrlab.reports.exports import export_timeseries
-        from wmrlab.reports.selection import run_series
+        from wmrlab.db.selection import stored_run
+        from wmrlab.reports.run_series import run_series
 
-        export = export_timeseries(run_series(database, run), fmt=fmt, channels=channels, precision=precision)
+        export = export_timeseries(run_series(stored_run(database, run)), fmt=fmt, channels=channels, precision=precision)
     _emit(export, output)
 
 
@@ -211,7 +212,7 @@ def history_command(
     """A tuning's per-generation history: best, mean and worst objective and the best gains so far."""
     fmt = _format(fmt, output, "csv")
     if tuning is None and job is None:
-        from wmrlab.reports.selection import SelectionError
+        from wmrlab.records.selection import SelectionError
 
         raise SelectionError("tuning", None, "name a tuning with --tuning ID or its job with --job ID")
     database = _source(db, server)
@@ -220,7 +221,7 @@ def history_command(
                          {"tuning": tuning, "job": job, "format": fmt, "precision": precision})
     else:
         from wmrlab.reports.exports import export_history
-        from wmrlab.reports.selection import tuning_for
+        from wmrlab.db.selection import tuning_for
 
         export = export_history(tuning_for(database, tuning=tuning, job=job), fmt=fmt, precision=precision)
     _emit(export, output)
@@ -246,7 +247,7 @@ def campaign_command(
 
     fmt = _format(fmt, output, "csv")
     if (campaign is None) == (file is None):
-        from wmrlab.reports.selection import SelectionError
+        from wmrlab.records.selection import SelectionError
 
         raise SelectionError("campaign", campaign, "name a stored campaign by its id, or a result file with --file")
     if file is not None:
@@ -258,9 +259,9 @@ def campaign_command(
         export = _remote(server, token, f"/api/campaigns/{campaign}/export", {
             "table": table, "format": fmt, "precision": precision, "metric": metric, "statistic": statistic})
     else:
-        from wmrlab.reports.selection import campaign_records
+        from wmrlab.db.selection import campaign_records
 
-        export = export_campaign(*campaign_records(database, campaign, metric, table), table=table, fmt=fmt,
+        export = export_campaign(*campaign_records(database, campaign), table=table, fmt=fmt,
                                  precision=precision, metric=metric, statistic=statistic)
     _emit(export, output)
 
@@ -321,7 +322,8 @@ def figure_command(
     from wmrlab.reports.figures.export import export_figure
     from wmrlab.reports.figures.render import FigureSize
     from wmrlab.reports.figures.window import TimeWindow
-    from wmrlab.reports.selection import SelectionError, figure_records
+    from wmrlab.db.selection import figure_records
+    from wmrlab.records.selection import SelectionError
 
     suffix = output.suffix.lower().lstrip(".") if output is not None else ""
     fmt = fmt or (suffix if suffix in ("svg", "pdf", "png", "json") else "svg")
@@ -359,10 +361,10 @@ def _campaign_figure(campaign: int, kind: str, fmt: str, size, look: dict, db: s
             "campaign": campaign, "kind": kind, "metric": metric, "format": fmt, "width": size.width,
             "height": size.height_mm, "dpi": size.dpi, **look})
     from wmrlab.db.repositories.campaigns import CampaignStore
-    from wmrlab.reports.selection import campaign_records
+    from wmrlab.db.selection import campaign_records
 
-    record, arrays = campaign_records(database, campaign, metric)
-    return export_campaign_figure(record, arrays, lambda limit: CampaignStore(database).sample_rows(record, limit),
+    record, read_rows = campaign_records(database, campaign)
+    return export_campaign_figure(record, read_rows, lambda limit: CampaignStore(database).sample_rows(record, limit),
                                   kinds=kind, metric=metric, look=CampaignLook(**look), fmt=fmt, size=size)
 
 

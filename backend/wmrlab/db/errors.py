@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from wmrlab.errors import UsageError, WmrlabError
+from wmrlab.errors import ConflictError, UsageError, WmrlabError  # noqa: F401 - ConflictError named here too
 
 
 class NotFoundError(UsageError, LookupError):
@@ -13,10 +13,6 @@ class NotFoundError(UsageError, LookupError):
         self.ident = ident
         self.field = field
         super().__init__(message or f"no {what} with id {ident!r}")
-
-
-class ConflictError(WmrlabError):
-    """A state change that the row's current state does not allow."""
 
 
 class SchemaError(WmrlabError):

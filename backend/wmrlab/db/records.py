@@ -2,19 +2,15 @@
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from datetime import datetime
 from typing import Any
 
-from wmrlab.core.metrics import METRIC_NAMES, REALISM_METRIC_NAMES
 from wmrlab.db.job_states import JobKind, JobStatus
-from wmrlab.tuning.result import GenerationReport
-
-# Every metric column of a run, in the order of wmrlab.core.metrics.Metrics.
-RUN_METRICS: tuple[str, ...] = METRIC_NAMES
-# The realism layers' metric columns: None for a run without them, and then absent from its record.
-RUN_REALISM_METRICS: tuple[str, ...] = REALISM_METRIC_NAMES
-RUN_FLAGS: tuple[str, ...] = ("diverged", "diverged_at", "samples")
+# A run's and a tuning's records are declared in wmrlab.records, below the reports that read them; the
+# repositories hand them out from here too.
+from wmrlab.records.runs import RUN_FLAGS, RUN_METRICS, RUN_REALISM_METRICS, RunRecord  # noqa: F401
+from wmrlab.records.tunings import TuningRecord  # noqa: F401
 
 
 @dataclass(frozen=True)
@@ -73,38 +69,6 @@ class EventRecord:
 
 
 @dataclass(frozen=True)
-class RunRecord:
-    """A stored run; `scenario` and `provenance` are filled only when the full record was asked for."""
-
-    id: int
-    job_id: int | None
-    tuning_id: int | None
-    scenario_id: int
-    scenario_hash: str
-    content_hash: str
-    name: str | None
-    notes: str | None
-    tags: list[str]
-    controller: str
-    trajectory: str
-    initial_pose: list[float]
-    disturbance_amplitude: float
-    duration: float
-    dt: float
-    gains: dict[str, float]
-    metrics: dict[str, float | None]
-    diverged: bool
-    diverged_at: float | None
-    samples: int
-    created_at: datetime
-    scenario: dict[str, Any] | None = None
-    provenance: dict[str, Any] | None = None
-
-    def as_dict(self) -> dict[str, Any]:
-        return asdict(self)
-
-
-@dataclass(frozen=True)
 class NewRun:
     """A computed run on its way into the database."""
 
@@ -125,19 +89,3 @@ class NewRun:
     notes: str | None = None
     tags: list[str] = field(default_factory=list)
     tuning_id: int | None = None
-
-
-@dataclass(frozen=True)
-class TuningRecord:
-    id: int
-    job_id: int | None
-    controller: str
-    spec: dict[str, Any]
-    seed: int | None
-    best_gains: dict[str, float] | None
-    best_objective: float | None
-    stopped_by: str | None
-    result: dict[str, Any] | None
-    created_at: datetime
-    finished_at: datetime | None
-    history: list[GenerationReport]

@@ -105,16 +105,17 @@ class Store:
     def export(self, what: str = "tables", *, run: int | None = None, path: str | Path | None = None,
                **params: str | int | float | None) -> bytes:
         """What `wmrlab export WHAT --db …` writes, with the command's options by name; as `Client.export`."""
+        from wmrlab.db.selection import gain_records, select_records, stored_run, tuning_for
+        from wmrlab.records.selection import RunSelection, parse_run_ids
         from wmrlab.reports import exports
-        from wmrlab.reports.selection import (RunSelection, gain_records, parse_run_ids, run_series, select_runs,
-                                              tuning_for)
+        from wmrlab.reports.run_series import run_series
 
         if what not in EXPORTS:
             raise UsageError(f"export: got {what!r}; allowed: {', '.join(EXPORTS)}")
         fmt = params.pop("format", None)
         options = {"fmt": fmt} if fmt is not None else {}
         if what == "timeseries":
-            result = exports.export_timeseries(run_series(self.db, run), **options, **params)
+            result = exports.export_timeseries(run_series(stored_run(self.db, run)), **options, **params)
         elif what == "history":
             which = {k: params.pop(k, None) for k in ("tuning", "job")}
             result = exports.export_history(tuning_for(self.db, **which), **options, **params)
@@ -123,7 +124,7 @@ class Store:
             selection = RunSelection(runs=parse_run_ids(picked["runs"]), job=picked["job"], tag=picked["tag"],
                                      scenario=picked["scenario"])
             if what == "tables":
-                result = exports.export_tables(select_runs(self.db, selection), selection, **options, **params)
+                result = exports.export_tables(select_records(self.db, selection), selection, **options, **params)
             else:
                 records = gain_records(self.db, selection, params.pop("tuning", None))
                 result = exports.export_gains(*records, selection, **options, **params)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from wmrlab.core.limits import lost_tracking
 from wmrlab.core.metric_definitions import ranked_metrics
-from wmrlab.db.records import RUN_METRICS, RunRecord
+from wmrlab.records.runs import RUN_METRICS, RunRecord
 from wmrlab.reports.reduction import reduction
 
 RANKED = frozenset(ranked_metrics())

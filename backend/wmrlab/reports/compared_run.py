@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 from wmrlab.core.gains import CONTROLLER_LABELS
-from wmrlab.db.records import RunRecord
+from wmrlab.records.runs import RunRecord
 
 LabelBy = Literal["auto", "controller", "name"]
 

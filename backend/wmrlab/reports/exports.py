@@ -1,5 +1,5 @@
 """The four exports of stored results — tables, gains, time series, tuning history — as bytes with their media
-type and a download name, computed from the records they are handed (read by `reports.selection`).
+type and a download name, computed from the records they are handed (read by the storage layer's `selection`).
 `wmrlab export --db` and the REST routes both call these, so the same request gives the same bytes whichever
 way it is made.
 """
@@ -10,17 +10,18 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from wmrlab.db.records import TuningRecord
 from wmrlab.errors import SpecError
+from wmrlab.records.runs import RunRecord
+from wmrlab.records.selection import RunSelection
+from wmrlab.records.tunings import TuningRecord
 from wmrlab.reports.columns import metric_keys
 from wmrlab.reports.compared_run import ComparedRun
 from wmrlab.reports.comparison import REDUCTION_MODES, comparison_tables
-from wmrlab.reports.gains import gains_tables
+from wmrlab.reports.gains import gains_tables, run_gain_sets, tuning_gain_set
 from wmrlab.reports.history import history_table
 from wmrlab.reports.mat import series_mat
 from wmrlab.reports.render import MEDIA_TYPES, SUFFIXES, check_table_format, render
 from wmrlab.reports.render.cells import check_precision
-from wmrlab.reports.selection import RunSelection, run_gain_sets, tuning_gain_set
 from wmrlab.reports.timeseries import RunSeries, check_timeseries_format, series_csv, series_json
 
 LABEL_BY = ("auto", "controller", "name")
@@ -68,36 +69,41 @@ def _choice(field: str, value: str | None, allowed: tuple[str, ...]) -> str | No
     return value
 
 
-def export_tables(runs: Sequence[ComparedRun], selection: RunSelection, *, metrics: str | None = None,
+def compared(runs: Sequence[ComparedRun | RunRecord]) -> list[ComparedRun]:
+    """Stored runs' records (or runs already compared) as the comparison reads them."""
+    return [r if isinstance(r, ComparedRun) else ComparedRun.of(r) for r in runs]
+
+
+def export_tables(runs: Sequence[ComparedRun | RunRecord], selection: RunSelection, *, metrics: str | None = None,
                   group_by: str | None = None, reduction: str = "auto", label_by: str = "auto",
                   fmt: str = "markdown", precision: int = 4) -> Export:
     """Comparison tables of the runs handed (rows = runs, columns = metrics, a reduction row), read by
-    `selection.select_runs`; `selection` names the file."""
+    `db.selection.select_records`; `selection` names the file."""
     check_table_format(fmt)
     check_precision(precision)
     _choice("group_by", group_by, GROUP_BY)
     _choice("reduction", reduction, REDUCTION_MODES)
     _choice("label_by", label_by, LABEL_BY)
-    tables = comparison_tables(runs, metrics, group_by=group_by, reduction=reduction, label_by=label_by)
+    tables = comparison_tables(compared(runs), metrics, group_by=group_by, reduction=reduction, label_by=label_by)
     return _export(render(tables, fmt, precision), fmt, "compare-" + selection_stem(selection))
 
 
-def export_gains(tuning: TuningRecord | None, runs: Sequence[ComparedRun], selection: RunSelection, *,
+def export_gains(tuning: TuningRecord | None, runs: Sequence[ComparedRun | RunRecord], selection: RunSelection, *,
                  objective: str = "itae", fmt: str = "markdown", precision: int = 4) -> Export:
     """Gain tables (Tables 5.1, 5.2, 5.9): the tuning's best gains and objective when a tuning record is handed,
-    else the gains of the runs, each with its value of `objective` (both read by `selection.gain_records`)."""
+    else the gains of the runs, each with its value of `objective` (both read by `db.selection.gain_records`)."""
     check_table_format(fmt)
     check_precision(precision)
     _choice("objective", objective, metric_keys())
     if tuning is not None:
         sets, stem = [tuning_gain_set(tuning)], f"gains-tuning-{tuning.id}"
     else:
-        sets, stem = run_gain_sets(runs, objective), "gains-" + selection_stem(selection)
+        sets, stem = run_gain_sets(compared(runs), objective), "gains-" + selection_stem(selection)
     return _export(render(gains_tables(sets), fmt, precision), fmt, stem)
 
 
 def export_history(record: TuningRecord, *, fmt: str = "csv", precision: int = 4) -> Export:
-    """A tuning's per-generation history, from its record (read by `selection.tuning_for`)."""
+    """A tuning's per-generation history, from its record (read by `db.selection.tuning_for`)."""
     check_table_format(fmt)
     check_precision(precision)
     objective = str(record.spec.get("objective", "itae"))

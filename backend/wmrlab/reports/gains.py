@@ -12,6 +12,9 @@ from dataclasses import dataclass, field
 
 from wmrlab.core import controllers
 from wmrlab.errors import SpecError
+from wmrlab.records.tunings import TuningRecord
+from wmrlab.reports.compared_run import ComparedRun
+from wmrlab.reports.comparison import run_labels
 from wmrlab.reports.describe import label_key
 from wmrlab.reports.table_model import Column, Row, Table
 
@@ -67,3 +70,23 @@ def gains_table(sets: Sequence[GainSet], caption_suffix: str = "") -> Table:
     caption += f", {caption_suffix}" if caption_suffix else ""
     key = label_key(f"gains-{controller}")
     return Table(key=key, caption=caption, columns=tuple(columns), rows=tuple(rows), label=key)
+
+
+OBJECTIVE_TITLES = {"itae": "ITAE", "iae": "IAE", "ise": "ISE", "rms_epose": "RMS e_pose"}
+
+
+def tuning_gain_set(record: TuningRecord) -> GainSet:
+    """A tuning's best gains with the objective they reached."""
+    if not record.best_gains:
+        raise SpecError("tuning", record.id, "this tuning has no best gains yet")
+    objective = str(record.spec.get("objective", "itae"))
+    return GainSet(label=f"tuning {record.id}", controller=record.controller, gains=record.best_gains,
+                   objective=record.best_objective, objective_name=OBJECTIVE_TITLES.get(objective, objective),
+                   meta={"tuning_id": record.id})
+
+
+def run_gain_sets(runs: Sequence[ComparedRun], objective: str = "itae") -> list[GainSet]:
+    """The gains of runs, each with its own value of `objective` (ITAE by default, as Tables 5.1, 5.2, 5.9)."""
+    return [GainSet(label=label, controller=run.controller, gains=run.gains, objective=run.metrics.get(objective),
+                    objective_name=OBJECTIVE_TITLES.get(objective, objective), meta={"run_id": run.id})
+            for run, label in zip(runs, run_labels(runs))]

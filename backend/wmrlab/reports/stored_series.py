@@ -1,5 +1,5 @@
 """A stored run's series as a download that streams: CSV or JSON written a block of samples at a time from
-the blocks it is handed (wmrlab.db.series_blocks, read by `selection.run_blocks`), never whole in memory.
+the blocks it is handed (read by the storage layer's `selection.run_blocks`), never whole in memory.
 
 The text is that of `wmrlab.reports.exports.export_timeseries` byte for byte (both are written by
 `series_csv_chunks` and `series_json_chunks`); only the MATLAB file is built whole.
@@ -9,18 +9,27 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import Protocol
 
-from wmrlab.db.records import RunRecord
+import numpy as np
+
+from wmrlab.records.runs import RunRecord
 from wmrlab.reports.exports import download_name
 from wmrlab.reports.render import MEDIA_TYPES, SUFFIXES
 from wmrlab.reports.render.cells import check_precision
-from wmrlab.reports.selection import series_metadata
+from wmrlab.reports.run_series import series_metadata
 from wmrlab.reports.timeseries import (DERIVED_FROM, check_timeseries_format, derived, selected_channels,
                                        series_csv_chunks, series_json_chunks)
 
-if TYPE_CHECKING:
-    from wmrlab.db.series_blocks import SeriesBlocks
+
+
+class SeriesBlocks(Protocol):
+    """A stored series read a block of samples at a time (what the storage layer's `series_blocks` hands out)."""
+
+    channels: tuple[str, ...] | list[str]
+    samples: int
+
+    def blocks(self, channel: str) -> Iterator[np.ndarray]: ...
 
 STREAMED_FORMATS = ("csv", "json")
 

@@ -17,7 +17,8 @@ from wmrlab.reports.figures.render import FigureSize, for_print
 from wmrlab.reports.figures.runs import FigureRun, styled
 from wmrlab.reports.figures.style import plotly_text
 from wmrlab.reports.figures.window import TimeWindow
-from wmrlab.reports.selection import RunSelection, stored_runs, tuning_for
+from wmrlab.db.selection import stored_runs, tuning_for
+from wmrlab.records.selection import RunSelection
 
 
 @pytest.fixture(scope="module")

@@ -14,7 +14,8 @@ from wmrlab.db.repositories import JobStore, RunStore
 from wmrlab.errors import SpecError
 from wmrlab.jobs.submission import Labels, simulate_payload, simulation_specs, submit
 from wmrlab.reports.figures.catalog import run_figures
-from wmrlab.reports.selection import RunSelection, stored_runs
+from wmrlab.db.selection import stored_runs
+from wmrlab.records.selection import RunSelection
 
 LINEAR = {"duration": 1.0, "trajectory": {"type": "linear"}}
 STARTS = ([0.0, 0.0, 0.0], [0.5, -0.3, 0.2], [-0.4, 0.6, 0.0])

@@ -23,7 +23,7 @@ from wmrlab.jobs.campaign_submission import (campaign_payload, campaign_spec, ch
 from wmrlab.jobs.submission import Labels, check_series_budget, request_hash, simulate_payload, submit
 from wmrlab.reports.campaign_exports import export_campaign as export_campaign_tables
 from wmrlab.reports.campaign_exports import campaign_summary
-from wmrlab.reports.selection import campaign_arrays, campaign_records
+from wmrlab.db.selection import campaign_arrays, campaign_records
 from wmrlab.scenario import ScenarioSpec
 
 router = APIRouter(prefix="/api/campaigns", tags=["campaigns"])
@@ -43,7 +43,7 @@ def _summary(services, record: CampaignRecord, metric: str | None) -> dict | Non
     if record.summary is None or metric is None or metric == record.summary.get("metric"):
         return record.summary
     return services.cached(f"campaign-summary:{record.id}:{metric}",
-                           lambda: campaign_summary(record, campaign_arrays(services.campaigns, record), metric))
+                           lambda: campaign_summary(record, lambda: campaign_arrays(services.campaigns, record), metric))
 
 
 @router.post("", status_code=202, response_model=CampaignSubmitted,
@@ -161,7 +161,7 @@ def export_campaign(
     statistic: Literal["mean", "std", "min", "p5", "p25", "p50", "p75", "p95", "max"] = "mean",
 ) -> Response:
     """A campaign's table as a download, the bytes of `wmrlab export campaign`; 409 before it has results."""
-    export = export_campaign_tables(*campaign_records(services.db, campaign_id, metric, table), table=table,
+    export = export_campaign_tables(*campaign_records(services.db, campaign_id), table=table,
                                     fmt=format, precision=precision, metric=metric, statistic=statistic)
     return Response(export.content, media_type=export.media_type,
                     headers={"Content-Disposition": f'attachment; filename="{export.filename}"'})

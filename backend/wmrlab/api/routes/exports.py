@@ -22,8 +22,10 @@ from wmrlab.reports.stored_series import STREAMED_FORMATS, stream_timeseries
 from wmrlab.reports.figures.render import FigureSize
 from wmrlab.reports.figures.window import TimeWindow
 from wmrlab.core.metrics import METRIC_NAMES, REALISM_METRIC_NAMES
-from wmrlab.reports.selection import (RunSelection, SelectionError, campaign_records, figure_records, gain_records,
-                                      parse_run_ids, run_blocks, run_series, select_runs, tuning_for)
+from wmrlab.db.selection import (campaign_records, figure_records, gain_records, run_blocks, select_records,
+                                 stored_run, tuning_for)
+from wmrlab.records.selection import RunSelection, SelectionError, parse_run_ids
+from wmrlab.reports.run_series import run_series
 
 router = APIRouter(prefix="/api/export", tags=["exports"])
 
@@ -57,7 +59,7 @@ def compare_download(services, *, runs: str | None = None, job: int | None = Non
                      reduction: str = "auto", label_by: str = "auto", fmt: str = "markdown",
                      precision: int = 4) -> Response:
     selection = _selection(runs, job, tag, scenario)
-    return download(export_tables(select_runs(services.db, selection), selection, metrics=metrics,
+    return download(export_tables(select_records(services.db, selection), selection, metrics=metrics,
                                   group_by=group_by, reduction=reduction, label_by=label_by, fmt=fmt,
                                   precision=precision))
 
@@ -68,7 +70,7 @@ def timeseries_download(services, run_id: int, *, fmt: str = "csv", channels: st
     if fmt in STREAMED_FORMATS:
         return streamed_download(stream_timeseries(*run_blocks(services.db, run_id), fmt=fmt, channels=channels,
                                                    precision=precision))
-    return download(export_timeseries(run_series(services.db, run_id), fmt=fmt, channels=channels,
+    return download(export_timeseries(run_series(stored_run(services.db, run_id)), fmt=fmt, channels=channels,
                                       precision=precision))
 
 
@@ -142,9 +144,9 @@ def figure(
     `shared` colour scale)."""
     size = FigureSize(width, height, dpi)
     if campaign is not None:
-        record, arrays = campaign_records(services.db, campaign, metric)
+        record, read_rows = campaign_records(services.db, campaign)
         return download(export_campaign_figure(
-            record, arrays, lambda limit: services.campaigns.sample_rows(record, limit), kinds=kind or "all",
+            record, read_rows, lambda limit: services.campaigns.sample_rows(record, limit), kinds=kind or "all",
             metric=metric, look=CampaignLook(relative=relative, log=log, statistic=statistic, shared=shared),
             fmt=format, size=size))
     kind = kind or ("convergence" if tuning is not None else "path")

@@ -22,7 +22,8 @@ from wmrlab.reports.figures.convergence import convergence_figure
 from wmrlab.reports.figures.pareto_fronts import ParetoFront, pareto_figure
 from wmrlab.reports.figures.style import BOTTOM_LEGEND, axis, base_layout
 from wmrlab.reports.figures.window import TimeWindow
-from wmrlab.reports.selection import RunSelection, stored_runs, tuning_for
+from wmrlab.db.selection import stored_runs, tuning_for
+from wmrlab.records.selection import RunSelection
 
 router = APIRouter(prefix="/api/figures", tags=["figures"])
 Metric = Literal[METRIC_NAMES + REALISM_METRIC_NAMES]  # type: ignore[valid-type]

@@ -23,7 +23,7 @@ from wmrlab.core.realistic_kernel import EXTRA_CHANNELS
 from wmrlab.core.simulate import CHANNELS
 from wmrlab.db.repositories import SORTABLE, RunFilter
 from wmrlab.db.repositories.deletions import MAX_BULK_RUNS
-from wmrlab.reports.selection import run_blocks
+from wmrlab.db.selection import run_blocks
 from wmrlab.reports.stored_series import StoredRunSeries, stored_run_series
 from wmrlab.scenario.controller_name import ControllerName
 from wmrlab.scenario.verdicts import reference_top_speed, run_verdicts

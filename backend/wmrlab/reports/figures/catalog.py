@@ -1,14 +1,15 @@
 """Every figure by its kind, built from the run records (with their series) or the tuning record it is handed:
 what `GET /api/figures` serves to the dashboard and what `wmrlab export figure` / `GET /api/export/figure`
-render to SVG, PDF and PNG. The callers read the records (`reports.selection`)."""
+render to SVG, PDF and PNG. The callers read the records (the storage layer's `selection`)."""
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from typing import Any
 
-from wmrlab.db.records import TuningRecord
 from wmrlab.errors import SpecError
+from wmrlab.records.runs import StoredRun
+from wmrlab.records.tunings import TuningRecord
 from wmrlab.reports.compared_run import ComparedRun
 from wmrlab.reports.differences import run_labels
 from wmrlab.reports.figures.compare import RUN_FIGURES, Figure
@@ -18,7 +19,6 @@ from wmrlab.reports.figures.loading import MAX_POINTS, downsampled, figure_runs
 from wmrlab.reports.figures.runs import styled
 from wmrlab.reports.figures.pareto_fronts import pareto_figure, tuning_fronts
 from wmrlab.reports.figures.window import TimeWindow
-from wmrlab.reports.selection import StoredRun
 
 RUN_KINDS = tuple(RUN_FIGURES)
 TUNING_KINDS = ("convergence", "pareto")

@@ -6,10 +6,11 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
-from wmrlab.campaigns.result_arrays import ResultArrays
-from wmrlab.db.records import TuningRecord
-from wmrlab.db.repositories.campaigns import CampaignRecord
 from wmrlab.errors import SpecError
+from wmrlab.records.campaigns import CampaignRecord
+from wmrlab.records.runs import StoredRun
+from wmrlab.records.selection import RunSelection
+from wmrlab.records.tunings import TuningRecord
 from wmrlab.reports.campaign_exports import campaign_summary
 from wmrlab.reports.exports import Export, download_name, selection_stem
 from wmrlab.reports.figures.campaign_catalog import CampaignLook, figures_reading_rows
@@ -17,16 +18,16 @@ from wmrlab.reports.figures.catalog import KINDS, RUN_KINDS, TUNING_KINDS, check
 from wmrlab.reports.figures.compare import Figure
 from wmrlab.reports.figures.render import MEDIA_TYPES, FigureSize, check_figure_format, render_figures, zip_figures
 from wmrlab.reports.figures.window import TimeWindow
-from wmrlab.reports.selection import RunSelection, StoredRun
+from wmrlab.reports.campaign_exports import ReadRows
 
 
 def export_figure(runs: Iterable[StoredRun], tuning: TuningRecord | None, selection: RunSelection, *,
                   kinds: Sequence[str] | str = "path", fmt: str = "svg", size: FigureSize = FigureSize(),
                   window: TimeWindow = TimeWindow(), group: str | None = None) -> Export:
     """One figure as one file; several kinds (or `all`) as a .zip of one file per kind: of the tuning's record
-    when one is handed (its convergence, and its Pareto front after NSGA-II), else of the runs (read by
-    `selection.figure_records`; `selection` names the file); `group` as in `run_figures` (the time figures as
-    group mean ± 1σ)."""
+    when one is handed (its convergence, and its Pareto front after NSGA-II), else of the runs (read by the
+    storage layer's `selection.figure_records`; `selection` names the file); `group` as in `run_figures` (the
+    time figures as group mean ± 1σ)."""
     check_figure_format(fmt)
     wanted = check_kinds(kinds, KINDS)
     if tuning is not None:
@@ -46,16 +47,17 @@ def export_figure(runs: Iterable[StoredRun], tuning: TuningRecord | None, select
     return figure_files(figures, stem, fmt, size)
 
 
-def export_campaign_figure(record: CampaignRecord, arrays: ResultArrays | None,
-                           read_rows: Callable[[int], Sequence[Mapping[str, Any]]], *,
+def export_campaign_figure(record: CampaignRecord, read_rows: ReadRows | None,
+                           read_samples: Callable[[int], Sequence[Mapping[str, Any]]], *,
                            kinds: Sequence[str] | str = "all", metric: str | None = None,
                            look: CampaignLook = CampaignLook(), fmt: str = "svg",
                            size: FigureSize = FigureSize()) -> Export:
-    """A campaign's figures (`campaign_catalog`) of `metric` as one file, or several as a .zip; `arrays` are its
-    result rows when `campaign_exports.needs_rows` says so, `read_rows(limit)` its first sample rows."""
+    """A campaign's figures (`campaign_catalog`) of `metric` as one file, or several as a .zip; `read_rows()`
+    gives its result rows (read for another metric only), `read_samples(limit)` its first sample rows (read for
+    the scatter panels only)."""
     check_figure_format(fmt)
-    summary = campaign_summary(record, arrays, metric)
-    figures, _ = figures_reading_rows(record.layout, summary, read_rows, kinds, look)
+    summary = campaign_summary(record, read_rows, metric)
+    figures, _ = figures_reading_rows(record.layout, summary, read_samples, kinds, look)
     return figure_files(figures, f"campaign-{record.id}", fmt, size)
 
 

@@ -9,12 +9,12 @@ from typing import Any
 
 import numpy as np
 
-from wmrlab.db.records import RunRecord
+from wmrlab.records.runs import RunRecord, StoredRun
 from wmrlab.reports.figures.compare import CHANNELS, MACHINE_CHANNELS
 from wmrlab.reports.figures.downsample import minmax_indices
 from wmrlab.reports.figures.runs import FigureRun
 from wmrlab.reports.figures.window import TimeWindow
-from wmrlab.reports.selection import StoredRun
+from wmrlab.reports.run_series import figure_series
 from wmrlab.reports.timeseries import RunSeries
 
 MAX_POINTS = 3000  # samples per trace on the page and in an export
@@ -54,4 +54,4 @@ def downsampled(run: FigureRun, max_points: int = MAX_POINTS) -> FigureRun:
 def figure_runs(stored: Iterable[StoredRun], window: TimeWindow = TimeWindow(),
                 max_points: int = MAX_POINTS) -> list[FigureRun]:
     """The runs handed (records with their series), in that order, cut to `window` and sampled, unstyled."""
-    return [figure_run(run.record, run.series, window, max_points) for run in stored]
+    return [figure_run(run.record, figure_series(run), window, max_points) for run in stored]
