@@ -13,7 +13,7 @@ import pytest
 from tests.api.live import wait_all
 from tests.api.test_fair_share import serve
 from tests.databases import fresh_database
-from wmrlab.perf.fair_share import CANCELLED_JOBS
+from wmrlab.perf.cancel_latency import CANCELLED_JOBS
 
 CANCEL_BOUND = 4.0  # seconds: the target is 2 (`wmrlab bench --only reliability` measures it); slack for a loaded CI
 
