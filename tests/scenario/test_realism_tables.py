@@ -24,7 +24,7 @@ def _error(data: dict) -> dict:
     ({"control": {"rate": 100.0}, "sensors": {"encoder_ticks": 0}}, "sensors.encoder_ticks", "greater than or equal to 1"),
     ({"control": {"rate": 100.0}, "sensors": {"pose_noise": [0.1, 0.1]}}, "sensors.pose_noise", "3 numbers"),
     ({"control": {"rate": 100.0}, "sensors": {"pose_noise": [0.1, -0.1, 0.0]}}, "sensors.pose_noise", "[0, 100]"),
-    ({"actuator": {"type": "servo"}}, "actuator.type", "'ideal' or 'dc_motor'"),
+    ({"actuator": {"type": "servo"}}, "actuator.type", "'ideal', 'dc_motor' or 'velocity_servo'"),
     ({"actuator": {"type": "dc_motor", "inductance": 1e-4}}, "dt", "dt <= 4.17e-05 s"),
     ({"actuator": {"type": "dc_motor", "resistance": 0.0}}, "actuator.resistance", "greater than 0"),
     ({"actuator": {"type": "dc_motor", "brushes": 2}}, "actuator.brushes", "unknown field"),

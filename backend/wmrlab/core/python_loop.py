@@ -19,6 +19,7 @@ from wmrlab.core.controllers.python_law import SLOWER_NOTE
 from wmrlab.core.metrics import MachineMetrics, metrics_from_series
 from wmrlab.core.setup import SimulationSetup
 from wmrlab.core.specialise import kernel_for
+from wmrlab.errors import SpecError
 
 _TWO_PI = 2.0 * math.pi
 
@@ -30,6 +31,9 @@ def simulate_python(setup: SimulationSetup):
     from wmrlab.core.simulate import kernel_parameters
 
     controller = controllers.get(setup.controller)
+    if setup.actuator.is_servo:
+        raise SpecError("actuator.type", setup.actuator.type,
+                        f"{controller.name} runs in Python and commands torques: allowed: ideal, dc_motor")
     law = controller.python_law(setup)
     law.reset()
     loop = kernel_for(controller)

@@ -12,7 +12,9 @@ run, so that nothing is allocated inside the step.
 Sampled control (rate > 0): at t_k = k·T_s the controller acts on the measurement (true or sensed) with its
 discrete states (backward-Euler derivative filter, forward-Euler integrator after the output) and its command —
 wheel torques, or motor voltages — is held from t_{k+delay} for one sample, zero before the first arrives.
-Continuous control with DC motors evaluates the controller and the drive at every RK4 stage.
+Continuous control with DC motors evaluates the controller and the drive at every RK4 stage. A velocity servo
+is commanded in wheel speeds, the kinematic law's (v_c ± L ω_c)/r (clipped to its speed limit), and applies the
+torques of its own first-order speed loop (`_servo_torques`) at every RK4 stage.
 """
 
 from __future__ import annotations
@@ -28,7 +30,10 @@ from wmrlab.core import kernel
 R_STEPS_PER_SAMPLE, R_DELAY, R_TICK, R_MOTOR = 0, 1, 2, 3  # m = T_s/dt (0: continuous), Δ = 2π/n (0: none)
 R_RESISTANCE, R_INDUCTANCE, R_TORQUE_CONSTANT, R_BACK_EMF, R_GEAR, R_VOLTAGE_LIMIT, R_CURRENT_LIMIT = range(4, 11)
 R_NOISE = 11  # 1: add row k of the noise table to the pose measured at sample k
-R_SIZE = 12
+R_SERVO_TIME, R_SERVO_SPEED, R_SERVO_TORQUE = 12, 13, 14  # velocity servo: T_v [s], |φ̇*| [rad/s], |τ| [N·m]
+R_SIZE = 15
+# R[R_MOTOR]: the actuator
+DRIVE_IDEAL, DRIVE_MOTOR, DRIVE_SERVO = 0.0, 1.0, 2.0
 
 # Initial state vector: the kernel's nine, the armature currents i_R, i_L and the wheel angles φ_R, φ_L.
 N_REALISTIC_STATE = 13
@@ -82,13 +87,47 @@ def _drive(tau_c, wheel_speed, R):
 
 
 @njit(inline="always")
+def _setpoints(vc, wc, P, R):
+    """A velocity servo's wheel-speed setpoints, (v_c ± L ω_c)/r with the nominal r, L, within ±its speed limit."""
+    r, half_track, top = P[P_NOMINAL + 2], P[P_NOMINAL + 3], R[R_SERVO_SPEED]
+    return (min(max((vc + half_track * wc) / r, -top), top),
+            min(max((vc - half_track * wc) / r, -top), top))
+
+
+@njit(inline="always")
+def _servo_torques(set_r, set_l, v, w, P, R):
+    """The wheel torques of a velocity servo's own loop: those that give each wheel dφ̇/dt = (φ̇* − φ̇)/T_v on the
+    simulated robot (its inverse dynamics, wheels and gear friction included), within ±the servo's torque limit."""
+    m, r, half_track, d = P[P_PLANT], P[P_PLANT + 2], P[P_PLANT + 3], P[P_PLANT + 4]
+    speed_r, speed_l = (v + half_track * w) / r, (v - half_track * w) / r
+    a_r, a_l = (set_r - speed_r) / R[R_SERVO_TIME], (set_l - speed_l) / R[R_SERVO_TIME]
+    u1, u2 = 0.5 * r * (a_r + a_l), 0.5 * r * (a_r - a_l) / half_track  # v̇, ω̇ of those wheel accelerations
+    h1, h2 = _inertias(P_PLANT, P_PLANT_WHEEL, P)
+    if P[P_DYNAMICS] == 0.0:
+        f1, f2 = h1 * u1, h2 * u2
+    else:
+        f1, f2 = h1 * u1 - m * d * w * w, h2 * u2 + m * d * w * v
+    tau_r = 0.5 * r * (f1 + f2 / half_track)
+    tau_l = 0.5 * r * (f1 - f2 / half_track)
+    if _has_friction(P_PLANT_WHEEL, P):
+        tau_r += _gear_friction(speed_r, P_PLANT_WHEEL, P)
+        tau_l += _gear_friction(speed_l, P_PLANT_WHEEL, P)
+    limit = R[R_SERVO_TORQUE]
+    return min(max(tau_r, -limit), limit), min(max(tau_l, -limit), limit)
+
+
+@njit(inline="always")
 def _plant(x, y, th, v, w, i_r, i_l, cmd_r, cmd_l, t, P, R):
-    """The plant's rates under the applied command (wheel torques, or motor voltages), and the wheel torques
-    (N_g k_m i for motors) without the disturbance: ((ẋ, ẏ, θ̇, v̇, ω̇, di_R, di_L, φ̇_R, φ̇_L), τ_R, τ_L)."""
+    """The plant's rates under the applied command (wheel torques, motor voltages, or a servo's wheel-speed
+    setpoints), and the wheel torques (N_g k_m i for motors, the servo's own) without the disturbance:
+    ((ẋ, ẏ, θ̇, v̇, ω̇, di_R, di_L, φ̇_R, φ̇_L), τ_R, τ_L)."""
     r, half_track, d = P[P_PLANT + 2], P[P_PLANT + 3], P[P_PLANT + 4]
     speed_r = (v + half_track * w) / r  # φ̇_R
     speed_l = (v - half_track * w) / r  # φ̇_L
-    if R[R_MOTOR] != 0.0:
+    if R[R_MOTOR] == DRIVE_SERVO:
+        di_r = di_l = 0.0
+        tau_r, tau_l = _servo_torques(cmd_r, cmd_l, v, w, P, R)
+    elif R[R_MOTOR] != 0.0:
         gear, k_b, r_a, l_a = R[R_GEAR], R[R_BACK_EMF], R[R_RESISTANCE], R[R_INDUCTANCE]
         # eqs. 3.92–3.95: L_a di/dt = u − R_a i − k_b N_g φ̇; τ = N_g k_m i
         di_r = (cmd_r - r_a * i_r - k_b * gear * speed_r) / l_a
@@ -118,12 +157,17 @@ def _continuous_stage(x, y, th, v, w, z1, z2, f1, f2, i_r, i_l, ref, j, t, G, P,
     r, half_track = P[P_PLANT + 2], P[P_PLANT + 3]
     cur = volt = 0.0
     u_r, u_l = tau_r, tau_l
-    if R[R_MOTOR] != 0.0:
+    servo = R[R_MOTOR] == DRIVE_SERVO
+    if servo:
+        u_r, u_l = _setpoints(vc, wc, P, R)
+    elif R[R_MOTOR] != 0.0:
         u_r, cur_r, volt_r = _drive(tau_r, (v + half_track * w) / r, R)
         u_l, cur_l, volt_l = _drive(tau_l, (v - half_track * w) / r, R)
         cur, volt = max(cur_r, cur_l), max(volt_r, volt_l)
     rates, wheel_r, wheel_l = _plant(x, y, th, v, w, i_r, i_l, u_r, u_l, t, P, R)
-    limit = P[P_TORQUE_LIMIT]
+    limit = R[R_SERVO_TORQUE] if servo else P[P_TORQUE_LIMIT]
+    if servo:  # the command being applied is the servo's own torque
+        tau_r, tau_l = wheel_r, wheel_l
     torque_limited = 1.0 if abs(tau_r) >= limit or abs(tau_l) >= limit else 0.0
     ds = (rates[0], rates[1], rates[2], rates[3], rates[4], dz1, dz2, df1, df2, rates[5], rates[6], rates[7],
           rates[8])
@@ -177,7 +221,8 @@ def run_realistic(s0, ref, G, P, R, noise, series, record, epose, metrics):
     cmd_r = cmd_l = tau_cr = tau_cl = 0.0
     torque_lim = current_lim = voltage_lim = 0.0  # 1.0 while that limit clips the command being applied
     limit = P[P_TORQUE_LIMIT]
-    motor = R[R_MOTOR] != 0.0
+    motor = R[R_MOTOR] == DRIVE_MOTOR
+    servo = R[R_MOTOR] == DRIVE_SERVO
 
     acc = TRACKING_START
     electric = g_electric = peak_i = peak_u = 0.0
@@ -217,6 +262,9 @@ def run_realistic(s0, ref, G, P, R, noise, series, record, epose, metrics):
             queue[slot, Q_TAU], queue[slot, Q_TAU + 1] = tau_r, tau_l
             queue[slot, Q_TORQUE] = 1.0 if abs(tau_r) >= limit or abs(tau_l) >= limit else 0.0
             queue[slot, Q_CURRENT] = queue[slot, Q_VOLTAGE] = 0.0
+            if servo:  # wheel-speed setpoints; the torque limit is the servo's, seen at every step below
+                queue[slot, 0], queue[slot, 1] = _setpoints(vc, wc, P, R)
+                queue[slot, Q_TORQUE] = 0.0
             if motor:
                 u_r, cur_r, volt_r = _drive(tau_r, speed_r, R)
                 u_l, cur_l, volt_l = _drive(tau_l, speed_l, R)
@@ -234,6 +282,9 @@ def run_realistic(s0, ref, G, P, R, noise, series, record, epose, metrics):
             k1, wheel_r, wheel_l = _held_stage(x, y, th, v, w, i_r, i_l, cmd_r, cmd_l, t, P, R)
             ex, ey, eth = _pose_error(x, y, th, ref, 2 * k)
             u_r, u_l = (cmd_r, cmd_l) if motor else (0.0, 0.0)
+            if servo:  # what the servo applies, against its own limit
+                tau_cr, tau_cl = wheel_r, wheel_l
+                torque_lim = 1.0 if max(abs(wheel_r), abs(wheel_l)) >= R[R_SERVO_TORQUE] else 0.0
         else:
             k1, signals, flags = _continuous_stage(x, y, th, v, w, z1, z2, f1, f2, i_r, i_l, ref, 2 * k, t, G, P, R)
             wheel_r, wheel_l, vc, wc, ex, ey, eth, u_r, u_l, tau_cr, tau_cl = signals

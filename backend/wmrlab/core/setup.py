@@ -74,6 +74,9 @@ class SimulationSetup:
         self.plant_params.check_step(self.dt)
         if self.engine is not None:
             self.engine.steps_per_sample(self.dt)
+            if self.actuator.is_servo:
+                raise SpecError("actuator.type", self.actuator.type, "with plant.engine = mujoco: allowed: ideal, "
+                                                                     "dc_motor")
         if controller.validate is not None:
             controller.validate(self)
 
@@ -84,7 +87,7 @@ class SimulationSetup:
     @property
     def realistic(self) -> bool:
         """Whether any realism layer is on (then the realistic loop runs instead of the thesis's)."""
-        return self.control.sampled or self.sensors.active or self.actuator.is_motor
+        return self.control.sampled or self.sensors.active or self.actuator.type != "ideal"
 
     @property
     def plant_params(self) -> RobotParams:

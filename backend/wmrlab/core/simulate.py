@@ -129,7 +129,10 @@ def realism_vector(setup: SimulationSetup) -> np.ndarray:
         R[realistic_kernel.R_DELAY] = control.delay
     R[realistic_kernel.R_TICK] = sensors.tick_angle
     R[realistic_kernel.R_NOISE] = 0.0 if sensors.pose_noise is None else 1.0
-    R[realistic_kernel.R_MOTOR] = 1.0 if motor.is_motor else 0.0
+    R[realistic_kernel.R_MOTOR] = (realistic_kernel.DRIVE_MOTOR if motor.is_motor else realistic_kernel.DRIVE_SERVO
+                                   if motor.is_servo else realistic_kernel.DRIVE_IDEAL)
+    R[realistic_kernel.R_SERVO_TIME: realistic_kernel.R_SERVO_TORQUE + 1] = (
+        motor.speed_time_constant, motor.speed_limit, motor.servo_torque_limit)
     R[realistic_kernel.R_RESISTANCE: realistic_kernel.R_CURRENT_LIMIT + 1] = (
         motor.resistance, motor.inductance, motor.torque_constant, motor.back_emf_constant, motor.gear_ratio,
         motor.voltage_limit, motor.current_limit)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, Strict, field_validator
+from pydantic import BaseModel, ConfigDict, Field, Strict, field_validator, model_serializer
 
 from wmrlab.core.control_rate import SampledControl
 from wmrlab.core.motor import IDEAL, Actuator
@@ -57,10 +57,12 @@ class SensorsSpec(_Table):
 
 
 class ActuatorSpec(_Table):
-    """`ideal` (the thesis) or `dc_motor` per wheel; the motor's defaults are Table 3.1's [Ω, H, N·m/A,
-    V·s/rad, −, V, A]; the gear ratio's default τ_max/(k_m I_max) ≈ 22.75 gives Table 3.1's τ_max."""
+    """`ideal` (the thesis), `dc_motor` or `velocity_servo` per wheel; the motor's defaults are Table 3.1's [Ω, H,
+    N·m/A, V·s/rad, −, V, A]; the gear ratio's default τ_max/(k_m I_max) ≈ 22.75 gives Table 3.1's τ_max. A
+    velocity servo has a speed loop of time constant T_v [s], a speed limit [rad/s] and a torque limit [N·m]
+    (a robot preset's servo, else assumed values); a table holds only its type's parameters when stored."""
 
-    type: Literal["ideal", "dc_motor"] = "ideal"
+    type: Literal["ideal", "dc_motor", "velocity_servo"] = "ideal"
     resistance: float = Field(_MOTOR.resistance, gt=0, le=1e4)
     inductance: float = Field(_MOTOR.inductance, gt=0, le=1e3)
     torque_constant: float = Field(_MOTOR.torque_constant, gt=0, le=1e3)
@@ -68,6 +70,15 @@ class ActuatorSpec(_Table):
     gear_ratio: float = Field(_MOTOR.gear_ratio, gt=0, le=1e5)
     voltage_limit: float = Field(_MOTOR.voltage_limit, gt=0, le=1e5)
     current_limit: float = Field(_MOTOR.current_limit, gt=0, le=1e5)
+    speed_time_constant: float = Field(_MOTOR.speed_time_constant, gt=0, le=10)
+    speed_limit: float = Field(_MOTOR.speed_limit, gt=0, le=1e4)
+    servo_torque_limit: float = Field(_MOTOR.servo_torque_limit, gt=0, le=1e5)
+
+    @model_serializer(mode="wrap")
+    def _own_parameters(self, handler):
+        """The type and its own parameters: a servo's without a motor's and the other way round, so that a
+        scenario without a servo is normalised and hashed as before servos existed."""
+        return Actuator(**handler(self)).as_dict()
 
     def build(self) -> Actuator:
         return Actuator(**self.model_dump())

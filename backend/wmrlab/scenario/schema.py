@@ -96,6 +96,8 @@ class ScenarioSpec(BaseModel):
             motor = preset.motor.as_dict()
             motor.update(actuator)
             data["actuator"] = motor
+        if isinstance(actuator, dict) and actuator.get("type") == "velocity_servo" and preset.servo is not None:
+            data["actuator"] = {**preset.servo.as_dict(), **actuator}  # the preset's servo, then the table's
         return data
 
     @field_validator("initial_pose", "initial_velocity", mode="before")

@@ -20,7 +20,7 @@ class RobotPreset:
     `encoder_ticks` what the robot's own velocity loop runs at and reads (None: not applicable); `max_speed`
     [m/s] its published top speed; `simulation_model` names the manufacturer's own simulation model (MJCF,
     URDF) and the numbers taken from it, for what the specifications do not publish; `assumed` names the
-    numbers that have no source at all."""
+    numbers that have no source at all; `servo` the drive's velocity mode, for robots whose drives have one."""
 
     name: str
     label: str
@@ -33,6 +33,7 @@ class RobotPreset:
     assumed: tuple[str, ...] = ()
     note: str = ""
     simulation_model: str = ""
+    servo: Actuator | None = None  # the drive's velocity mode ([actuator] type = "velocity_servo"), if it has one
 
     def __post_init__(self):
         check(self)
@@ -73,3 +74,14 @@ def servo_motor(volts: float, stall_torque: float, stall_current: float, no_load
     return Actuator("dc_motor", resistance=resistance, inductance=resistance * time_constant,
                     torque_constant=stall_torque / stall_current / gear, back_emf_constant=volts / no_load / gear,
                     gear_ratio=gear, voltage_limit=volts, current_limit=stall_current)
+
+
+# The speed loop's time constant of a servo's velocity mode: no datasheet gives it (assumed, and named so).
+SERVO_TIME_CONSTANT = 0.05  # s
+
+
+def velocity_servo(stall_torque: float, no_load_rpm: float, time_constant: float = SERVO_TIME_CONSTANT) -> Actuator:
+    """A servo's velocity mode from its datasheet at one supply voltage (wheel side): the speed limit its
+    no-load speed, the torque limit its stall torque, the speed loop's time constant `time_constant`."""
+    return Actuator("velocity_servo", speed_time_constant=time_constant,
+                    speed_limit=no_load_rpm * 2.0 * math.pi / 60.0, servo_torque_limit=stall_torque)

@@ -1,7 +1,7 @@
 """ROBOTIS TurtleBot3 Burger with two Dynamixel XL430-W250-T, at its 11.1 V LiPo battery."""
 
 from wmrlab.core.robot import RobotParams
-from wmrlab.scenario.robots.base import RobotPreset, servo_motor
+from wmrlab.scenario.robots.base import RobotPreset, servo_motor, velocity_servo
 
 _VOLTS, _STALL_TORQUE, _STALL_CURRENT, _NO_LOAD_RPM, _GEAR = 11.1, 1.4, 1.3, 57.0, 258.5
 
@@ -18,6 +18,8 @@ PRESET = RobotPreset(
     # Dynamixel XL430-W250-T e-manual at 11.1 V: stall torque 1.4 N·m at 1.3 A, no-load speed 57 rev/min,
     # gear ratio 258.5:1 (k_m, k_b and R_a derived as `servo_motor` says)
     motor=servo_motor(_VOLTS, _STALL_TORQUE, _STALL_CURRENT, _NO_LOAD_RPM, _GEAR),
+    # its velocity mode ([actuator] type = "velocity_servo"): the no-load speed and the stall torque
+    servo=velocity_servo(_STALL_TORQUE, _NO_LOAD_RPM),
     control_rate=30.0,  # the OpenCR firmware's velocity loop
     encoder_ticks=4096,  # the Dynamixel's 12-bit absolute encoder
     max_speed=0.22,
@@ -25,5 +27,6 @@ PRESET = RobotPreset(
     simulation_model="ROBOTIS' MJCF model of the TurtleBot3 Burger: com_offset = -0.032 m, "
                      "wheel_inertia = 0.01 kg·m² (wheel joint armature), "
                      "wheel_friction Coulomb 0.1 N·m (wheel joint friction loss)",
-    assumed=("inertia: uniform plate", "wheel_friction viscous = 0", "inductance: L_a/R_a = 1 ms"),
+    assumed=("inertia: uniform plate", "wheel_friction viscous = 0", "inductance: L_a/R_a = 1 ms",
+             "velocity servo: speed loop time constant 50 ms"),
 )
