@@ -38,7 +38,7 @@ def replay_c(law, setup, run):
 
 
 @pytest.mark.parametrize("delay", [0, 1])
-@pytest.mark.parametrize("name", [c.name for c in controllers.built_in()])
+@pytest.mark.parametrize("name", [c.name for c in controllers.built_in() if c.compiled])  # no C of NMPC
 def test_compiled_c_gives_the_runs_held_commands(tmp_path, name, delay):
     setup = sampled_setup(name, delay)
     _, held, run = replay(setup)
@@ -48,7 +48,7 @@ def test_compiled_c_gives_the_runs_held_commands(tmp_path, name, delay):
     np.testing.assert_allclose(out, held, rtol=1e-9, atol=1e-9 * np.abs(held).max())
 
 
-@pytest.mark.parametrize("name", [c.name for c in controllers.built_in()])
+@pytest.mark.parametrize("name", [c.name for c in controllers.built_in() if c.compiled])  # no C of NMPC
 def test_wheel_speed_export_matches_the_runtime(tmp_path, name):
     setup = sampled_setup(name, 0)
     expected, _, run = replay(setup, output="wheel_speed")

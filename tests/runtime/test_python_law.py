@@ -36,7 +36,7 @@ def pair(**layers):
 
 def test_it_is_marked_as_running_outside_the_compiled_loop():
     assert controllers.get("python_bsc").compiled is False
-    assert all(c.compiled for c in controllers.built_in())
+    assert [c.name for c in controllers.built_in() if not c.compiled] == ["nmpc"]  # NMPC runs in Python
     assert "slower" in controllers.get("python_bsc").description
 
 

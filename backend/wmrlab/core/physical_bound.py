@@ -31,6 +31,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from wmrlab.core.motor import Actuator
+from wmrlab.core.robot import RobotParams
 from wmrlab.core.setup import SimulationSetup
 from wmrlab.core.simulate import reference_table
 
@@ -84,10 +86,14 @@ class PhysicalBound:
 
 
 def wheel_torque_limit(setup: SimulationSetup) -> float | None:
-    """τ_max per wheel [N·m]: the plant's torque limit and, with DC motors, the drive's N_g k_m I_max."""
-    limits = [setup.plant_params.torque_limit]
-    if setup.actuator.is_motor:
-        limits.append(setup.actuator.stall_torque)
+    """τ_max per wheel [N·m] of the plant: `torque_limit_of(plant, actuator)`."""
+    return torque_limit_of(setup.plant_params, setup.actuator)
+
+
+def torque_limit_of(robot: RobotParams, actuator: Actuator) -> float | None:
+    """τ_max per wheel [N·m]: the robot's torque limit and, with DC motors, the drive's N_g k_m I_max (None
+    without either)."""
+    limits = [robot.torque_limit, actuator.stall_torque if actuator.is_motor else None]
     limits = [v for v in limits if v is not None and math.isfinite(v)]
     return min(limits) if limits else None
 

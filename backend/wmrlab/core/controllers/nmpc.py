@@ -1,0 +1,51 @@
+"""Nonlinear model predictive control: at each control instant, the torques that minimise the predicted
+tracking error over a horizon on the nominal model, within the torque, current and voltage limits.
+
+The problem (`wmrlab.core.nmpc.solver`) is built once per run and solved with warm start at the scenario's
+control rate (every dt without `[control] rate`, which is slow). Its settings are its gains, tunable like any
+others: `horizon` [s], `steps` (intervals, rounded), and the weights on pose, heading, velocity and torque.
+Needs CasADi. Defaults (0.6 s in 15 intervals): on the thesis robot under τ_max = 20.45 N·m at 50 Hz, linear
+reference from rest, 10 s, RMS e_pose 0.473 m (the physical bound is 0.304 m).
+"""
+
+from __future__ import annotations
+
+from wmrlab.core.controllers.base import Gain
+from wmrlab.core.controllers.python_law import python_controller
+
+
+class NmpcLaw:
+    """The NMPC of one run of `setup` (the PythonLaw protocol); `solver.solve_times` holds each solve's time."""
+
+    def __init__(self, setup):
+        from wmrlab.core.nmpc.settings import NmpcSettings
+        from wmrlab.core.nmpc.solver import NmpcSolver
+
+        g = setup.gains
+        self.settings = NmpcSettings(horizon=g.horizon, steps=int(round(g.steps)), w_pose=g.w_pose,
+                                     w_heading=g.w_heading, w_velocity=g.w_velocity, w_torque=g.w_torque)
+        self.solver = NmpcSolver(setup.robot, setup.actuator, setup.dynamics, self.settings, setup.trajectory)
+
+    def reset(self) -> None:
+        self.solver.reset()
+
+    def step(self, t, pose, velocity, reference):
+        return self.solver.step(t, (*pose, *velocity), reference[2])
+
+
+CONTROLLER = python_controller(
+    name="nmpc",
+    label="NMPC",
+    colour="#CC79A7",
+    gains=(
+        Gain("horizon", "T_h", "s", 0.6, (0.2, 3.0), "prediction horizon"),
+        Gain("steps", "N", "1", 15.0, (4.0, 60.0), "control intervals in the horizon (rounded)"),
+        Gain("w_pose", "w_p", "1/m²", 100.0, (0.0, 1000.0), "weight on |p − p_r|²"),
+        Gain("w_heading", "w_\\theta", "1/rad²", 10.0, (0.0, 1000.0), "weight on 2 (1 − cos(θ − θ_r))"),
+        Gain("w_velocity", "w_v", "s²/m²", 1.0, (0.0, 100.0), "weight on (v − v_r)² + (ω − ω_r)²"),
+        Gain("w_torque", "w_\\tau", "1", 0.01, (0.0, 10.0), "weight on (τ_r² + τ_l²)/τ_max²"),
+    ),
+    make=NmpcLaw,
+    equations=("eqs. 3.62–3.67 (nominal model)", "multiple shooting, RK4", "IPOPT with warm start"),
+    description="Nonlinear MPC on the nominal model within the torque, current and voltage limits (CasADi)",
+)
