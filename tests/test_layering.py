@@ -14,8 +14,9 @@ import wmrlab
 
 PACKAGE = Path(wmrlab.__file__).resolve().parent
 CORE_ALLOWED = {"numpy", "scipy", "numba", "wmrlab.errors", "wmrlab.core"}
-# optional engines, each imported only by its own module of wmrlab.core.engines (an extra: wmrlab[mujoco])
-CORE_ENGINES = {"mujoco": "wmrlab.core.engines."}
+# optional engines, each imported only by its own module of wmrlab.core.engines (an extra: wmrlab[mujoco]);
+# CasADi only by the NMPC's modules (wmrlab.core.nmpc)
+CORE_ENGINES = {"mujoco": "wmrlab.core.engines.", "casadi": "wmrlab.core.nmpc."}
 
 
 def _module_name(path: Path) -> tuple[str, bool]:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import importlib
 
 MODULES = ("core", "tuning", "service", "campaign", "cli", "plugins", "realism", "engine", "deploy", "scaleout",
-           "benchmark", "reliability")
+           "benchmark", "reliability", "nmpc")
 # slow modules that run only when named (`wmrlab bench --only scaleout`)
 ON_REQUEST = ("scaleout", "benchmark", "reliability")
 

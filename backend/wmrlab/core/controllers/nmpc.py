@@ -10,8 +10,24 @@ reference from rest, 10 s, RMS e_pose 0.473 m (the physical bound is 0.304 m).
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
+
 from wmrlab.core.controllers.base import Gain
 from wmrlab.core.controllers.python_law import python_controller
+
+_RECORDERS: list[list] = []
+
+
+@contextmanager
+def recording_laws() -> Iterator[list]:
+    """A list that receives every NmpcLaw made in this block (its `solver.solve_times` for `wmrlab bench`)."""
+    laws: list = []
+    _RECORDERS.append(laws)
+    try:
+        yield laws
+    finally:
+        _RECORDERS.remove(laws)
 
 
 class NmpcLaw:
@@ -25,6 +41,8 @@ class NmpcLaw:
         self.settings = NmpcSettings(horizon=g.horizon, steps=int(round(g.steps)), w_pose=g.w_pose,
                                      w_heading=g.w_heading, w_velocity=g.w_velocity, w_torque=g.w_torque)
         self.solver = NmpcSolver(setup.robot, setup.actuator, setup.dynamics, self.settings, setup.trajectory)
+        for laws in _RECORDERS:
+            laws.append(self)
 
     def reset(self) -> None:
         self.solver.reset()
