@@ -14,25 +14,38 @@ def _status(row) -> str:
     return f"{row.rms_epose:.4f}" + (" (lost tracking)" if row.lost_tracking else "")
 
 
-def realistic_report(rate: float, fmt: str = "text") -> str:
-    """The report in `fmt`: text, json, markdown or latex."""
+def realistic_report(rate: float, fmt: str = "text", mujoco: bool = False) -> str:
+    """The report in `fmt`: text, json, markdown or latex; with `mujoco`, each run in MuJoCo too."""
     from wmrlab.thesis.realistic import COMPARISON_TABLES, reproduce_realistic
 
     result = reproduce_realistic(rate)
+    cells, robots = None, {}
+    if mujoco:
+        from wmrlab.core.engines import engine_module
+        from wmrlab.thesis.realistic_engine import ENGINE_ROBOTS as robots
+        from wmrlab.thesis.realistic_engine import mujoco_columns
+
+        engine_module("mujoco")  # one line naming the extra before minutes of work
+        cells = mujoco_columns(rate, result.tuned_gains)
     if fmt == "json":
-        return json.dumps(result.as_dict(), indent=2)
+        return json.dumps({**result.as_dict(), **({} if cells is None else {"mujoco": [c.as_dict() for c in cells]})},
+                          indent=2)
     if fmt in ("markdown", "latex"):
         from wmrlab.reports import render
         from wmrlab.thesis.realistic_tables import realistic_tables
 
-        return render(realistic_tables(result), fmt)
+        return render(realistic_tables(result, cells), fmt)
+    in_mujoco = {(c.table, c.controller, c.gains, c.robot): c.status for c in cells or []}
     rows = [[r.table, r.label, r.trajectory, str([round(v, 4) for v in r.initial_pose]), r.gains, _status(r),
              f"{r.peak_current:.2f}", f"{r.electrical_energy:.1f}", f"{100 * r.torque_limit_time:.0f} %",
-             f"{100 * r.current_limit_time:.0f} %"] for r in result.rows]
+             f"{100 * r.current_limit_time:.0f} %",
+             *([in_mujoco.get((r.table, r.controller, r.gains, robot), "—") for robot in robots] if cells else [])]
+            for r in result.rows]
     lines = [f"Tables 5.10–5.15 on the thesis robot with Table 3.1's DC motors (I_max 4 A, V_max 24 V, "
              f"N_g ≈ 22.75) and the controller at {rate:g} Hz",
              format_table(["table", "controller", "trajectory", "initial pose", "gains", "e_pose RMS [m]",
-                           "peak i [A]", "energy [J]", "τ_max clips", "I_max clips"], rows, align_left=5), "",
+                           "peak i [A]", "energy [J]", "τ_max clips", "I_max clips",
+                           *(f"MuJoCo: {label}" for label in robots.values())], rows, align_left=5), "",
              "Ranking by RMS e_pose of the controllers that track (neither diverged nor lost tracking):"]
     ranking = [[t, " < ".join(result.printed_rankings.get(t, [])), " < ".join(result.ranking(t, "thesis")) or "none",
                 " < ".join(result.ranking(t, "tuned")) or "none"] for t in COMPARISON_TABLES]

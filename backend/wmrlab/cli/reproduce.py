@@ -35,6 +35,8 @@ def reproduce_command(
                                    "motors and a sampled controller, with the thesis's gains and with gains tuned "
                                    "under the same layers at the thesis's GA budget (experiments/tuning/machine/)."),
     rate: float = typer.Option(100.0, "--rate", help="With --realistic: the controller's rate [Hz].", min=1.0),
+    mujoco: bool = typer.Option(False, "--mujoco", help="With --realistic: also every run with MuJoCo as the plant, "
+                                "on the thesis robot and on the TurtleBot3 Burger as built (needs wmrlab[mujoco])."),
     output: Path | None = typer.Option(None, "--output", "-o", help="Write the report to this file instead "
                                        "of stdout."),
 ) -> None:
@@ -46,7 +48,7 @@ def reproduce_command(
     if realistic:
         from wmrlab.cli.realistic_report import realistic_report
 
-        emit(realistic_report(rate, fmt.value), output)
+        emit(realistic_report(rate, fmt.value, mujoco), output)
         return
     from wmrlab.reports import render
     from wmrlab.thesis import reproduce, reproduction_tables, tuned_tables

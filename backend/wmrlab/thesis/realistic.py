@@ -118,12 +118,17 @@ def printed_ranking(entries: list[dict], specs: dict[str, ScenarioSpec]) -> list
     return [CONTROLLER_LABELS[specs[e["scenario"]].controller] for e in ordered]
 
 
+def comparison_entries(directory: Path | None = None) -> tuple[list[dict], dict[str, ScenarioSpec]]:
+    """The rows of Tables 5.10–5.15 in `experiments/thesis/tables.toml` and their scenarios by file name."""
+    directory = directory or experiments_dir() / "thesis"
+    entries = [e for e in load_document(directory / "tables.toml")["row"] if e["table"] in COMPARISON_TABLES]
+    return entries, {e["scenario"]: load_scenario(directory / e["scenario"]) for e in entries}
+
+
 def reproduce_realistic(rate: float = DEFAULT_RATE, tune: bool = True,
                         directory: Path | None = None) -> RealisticReproduction:
     """Every run of Tables 5.10–5.15 on the machine, with the thesis's gains and (when `tune`) tuned ones."""
-    directory = directory or experiments_dir() / "thesis"
-    entries = [e for e in load_document(directory / "tables.toml")["row"] if e["table"] in COMPARISON_TABLES]
-    specs = {e["scenario"]: load_scenario(directory / e["scenario"]) for e in entries}
+    entries, specs = comparison_entries(directory)
     controllers = sorted({s.controller for s in specs.values()})
     tuned = {c: tune_for_the_machine(c, rate) for c in controllers} if tune else {}
     printed = {t: printed_ranking([e for e in entries if e["table"] == t], specs) for t in COMPARISON_TABLES}

@@ -18,6 +18,7 @@ from wmrlab.reports.columns import REALISM_METRICS, RMS_METRICS, metric_column
 from wmrlab.reports.describe import format_pose, trajectory_name
 from wmrlab.reports.table_model import Column, Row, Table
 from wmrlab.thesis.realistic import COMPARISON_TABLES, RealisticReproduction, RealisticRow
+from wmrlab.thesis.realistic_engine import ENGINE_ROBOTS
 
 _GAIN_SETS = {"thesis": "thesis's GA gains", "tuned": "tuned for the machine"}
 _SITUATION = (Column("controller", "controller", kind="text"), Column("gains", "gains", kind="text"),
@@ -41,15 +42,23 @@ def _cost_column(key: str) -> Column:
     return Column(column.key, column.title, column.unit, latex_title=column.latex_title)
 
 
-def comparison_on_the_machine(result: RealisticReproduction, table: str) -> Table:
+def comparison_on_the_machine(result: RealisticReproduction, table: str, engine_cells=None) -> Table:
+    """Table `table` on the machine; with `engine_cells` (`realistic_engine.mujoco_columns`), a column per
+    robot in MuJoCo: RMS e_pose, or how the run ended."""
     rows = [r for r in result.rows if r.table == table]
     first = rows[0]
     columns = (*_SITUATION, *(_rms_column(k) for k in RMS_METRICS), *(_cost_column(k) for k in REALISM_METRICS))
+    in_mujoco = {(c.table, c.controller, c.gains, c.robot): c.status for c in engine_cells or []}
+    if engine_cells:
+        columns += tuple(Column(f"mujoco_{robot}", f"MuJoCo: {label}", kind="text")
+                         for robot, label in ENGINE_ROBOTS.items())
     cells = []
     for r in rows:
         rms = (None,) * len(RMS_METRICS) if r.diverged else tuple(getattr(r, k) for k in RMS_METRICS)
         costs = tuple(getattr(r, k) for k in REALISM_METRICS)
-        cells.append(Row((r.label, _GAIN_SETS[r.gains], _status(r), *rms, *costs),
+        engines = tuple(in_mujoco.get((r.table, r.controller, r.gains, robot), "—")
+                        for robot in ENGINE_ROBOTS) if engine_cells else ()
+        cells.append(Row((r.label, _GAIN_SETS[r.gains], _status(r), *rms, *costs, *engines),
                          meta={"controller": r.controller, "gains": r.gains, "scenario": r.scenario}))
     caption = (f"Table {table} on the machine: {' and '.join(dict.fromkeys(r.label for r in rows))}, "
                f"{trajectory_name(first.trajectory)} trajectory from {format_pose(first.initial_pose)}, on the "
@@ -97,8 +106,8 @@ def tuned_gains_table(result: RealisticReproduction) -> Table:
                  rows=rows, label="realistic-gains")
 
 
-def realistic_tables(result: RealisticReproduction) -> list[Table]:
-    tables = [comparison_on_the_machine(result, t) for t in COMPARISON_TABLES
+def realistic_tables(result: RealisticReproduction, engine_cells=None) -> list[Table]:
+    tables = [comparison_on_the_machine(result, t, engine_cells) for t in COMPARISON_TABLES
               if any(r.table == t for r in result.rows)]
     tables.append(rankings_table(result))
     if result.tuned_gains:

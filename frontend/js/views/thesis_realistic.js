@@ -8,6 +8,7 @@ import { controllerColour, controllerLabel } from "../controllers.js";
 import { h, link, notice, replace, section } from "../dom.js";
 import { num, pose } from "../format.js";
 import { groupByTable } from "./thesis.js";
+import { fillMujoco, mujocoCells, mujocoHeads, MUJOCO_ROBOTS } from "./thesis_realistic_mujoco.js";
 
 const POLL_MS = 2000;
 const GAIN_SETS = [["thesis", "thesis's GA gains"], ["tuned", "tuned for the machine"]];
@@ -34,8 +35,9 @@ function tableNode(name, rows) {
       h("thead", {},
         h("tr", {}, h("th", { rowspan: 2 }, "controller"), h("th", { rowspan: 2 }, "gains"), h("th", { rowspan: 2 }, "status"),
           h("th", { colspan: RMS.length, class: "group" }, "RMS"), h("th", { colspan: COSTS.length, class: "group" }, "what it costs"),
-          h("th", { colspan: LIMITS.length, class: "group" }, "time at the limit")),
-        h("tr", {}, [...RMS, ...COSTS, ...LIMITS].map(([, label]) => h("th", { class: "num" }, label)))),
+          h("th", { colspan: LIMITS.length, class: "group" }, "time at the limit"),
+          h("th", { colspan: MUJOCO_ROBOTS.length, class: "group" }, "in MuJoCo: RMS e_pose [m]")),
+        h("tr", {}, [...RMS, ...COSTS, ...LIMITS].map(([, label]) => h("th", { class: "num" }, label)), mujocoHeads())),
       h("tbody", {}, rows.map((row) => h("tr", { "data-controller": row.controller, "data-gains": row.gains },
         h("th", { scope: "row" }, h("span", { class: "swatch", style: { background: controllerColour(row.controller) } }), " ", row.label || controllerLabel(row.controller)),
         h("td", {}, GAIN_SETS.find(([key]) => key === row.gains)[1]),
@@ -43,7 +45,8 @@ function tableNode(name, rows) {
         // A diverged run's RMS covers only its samples before the divergence: not shown.
         RMS.map(([key]) => h("td", { class: "num" }, row.diverged ? "—" : num(row[key]))),
         COSTS.map(([key]) => h("td", { class: "num", "data-metric": key }, num(row[key]))),
-        LIMITS.map(([key]) => h("td", { class: "num", "data-metric": key }, share(row[key])))))))));
+        LIMITS.map(([key]) => h("td", { class: "num", "data-metric": key }, share(row[key]))),
+        mujocoCells()))))));
 }
 
 function rankingCell(list) {
@@ -105,7 +108,7 @@ function page(data) {
     downloads(data.rate),
     rankings(data, [...tables.keys()]),
     section("Tables 5.10–5.15 on the machine",
-      h("p", { class: "muted small" }, "Status: diverged (the run stopped early), lost tracking (e_pose above 0.5 m in the last 10 % of the run) or tracks. Costs: the largest armature current and voltage, ∫ (u_R i_R + u_L i_L) dt, and the share of the samples at each limit."),
+      h("p", { class: "muted small" }, "Status: diverged (the run stopped early), lost tracking (e_pose above 0.5 m in the last 10 % of the run) or tracks. Costs: the largest armature current and voltage, ∫ (u_R i_R + u_L i_L) dt, and the share of the samples at each limit. In MuJoCo: the same run with MuJoCo as the plant, on the thesis robot with its motors and on the TurtleBot3 Burger as built (its motors and encoders), at the same rate."),
       [...tables.entries()].map(([name, list]) => tableNode(name, list))),
     gainsTable(data),
   ];
@@ -137,6 +140,7 @@ export async function render(root, { query: params }) {
     }
     replace(body, page(data));
     root.dataset.ready = "true";
+    fillMujoco(body, data.rate, () => stopped);
   };
   await load();
   return () => {

@@ -1,6 +1,7 @@
 """/api/thesis/realistic: Tables 5.10–5.15 on the thesis robot with its DC motors at a stated controller rate,
 with the thesis's gains and with gains tuned for the machine (`wmrlab.thesis.realistic`), and its tables as
-downloads. Computed once per rate in a background process; until then the answer is 202 "computing"."""
+downloads; and the same runs with MuJoCo as the plant (`wmrlab.thesis.realistic_engine`). Computed once per
+rate in a background process; until then the answer is 202 "computing"."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ from typing import Annotated, Literal
 
 from fastapi import APIRouter, Query, Response
 from fastapi.responses import JSONResponse
+from pydantic import BaseModel, Field
 
 from wmrlab.api.background import BackgroundResults
 from wmrlab.api.deps import ServicesDep
@@ -35,6 +37,16 @@ def _rate(rate: float) -> float:
 def _outcome(services, rate: float):
     background = services.cached("background", BackgroundResults)
     return background.get(("thesis-realistic", rate), reproduce_realistic, rate)
+
+
+class EngineColumnPublic(BaseModel):
+    """`computing` (HTTP 202) until the comparison and then its runs in MuJoCo are done, then `ready`."""
+
+    status: Literal["computing", "ready"]
+    rate: float = Field(description="The controller's rate [Hz]")
+    robots: dict[str, str] = Field(default_factory=dict, description="The column's robots and their labels")
+    cells: list[dict] = Field(default_factory=list, description="Per table, controller, gains and robot: "
+                              "rms_epose [m], diverged_at [s], final_epose [m], tracks, status")
 
 
 def _failed(rate: float, error: str) -> JSONResponse:
@@ -79,3 +91,27 @@ def tables(services: ServicesDep, rate: Rate = DEFAULT_RATE,
     text = render(realistic_tables(outcome.value), format, precision)
     return download(Export(text.encode("utf-8"), MEDIA_TYPES[format],
                            download_name(f"thesis-realistic-{rate:g}hz", SUFFIXES[format])))
+
+
+@router.get("/mujoco", response_model=EngineColumnPublic, status_code=200,
+            responses={202: {"model": EngineColumnPublic, "description": "Still computing; ask again"},
+                       422: ERRORS[422], **_FAILED})
+def realistic_in_mujoco(services: ServicesDep, response: Response, rate: Rate = DEFAULT_RATE):
+    """The comparison's runs with MuJoCo as the plant, on the thesis robot with its motors and on the TurtleBot3
+    Burger as built, with the thesis's and the tuned gains (computed once the comparison is)."""
+    from wmrlab.core.engines import engine_module
+    from wmrlab.thesis.realistic_engine import ENGINE_ROBOTS, mujoco_columns
+
+    rate = _rate(rate)
+    engine_module("mujoco")  # a SpecError naming the extra when MuJoCo is not installed
+    outcome = _outcome(services, rate)
+    if outcome.state == "ready":
+        background = services.cached("background", BackgroundResults)
+        outcome = background.get(("thesis-realistic-mujoco", rate), mujoco_columns, rate, outcome.value.tuned_gains)
+    if outcome.state == "failed":
+        return _failed(rate, outcome.error)
+    if outcome.state == "computing":
+        response.status_code = 202
+        return EngineColumnPublic(status="computing", rate=rate)
+    return EngineColumnPublic(status="ready", rate=rate, robots=ENGINE_ROBOTS,
+                              cells=[cell.as_dict() for cell in outcome.value])
