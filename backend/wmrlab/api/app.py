@@ -23,6 +23,7 @@ from wmrlab.api.routes import (benchmarks, campaigns, compare, controllers, dele
                                guide, home, jobs, login, run_tags, runs, service, thesis_exports, thesis_realistic,
                                trajectories, tunings)
 from wmrlab.api.routes import identifications, robots, tuning_validation, usage
+from wmrlab.api.routes import controller_export
 from wmrlab.api.security_headers import SecurityHeadersMiddleware
 from wmrlab.api.services import Services
 from wmrlab.db.engine import connect
@@ -81,6 +82,7 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
     app.include_router(robots.router)
     app.include_router(identifications.router)
     app.include_router(tuning_validation.router)
+    app.include_router(controller_export.router)
     app.include_router(usage.router)
     app.include_router(login.router)
     app.include_router(login.api)
