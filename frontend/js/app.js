@@ -4,6 +4,7 @@ import { get } from "./api.js";
 import { controllerCatalog } from "./catalog.js";
 import { h, notice, replace } from "./dom.js";
 import { match } from "./routes.js";
+import "./nav_toggle.js";
 
 const root = document.getElementById("view");
 let stopCurrent = null;

@@ -10,7 +10,7 @@ import { stateBadge } from "../verdicts.js";
 export function verdictsSection(items, verdicts) {
   const failing = items.filter((item, i) => verdicts[i].verdicts.length);
   if (!failing.length) return null;
-  return section("Why runs failed",
+  return section("Verdicts: why runs failed, and what they asked beyond the robot",
     failing.map((item) => h("div", { class: "run-verdicts", "data-verdicts": item.run.id },
       h("p", {}, h("span", { class: "swatch", style: { background: item.style.colour } }), " ",
         h("strong", {}, `${controllerLabel(item.run.controller)} #${item.run.id}`), " ", stateBadge(item.run)),

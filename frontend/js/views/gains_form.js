@@ -19,8 +19,12 @@ export class GainsForm {
     const inputs = {};
     const bounds = {};
     const rows = info.gains.map((g) => {
-      inputs[g.name] = h("input", { type: "text", name: `gains.${g.name}`, placeholder: num(g.thesis, 6), size: 9, inputmode: "decimal", autocomplete: "off" });
-      bounds[g.name] = [0, 1].map((i) => h("input", { type: "text", name: `bounds.${g.name}.${i}`, placeholder: String(g.bounds[i]), size: 6, inputmode: "decimal", autocomplete: "off" }));
+      // each input names its controller, gain and unit for a screen reader (the row header alone is not read)
+      const what = `${controllerLabel(controller)} gain ${g.name}${g.unit && g.unit !== "1" ? ` [${g.unit}]` : ""}`;
+      inputs[g.name] = h("input", { type: "text", name: `gains.${g.name}`, placeholder: num(g.thesis, 6), size: 9, inputmode: "decimal", autocomplete: "off",
+        "aria-label": `${what}, blank: ${num(g.thesis, 6)}` });
+      bounds[g.name] = [0, 1].map((i) => h("input", { type: "text", name: `bounds.${g.name}.${i}`, placeholder: String(g.bounds[i]), size: 6, inputmode: "decimal", autocomplete: "off",
+        "aria-label": `${what}, ${i ? "upper" : "lower"} tuning bound` }));
       return h("tr", {},
         h("th", { scope: "row" }, g.name),
         h("td", { class: "field", "data-field": `gains.${g.name}` }, inputs[g.name]),

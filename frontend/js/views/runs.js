@@ -6,7 +6,7 @@
 import { ApiError, get, query } from "../api.js";
 import { trajectoryCatalog } from "../catalog.js";
 import { confirmDeletion } from "../deletion.js";
-import { h, link, notice, replace } from "../dom.js";
+import { append, h, link, notice, replace } from "../dom.js";
 import { annotateMetricHeadings } from "../metric_info.js";
 import { storedRuns } from "../run_presence.js";
 import { runTitle } from "../runs_data.js";
@@ -51,13 +51,13 @@ export async function render(root, { query: search, navigate }) {
 
   const body = h("div", { class: "runs-body" }, h("p", { class: "muted" }, "Loading…"));
   const chooserSlot = h("div", { class: "runs-tools" });
-  root.append(
+  append(root, [  // dom's append: a missing part (no tuning) is skipped, not written "null"
     h("div", { class: "view-head" }, h("h1", {}, "Runs"), h("div", { class: "actions" }, link("/new", "New experiment"))),
     filterForm(state, go, trajectoryTypes),
     state.tuning ? notice("info", `Only the runs of tuning ${state.tuning}'s gains. `,
       h("button", { type: "button", class: "link", onclick: () => go({ tuning: "", offset: 0 }) }, "show all runs")) : null,
     h("div", { class: "runs-bar" }, bulkBar(selection, navigate, reload), chooserSlot),
-    body);
+    body]);
 
   // The API takes one sort key, "-" first for descending.
   const params = { ...state, sort: state.sort ? `${state.order === "desc" ? "-" : ""}${state.sort}` : "", order: "" };

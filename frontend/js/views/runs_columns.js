@@ -28,6 +28,16 @@ export function actuatorText(layers) {
 }
 
 const plain = (key, label, cell, extra = {}) => ({ key, label, cell, ...extra });
+const OFF = "—";  // a layer that is off: the thesis's loop
+
+/** The runs table's realism cells: the value in the column's units, "—" where the layer is off. */
+function layerCell(name, text, off) {
+  return h("td", { class: ["nowrap", off && "muted"], "data-layer": name, title: off ? "off, as in the thesis" : null }, off ? OFF : text);
+}
+
+function noiseText(noise) {
+  return `${num(noise[0], 3)} m, ${num(noise[1], 3)} m, ${num(noise[2], 3)} rad`;
+}
 
 /** Every optional column: {key, label, sort?: API sort key, numeric?, cell(run) -> td}. */
 export const OPTIONAL_COLUMNS = [
@@ -36,9 +46,10 @@ export const OPTIONAL_COLUMNS = [
   plain("initial_pose", "initial pose", (run) => h("td", { class: "nowrap" }, pose(initialPoseOf(run)))),
   plain("disturbance_amplitude", "τ_d [N·m]", (run) => h("td", { class: "nowrap" }, run.disturbance_amplitude !== undefined ? num(run.disturbance_amplitude, 3) : disturbanceLabel(disturbanceOf(run))), { sort: "disturbance_amplitude", numeric: true }),
   plain("duration", "duration [s]", (run) => h("td", { class: "num" }, num(run.duration)), { sort: "duration", numeric: true }),
-  plain("control", "control", (run) => h("td", { class: "nowrap", "data-layer": "control" }, controlText(run.layers)), { title: "controller rate and command delay (the thesis: continuous)" }),
-  plain("sensors", "sensors", (run) => h("td", { class: "nowrap", "data-layer": "sensors" }, sensorsText(run.layers)), { title: "wheel encoders and pose noise (the thesis: exact)" }),
-  plain("actuator", "actuator", (run) => h("td", { class: "nowrap", "data-layer": "actuator" }, actuatorText(run.layers)), { title: "ideal torque sources (the thesis) or DC motors" }),
+  plain("control", "control rate [Hz]", (run) => layerCell("control", `${num(run.layers?.control_rate)}${run.layers?.control_delay ? `, delay ${run.layers.control_delay} samples` : ""}`, !run.layers?.control_rate), { title: "the controller's sample rate and command delay; — continuous, as the thesis" }),
+  plain("encoders", "encoders [ticks/rev]", (run) => layerCell("encoders", String(run.layers?.encoder_ticks), !run.layers?.encoder_ticks), { title: "wheel encoder ticks per revolution; — exact speeds, as the thesis" }),
+  plain("pose_noise", "pose noise σ [m, m, rad]", (run) => layerCell("pose_noise", run.layers?.pose_noise ? noiseText(run.layers.pose_noise) : "", !run.layers?.pose_noise), { title: "standard deviations of the measured pose; — exact, as the thesis" }),
+  plain("actuator", "actuator", (run) => layerCell("actuator", actuatorText(run.layers), run.layers?.actuator !== "dc_motor"), { title: "DC motors per wheel; — ideal torque sources, as the thesis" }),
   plain("tags", "tags", (run) => h("td", { class: "tags" }, tagsOf(run).map((t) => h("span", { class: "tag" }, t)))),
   plain("job", "job", (run) => h("td", {}, run.job_id ? link(`/jobs/${run.job_id}`, String(run.job_id)) : "—"), { sort: "job_id", numeric: true }),
   ...METRICS.map((m) => plain(m.key, metricHeader(m.key), (run) => h("td", { class: "num" }, num(metricsOf(run)[m.key]), m.key === "peak_torque" ? [" ", torqueFlag(run)] : null), { sort: m.key, numeric: true, metric: true })),
