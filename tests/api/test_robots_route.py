@@ -14,5 +14,7 @@ def test_every_preset_is_listed_with_the_tables_as_built_adds(client):
     assert burger["as_built"]["control"] == {"rate": spec.control.rate}
     assert burger["as_built"]["sensors"] == {"encoder_ticks": spec.sensors.encoder_ticks}
     assert burger["as_built"]["actuator"] == spec.actuator.model_dump(mode="json")
-    assert burger["robot"]["mass"] == spec.robot.mass and burger["max_speed"] == robots.get("turtlebot3_burger").max_speed
+    assert burger["robot"]["mass"] == spec.robot.mass
+    assert burger["max_speed"] == robots.get("turtlebot3_burger").max_speed
     assert "control" not in listed["thesis"]["as_built"]  # the thesis's robot has no rate of its own
+

@@ -8,7 +8,8 @@ import pytest
 from tests.api.conftest import run_job
 from wmrlab.core import controllers
 
-# At 50 Hz the thesis's BSC diverges within a third of a second on the linear reference; continuous, it tracks.
+# At 50 Hz the thesis's BSC diverges within a third of a second on the linear reference; continuous, it
+# tracks.
 LINEAR = {"duration": 1.0, "trajectory": {"type": "linear"}}
 
 
@@ -16,7 +17,8 @@ LINEAR = {"duration": 1.0, "trajectory": {"type": "linear"}}
 def runs(client):
     sampled = run_job(client, {"kind": "simulate", "scenario": {**LINEAR, "control": {"rate": 50.0}},
                                "controllers": ["bsc"]})["run_ids"][0]
-    continuous = run_job(client, {"kind": "simulate", "scenario": LINEAR, "controllers": ["bsc"]})["run_ids"][0]
+    continuous = run_job(client, {"kind": "simulate", "scenario": LINEAR,
+                                  "controllers": ["bsc"]})["run_ids"][0]
     burger = run_job(client, {"kind": "simulate", "scenario": {**LINEAR, "robot": "turtlebot3_burger"},
                               "controllers": ["bsc"]})["run_ids"][0]
     return {"sampled": sampled, "continuous": continuous, "burger": burger}
@@ -44,7 +46,8 @@ def test_the_reference_faster_than_the_burger_is_said_with_its_speed(client, run
     t, x, y = (np.asarray(series[c]) for c in ("t", "x_r", "y_r"))
     speed = np.max(np.hypot(np.diff(x), np.diff(y)) / np.diff(t))
     assert speed > 0.22  # the Burger's published top speed
-    assert verdicts(client, runs["burger"])["top_speed"].startswith(f"the reference moves at up to {speed:.3g} m/s")
+    said = verdicts(client, runs["burger"])["top_speed"]
+    assert said.startswith(f"the reference moves at up to {speed:.3g} m/s")
     assert "sample_rate" not in verdicts(client, runs["continuous"])  # continuous control has no sample rate
 
 

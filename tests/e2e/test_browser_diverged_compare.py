@@ -1,5 +1,5 @@
-"""The compare view of a 50-Hz run that diverges before the default window starts: the time axes start at 0 and
-say so, its errors are in view, it is never ranked best, and why it failed is said in words."""
+"""The compare view of a 50-Hz run that diverges before the default window starts: the time axes start at 0
+and say so, its errors are in view, it is never ranked best, and why it failed is said in words."""
 
 from __future__ import annotations
 
@@ -31,10 +31,12 @@ def test_a_50_hz_diverging_run_is_shown_from_0_and_not_ranked_best(page, server,
     assert page.locator(f"[data-table=metrics] tr[data-run='{tracked}'] td.best").count() > 0
 
     said = page.locator(f"[data-verdicts='{diverged}']")
-    assert said.locator("[data-verdict=diverged]").inner_text().startswith(f"diverged at t = {run['diverged_at']:g} s")
+    diverged_text = said.locator("[data-verdict=diverged]").inner_text()
+    assert diverged_text.startswith(f"diverged at t = {run['diverged_at']:g} s")
     k2 = controllers.get("bsc").gain("k2").default
     assert f"k2·T = {k2 / 50:.4g}" in said.locator("[data-verdict=sample_rate]").inner_text()
     # continuous, it tracks: at most the thesis's start-up torque beyond Table 3.1's limit is said
-    kinds = page.eval_on_selector_all(f"[data-verdicts='{tracked}'] [data-verdict]", "els => els.map(e => e.dataset.verdict)")
+    kinds = page.eval_on_selector_all(f"[data-verdicts='{tracked}'] [data-verdict]",
+                                      "els => els.map(e => e.dataset.verdict)")
     assert set(kinds) <= {"torque"}
     screenshot(page, "compare-diverged-50-hz")

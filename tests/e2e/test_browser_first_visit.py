@@ -44,8 +44,8 @@ def test_the_first_screen_runs_the_thesis_comparison_in_one_click(page, empty_se
         assert run["name"] == f"{labels[run['controller']]}, {run['trajectory']}, [0, 0, 0]"
     assert page.locator(".chip").count() == len(shown) == 3
     # the legend says only what tells the runs apart: their controller
-    legend = page.evaluate("() => document.querySelector('[data-figure=errors]').data"
-                           ".filter(t => t.meta && t.meta.role === 'run' && t.showlegend !== false).map(t => t.name)")
+    legend = page.evaluate("() => document.querySelector('[data-figure=errors]').data.filter(t => t.meta"
+                           " && t.meta.role === 'run' && t.showlegend !== false).map(t => t.name)")
     assert sorted(legend) == sorted(labels[r["controller"]] for r in runs[:len(shown)])
     screenshot(page, "first-visit-comparison")
     page.click("[data-part=sibling-comparisons] a")

@@ -15,6 +15,10 @@ def fill(page, field: str, value: str) -> None:
     page.fill(f"[data-field='{field}'] input", value)
 
 
+def placeholder(page, field: str) -> str | None:
+    return page.get_attribute(f"[data-field='{field}'] input", "placeholder")
+
+
 def test_a_30_hz_turtlebot3_run_from_the_form(page, server, screenshot):
     page.goto(server.url("/new"))
     page.wait_for_selector("form.experiment-form")
@@ -22,8 +26,8 @@ def test_a_30_hz_turtlebot3_run_from_the_form(page, server, screenshot):
     page.select_option("select[name=robot]", BURGER.name)
     page.check("input[name=as_built]")
     # as built: the preset's rate, encoders and motors are the placeholders; its body fills the robot table
-    assert page.get_attribute("[data-field='control.rate'] input", "placeholder") == f"{BURGER.control_rate:g}"
-    assert page.get_attribute("[data-field='sensors.encoder_ticks'] input", "placeholder") == str(BURGER.encoder_ticks)
+    assert placeholder(page, "control.rate") == f"{BURGER.control_rate:g}"
+    assert placeholder(page, "sensors.encoder_ticks") == str(BURGER.encoder_ticks)
     assert page.is_disabled("[data-field='robot.mass'] input")
     assert page.locator("[data-part=motor]").is_visible()
     page.select_option("select[name='trajectory.type']", "circle")
@@ -45,13 +49,15 @@ def test_a_30_hz_turtlebot3_run_from_the_form(page, server, screenshot):
     run_id = int(page.get_attribute(".run-links li", "data-run"))
     scenario = server.http.get(f"/api/runs/{run_id}").json()["scenario"]
     assert scenario["robot_preset"] == BURGER.name and scenario["as_built"] is True
-    assert scenario["control"]["rate"] == BURGER.control_rate and scenario["dt"] == step_for(BURGER.control_rate)
+    assert scenario["control"]["rate"] == BURGER.control_rate
+    assert scenario["dt"] == step_for(BURGER.control_rate)
     assert scenario["sensors"]["encoder_ticks"] == BURGER.encoder_ticks
     assert scenario["actuator"]["type"] == "dc_motor"
     assert scenario["actuator"]["current_limit"] == BURGER.motor.current_limit
 
     layers = page.locator(f"[data-table=job-runs] tr[data-run='{run_id}'] [data-layers]")
     text = layers.inner_text()
-    assert f"{BURGER.name} as built" in text and "30 Hz" in text and f"encoders {BURGER.encoder_ticks}/rev" in text
+    assert f"{BURGER.name} as built" in text and "30 Hz" in text
+    assert f"encoders {BURGER.encoder_ticks}/rev" in text
     assert "DC motors" in text and f"dt {step_for(30.0) * 1e3:.4g} ms" in text
     screenshot(page, "job-as-built-30-hz")

@@ -28,5 +28,6 @@ def test_the_tuned_gains_run_on_the_turtlebot3_as_built(page, server, screenshot
 
     page.goto(server.url(f"/compare?runs={run['id']}"))
     page.wait_for_selector("[data-ready=true]", timeout=60_000)
-    assert page.get_attribute(f".chip[data-run='{run['id']}'] [data-run-tuning]", "data-run-tuning") == str(tuning["id"])
+    chip = f".chip[data-run='{run['id']}'] [data-run-tuning]"
+    assert page.get_attribute(chip, "data-run-tuning") == str(tuning["id"])
     assert "custom gains" not in page.inner_text("main")

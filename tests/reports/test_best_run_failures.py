@@ -10,8 +10,9 @@ from wmrlab.reports.best_run import compare
 
 
 def record(run_id: int, rms_epose: float, diverged: bool = False, final_epose: float = 0.01) -> RunRecord:
-    return RunRecord(id=run_id, job_id=None, tuning_id=None, scenario_id=1, scenario_hash="s", content_hash=f"c{run_id}",
-                     name=None, notes=None, tags=[], controller="bsc", trajectory="linear", initial_pose=[0, 0, 0],
+    return RunRecord(id=run_id, job_id=None, tuning_id=None, scenario_id=1, scenario_hash="s",
+                     content_hash=f"c{run_id}", name=None, notes=None, tags=[], controller="bsc",
+                     trajectory="linear", initial_pose=[0, 0, 0],
                      disturbance_amplitude=0.0, duration=1.0, dt=0.001, gains={},
                      metrics={"rms_epose": rms_epose, "final_epose": final_epose}, diverged=diverged,
                      diverged_at=0.3 if diverged else None, samples=300 if diverged else 1001,

@@ -74,7 +74,8 @@ def run_verdicts(document: dict, result) -> list:
 
     metrics = document["metrics"]
     speed = reference_top_speed(result["t"], result["x_r"], result["y_r"])
-    return verdicts(document["scenario"], metrics, bool(metrics.get("diverged")), metrics.get("diverged_at"), speed)
+    diverged = bool(metrics.get("diverged"))
+    return verdicts(document["scenario"], metrics, diverged, metrics.get("diverged_at"), speed)
 
 
 def _output_paths(output: Path | None, labels: list[str], several: bool) -> list[Path]:

@@ -123,11 +123,12 @@ def tuned_simulation(tunings, tuning_id: int, controllers: list[str] | None, gai
                                     "message": "no tuning with this id is stored"}]) from None
     if not record.best_gains:
         raise SpecValidationError([{"field": "tuning", "value": tuning_id,
-                                    "message": "this tuning has no best gains yet (still running or failed)"}])
+                                    "message": "this tuning has no best gains yet (running or failed)"}])
     for name, value in (("controllers", controllers), ("gains", gains)):
         if value is not None and (name == "gains" or value != [record.controller]):
             raise SpecValidationError([{"field": name, "value": value, "message": (
-                f"the tuning {tuning_id} gives the controller ({record.controller}) and its gains: leave {name} out")}])
+                f"the tuning {tuning_id} gives the controller ({record.controller}) and its gains: "
+                f"leave {name} out")}])
     return [record.controller], {record.controller: dict(record.best_gains)}
 
 

@@ -1,7 +1,7 @@
 """Why a run failed, in words: the verdicts `wmrlab simulate` prints and GET /api/runs/{id}/verdicts serves.
 
-Read from a normalised scenario (`ScenarioSpec.normalised()`, as stored with a run), the run's metrics and, when
-the series is at hand, the reference's top speed:
+Read from a normalised scenario (`ScenarioSpec.normalised()`, as stored with a run), the run's metrics and,
+when the series is at hand, the reference's top speed:
 
 - diverged (at t), lost tracking (wmrlab.core.limits' rule), a peak torque beyond the actuators' limit;
 - the share of the run at each limit of the realism layers (torque, current I_max, voltage V_max);
@@ -56,17 +56,17 @@ def run_verdicts(scenario: Mapping[str, Any], metrics: Mapping[str, Any], diverg
     out = []
     if diverged:
         at = "" if diverged_at is None else f" at t = {diverged_at:g} s"
-        out.append(Verdict("diverged", f"diverged{at}: the state became non-finite or the position error passed "
-                                        "the divergence bound, and the simulation stopped"))
+        out.append(Verdict("diverged", f"diverged{at}: the state became non-finite or the position error "
+                                        "passed the divergence bound, and the simulation stopped"))
     final = metrics.get("final_epose")
     if lost_tracking(final, diverged):
-        out.append(Verdict("lost_tracking", f"lost tracking: e_pose reaches {final:.3g} m in the last 10 % of "
-                                            f"the run (above {LOST_TRACKING_EPOSE:g} m)"))
+        out.append(Verdict("lost_tracking", f"lost tracking: e_pose reaches {final:.3g} m in the last 10 % "
+                                            f"of the run (above {LOST_TRACKING_EPOSE:g} m)"))
     limit = actuator_torque_limit(scenario)
     peak = metrics.get("peak_torque")
     if exceeds_torque_limit(peak, limit):
-        out.append(Verdict("torque", f"peak torque {peak:.4g} N·m is {peak / limit.value:.3g} × the actuators' "
-                                     f"limit of {limit.value:g} N·m ({limit.source})"))
+        out.append(Verdict("torque", f"peak torque {peak:.4g} N·m is {peak / limit.value:.3g} × the "
+                                     f"actuators' limit of {limit.value:g} N·m ({limit.source})"))
     for name, words in LIMITS:
         share = metrics.get(name) or 0.0
         if share > 0:
@@ -80,7 +80,7 @@ def run_verdicts(scenario: Mapping[str, Any], metrics: Mapping[str, Any], diverg
 
 
 def reference_top_speed(t, x_r, y_r) -> float:
-    """max |ṗ_r| [m/s] over a run, by differences of the reference's positions (0 for fewer than 2 samples)."""
+    """max |ṗ_r| [m/s] over a run, by differences of the reference's positions (0 below 2 samples)."""
     t, x_r, y_r = np.asarray(t, float), np.asarray(x_r, float), np.asarray(y_r, float)
     if len(t) < 2:
         return 0.0
@@ -120,12 +120,13 @@ def _rate_verdicts(scenario: Mapping[str, Any]) -> list[Verdict]:
     if rates:
         k, title = max(rates)
         if k * period > 1:
-            out.append(Verdict("sample_rate", f"the {rate:g} Hz sample rate is slow for {title} = {k:.4g} 1/s: "
-                                              f"{title}·T = {k * period:.4g}, where a loop ẋ = −k·x held over "
-                                              "each sample overshoots for k·T > 1 and is unstable for k·T > 2"))
+            out.append(Verdict("sample_rate", f"the {rate:g} Hz sample rate is slow for {title} = {k:.4g} "
+                                              f"1/s: {title}·T = {k * period:.4g}, where a loop ẋ = −k·x held "
+                                              "over each sample overshoots for k·T > 1 and is unstable for "
+                                              "k·T > 2"))
     cutoff = scenario.get("derivative_filter")
     if "derivative_filter" in controller.options and cutoff is not None and cutoff / (2 * math.pi) > rate / 2:
         out.append(Verdict("derivative_filter", f"the derivative filter's bandwidth N = {cutoff:g} rad/s "
-                                                f"({cutoff / (2 * math.pi):.3g} Hz) lies above the {rate / 2:g} Hz "
-                                                "Nyquist frequency of the sample rate"))
+                                                f"({cutoff / (2 * math.pi):.3g} Hz) lies above the "
+                                                f"{rate / 2:g} Hz Nyquist frequency of the sample rate"))
     return out

@@ -31,8 +31,9 @@ class SimulateJobCreate(Labelled):
     gains: dict[ControllerName, dict[str, float]] | None = Field(
         None, description="Gains per controller; missing gains take the controller's defaults")
     force: bool = Field(False, description="Simulate even if a run with the same hash is stored")
-    tuning: int | None = Field(None, ge=1, le=2**62, description="A stored tuning's best gains on this scenario: "
-                               "its controller, the runs labelled with the tuning (no controllers or gains)")
+    tuning: int | None = Field(None, ge=1, le=2**62, description=(
+        "A stored tuning's best gains on this scenario: its controller, the runs labelled with the tuning "
+        "(no controllers or gains)"))
 
     @field_validator("controllers")
     @classmethod

@@ -25,7 +25,7 @@ class RobotPresetPublic(BaseModel):
 
     @classmethod
     def of(cls, preset: RobotPreset) -> RobotPresetPublic:
-        return cls(name=preset.name, label=preset.label, robot=preset.robot.as_dict(), motor=preset.motor.as_dict(),
-                   control_rate=preset.control_rate, encoder_ticks=preset.encoder_ticks,
+        return cls(name=preset.name, label=preset.label, robot=preset.robot.as_dict(),
+                   motor=preset.motor.as_dict(), control_rate=preset.control_rate, encoder_ticks=preset.encoder_ticks,
                    max_speed=preset.max_speed, source=preset.source, as_built=as_built_tables(preset),
                    as_built_words=as_built_words(preset))

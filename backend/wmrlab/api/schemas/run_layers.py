@@ -14,7 +14,7 @@ class RunLayers(BaseModel):
     encoder_ticks: int | None = Field(description="Encoder ticks per wheel revolution; null: exact speeds")
     pose_noise: list[float] | None = Field(description="[σ_x m, σ_y m, σ_θ rad] of the measured pose; null: none")
     actuator: str = Field(description='"ideal" (torque sources, the thesis) or "dc_motor"')
-    robot_preset: str | None = Field(None, description='The robot preset (robot = "name"); null: a robot table')
+    robot_preset: str | None = Field(None, description='The robot preset (robot = "name"); null: a table')
     as_built: bool = Field(False, description="The preset as built: its motors, controller rate and encoders")
     engine: str = Field("wmrlab", description='The plant engine: "wmrlab" (its own equations) or "mujoco"')
 
