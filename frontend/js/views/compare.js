@@ -11,6 +11,7 @@ import { siblingGroups, siblingLinks } from "./compare_siblings.js";
 import { verdictsSection, windowStart } from "./compare_verdicts.js";
 import { differencesTable } from "./differences_table.js";
 import { seriesDownloads, tableDownloads } from "./downloads.js";
+import { runControllerDownloads } from "./controller_downloads.js";
 import { figureExport } from "./figure_export.js";
 import { disturbanceLabel, num, pose, trajectoryLabel } from "../format.js";
 import { plot, plotly, purge, TimeAxisGroup } from "../plots.js";
@@ -71,7 +72,8 @@ export async function render(root, { query: search }) {
   if (failures) root.append(failures);
   root.append(section("What differs", differencesTable(compare, items)));
   root.append(section("Metrics", durationWarning(runs, compare.metrics), metricTable(compare, items),
-    h("p", { class: "small" }, "Download ", tableDownloads({ runs: ids }), "; ", seriesDownloads(ids))));
+    h("p", { class: "small" }, "Download ", tableDownloads({ runs: ids }), "; ", seriesDownloads(ids)),
+    h("p", { class: "small" }, runControllerDownloads(ids))));
   annotateMetricHeadings(root).catch(() => {});
   const improvement = improvementTable(compare, items);
   if (improvement) root.append(section("Improvement (as in Tables 5.10–5.15)", improvement));
