@@ -71,6 +71,9 @@ nav:
       - Deploy on several hosts: how-to/deployment.md
       - Add a built-in controller or trajectory: how-to/extending.md
   - The model: model.md
+  - Explanation:
+      - The physical bound: explanation/physical-bound.md
+      - NMPC: explanation/nmpc.md
   - Reference:
       - Scenario: reference/scenario.md
       - Tuning: reference/tuning.md
