@@ -125,6 +125,16 @@ def comparison_entries(directory: Path | None = None) -> tuple[list[dict], dict[
     return entries, {e["scenario"]: load_scenario(directory / e["scenario"]) for e in entries}
 
 
+def comparison_runs(entries: list[dict], specs: dict[str, ScenarioSpec], tuned: dict[str, dict[str, float]]):
+    """(entry, scenario, "thesis" or "tuned", gains or None) of every comparison run: each row with the thesis's
+    gains, then with its controller's tuned gains where `tuned` has them."""
+    for entry in entries:
+        spec = specs[entry["scenario"]]
+        for source, gains in (("thesis", None), ("tuned", tuned.get(spec.controller))):
+            if source == "thesis" or gains is not None:
+                yield entry, spec, source, gains
+
+
 def reproduce_realistic(rate: float = DEFAULT_RATE, tune: bool = True,
                         directory: Path | None = None) -> RealisticReproduction:
     """Every run of Tables 5.10–5.15 on the machine, with the thesis's gains and (when `tune`) tuned ones."""
@@ -133,19 +143,15 @@ def reproduce_realistic(rate: float = DEFAULT_RATE, tune: bool = True,
     tuned = {c: tune_for_the_machine(c, rate) for c in controllers} if tune else {}
     printed = {t: printed_ranking([e for e in entries if e["table"] == t], specs) for t in COMPARISON_TABLES}
     rows = []
-    for entry in entries:
-        spec = specs[entry["scenario"]]
-        for source, gains in (("thesis", None), ("tuned", tuned.get(spec.controller))):
-            if source == "tuned" and gains is None:
-                continue
-            metrics = simulate(on_the_machine(spec, rate, gains).to_setup()).metrics
-            rows.append(RealisticRow(
-                table=entry["table"], controller=spec.controller, label=CONTROLLER_LABELS[spec.controller],
-                trajectory=spec.trajectory.type, initial_pose=list(spec.initial_pose), gains=source,
-                rms_epose=metrics.rms_epose, diverged=metrics.diverged, diverged_at=metrics.diverged_at,
-                peak_current=metrics.peak_current, electrical_energy=metrics.electrical_energy,
-                torque_limit_time=metrics.torque_limit_time, current_limit_time=metrics.current_limit_time,
-                rms_ex=metrics.rms_ex, rms_ey=metrics.rms_ey, rms_eth=metrics.rms_eth,
-                peak_voltage=metrics.peak_voltage, voltage_limit_time=metrics.voltage_limit_time,
-                scenario=entry["scenario"], final_epose=metrics.final_epose))
+    for entry, spec, source, gains in comparison_runs(entries, specs, tuned):
+        metrics = simulate(on_the_machine(spec, rate, gains).to_setup()).metrics
+        rows.append(RealisticRow(
+            table=entry["table"], controller=spec.controller, label=CONTROLLER_LABELS[spec.controller],
+            trajectory=spec.trajectory.type, initial_pose=list(spec.initial_pose), gains=source,
+            rms_epose=metrics.rms_epose, diverged=metrics.diverged, diverged_at=metrics.diverged_at,
+            peak_current=metrics.peak_current, electrical_energy=metrics.electrical_energy,
+            torque_limit_time=metrics.torque_limit_time, current_limit_time=metrics.current_limit_time,
+            rms_ex=metrics.rms_ex, rms_ey=metrics.rms_ey, rms_eth=metrics.rms_eth,
+            peak_voltage=metrics.peak_voltage, voltage_limit_time=metrics.voltage_limit_time,
+            scenario=entry["scenario"], final_epose=metrics.final_epose))
     return RealisticReproduction(rate=rate, rows=rows, tuned_gains=tuned, printed_rankings=printed)

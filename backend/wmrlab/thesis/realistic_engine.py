@@ -16,7 +16,7 @@ from pathlib import Path
 from wmrlab.core import simulate
 from wmrlab.core.limits import LOST_TRACKING_EPOSE
 from wmrlab.scenario import ScenarioSpec
-from wmrlab.thesis.realistic import comparison_entries, on_the_machine
+from wmrlab.thesis.realistic import comparison_entries, comparison_runs, on_the_machine
 
 # the robots of the column, in its order, and their labels
 ENGINE_ROBOTS = {"thesis": "thesis robot", "turtlebot3_burger": "TurtleBot3 Burger"}
@@ -69,14 +69,10 @@ def mujoco_columns(rate: float, tuned_gains: dict[str, dict[str, float]],
     controllers in `tuned_gains`) the tuned ones."""
     entries, specs = comparison_entries(directory)
     cells = []
-    for entry in entries:
-        spec = specs[entry["scenario"]]
-        for source, gains in (("thesis", None), ("tuned", tuned_gains.get(spec.controller))):
-            if source == "tuned" and gains is None:
-                continue
-            for robot in ENGINE_ROBOTS:
-                metrics = simulate(in_mujoco(spec, rate, gains, robot).to_setup()).metrics
-                cells.append(EngineCell(table=entry["table"], controller=spec.controller, gains=source,
-                                        robot=robot, rms_epose=metrics.rms_epose, diverged_at=metrics.diverged_at,
-                                        final_epose=metrics.final_epose))
+    for entry, spec, source, gains in comparison_runs(entries, specs, tuned_gains):
+        for robot in ENGINE_ROBOTS:
+            metrics = simulate(in_mujoco(spec, rate, gains, robot).to_setup()).metrics
+            cells.append(EngineCell(table=entry["table"], controller=spec.controller, gains=source, robot=robot,
+                                    rms_epose=metrics.rms_epose, diverged_at=metrics.diverged_at,
+                                    final_epose=metrics.final_epose))
     return cells
