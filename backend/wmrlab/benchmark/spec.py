@@ -46,7 +46,8 @@ class BenchmarkSpec(BaseModel):
     name: str | None = Field(None, max_length=200)
     controllers: list[str] = Field(default_factory=lambda: list(registered_controllers()), min_length=1)
     scenarios: list[str] = Field(default_factory=lambda: list(suite_names()), min_length=1)
-    scenario_tables: dict[str, dict] = Field(default_factory=dict)  # the inline scenarios, by name
+    scenario_tables: dict[str, dict] = Field(default_factory=dict, description=(
+        "The inline scenarios by name, as `parse` takes them out of `scenarios` (written there, not here)"))
     optimizers: list[Annotated[OptimizerSettings, BeforeValidator(optimizer_table)]] = Field(
         default_factory=lambda: [optimizer_table(name) for name in OPTIMIZERS], min_length=1, validate_default=True)
     budget: int = Field(900, ge=1, le=1_000_000)
