@@ -68,15 +68,40 @@ def identify_command(log: Path = LOG, robot: str = ROBOT,
     """Identify a torque-driven robot from its log: the effective mass m + 2 J_w/r², the effective yaw inertia
     and the wheels' Coulomb and viscous friction, with 95 % confidence intervals, by least squares on the
     equations of motion; what the log cannot separate is said and kept at the base robot's value. Prints the
-    fit and the prediction of the held-out end of the log (identified against base robot)."""
+    fit and the prediction of the held-out end of the log (identified against base robot). A log with
+    commands and velocities but no wheel torques gives the drive's time constants and limits instead."""
     from wmrlab.identification import identify, preset_text
     from wmrlab.logs import read_log
 
     name, base = base_robot(robot)
-    result = identify(read_log(log, log_topics(joint_states, odom, cmd_vel, wheels)), base, name, holdout)
+    series = read_log(log, log_topics(joint_states, odom, cmd_vel, wheels))
+    if not series.has("tau_r", "tau_l") and series.has("v_c", "omega_c", "v", "omega"):
+        _velocity_drive(series, holdout, output, as_json)
+        return
+    result = identify(series, base, name, holdout)
     if output is not None:
         write_output(output, preset_text(result))
     emit(json.dumps(result.as_dict(), indent=2) if as_json else _report(result))
+
+
+def _velocity_drive(series, holdout: float, output, as_json: bool) -> None:
+    """A log without wheel torques but with commands and velocities: the drive's lags and limits."""
+    from wmrlab.errors import UsageError
+    from wmrlab.identification import identify_velocity_drive
+
+    if output is not None:
+        raise UsageError(f"--output {output}: the log has no wheel torques, only commands and velocities; a "
+                         "velocity-commanded robot's lags are printed, a robot file has no place for them yet")
+    drive = identify_velocity_drive(series, holdout)
+    if as_json:
+        emit(json.dumps(drive.as_dict(), indent=2))
+        return
+    rows = [[lag.channel, lag.time_constant, lag.low, lag.high, lag.peak, lag.peak_rate] for lag in drive.lags]
+    held = drive.heldout
+    emit("\n".join([f"{drive.source}: no wheel torques; the drive as first-order lags of its commands", "",
+                    format_table(["channel", "T s", "95 % low", "95 % high", "peak |x|", "peak |ẋ| /s"], rows), "",
+                    f"held-out RMS v {held['lag']['rms_v']:.4g} m/s, ω {held['lag']['rms_omega']:.4g} rad/s "
+                    f"(an instant drive: {held['instant']['rms_v']:.4g}, {held['instant']['rms_omega']:.4g})"]))
 
 
 def replay_command(log: Path = LOG, robot: str = ROBOT, joint_states: str = JOINT_STATES, odom: str = ODOM,

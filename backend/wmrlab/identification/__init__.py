@@ -14,6 +14,7 @@ from wmrlab.identification.identification import Identification, identify
 from wmrlab.identification.motion import motion
 from wmrlab.identification.preset_file import preset_text
 from wmrlab.identification.replay import Replay, replay
+from wmrlab.identification.velocity_drive import VelocityDrive, identify_velocity_drive
 
-__all__ = ["CONFIDENCE", "PARAMETERS", "Estimate", "Identification", "Replay", "identify", "motion",
-           "preset_text", "replay"]
+__all__ = ["CONFIDENCE", "PARAMETERS", "Estimate", "Identification", "Replay", "VelocityDrive", "identify",
+           "identify_velocity_drive", "motion", "preset_text", "replay"]
