@@ -12,6 +12,7 @@ import { gainsVersusThesis, runTunedAndThesis } from "./gains_compare.js";
 import { tuningReuse } from "./tuning_reuse.js";
 import { validationSection } from "./tuning_validation.js";
 import { controllerDownloads } from "./controller_downloads.js";
+import { physicalBoundLines } from "./physical_bound.js";
 
 function scenarioOfSpec(spec) {
   if (spec.scenario && typeof spec.scenario === "object") return spec.scenario;
@@ -61,6 +62,7 @@ export async function render(root, { params, navigate }) {
       tuning.job_id ? [" · ", link(`/jobs/${tuning.job_id}`, `job ${tuning.job_id}`)] : null, producedRuns),
     section("Convergence", figureExport({ tuning: id, kinds: ["convergence"] }), figure),
     section(`Best gains (${(spec.objective || "itae").toUpperCase()} ${num(tuning.best_objective)})`, await gainsVersusThesis(controller, tuning.best_gains, spec.bounds),
+      physicalBoundLines(tuning),
       h("div", { class: "form-actions" }, button, status),
       tuning.best_gains ? h("p", { class: "small" }, controllerDownloads({ tuning: id })) : null),
     section("Use these gains on another scenario", await tuningReuse({ ...tuning, id, controller }, scenarioOfSpec(spec), navigate)),
