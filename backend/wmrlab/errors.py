@@ -55,4 +55,5 @@ class FormulaError(UsageError, ValueError):
 
 
 class ConflictError(WmrlabError):
-    """A state change, or a result asked for, that the record's current state does not allow (the API's 409)."""
+    """A state change, or a result asked for, that the record's current state does not allow (the API's
+    409)."""

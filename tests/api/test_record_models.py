@@ -1,6 +1,6 @@
-"""The API's job, run and tuning models take their stored fields from the db's record types (one declaration per
-field, `api.schemas.records.record_fields`), and no class name of the API's schemas names a second class of the
-db or the reports."""
+"""The API's job, run, tuning and campaign models take their stored fields from the record types (one
+declaration per field, `api.schemas.records.record_fields`), and no class name of the API's schemas, the
+reports or the records names a second class of the storage layer or of each other."""
 
 from __future__ import annotations
 
@@ -50,12 +50,13 @@ def test_record_fields_follows_the_record_and_leaves_out_what_it_is_told():
 
 def test_a_job_is_served_with_its_record_s_values_and_without_its_lease():
     at = datetime(2026, 1, 2, 3, 4, 5)
-    job = JobRecord(id=7, kind=JobKind.TUNE, status=JobStatus.RUNNING, payload={"spec": {"controller": "bsc"},
-                    "name": "n", "tags": ["a"]}, progress=0.5, attempts=1, max_attempts=3, cancel_requested=False,
-                    error=None, result={"tuning_id": 4}, lease_owner="host:1", lease_expires_at=at,
+    payload = {"spec": {"controller": "bsc"}, "name": "n", "tags": ["a"]}
+    job = JobRecord(id=7, kind=JobKind.TUNE, status=JobStatus.RUNNING, payload=payload, progress=0.5,
+                    attempts=1, max_attempts=3, cancel_requested=False, error=None, result={"tuning_id": 4}, lease_owner="host:1", lease_expires_at=at,
                     idempotency_key="k", created_at=at, started_at=at, finished_at=None, updated_at=at)
     served = JobDetail.of(job).model_dump(mode="json")
-    assert {k: served[k] for k in ("id", "kind", "status", "progress", "attempts", "tuning_id", "controllers")} == \
+    shown = ("id", "kind", "status", "progress", "attempts", "tuning_id", "controllers")
+    assert {k: served[k] for k in shown} == \
         {"id": 7, "kind": "tune", "status": "running", "progress": 0.5, "attempts": 1, "tuning_id": 4,
          "controllers": ["bsc"]}
     assert served["payload"] == job.payload and served["name"] == "n" and served["tags"] == ["a"]
@@ -71,8 +72,11 @@ def _class_names(folder: Path) -> dict[str, str]:
     return names
 
 
-def test_no_class_of_the_api_s_schemas_shares_its_name_with_one_of_the_db_or_the_reports():
-    schemas = _class_names(PACKAGE / "api" / "schemas")
-    others = {**_class_names(PACKAGE / "db"), **_class_names(PACKAGE / "reports")}
-    assert len(schemas) > 20
-    assert {n: (schemas[n], others[n]) for n in set(schemas) & set(others)} == {}
+def test_no_class_of_the_api_s_schemas_the_reports_or_the_records_shares_its_name_with_another():
+    folders = {name: _class_names(PACKAGE / name) for name in ("api/schemas", "db", "reports", "records")}
+    assert len(folders["api/schemas"]) > 20 and len(folders["reports"]) > 20
+    shared = {}
+    for a, b in (("api/schemas", "db"), ("api/schemas", "reports"), ("reports", "db"), ("records", "reports"),
+                 ("records", "api/schemas")):
+        shared.update({n: (folders[a][n], folders[b][n]) for n in set(folders[a]) & set(folders[b])})
+    assert shared == {}

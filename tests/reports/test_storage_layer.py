@@ -1,5 +1,6 @@
-"""The reports compute from the records they are handed: no module of `wmrlab.reports` imports the storage layer
-(`wmrlab.db`), in a function body included; the records they read are declared below both (`wmrlab.records`)."""
+"""The reports compute from the records they are handed: no module of `wmrlab.reports` imports the storage
+layer (`wmrlab.db`), in a function body included; the records they read are declared below both
+(`wmrlab.records`)."""
 
 from __future__ import annotations
 
@@ -22,8 +23,8 @@ def test_no_module_of_the_reports_imports_the_storage_layer():
     found = []
     for path in modules:
         name, is_package = _module_name(path)
-        found += [f"{name}:{line} imports {what}" for line, what in imports(path.read_text(encoding="utf-8"), name,
-                                                                           is_package)
+        named = imports(path.read_text(encoding="utf-8"), name, is_package)
+        found += [f"{name}:{line} imports {what}" for line, what in named
                   if what == "wmrlab.db" or what.startswith("wmrlab.db.")]
     assert found == []
 

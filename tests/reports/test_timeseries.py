@@ -14,19 +14,19 @@ from scipy.io import loadmat
 from wmrlab.core import simulate
 from wmrlab.core.simulate import CHANNELS
 from wmrlab.errors import SpecError
-from wmrlab.reports import RunSeries, series_csv, series_json, series_mat
+from wmrlab.reports import ChannelSeries, series_csv, series_json, series_mat
 from wmrlab.reports.timeseries import check_timeseries_format
 from wmrlab.scenario import ScenarioSpec
 
 
 @pytest.fixture(scope="module")
-def run_series() -> RunSeries:
+def run_series() -> ChannelSeries:
     spec = ScenarioSpec.parse({"controller": "bsc_npid", "name": "eight & co", "duration": 0.5,
                                "trajectory": {"type": "eight"}, "initial_pose": [1.0, 2.0, math.pi / 2]})
     result = simulate(spec.to_setup())
     run = {"id": 3, "name": spec.name, "controller": spec.controller, "gains": spec.full_gains(),
            "metrics": result.metrics.as_dict(), "scenario_hash": "ab" * 32, "tags": ["a", "b"]}
-    return RunSeries(CHANNELS, result.series, run=run, scenario=spec.normalised())
+    return ChannelSeries(CHANNELS, result.series, run=run, scenario=spec.normalised())
 
 
 def test_csv_reads_back_bit_for_bit(run_series):
@@ -90,7 +90,7 @@ def test_unknown_channels_and_formats_are_errors(run_series):
 def test_golden_series(golden):
     t = np.array([0.0, 0.001, 0.002])
     values = np.column_stack([t, np.sin(t), np.cos(t), -t / 3, [math.nan, 1e-12, 2.5e8]])
-    series = RunSeries(("t", "x", "y", "theta", "tau_r"), values, run={"id": 1})
+    series = ChannelSeries(("t", "x", "y", "theta", "tau_r"), values, run={"id": 1})
     golden("timeseries.csv", series_csv(series))
     golden("timeseries-precision-6.csv", series_csv(series, precision=6))
     golden("timeseries.json", series_json(series))

@@ -1,5 +1,5 @@
-"""A stored campaign's figures as its page draws them: its record and sample rows read here, the summary of the
-metric asked for (computed once per server, as `/api/campaigns/{id}?metric=` does) and the figures by the
+"""A stored campaign's figures as its page draws them: its record and sample rows read here, the summary of
+the metric asked for (computed once per server, as `/api/campaigns/{id}?metric=` does) and the figures by the
 reports (`reports.figures.campaign_catalog`)."""
 
 from __future__ import annotations
@@ -17,8 +17,10 @@ def campaign_figures_of(services, campaign_id: int, kinds: str, metric: str | No
     store = services.campaigns
     record = store.get(campaign_id)
     if needs_rows(record, metric):
-        summary = services.cached(f"campaign-summary:{record.id}:{metric}",
-                                  lambda: campaign_summary(record, lambda: campaign_arrays(store, record), metric))
+        summary = services.cached(
+            f"campaign-summary:{record.id}:{metric}",
+            lambda: campaign_summary(record, lambda: campaign_arrays(store, record), metric))
     else:
         summary = campaign_summary(record, None, metric)
-    return figures_reading_rows(record.layout, summary, lambda limit: store.sample_rows(record, limit), kinds, look)
+    return figures_reading_rows(record.layout, summary, lambda limit: store.sample_rows(record, limit),
+                                kinds, look)

@@ -62,7 +62,8 @@ def select_records(db: Database, selection: RunSelection) -> list[RunRecord]:
     if total == 0:
         raise EmptySelection("selection", selection.describe(), "no stored run matches")
     if total > MAX_RUNS:
-        raise SpecError("selection", selection.describe(), f"{total} runs match; at most {MAX_RUNS} in one export")
+        raise SpecError("selection", selection.describe(),
+                        f"{total} runs match; at most {MAX_RUNS} in one export")
     ids = [r.id for r in page]
     if order is not None:
         chosen = set(ids)
@@ -131,8 +132,8 @@ def tuning_for(db: Database, *, tuning: int | None = None, job: int | None = Non
 
 def gain_records(db: Database, selection: RunSelection, tuning: int | None = None
                  ) -> tuple[TuningRecord | None, list[RunRecord]]:
-    """What a gains export shows: a tuning's record — by `tuning`, or by the selection's job when that job is a
-    tuning — else the selected runs' records."""
+    """What a gains export shows: a tuning's record — by `tuning`, or by the selection's job when that job is
+    a tuning — else the selected runs' records."""
     if tuning is not None or (selection.job is not None and not selection.runs
                               and JobStore(db).get(selection.job).kind == JobKind.TUNE):
         return tuning_for(db, tuning=tuning, job=selection.job if tuning is None else None), []

@@ -28,7 +28,8 @@ class JobKind(StrEnum):
     SIMULATE = "simulate"  # one scenario with one or more controllers, a run each (POST /api/jobs)
     TUNE = "tune"  # a GA tuning, its history and the tuned gains' runs (POST /api/jobs)
     CAMPAIGN = "campaign"  # a robustness campaign, optionally after a robust tuning (POST /api/campaigns)
-    BENCHMARK = "benchmark"  # a fair benchmark: every cell a tuning, stored as it finishes (POST /api/benchmarks)
+    # a fair benchmark: every cell a tuning, stored as it finishes (POST /api/benchmarks)
+    BENCHMARK = "benchmark"
     VALIDATE = "validate"  # a tuning's best gain sets again in MuJoCo (POST /api/tunings/{id}/validate)
 
 

@@ -51,8 +51,8 @@ class RunRecord:
 
 @dataclass(frozen=True)
 class StoredRun:
-    """A stored run's full record and its full-resolution series as stored: the channels' names and a samples ×
-    channels array."""
+    """A stored run's full record and its full-resolution series as stored: the channels' names and a
+    samples × channels array."""
 
     record: RunRecord
     channels: tuple[str, ...]

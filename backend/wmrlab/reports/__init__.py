@@ -5,7 +5,8 @@
 
 Builders (`comparison`, `gains`, `history`, `reproduction`) make format-neutral `Table`s from plain records;
 `render` prints them as CSV, Markdown, LaTeX or JSON; `timeseries` and `mat` export one run's signals.
-`selection` reads those records from the database (the one module here that talks to storage).
+The records come from the caller (`wmrlab.db.selection` reads them for the CLI, the API and the notebook);
+no module here talks to storage. `figures` defines every figure the dashboard draws and the exports render.
 """
 
 from wmrlab.reports.compared_run import ComparedRun
@@ -16,10 +17,10 @@ from wmrlab.reports.mat import series_mat
 from wmrlab.reports.reduction import reduction
 from wmrlab.reports.render import MEDIA_TYPES, SUFFIXES, TABLE_FORMATS, render
 from wmrlab.reports.table_model import Column, Row, Table
-from wmrlab.reports.timeseries import TIMESERIES_FORMATS, RunSeries, series_csv, series_json
+from wmrlab.reports.timeseries import TIMESERIES_FORMATS, ChannelSeries, series_csv, series_json
 
 __all__ = [
-    "Column", "GainSet", "MEDIA_TYPES", "Row", "RunSeries", "ComparedRun", "SUFFIXES", "TABLE_FORMATS",
+    "Column", "GainSet", "MEDIA_TYPES", "Row", "ChannelSeries", "ComparedRun", "SUFFIXES", "TABLE_FORMATS",
     "TIMESERIES_FORMATS", "Table", "comparison_table", "comparison_tables", "gains_table", "gains_tables",
     "history_table", "reduction", "render", "series_csv", "series_json", "series_mat", "situation_key",
 ]

@@ -22,7 +22,7 @@ from wmrlab.reports.history import history_table
 from wmrlab.reports.mat import series_mat
 from wmrlab.reports.render import MEDIA_TYPES, SUFFIXES, check_table_format, render
 from wmrlab.reports.render.cells import check_precision
-from wmrlab.reports.timeseries import RunSeries, check_timeseries_format, series_csv, series_json
+from wmrlab.reports.timeseries import ChannelSeries, check_timeseries_format, series_csv, series_json
 
 LABEL_BY = ("auto", "controller", "name")
 GROUP_BY = ("scenario",)
@@ -74,9 +74,9 @@ def compared(runs: Sequence[ComparedRun | RunRecord]) -> list[ComparedRun]:
     return [r if isinstance(r, ComparedRun) else ComparedRun.of(r) for r in runs]
 
 
-def export_tables(runs: Sequence[ComparedRun | RunRecord], selection: RunSelection, *, metrics: str | None = None,
-                  group_by: str | None = None, reduction: str = "auto", label_by: str = "auto",
-                  fmt: str = "markdown", precision: int = 4) -> Export:
+def export_tables(runs: Sequence[ComparedRun | RunRecord], selection: RunSelection, *,
+                  metrics: str | None = None, group_by: str | None = None, reduction: str = "auto",
+                  label_by: str = "auto", fmt: str = "markdown", precision: int = 4) -> Export:
     """Comparison tables of the runs handed (rows = runs, columns = metrics, a reduction row), read by
     `db.selection.select_records`; `selection` names the file."""
     check_table_format(fmt)
@@ -84,14 +84,17 @@ def export_tables(runs: Sequence[ComparedRun | RunRecord], selection: RunSelecti
     _choice("group_by", group_by, GROUP_BY)
     _choice("reduction", reduction, REDUCTION_MODES)
     _choice("label_by", label_by, LABEL_BY)
-    tables = comparison_tables(compared(runs), metrics, group_by=group_by, reduction=reduction, label_by=label_by)
+    tables = comparison_tables(compared(runs), metrics, group_by=group_by, reduction=reduction,
+                               label_by=label_by)
     return _export(render(tables, fmt, precision), fmt, "compare-" + selection_stem(selection))
 
 
-def export_gains(tuning: TuningRecord | None, runs: Sequence[ComparedRun | RunRecord], selection: RunSelection, *,
-                 objective: str = "itae", fmt: str = "markdown", precision: int = 4) -> Export:
-    """Gain tables (Tables 5.1, 5.2, 5.9): the tuning's best gains and objective when a tuning record is handed,
-    else the gains of the runs, each with its value of `objective` (both read by `db.selection.gain_records`)."""
+def export_gains(tuning: TuningRecord | None, runs: Sequence[ComparedRun | RunRecord],
+                 selection: RunSelection, *, objective: str = "itae", fmt: str = "markdown",
+                 precision: int = 4) -> Export:
+    """Gain tables (Tables 5.1, 5.2, 5.9): the tuning's best gains and objective when a tuning record is
+    handed, else the gains of the runs, each with its value of `objective` (both read by
+    `db.selection.gain_records`)."""
     check_table_format(fmt)
     check_precision(precision)
     _choice("objective", objective, metric_keys())
@@ -112,7 +115,7 @@ def export_history(record: TuningRecord, *, fmt: str = "csv", precision: int = 4
     return _export(render(table, fmt, precision), fmt, f"tuning-{record.id}-history")
 
 
-def export_timeseries(series: RunSeries, *, fmt: str = "csv", channels: str | None = None,
+def export_timeseries(series: ChannelSeries, *, fmt: str = "csv", channels: str | None = None,
                       precision: int | None = None) -> Export:
     """One run's signals at full resolution (read by `selection.run_series`): CSV, JSON or MATLAB .mat (see
     `wmrlab.reports.mat`)."""

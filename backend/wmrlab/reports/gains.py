@@ -86,7 +86,9 @@ def tuning_gain_set(record: TuningRecord) -> GainSet:
 
 
 def run_gain_sets(runs: Sequence[ComparedRun], objective: str = "itae") -> list[GainSet]:
-    """The gains of runs, each with its own value of `objective` (ITAE by default, as Tables 5.1, 5.2, 5.9)."""
-    return [GainSet(label=label, controller=run.controller, gains=run.gains, objective=run.metrics.get(objective),
-                    objective_name=OBJECTIVE_TITLES.get(objective, objective), meta={"run_id": run.id})
+    """The gains of runs, each with its own value of `objective` (ITAE by default, as Tables 5.1, 5.2,
+    5.9)."""
+    return [GainSet(label=label, controller=run.controller, gains=run.gains,
+                    objective=run.metrics.get(objective), objective_name=OBJECTIVE_TITLES.get(objective, objective),
+                    meta={"run_id": run.id})
             for run, label in zip(runs, run_labels(runs))]

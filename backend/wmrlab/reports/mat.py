@@ -23,7 +23,7 @@ import numpy as np
 from scipy.io import savemat
 
 from wmrlab import __version__
-from wmrlab.reports.timeseries import CHANNEL_UNITS, RunSeries
+from wmrlab.reports.timeseries import CHANNEL_UNITS, ChannelSeries
 
 _HEADER_BYTES = 116  # MAT-file level 5: descriptive text, then subsystem offset, version, endian indicator
 _NAME = re.compile(r"[^A-Za-z0-9_]")
@@ -58,7 +58,7 @@ def _matlab_value(value):
     return str(value)
 
 
-def mat_variables(series: RunSeries) -> dict:
+def mat_variables(series: ChannelSeries) -> dict:
     """The variables of the .mat file, as savemat takes them."""
     variables: dict = {}
     channels = list(series.channels)
@@ -77,7 +77,7 @@ def mat_variables(series: RunSeries) -> dict:
     return variables
 
 
-def series_mat(series: RunSeries) -> bytes:
+def series_mat(series: ChannelSeries) -> bytes:
     """The .mat file's bytes (compressed variables, long field names allowed)."""
     buffer = io.BytesIO()
     savemat(buffer, mat_variables(series), do_compression=True, long_field_names=True, oned_as="column")

@@ -23,8 +23,9 @@ from wmrlab.reports.timeseries import (DERIVED_FROM, check_timeseries_format, de
 
 
 
-class SeriesBlocks(Protocol):
-    """A stored series read a block of samples at a time (what the storage layer's `series_blocks` hands out)."""
+class SampleBlocks(Protocol):
+    """A stored series read a block of samples at a time (as the storage layer's `series_blocks` hands it
+    out)."""
 
     channels: tuple[str, ...] | list[str]
     samples: int
@@ -37,7 +38,7 @@ STREAMED_FORMATS = ("csv", "json")
 class StoredRunSeries:
     """The `channels` chosen from a stored series (derived ones computed block by block from theirs)."""
 
-    def __init__(self, stored: SeriesBlocks, channels: list[str], run: Mapping, scenario: Mapping):
+    def __init__(self, stored: SampleBlocks, channels: list[str], run: Mapping, scenario: Mapping):
         self.stored = stored
         self.channels = tuple(channels)
         self.samples = stored.samples
@@ -61,13 +62,13 @@ class StreamedExport:
     filename: str
 
 
-def stored_run_series(record: RunRecord, stored: SeriesBlocks, channels: str | None = None) -> StoredRunSeries:
+def stored_run_series(record: RunRecord, stored: SampleBlocks, channels: str | None = None) -> StoredRunSeries:
     """The run's `channels` (all by default) from its record and its stored series' blocks."""
     return StoredRunSeries(stored, selected_channels(stored.channels, channels), series_metadata(record),
                            record.scenario or {})
 
 
-def stream_timeseries(record: RunRecord, stored: SeriesBlocks, *, fmt: str = "csv", channels: str | None = None,
+def stream_timeseries(record: RunRecord, stored: SampleBlocks, *, fmt: str = "csv", channels: str | None = None,
                       precision: int | None = None) -> StreamedExport:
     """`export_timeseries` as chunks of bytes, for `fmt` in STREAMED_FORMATS; bad fields raise at once."""
     check_timeseries_format(fmt)

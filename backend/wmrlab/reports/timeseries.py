@@ -59,7 +59,7 @@ def derived(channel: str, column, scenario: Mapping) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class RunSeries:
+class ChannelSeries:
     """`values[:, i]` is channel `channels[i]`. `run` carries the run's id, name, controller, gains,
     metrics and hashes; `scenario` the normalised scenario (both for the .mat metadata and JSON)."""
 
@@ -76,14 +76,14 @@ class RunSeries:
     def samples(self) -> int:
         return int(self.values.shape[0])
 
-    def select(self, channels: Sequence[str] | str | None) -> RunSeries:
+    def select(self, channels: Sequence[str] | str | None) -> ChannelSeries:
         """The named channels in the order given (`t` first when it is not named); unknown names raise a
         SpecError listing the channels there are."""
         if channels is None:
             return self
         wanted = selected_channels(self.channels, channels)
         columns = [self.column(c) for c in wanted]
-        return RunSeries(tuple(wanted), np.column_stack(columns), self.run, self.scenario)
+        return ChannelSeries(tuple(wanted), np.column_stack(columns), self.run, self.scenario)
 
     def column(self, channel: str) -> np.ndarray:
         if channel in self.channels:
@@ -107,13 +107,13 @@ def _formatter(precision: int | None):
     return fixed
 
 
-def series_csv(series: RunSeries, precision: int | None = None) -> str:
+def series_csv(series: ChannelSeries, precision: int | None = None) -> str:
     """A header of channel names, then one line per sample; non-finite values are written as empty cells."""
     return "".join(series_csv_chunks(series, precision))
 
 
 def series_csv_chunks(series, precision: int | None = None) -> Iterator[str]:
-    """`series_csv` a block of samples at a time; `series` is a RunSeries or anything with its `channels`
+    """`series_csv` a block of samples at a time; `series` is a ChannelSeries or anything with its `channels`
     and `blocks(channel)` (wmrlab.reports.stored_series)."""
     fmt = _formatter(precision)
     yield ",".join(csv_text(c) for c in series.channels) + "\n"
@@ -131,7 +131,7 @@ def series_csv_chunks(series, precision: int | None = None) -> Iterator[str]:
             yield out.getvalue()
 
 
-def series_json(series: RunSeries, precision: int | None = None) -> str:
+def series_json(series: ChannelSeries, precision: int | None = None) -> str:
     """{run, channels, units, samples, series: {channel: [values]}}; non-finite values become null."""
     return "".join(series_json_chunks(series, precision))
 

@@ -1,6 +1,6 @@
 """A temporary database with what the campaign and Pareto figures draw, filled the way the service fills it:
-a sweep with random draws and a band, a 2-D grid, and an NSGA-II tuning, each submitted and executed in-process
-by the registered tasks. Short runs and few samples: the figures' shapes, not the numbers, are under test."""
+a sweep with random draws and a band, a 2-D grid, and an NSGA-II tuning, each submitted and executed
+in-process by the registered tasks. Short runs and few samples: the figures' shapes, not the numbers, are under test."""
 
 from __future__ import annotations
 
@@ -17,10 +17,12 @@ from wmrlab.jobs.campaign_submission import campaign_payload, campaign_spec, sub
 from wmrlab.jobs.submission import Labels, submit, tune_payload, tuning_spec
 
 SWEEP = {"name": "sweep <b>", "base": {"duration": 0.5}, "samples": 3, "seed": 8,
-         "vary": {"disturbance": {"amplitude": {"linspace": [0, 12, 3]}}, "plant": {"mass": {"within_percent": 10}}},
+         "vary": {"disturbance": {"amplitude": {"linspace": [0, 12, 3]}},
+                  "plant": {"mass": {"within_percent": 10}}},
          "band": {"relative": 1.02}}
 GRID = {"name": "grid", "base": {"duration": 0.5}, "seed": 3,
-        "vary": {"disturbance": {"amplitude": {"linspace": [0, 6, 2]}, "frequency": {"values": [0.5, 2.0, 4.0]}}}}
+        "vary": {"disturbance": {"amplitude": {"linspace": [0, 6, 2]},
+                                 "frequency": {"values": [0.5, 2.0, 4.0]}}}}
 NSGA2 = {"controller": "bsc", "population": 8, "budget": 16, "seed": 4,
          "optimizer": {"type": "nsga2", "against": "peak_torque"},
          "scenario": {"duration": 0.5, "trajectory": {"type": "linear"}}}

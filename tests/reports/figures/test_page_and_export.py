@@ -1,8 +1,8 @@
 """A figure exported from the command line (`wmrlab export figure --format json`) and the same figure as the
 dashboard draws it (the API routes its pages call: /api/figures, /api/figures/tunings/{id}[/pareto], the live
-convergence's /api/figures/convergence, /api/figures/campaigns/{id}, the benchmark's fronts' /api/figures/pareto)
-carry the same traces, trace names, titles and axis titles with their units; the page keeps no figure definition
-of its own, and its metric names and units are the core's."""
+convergence's /api/figures/convergence, /api/figures/campaigns/{id}, the benchmark's fronts'
+/api/figures/pareto) carry the same traces, trace names, titles and axis titles with their units; the page
+keeps no figure definition of its own, and its metric names and units are the core's."""
 
 from __future__ import annotations
 
@@ -24,6 +24,10 @@ from wmrlab.core.metric_definitions import METRIC_DEFINITIONS
 from wmrlab.reports.figures.style import BOTTOM_LEGEND, axis, base_layout
 
 FRONTEND = Path(__file__).resolve().parents[3] / "frontend" / "js"
+# The views that draw served figures, and what a figure defined in the page would show: a layout, an axis,
+# a hover text, a fill colour or a metric's unit of its own.
+SERVED_VIEWS = ("campaign", "campaign_figures", "campaign_scatter", "pareto_figure")
+DEFINITIONS = ("baseLayout", "axis(", "hovertemplate", "rgba(", "METRIC_BY_KEY")
 
 
 def exported(*args: str) -> dict:
@@ -82,8 +86,7 @@ def test_the_page_s_own_figures_take_the_exports_style_and_its_metric_labels_are
     # The dashboard keeps no copy of them: no font, colour of a convergence trace or metric unit of its own.
     for script, copies in (("plots.js", ("family:", "#e6e6e6")), ("format.js", ("N²", "unit: \"m\"")),
                            ("views/convergence.js", ("#009E73", "#0072B2", "log scale")),
-                           *((f"views/{name}.js", ("baseLayout", "axis(", "hovertemplate", "rgba(", "METRIC_BY_KEY"))
-                             for name in ("campaign", "campaign_figures", "campaign_scatter", "pareto_figure"))):
+                           *((f"views/{name}.js", DEFINITIONS) for name in SERVED_VIEWS)):
         text = (FRONTEND / script).read_text(encoding="utf-8")
         assert not [c for c in copies if c in text], script
 
@@ -104,8 +107,8 @@ def studies_page(studies):
     ("sweep", "sweep", ["[m]", "[N·m]"], []), ("sweep", "sweep", ["/ value at 0", "[N·m]"], ["--relative"]),
     ("sweep", "box", ["[m]"], []), ("sweep", "scatter", ["[m]", "[kg]"], []),
     ("grid", "heatmap", ["[N·m]", "[rad/s]"], ["--statistic", "p95", "--shared-scale"])])
-def test_a_campaign_figure_is_the_same_from_the_command_line_and_on_the_page(studies, studies_page, campaign, kind,
-                                                                             units, look):
+def test_a_campaign_figure_is_the_same_from_the_command_line_and_on_the_page(studies, studies_page, campaign,
+                                                                             kind, units, look):
     campaign_id = getattr(studies, campaign)
     export = exported("--db", studies.url, "--campaign", str(campaign_id), "--kind", kind, *look)
     params = {"relative": "--relative" in look, "shared": "--shared-scale" in look}
@@ -121,7 +124,8 @@ def test_the_campaign_figures_draw_the_stored_summary_and_samples(studies, studi
     stored = studies_page.get(f"/api/campaigns/{studies.sweep}", params={"samples": "false"}).json()
     summary, labels_ = stored["summary"], stored["labels"]
     served = studies_page.get(f"/api/figures/campaigns/{studies.sweep}").json()
-    assert list(served["figures"]) == ["sweep", "box", "scatter"] and served["rows"] == summary["samples"] == 9
+    assert list(served["figures"]) == ["sweep", "box", "scatter"]
+    assert served["rows"] == summary["samples"] == 9
     figures = served["figures"]
     lines = [t for t in figures["sweep"]["data"] if t.get("mode") == "lines+markers"]
     assert [t["name"] for t in lines] == labels_
@@ -130,12 +134,15 @@ def test_the_campaign_figures_draw_the_stored_summary_and_samples(studies, studi
     boxes = [t for t in figures["box"]["data"] if t["type"] == "box"]
     for box, entry in zip(boxes, summary["controllers"]):
         stats = entry["statistics"]["rms_epose"]
-        assert (box["q1"], box["median"], box["upperfence"]) == ([stats["p25"]], [stats["p50"]], [stats["p95"]])
+        assert (box["q1"], box["median"], box["upperfence"]) == \
+            ([stats["p25"]], [stats["p50"]], [stats["p95"]])
     samples = studies_page.get(f"/api/campaigns/{studies.sweep}/samples").json()["items"]
     points = [t for t in figures["scatter"]["data"] if t["meta"]["slot"] == 1]
-    assert points[0]["x"] == [s["parameters"]["plant.mass"] for s in samples if not s["metrics"][1]["diverged"]]
-    assert points[0]["y"] == [s["metrics"][1]["rms_epose"] for s in samples if not s["metrics"][1]["diverged"]]
-    other = studies_page.get(f"/api/figures/campaigns/{studies.sweep}", params={"metric": "itae", "kinds": "box"})
+    converged = [s for s in samples if not s["metrics"][1]["diverged"]]
+    assert points[0]["x"] == [s["parameters"]["plant.mass"] for s in converged]
+    assert points[0]["y"] == [s["metrics"][1]["rms_epose"] for s in converged]
+    other = studies_page.get(f"/api/figures/campaigns/{studies.sweep}",
+                             params={"metric": "itae", "kinds": "box"})
     assert labels(other.json()["figures"]["box"])[1]["yaxis"] == "ITAE"
     grid = studies_page.get(f"/api/figures/campaigns/{studies.grid}").json()["figures"]
     stats = studies_page.get(f"/api/campaigns/{studies.grid}", params={"samples": "false"}).json()["summary"]
@@ -158,16 +165,19 @@ def test_the_pareto_figure_is_the_same_from_the_command_line_on_the_tuning_page_
     assert page["data"][0]["x"] == [p["itae"] for p in front] and page["data"][0]["y"] == [p["peak_torque"]
                                                                                           for p in front]
     # A page holding fronts of its own (a benchmark's) fills the same figure, served with one empty front.
-    template = studies_page.get("/api/figures/pareto", params={"objective": "itae", "against": "peak_torque"}).json()
+    template = studies_page.get("/api/figures/pareto",
+                                params={"objective": "itae", "against": "peak_torque"}).json()
     assert template["layout"] == page["layout"]
     own = ("x", "y", "text", "name", "line")
     assert {k: v for k, v in template["data"][0].items() if k not in own} == \
         {k: v for k, v in page["data"][0].items() if k not in own}
 
 
-def test_a_tuning_without_a_front_and_a_front_without_a_tuning_are_refused_by_name(stored, service, studies_page):
+def test_a_tuning_without_a_front_and_a_front_without_a_tuning_are_refused_by_name(stored, service,
+                                                                                   studies_page):
     refused = service.get(f"/api/figures/tunings/{stored.tuning_id}/pareto")  # a GA tuning
     assert refused.status_code == 422 and refused.json()["detail"][0]["field"] == "kind"
-    result = CliRunner().invoke(app, ["export", "figure", "--db", stored.url, "--runs", "1", "--kind", "pareto"])
+    result = CliRunner().invoke(app, ["export", "figure", "--db", stored.url, "--runs", "1", "--kind",
+                                      "pareto"])
     assert result.exit_code != 0 and "a tuning's" in str(result.exception or result.output)
     assert studies_page.get("/api/figures/pareto", params={"against": "<b>"}).status_code == 422

@@ -1,7 +1,7 @@
 """/api/figures: the figures of stored runs, tunings and campaigns as Plotly figure dicts — what the dashboard
 draws, and what `GET /api/export/figure` and `wmrlab export figure` render to SVG, PDF and PNG — with the one
-style (`/style`), the empty convergence figure (`/convergence`) a running tuning's page fills live, and the empty
-Pareto figure (`/pareto`) a page fills with the fronts it holds."""
+style (`/style`), the empty convergence figure (`/convergence`) a running tuning's page fills live, and the
+empty Pareto figure (`/pareto`) a page fills with the fronts it holds."""
 
 from __future__ import annotations
 
@@ -71,14 +71,15 @@ def campaign(
     metric: Metric | None = None,
     relative: Annotated[bool, Query(description="The sweep relative to its first swept value")] = False,
     log: Annotated[bool, Query(description="The sweep's swept quantity on a log axis")] = False,
-    statistic: Annotated[str, Query(max_length=8, description="The heat maps' statistic, e.g. mean or p95")] = "mean",
+    statistic: Annotated[str, Query(max_length=8, description="The heat maps' statistic, e.g. p95")] = "mean",
     shared: Annotated[bool, Query(description="The heat maps on one colour scale")] = False,
 ) -> Response:
-    """`{"figures": {kind: figure}, "rows": n}`: the campaign's figures (all it has by default) of `metric` (its
-    spec's by default); `rows` is the number of sample rows the scatter panels draw."""
-    figures, rows = campaign_figures_of(services, campaign_id, kinds, metric,
-                                        CampaignLook(relative=relative, log=log, statistic=statistic, shared=shared))
-    return Response(to_json({"figures": figures, "rows": rows}, inf_nan_mode="null"), media_type="application/json")
+    """`{"figures": {kind: figure}, "rows": n}`: the campaign's figures (all it has by default) of `metric`
+    (its spec's by default); `rows` is the number of sample rows the scatter panels draw."""
+    look = CampaignLook(relative=relative, log=log, statistic=statistic, shared=shared)
+    figures, rows = campaign_figures_of(services, campaign_id, kinds, metric, look)
+    body = to_json({"figures": figures, "rows": rows}, inf_nan_mode="null")
+    return Response(body, media_type="application/json")
 
 
 @router.get("/pareto", responses={422: ERRORS[422], 200: {"content": {"application/json": {}}}})
@@ -86,7 +87,7 @@ def pareto_template(
     objective: Annotated[str, Query(pattern=r"^[a-z][a-z_]{0,31}$", description="e.g. itae")] = "itae",
     against: Annotated[str, Query(pattern=r"^[a-z][a-z_]{0,31}$", description="e.g. control_energy")] =
     "control_energy",
-    title: Annotated[str | None, Query(max_length=200, description="Default: ITAE against control energy")] = None,
+    title: Annotated[str | None, Query(max_length=200, description="e.g. ITAE against control energy")] = None,
 ) -> Response:
     """The Pareto figure with one empty front: the front's look and the layout, which a page fills with the
     fronts it holds (a benchmark's, one per controller)."""

@@ -13,8 +13,8 @@ from pydantic import BaseModel, Field, create_model
 
 def record_fields(record: type, *, exclude: Collection[str] = (), include: Collection[str] | None = None,
                   descriptions: Mapping[str, str] | None = None, name: str | None = None) -> type[BaseModel]:
-    """A pydantic model with the fields of the dataclass `record` (types, defaults), only those of `include` when
-    given, less `exclude`, to derive a public model from:
+    """A pydantic model with the fields of the dataclass `record` (types, defaults), only those of `include`
+    when given, less `exclude`, to derive a public model from:
     `class RunSummary(record_fields(RunRecord, exclude=...)): label: str`."""
     hints = get_type_hints(record)
     fields: dict[str, Any] = {}

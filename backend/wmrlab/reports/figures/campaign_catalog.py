@@ -46,14 +46,16 @@ def campaign_kinds(summary: Mapping[str, Any]) -> list[str]:
 
 
 def check_campaign_kinds(kinds: Sequence[str] | str, summary: Mapping[str, Any]) -> list[str]:
-    """`sweep,box` or `all` (every figure the campaign has) → the kinds; a kind it lacks is refused by name."""
+    """`sweep,box` or `all` (every figure the campaign has) → the kinds; a kind it lacks is refused by
+    name."""
     names = [k.strip() for k in kinds.split(",") if k.strip()] if isinstance(kinds, str) else list(kinds)
     has = campaign_kinds(summary)
     if names == ["all"]:
         return has
     wrong = [k for k in names if k not in has]
     if wrong or not names:
-        raise SpecError("kind", wrong[0] if wrong else "", f"this campaign's figures: {', '.join(has)} or all")
+        allowed = f"this campaign's figures: {', '.join(has)} or all"
+        raise SpecError("kind", wrong[0] if wrong else "", allowed)
     return list(dict.fromkeys(names))
 
 
@@ -73,7 +75,8 @@ def campaign_figures(layout: Mapping[str, Any] | None, summary: Mapping[str, Any
 
 
 def figures_reading_rows(layout: Mapping[str, Any] | None, summary: Mapping[str, Any],
-                         read_rows: Callable[[int], Sequence[Mapping[str, Any]]], kinds: Sequence[str] | str = "all",
+                         read_rows: Callable[[int], Sequence[Mapping[str, Any]]],
+                         kinds: Sequence[str] | str = "all",
                          look: CampaignLook = CampaignLook()) -> tuple[dict[str, dict[str, Any]], int]:
     """`campaign_figures`, the sample rows read (`read_rows(limit)`) only when a scatter figure is wanted:
     (figures by kind, rows drawn)."""

@@ -1,13 +1,13 @@
-"""A campaign's statistic over its first two grid axes: a heat map per controller, each on its own colour scale
-(so that every controller's own variation shows) or all on one (`shared`, to compare their levels)."""
+"""A campaign's statistic over its first two grid axes: a heat map per controller, each on its own colour
+scale (so that every controller's own variation shows) or all on one (`shared`, to compare their levels)."""
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from wmrlab.reports.figures.campaign_look import FIGURE_MARGIN, SlotStyle, heading, metric_title, metric_unit, \
-    quantity_title
+from wmrlab.reports.figures.campaign_look import (FIGURE_MARGIN, SlotStyle, heading, metric_title,
+                                                  metric_unit, quantity_title)
 from wmrlab.reports.figures.style import axis, base_layout
 
 
@@ -26,9 +26,9 @@ def heatmap_figure(summary: Mapping[str, Any], styles: Sequence[SlotStyle], *, s
     gap = 0.04 if shared else 0.08
     width = (1 - gap * (n - 1) - (0.05 if shared else 0.03)) / n
     scale_text = " (one colour scale)" if shared else " (a colour scale per controller)"
-    layout = base_layout(title=heading(f"{statistic} {metric_title(metric)} over {names[0]} × {names[1]}"
-                                       f"{scale_text}"),
-                         hovermode="closest", margin=dict(FIGURE_MARGIN), annotations=[])
+    title = f"{statistic} {metric_title(metric)} over {names[0]} × {names[1]}{scale_text}"
+    layout = base_layout(title=heading(title), hovermode="closest", margin=dict(FIGURE_MARGIN),
+                         annotations=[])
     traces = []
     for slot, points in enumerate(summary["points"]):
         style, suffix, left = styles[slot], "" if slot == 0 else str(slot + 1), slot * (width + gap)
@@ -37,14 +37,15 @@ def heatmap_figure(summary: Mapping[str, Any], styles: Sequence[SlotStyle], *, s
                                         anchor=f"y{suffix}", type="category")
         layout[f"yaxis{suffix}"] = axis(quantity_title(names[0], quantities) if slot == 0 else "",
                                         anchor=f"x{suffix}", type="category", showticklabels=slot == 0)
-        layout["annotations"].append({"text": style.label, "xref": "paper", "yref": "paper", "x": left + width / 2,
-                                      "y": 1.0, "xanchor": "center", "yanchor": "bottom", "showarrow": False,
-                                      "font": {"color": style.colour}})
+        layout["annotations"].append({
+            "text": style.label, "xref": "paper", "yref": "paper", "x": left + width / 2, "y": 1.0,
+            "xanchor": "center", "yanchor": "bottom", "showarrow": False, "font": {"color": style.colour}})
         values = points[statistic]
         traces.append({
-            "type": "heatmap", "name": style.label, "x": [f"{c:g}" for c in cols], "y": [f"{r:g}" for r in rows],
-            "z": [values[i * len(cols):(i + 1) * len(cols)] for i in range(len(rows))], "zmin": zmin, "zmax": zmax,
-            "xaxis": f"x{suffix}", "yaxis": f"y{suffix}", "colorscale": "Viridis",
+            "type": "heatmap", "name": style.label, "x": [f"{c:g}" for c in cols],
+            "y": [f"{r:g}" for r in rows],
+            "z": [values[i * len(cols):(i + 1) * len(cols)] for i in range(len(rows))], "zmin": zmin,
+            "zmax": zmax, "xaxis": f"x{suffix}", "yaxis": f"y{suffix}", "colorscale": "Viridis",
             "showscale": not shared or slot == n - 1,
             "colorbar": {"title": {"text": metric_unit(metric)}, "x": 1.0 if shared else left + width + 0.005,
                          "xanchor": "left", "thickness": 10, "len": 0.85, "tickformat": ".3~g"},

@@ -1,5 +1,6 @@
 """What every campaign figure shares: a colour and dash per controller slot, and the titles of a metric (its
-label and unit from `core.metric_definitions`) and of a varied quantity (its unit from the campaign's summary)."""
+label and unit from `core.metric_definitions`) and of a varied quantity (its unit from the campaign's
+summary)."""
 
 from __future__ import annotations
 

@@ -25,7 +25,8 @@ def _kept(rows: Sequence[Mapping[str, Any]], slot: int, metric: str) -> list[Map
     """The rows whose slot converged with a finite value of the metric."""
     def finite(m: Mapping[str, Any] | None) -> bool:
         value = (m or {}).get(metric)
-        return m is not None and not m.get("diverged") and isinstance(value, int | float) and math.isfinite(value)
+        number = isinstance(value, int | float) and math.isfinite(value)
+        return m is not None and not m.get("diverged") and number
     return [r for r in rows if slot < len(r["metrics"]) and finite(r["metrics"][slot])]
 
 
@@ -36,9 +37,10 @@ def scatter_figure(summary: Mapping[str, Any], rows: Sequence[Mapping[str, Any]]
     cols = max(1, min(PER_ROW, len(names)))
     nrows = max(1, math.ceil(len(names) / cols))
     width, height = (1 - GAP_X * (cols - 1)) / cols, (1 - GAP_Y * (nrows - 1)) / nrows
+    title = f"{metric_title(metric)} against each drawn parameter ({len(rows)} samples, diverged left out)"
     layout = base_layout(
-        title=heading(f"{metric_title(metric)} against each drawn parameter ({len(rows)} samples, diverged left out)"),
-        hovermode="closest", margin={"l": 70, "r": 16, "t": 70, "b": 48}, height=120 + 260 * nrows)
+        title=heading(title), hovermode="closest", margin={"l": 70, "r": 16, "t": 70, "b": 48},
+        height=120 + 260 * nrows)
     kept = [_kept(rows, slot, metric) for slot in range(len(styles))]
     traces = []
     for p, name in enumerate(names):
@@ -49,13 +51,14 @@ def scatter_figure(summary: Mapping[str, Any], rows: Sequence[Mapping[str, Any]]
         layout[f"yaxis{suffix}"] = axis(metric_title(metric) if col == 0 else "", domain=[top - height, top],
                                         anchor=f"x{suffix}")
         for slot, style in enumerate(styles):
+            drawn = kept[slot]
             traces.append({
                 "type": "scatter", "mode": "markers", "name": style.label, "legendgroup": f"slot{slot}",
-                "showlegend": p == 0, "x": [r["parameters"][name] for r in kept[slot]],
-                "y": [r["metrics"][slot][metric] for r in kept[slot]], "customdata": [r["sample"] for r in kept[slot]],
-                "xaxis": f"x{suffix}", "yaxis": f"y{suffix}", "marker": {"color": style.colour, "size": 5,
-                                                                       "opacity": 0.7},
+                "showlegend": p == 0, "x": [r["parameters"][name] for r in drawn],
+                "y": [r["metrics"][slot][metric] for r in drawn], "customdata": [r["sample"] for r in drawn],
+                "xaxis": f"x{suffix}", "yaxis": f"y{suffix}",
+                "marker": {"color": style.colour, "size": 5, "opacity": 0.7},
                 "meta": {"parameter": name, "slot": slot},
-                "hovertemplate": f"{style.label}: sample %{{customdata}}<br>{name} %{{x:.4g}}<br>{metric} %{{y:.4g}}"
-                                 "<extra></extra>"})
+                "hovertemplate": f"{style.label}: sample %{{customdata}}<br>{name} %{{x:.4g}}<br>"
+                                 f"{metric} %{{y:.4g}}<extra></extra>"})
     return {"data": traces, "layout": layout}

@@ -69,12 +69,14 @@ def tuning_pareto_figure(record: TuningRecord) -> Figure:
     """The Pareto front of an NSGA-II tuning; SpecError naming `kind` for a tuning without one."""
     fronts, objective, against = tuning_fronts(record.controller, record.spec, record.result)
     if not fronts:
-        raise SpecError("kind", "pareto", f"tuning {record.id} has no Pareto front (its optimizer is not NSGA-II)")
+        raise SpecError("kind", "pareto",
+                        f"tuning {record.id} has no Pareto front (its optimizer is not NSGA-II)")
     return pareto_figure(fronts, objective, against)
 
 
 def tuning_figures(record: TuningRecord, kinds: Sequence[str] | str = "convergence") -> dict[str, Figure]:
-    """A tuning's figures by kind: its convergence and, after NSGA-II, its Pareto front (`all`: those it has)."""
+    """A tuning's figures by kind: its convergence and, after NSGA-II, its Pareto front (`all`: those it
+    has)."""
     if kinds == "all" or kinds == ["all"]:
         has_front = bool(tuning_fronts(record.controller, record.spec, record.result)[0])
         kinds = list(TUNING_KINDS) if has_front else ["convergence"]

@@ -1,5 +1,6 @@
-"""`wmrlab export figure` and `GET /api/export/figure`: figures of stored runs, of a tuning (convergence, Pareto
-front) or of a campaign as SVG, PDF, PNG or the Plotly JSON the dashboard draws; several kinds come as one .zip."""
+"""`wmrlab export figure` and `GET /api/export/figure`: figures of stored runs, of a tuning (convergence,
+Pareto front) or of a campaign as SVG, PDF, PNG or the Plotly JSON the dashboard draws; several kinds come as
+one .zip."""
 
 from __future__ import annotations
 
@@ -14,7 +15,8 @@ from wmrlab.records.tunings import TuningRecord
 from wmrlab.reports.campaign_exports import campaign_summary
 from wmrlab.reports.exports import Export, download_name, selection_stem
 from wmrlab.reports.figures.campaign_catalog import CampaignLook, figures_reading_rows
-from wmrlab.reports.figures.catalog import KINDS, RUN_KINDS, TUNING_KINDS, check_kinds, run_figures, tuning_figures
+from wmrlab.reports.figures.catalog import (KINDS, RUN_KINDS, TUNING_KINDS, check_kinds, run_figures,
+                                            tuning_figures)
 from wmrlab.reports.figures.compare import Figure
 from wmrlab.reports.figures.render import MEDIA_TYPES, FigureSize, check_figure_format, render_figures, zip_figures
 from wmrlab.reports.figures.window import TimeWindow
@@ -38,8 +40,8 @@ def export_figure(runs: Iterable[StoredRun], tuning: TuningRecord | None, select
     else:
         tuning_kinds = [k for k in wanted if k in TUNING_KINDS]
         if tuning_kinds and wanted != list(KINDS):
-            raise SpecError("kind", tuning_kinds[0], f"the {tuning_kinds[0]} figure is a tuning's: name it with "
-                            "tuning")
+            raise SpecError("kind", tuning_kinds[0],
+                            f"the {tuning_kinds[0]} figure is a tuning's: name it with tuning")
         figures = run_figures(runs, [k for k in wanted if k in RUN_KINDS], window, group=group)
         if kinds == "all":  # every figure of the view: the motors' one only when a run has DC motors
             figures = {k: f for k, f in figures.items() if k != "machine" or f["data"]}
@@ -53,8 +55,8 @@ def export_campaign_figure(record: CampaignRecord, read_rows: ReadRows | None,
                            look: CampaignLook = CampaignLook(), fmt: str = "svg",
                            size: FigureSize = FigureSize()) -> Export:
     """A campaign's figures (`campaign_catalog`) of `metric` as one file, or several as a .zip; `read_rows()`
-    gives its result rows (read for another metric only), `read_samples(limit)` its first sample rows (read for
-    the scatter panels only)."""
+    gives its result rows (read for another metric only), `read_samples(limit)` its first sample rows (read
+    for the scatter panels only)."""
     check_figure_format(fmt)
     summary = campaign_summary(record, read_rows, metric)
     figures, _ = figures_reading_rows(record.layout, summary, read_samples, kinds, look)

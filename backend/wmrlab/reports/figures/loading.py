@@ -15,19 +15,19 @@ from wmrlab.reports.figures.downsample import minmax_indices
 from wmrlab.reports.figures.runs import FigureRun
 from wmrlab.reports.figures.window import TimeWindow
 from wmrlab.reports.run_series import figure_series
-from wmrlab.reports.timeseries import RunSeries
+from wmrlab.reports.timeseries import ChannelSeries
 
 MAX_POINTS = 3000  # samples per trace on the page and in an export
 
 
-def figure_run(record: RunRecord, series: RunSeries, window: TimeWindow = TimeWindow(),
+def figure_run(record: RunRecord, series: ChannelSeries, window: TimeWindow = TimeWindow(),
                max_points: int = MAX_POINTS) -> FigureRun:
     """A stored run's record and series as a figure draws them."""
     return series_figure_run(record.id, record.controller, series, record.scenario or {}, dict(record.gains),
                              record.tuning_id, window, max_points)
 
 
-def series_figure_run(run_id: int, controller: str, series: RunSeries, scenario: Mapping[str, Any],
+def series_figure_run(run_id: int, controller: str, series: ChannelSeries, scenario: Mapping[str, Any],
                       gains: Mapping[str, float] | None = None, tuning_id: int | None = None,
                       window: TimeWindow = TimeWindow(), max_points: int = MAX_POINTS) -> FigureRun:
     """A run's series, stored or just simulated, as a figure draws it: cut to `window`, sampled for plotting."""

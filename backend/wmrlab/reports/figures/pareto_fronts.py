@@ -1,5 +1,6 @@
-"""Pareto fronts of NSGA-II tunings: the tuned objective (log axis) against the second objective (control energy
-or peak torque), a stepped line of non-dominated gain sets per front, each point's gains in its hover text.
+"""Pareto fronts of NSGA-II tunings: the tuned objective (log axis) against the second objective (control
+energy or peak torque), a stepped line of non-dominated gain sets per front, each point's gains in its hover
+text.
 `pareto_figure` with no fronts is the template a page fills with fronts it holds (a benchmark's)."""
 
 from __future__ import annotations
@@ -51,4 +52,5 @@ def tuning_fronts(controller: str, spec: Mapping[str, Any], result: Mapping[str,
     objective = str(spec.get("objective", "itae"))
     against = str((spec.get("optimizer") or {}).get("against", "control_energy"))
     points = (result or {}).get("front") or []
-    return ([ParetoFront(controller_label(controller), controller, points)] if points else []), objective, against
+    fronts = [ParetoFront(controller_label(controller), controller, points)] if points else []
+    return fronts, objective, against
