@@ -196,16 +196,19 @@ class _Robot:
         """φ̇_R, φ̇_L: the wheel joints' speeds, positive forward."""
         return tuple(s * self.data.qvel[a] for s, a in zip(self.signs, self.dofadr))
 
-    def record(self, row: np.ndarray) -> None:
-        """Write the raw state that `_channels` reads into `row` (layout `_Layout`)."""
+    def record(self, row: np.ndarray, wheels: bool = True) -> None:
+        """Write the raw state that `_channels` reads into `row` (layout `_Layout`); without `wheels`, only
+        what the pose and velocities need (the wheels' slip and loads left 0)."""
         m, data, lay = self.model, self.data, self.layout
-        mujoco.mj_rnePostConstraint(m, data)
         row[lay.anchor: lay.anchor + 3 * m.njnt] = data.xanchor.ravel()
         row[lay.xpos: lay.xpos + 3 * m.nbody] = data.xpos.ravel()
-        row[lay.qvel: lay.qvel + m.nv] = data.qvel
-        row[lay.load: lay.load + m.nbody] = data.cfrc_ext[:, 5]
-        for body, first in zip((self.base, *self.wheel_bodies), lay.velocities):
+        bodies = (self.base, *self.wheel_bodies) if wheels else (self.base,)
+        for body, first in zip(bodies, lay.velocities):
             mujoco.mj_objectVelocity(m, data, mujoco.mjtObj.mjOBJ_BODY, body, row[first: first + 6], 0)
+        if wheels:
+            mujoco.mj_rnePostConstraint(m, data)
+            row[lay.qvel: lay.qvel + m.nv] = data.qvel
+            row[lay.load: lay.load + m.nbody] = data.cfrc_ext[:, 5]
 
 
 class _Layout:
@@ -260,15 +263,16 @@ def simulate_batch(setup: SimulationSetup, ref: np.ndarray, gain_rows: np.ndarra
     names = realistic_kernel.REALISTIC_M_NAMES if setup.realistic else kernel.M_NAMES
     rows = []
     for row in gain_rows:
-        values = simulate(setup, ref, row)[1].as_dict()
+        values = simulate(setup, ref, row, wheels=False)[1].as_dict()
         values["diverged_at"] = -1.0 if values["diverged_at"] is None else values["diverged_at"]
         rows.append([float(values[name]) for name in names])
     return np.array(rows).reshape(len(gain_rows), len(names)), names
 
 
-def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | None = None):
+def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | None = None, wheels: bool = True):
     """One run of `setup` (with the gains of `gain_row` in kernel layout, if given) in MuJoCo against the
-    reference table `ref` (`simulate.reference_table`): (series rows × CHANNELS, Metrics)."""
+    reference table `ref` (`simulate.reference_table`): (series rows × CHANNELS, Metrics). Without `wheels`
+    the slip and load channels are left 0 (for the metrics alone, which do not read them)."""
     from wmrlab.core.simulate import kernel_parameters, noise_table
 
     _refuse_unsupported(setup)
@@ -331,7 +335,7 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
             queue.append(_command(loop._computed_torque(u1, u2, v_m, w_m, P), speeds, setup.actuator, motors))
             if sample >= delay:
                 held = queue.pop(0)
-        robot.record(raw[k])
+        robot.record(raw[k], wheels)
         wheel = motors.wheel_torques() if motors is not None else held[:2]
         currents = motors.currents if motors is not None else (0.0, 0.0)
         commands[k] = vc, wc, *held[:2], v_m, w_m, *currents, *held[2:4], *wheel, *held[4:]
