@@ -71,3 +71,27 @@ def test_a_simulation_gives_the_scenario_it_ran():
 def test_exactly_one_stored_source(stored):
     with pytest.raises(SpecError, match="exactly one of run or tuning"):
         wmrlab.open(stored[0]).controller()
+
+
+def test_a_stored_tuning_gives_its_best_gains_on_its_first_scenario(stored):
+    from wmrlab.db.repositories import JobStore, TuningStore
+    from wmrlab.lab.inputs import tuning_spec
+
+    url = stored[0]
+    spec = tuning_spec("tuning/bsc")
+    db = Database(url)
+    job, _ = JobStore(db).submit("tune", {})
+    tunings = TuningStore(db)
+    best = {**spec.scenarios[0][0].full_gains(), "kx": 4.25}
+    with db.write() as session:
+        tuning_id = tunings.start(session, job.id, spec.controller, spec.normalised(), spec.seed)
+    with pytest.raises(SpecError, match="no best gains yet"):
+        wmrlab.open(url).controller(tuning=tuning_id)
+    with db.write() as session:
+        tunings.finish(session, tuning_id, best_gains=best, best_objective=0.0123, stopped_by="generations",
+                       result=None)
+    db.dispose()
+    law = wmrlab.open(url).controller(tuning=tuning_id)
+    assert law.setup.controller == spec.controller and law.setup.gains.kx == 4.25
+    assert law.setup.trajectory == spec.scenarios[0][0].to_setup().trajectory
+    assert law.provenance == f"tuning {tuning_id} (best objective 0.0123)"
