@@ -3,13 +3,17 @@ presets and realism layers included) and, on the command line, scenario files; e
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
+from tests.cli_runner import cli_runner
 from wmrlab.benchmark import BenchmarkSpec
 from wmrlab.benchmark.machine_suite import machine_names
 from wmrlab.benchmark.scenario_sources import inline_scenario_files
 from wmrlab.benchmark.suite import SHAPES
+from wmrlab.cli.main import app
 from wmrlab.scenario import SpecValidationError, load_document
 
 MINE = {"name": "my burger", "robot": "turtlebot3_burger", "as_built": True, "duration": 2.0,
@@ -84,3 +88,20 @@ def test_scenario_files_are_read_relative_to_the_spec(tmp_path):
     spec = BenchmarkSpec.parse(document)
     assert spec.scenarios == ["circle", "slow"]
     assert _scenario(spec, "slow").robot_preset == "turtlebot3_waffle_pi"
+
+
+def test_wmrlab_benchmark_reads_a_specs_scenario_files_and_prints_its_findings(tmp_path):
+    (tmp_path / "slow.toml").write_text('name = "slow waffle"\nrobot = "turtlebot3_waffle_pi"\nas_built = true\n'
+                                        'duration = 0.5\n', encoding="utf-8")
+    (tmp_path / "spec.toml").write_text('controllers = ["bsc", "bsc_npid"]\nscenarios = ["slow.toml"]\n'
+                                        'optimizers = ["random"]\nbudget = 5\npopulation = 5\nseeds = 2\n',
+                                        encoding="utf-8")
+    runner = cli_runner()
+    result = runner.invoke(app, ["benchmark", str(tmp_path / "spec.toml"), "--workers", "1", "-q", "--json"])
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert report["spec"]["scenarios"] == ["slow waffle"] and len(report["cells"]) == 4
+    assert report["spec"]["scenario_tables"]["slow waffle"]["robot"] == "turtlebot3_waffle_pi"
+    tables = runner.invoke(app, ["benchmark", str(tmp_path / "spec.toml"), "--workers", "1", "-q"])
+    assert [f"- {f['text']}" for f in report["findings"]] == \
+        [line for line in tables.stdout.splitlines() if line.startswith("- ")]
