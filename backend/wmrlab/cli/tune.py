@@ -66,18 +66,57 @@ def tune_command(
     if seed is not None:
         data["seed"] = seed
     spec = TuningSpec.parse(data, base_dir=spec_file.parent)
+    leaders = _leaders(spec)
     progress = ProgressLine(spec.total_generations, enabled=not quiet, budget=spec.simulation_budget)
     try:
-        result = run_tuning(spec, on_generation=progress)
+        result = run_tuning(spec, on_generation=progress, objective=leaders)
     finally:
         progress.close()
+    validation = _validation(spec, result, leaders)
     if out is not None:
-        write_output(out, json.dumps(result.as_dict(), indent=2) + "\n")
+        full = {**result.as_dict(), **({} if validation is None else {"validation": validation})}
+        write_output(out, json.dumps(full, indent=2) + "\n")
     thesis = gains_dict(thesis_gains(spec.controller))
     if as_json:
-        print_json(json_summary(result, objective_of(spec, thesis)))
+        summary = json_summary(result, objective_of(spec, thesis))
+        print_json(summary if validation is None else {**summary, "validation": validation})
         return
-    typer.echo(text_summary(result, thesis))
+    typer.echo(text_summary(result, thesis) + ("" if validation is None else "\n\n" + validation_text(validation)))
+
+
+def _leaders(spec):
+    """With `[validate]` (and one objective): the spec's objective keeping the best distinct gain sets."""
+    from wmrlab.tuning.optimizer_spec import MULTI_OBJECTIVE
+
+    if spec.validate_in is None or spec.optimizer.type in MULTI_OBJECTIVE:
+        return None
+    from wmrlab.core.engines import engine_module
+    from wmrlab.tuning.leaders import Leaders
+    from wmrlab.tuning.objective import PopulationObjective
+
+    engine_module(spec.validate_in.engine)  # one line naming the extra before the tuning, not after it
+    return Leaders(PopulationObjective.for_spec(spec), spec.controller, spec.objective)
+
+
+def _validation(spec, result: TuningResult, leaders) -> dict | None:
+    if spec.validate_in is None or not result.history:
+        return None
+    from wmrlab.tuning.validation import validate_tuning
+
+    found = (result.front or []) + (leaders.entries() if leaders is not None else [])
+    return validate_tuning(spec, [r.as_dict() for r in result.history], found)
+
+
+def validation_text(validation: dict) -> str:
+    """The `[validate]` outcome: per gain set both objectives and their ratio, then Spearman's rho."""
+    engine, metric = validation["engine"], validation["objective"]
+    rows = [[i + 1, e["wmrlab"], e[engine], "—" if e["ratio"] is None else f"{e['ratio']:.3f}"]
+            for i, e in enumerate(validation["sets"])]
+    rho = validation["spearman"]
+    return "\n".join([f"Validated in {engine}: the {len(rows)} best distinct gain sets",
+                      format_table(["set", f"{metric} wmrlab", f"{metric} {engine}", "ratio"], rows),
+                      f"Spearman rank correlation: {'—' if rho is None else f'{rho:.3f}'} "
+                      f"({validation['elapsed']:.2f} s)"])
 
 
 def json_summary(result: TuningResult, thesis_objective: float) -> dict:
