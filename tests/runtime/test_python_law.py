@@ -80,3 +80,17 @@ def test_batch_and_ensemble_run_it_row_by_row():
     np.testing.assert_allclose(batch.values, reference.values, rtol=1e-9, atol=1e-12)
     ensemble = simulate_ensemble([stepped, compiled])
     np.testing.assert_allclose(ensemble.values[0], ensemble.values[1], rtol=1e-9, atol=1e-12)
+
+
+def test_the_listings_say_it_runs_outside_the_compiled_loop():
+    import json
+
+    from tests.cli_runner import cli_runner
+    from wmrlab.api.schemas.controllers import ControllerPublic
+    from wmrlab.cli.main import app
+
+    listed = json.loads(cli_runner().invoke(app, ["controllers", "--json"]).stdout)["controllers"]
+    compiled = {c["name"]: c["compiled"] for c in listed}
+    assert compiled["python_bsc"] is False and compiled["bsc"] is True
+    assert "python_bsc: runs in Python outside the compiled loop" in cli_runner().invoke(app, ["controllers"]).stdout
+    assert ControllerPublic.of(controllers.get("python_bsc")).compiled is False

@@ -17,11 +17,15 @@ def controllers_command(
     refused = controllers.refused_plugins()
     if json_output:
         print_json({"controllers": [{"name": c.name, "label": c.label, "source": c.source,
-                                     "gains": list(c.gain_names), "equations": list(c.equations)}
+                                     "gains": list(c.gain_names), "equations": list(c.equations),
+                                     "compiled": c.compiled}
                                     for c in installed],
                     "refused": [r.as_dict() for r in refused]})
         return
     rows = [[c.name, c.label, c.source, " ".join(c.gain_names)] for c in installed]
     typer.echo(format_table(["name", "label", "from", "gains"], rows, align_left=4))
+    for c in installed:
+        if not c.compiled:
+            typer.echo(f"{c.name}: runs in Python outside the compiled loop (slower)")
     for plugin in refused:
         typer.echo(plugin.line())

@@ -27,13 +27,15 @@ class ControllerPublic(BaseModel):
     options: list[str] = Field(description="Scenario options the controller reads (e.g. npid_delta)")
     equations: list[str] = Field(description="The equations (of the thesis or another source) the law implements")
     source: str = Field(description='"wmrlab" for the built-in controllers, else the providing package')
+    compiled: bool = Field(True, description="False for a law that runs in Python outside the compiled loop: "
+                                             "its runs are slower")
 
     @classmethod
     def of(cls, controller: Controller) -> ControllerPublic:
         return cls(
             name=controller.name, label=controller.label, colour=controller.colour,
             description=controller.description, options=list(controller.options),
-            equations=list(controller.equations), source=controller.source,
+            equations=list(controller.equations), source=controller.source, compiled=controller.compiled,
             gains=[GainPublic(name=g.name, symbol=g.symbol, unit=g.unit, description=g.description,
                               default=g.default, thesis=g.default, bounds=g.bounds) for g in controller.gains],
         )
