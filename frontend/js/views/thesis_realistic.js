@@ -109,6 +109,7 @@ function page(data) {
     rankings(data, [...tables.keys()]),
     section("Tables 5.10–5.15 on the machine",
       h("p", { class: "muted small" }, "Status: diverged (the run stopped early), lost tracking (e_pose above 0.5 m in the last 10 % of the run) or tracks. Costs: the largest armature current and voltage, ∫ (u_R i_R + u_L i_L) dt, and the share of the samples at each limit. In MuJoCo: the same run with MuJoCo as the plant, on the thesis robot with its motors and on the TurtleBot3 Burger as built (its motors and encoders), at the same rate."),
+      h("div", { class: "form-actions" }, h("button", { type: "button", "data-action": "run-mujoco" }, "Fill the MuJoCo column (minutes on the server)")),
       [...tables.entries()].map(([name, list]) => tableNode(name, list))),
     gainsTable(data),
   ];
@@ -140,7 +141,11 @@ export async function render(root, { query: params }) {
     }
     replace(body, page(data));
     root.dataset.ready = "true";
-    fillMujoco(body, data.rate, () => stopped);
+    body.querySelector("[data-action=run-mujoco]").addEventListener("click", (event) => {
+      event.target.disabled = true;
+      event.target.textContent = "Simulating every run in MuJoCo on the server…";
+      fillMujoco(body, data.rate, () => stopped);
+    });
   };
   await load();
   return () => {

@@ -13,7 +13,7 @@ export function mujocoHeads() {
 }
 
 export function mujocoCells() {
-  return MUJOCO_ROBOTS.map(([robot]) => h("td", { class: "num muted", "data-mujoco": robot }, "…"));
+  return MUJOCO_ROBOTS.map(([robot]) => h("td", { class: "num muted", "data-mujoco": robot }, "—"));
 }
 
 function cellText(cell) {
@@ -45,4 +45,6 @@ export async function fillMujoco(root, rate, stopped) {
     }
   }
   root.dataset.mujocoReady = "true";
+  const button = root.querySelector("[data-action=run-mujoco]");
+  if (button) button.textContent = "MuJoCo column filled";
 }
