@@ -92,3 +92,15 @@ def test_settings_are_its_gains_and_bad_ones_name_the_field():
         NmpcSettings(steps=0)
     with pytest.raises(SpecError, match="gains.w_torque"):
         NmpcSettings(w_torque=-1.0)
+
+
+def test_it_plans_with_the_limit_the_actuators_apply():
+    """The plant's torque limit (the one the loop clips at), and the DC motors' current limit below it."""
+    from dataclasses import replace
+
+    from wmrlab.core.controllers.nmpc import NmpcLaw
+
+    setup = SimulationSetup("nmpc", plant=RobotParams(torque_limit=20.45), control=SampledControl(50.0))
+    assert NmpcLaw(setup).solver.limit == 20.45
+    motors = replace(setup, plant=RobotParams(torque_limit=40.0), actuator=Actuator(type="dc_motor"))
+    assert NmpcLaw(motors).solver.limit == pytest.approx(20.45)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from contextlib import contextmanager
+from dataclasses import replace
 
 from wmrlab.core.controllers.base import Gain
 from wmrlab.core.controllers.python_law import python_controller
@@ -40,7 +41,9 @@ class NmpcLaw:
         g = setup.gains
         self.settings = NmpcSettings(horizon=g.horizon, steps=int(round(g.steps)), w_pose=g.w_pose,
                                      w_heading=g.w_heading, w_velocity=g.w_velocity, w_torque=g.w_torque)
-        self.solver = NmpcSolver(setup.robot, setup.actuator, setup.dynamics, self.settings, setup.trajectory)
+        # the nominal model's equations with the limit the actuators apply (the plant's, as the loop clips)
+        robot = replace(setup.robot, torque_limit=setup.plant_params.torque_limit)
+        self.solver = NmpcSolver(robot, setup.actuator, setup.dynamics, self.settings, setup.trajectory)
         for laws in _RECORDERS:
             laws.append(self)
 
