@@ -25,8 +25,8 @@ def service(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def mcap(tmp_path_factory):
-    run = wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0}, "trajectory": {"type": "eight"},
-                           "duration": 20.0, "plant": PLANT})
+    run = wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0},
+                           "trajectory": {"type": "eight"}, "duration": 20.0, "plant": PLANT})
     directory = write_bag2(tmp_path_factory.mktemp("bag") / "log", run_channels(run, every=10), "mcap")
     return next(directory.glob("*.mcap")).read_bytes()
 

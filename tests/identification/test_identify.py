@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 import pytest
 
 import wmrlab
@@ -15,14 +14,15 @@ from tests.cli_runner import cli_runner
 from tests.logs.bags import run_channels, write_bag2, write_csv
 from wmrlab.cli.main import app
 from wmrlab.errors import SpecError
-from wmrlab.identification import identify, motion, preset_text, replay
+from wmrlab.identification import identify, motion, replay
 from wmrlab.logs import read_log
 from wmrlab.scenario import robots
 from wmrlab.scenario.loading import load_scenario
 
 BASE = robots.get("thesis").robot
 PLANT = {"mass": 1.1 * BASE.mass, "inertia": 1.2 * BASE.inertia, "wheel_friction": [0.05, 0.01]}
-TRUTH = {"effective_mass": PLANT["mass"], "yaw_inertia": PLANT["inertia"] - PLANT["mass"] * BASE.com_offset**2,
+TRUTH = {"effective_mass": PLANT["mass"],
+         "yaw_inertia": PLANT["inertia"] - PLANT["mass"] * BASE.com_offset**2,
          "coulomb": 0.05, "viscous": 0.01}
 NOISE = {"phi_dot_r": 0.02, "phi_dot_l": 0.02, "tau_r": 0.3, "tau_l": 0.3, "x": 0.005, "y": 0.005}
 GAP = (10.0, 10.5)
@@ -31,8 +31,8 @@ GAP = (10.0, 10.5)
 @pytest.fixture(scope="module")
 def eight():
     # gentle velocity gains: the torques of a robot that starts from rest, not the thesis's thousands of N·m
-    return wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0}, "trajectory": {"type": "eight"},
-                            "duration": 40.0, "dt": 0.001, "plant": PLANT})
+    return wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0},
+                            "trajectory": {"type": "eight"}, "duration": 40.0, "dt": 0.001, "plant": PLANT})
 
 
 def test_a_noise_free_log_gives_the_truth_within_3_percent_and_friction_within_5(eight, tmp_path):
@@ -63,12 +63,13 @@ def test_a_noisy_log_gives_the_truth_within_its_own_intervals(eight, tmp_path):
 
 def test_a_log_that_never_turns_says_the_yaw_inertia_is_not_determined(tmp_path):
     straight = wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0}, "duration": 12.0,
-                                "trajectory": {"type": "linear"}, "initial_pose": [0.0, 0.0, math.atan2(2, 1)],
-                                "plant": PLANT})
+                                "trajectory": {"type": "linear"},
+                                "initial_pose": [0.0, 0.0, math.atan2(2, 1)], "plant": PLANT})
     result = identify(read_log(write_csv(tmp_path / "straight.csv", run_channels(straight))), BASE, "thesis")
     yaw = result.estimate("yaw_inertia")
     assert not yaw.identified and yaw.low is None and "hardly turns" in yaw.note
-    assert yaw.value == pytest.approx(BASE.inertia - BASE.mass * BASE.com_offset**2)  # the base's, not a guess
+    # the base's, not a guess
+    assert yaw.value == pytest.approx(BASE.inertia - BASE.mass * BASE.com_offset**2)
     assert result.robot.inertia == pytest.approx(BASE.inertia - BASE.mass * BASE.com_offset**2
                                                  + result.robot.mass * BASE.com_offset**2)
     assert result.estimate("effective_mass").value == pytest.approx(TRUTH["effective_mass"], rel=0.03)
@@ -76,13 +77,15 @@ def test_a_log_that_never_turns_says_the_yaw_inertia_is_not_determined(tmp_path)
 
 def test_the_preset_file_is_a_robot_a_scenario_names_and_replays_better(eight, tmp_path):
     bag = write_bag2(tmp_path / "log", run_channels(eight, every=10, drop=GAP))
-    done = cli_runner().invoke(app, ["identify", str(bag), "--robot", "thesis", "-o", str(tmp_path / "mine.toml")])
+    done = cli_runner().invoke(app, ["identify", str(bag), "--robot", "thesis",
+                                     "-o", str(tmp_path / "mine.toml")])
     assert done.exit_code == 0, done.output
     assert "effective_mass" in done.output and "held-out, base" in done.output
     text = (tmp_path / "mine.toml").read_text()
     assert text.startswith("# Identified by `wmrlab identify` from the log 'log'") and "\n[robot]\n" in text
     scenario = tmp_path / "scenario.toml"
-    scenario.write_text('controller = "bsc"\nrobot = "mine.toml"\nduration = 1.0\n[trajectory]\ntype = "eight"\n')
+    scenario.write_text('controller = "bsc"\nrobot = "mine.toml"\nduration = 1.0\n'
+                        '[trajectory]\ntype = "eight"\n')
     robot = load_scenario(scenario).robot.build()
     assert robot.mass == pytest.approx(PLANT["mass"], rel=0.03)
     assert robot.wheel_friction[0] == pytest.approx(0.05, rel=0.05)
@@ -104,4 +107,3 @@ def test_a_log_without_torques_and_a_robot_file_without_a_table_are_named(eight,
     with pytest.raises(SpecError) as caught:
         load_scenario(scenario)
     assert caught.value.field == "robot" and "[robot] table" in str(caught.value)
-    assert np.isfinite(BASE.mass)

@@ -1,5 +1,6 @@
-"""A velocity-commanded robot's drive from a log of known truth: v and ω made from smooth commands by first-order
-lags of known time constants (closed form), logged as CSV without torques, with noise and a gap."""
+"""A velocity-commanded robot's drive from a log of known truth: v and ω made from smooth commands by
+first-order lags of known time constants (closed form), logged as CSV without torques, with noise and a
+gap."""
 
 from __future__ import annotations
 
@@ -55,5 +56,6 @@ def test_identify_prints_the_drive_of_a_log_without_torques_and_refuses_a_robot_
     done = cli_runner().invoke(app, ["identify", str(path)])
     assert done.exit_code == 0 and "first-order lags" in done.output and "0.2490" in done.output, done.output
     done = cli_runner().invoke(app, ["identify", str(path), "-o", str(tmp_path / "robot.toml")])
-    assert isinstance(done.exception, UsageError) and "--output" in str(done.exception)  # exit 2 from `wmrlab`
+    # a UsageError: `wmrlab` exits 2 with it
+    assert isinstance(done.exception, UsageError) and "--output" in str(done.exception)
     assert not (tmp_path / "robot.toml").exists()

@@ -16,14 +16,15 @@ WHEELS = ("wheel_right_joint", "wheel_left_joint")
 
 def run_channels(run, every: int = 10, noise: dict[str, float] | None = None, seed: int = 0,
                  drop: tuple[float, float] | None = None) -> dict[str, np.ndarray]:
-    """A run's channels as a log holds them, every `every`-th sample: wheel angles and speeds (from v, ω, r, L),
-    efforts, pose and twist, commanded velocities; Gaussian `noise` (standard deviation by channel) added, and
-    the samples with drop[0] <= t < drop[1] left out (a dropped-message gap)."""
+    """A run's channels as a log holds them, every `every`-th sample: wheel angles and speeds (from v, ω, r,
+    L), efforts, pose and twist, commanded velocities; Gaussian `noise` (standard deviation by channel) added,
+    and the samples with drop[0] <= t < drop[1] left out (a dropped-message gap)."""
     p = run.spec.plant.over(run.spec.robot).build() if run.spec.plant else run.spec.robot.build()
     frame = run.to_pandas()
     t = frame.index.to_numpy()
     v, omega = frame["v"].to_numpy(), frame["omega"].to_numpy()
-    speed_r, speed_l = (v + p.half_track * omega) / p.wheel_radius, (v - p.half_track * omega) / p.wheel_radius
+    speed_r = (v + p.half_track * omega) / p.wheel_radius
+    speed_l = (v - p.half_track * omega) / p.wheel_radius
     dt = np.diff(t)
     angle = [np.concatenate([[0.0], np.cumsum(0.5 * (s[1:] + s[:-1]) * dt)]) for s in (speed_r, speed_l)]
     out = {"t": t, "phi_r": angle[0], "phi_l": angle[1], "phi_dot_r": speed_r, "phi_dot_l": speed_l,
@@ -41,24 +42,25 @@ def run_channels(run, every: int = 10, noise: dict[str, float] | None = None, se
 
 
 def _messages(channels: dict[str, np.ndarray]):
-    JointState, Odometry, Twist = (STORE.types[n] for n in ("sensor_msgs/msg/JointState", "nav_msgs/msg/Odometry",
-                                                             "geometry_msgs/msg/Twist"))
+    JointState, Odometry, Twist = (STORE.types[n] for n in (
+        "sensor_msgs/msg/JointState", "nav_msgs/msg/Odometry", "geometry_msgs/msg/Twist"))
     Header, Time = STORE.types["std_msgs/msg/Header"], STORE.types["builtin_interfaces/msg/Time"]
-    g = {n: STORE.types[f"geometry_msgs/msg/{n}"] for n in ("Pose", "PoseWithCovariance", "Point", "Quaternion",
-                                                              "Vector3", "TwistWithCovariance")}
+    g = {n: STORE.types[f"geometry_msgs/msg/{n}"]
+         for n in ("Pose", "PoseWithCovariance", "Point", "Quaternion", "Vector3", "TwistWithCovariance")}
     for i, t in enumerate(channels["t"]):
         stamp = Time(sec=int(t), nanosec=int(round((t - int(t)) * 1e9)) % 1_000_000_000)
         ns = int(round(t * 1e9)) + 1_000_000_000  # the bag's clock starts at 1 s
         c = {k: float(a[i]) for k, a in channels.items()}
         # the left wheel first, as a robot may list them
-        yield "/joint_states", ns, JointState(header=Header(stamp=stamp, frame_id=""), name=[WHEELS[1], WHEELS[0]],
-                                              position=np.array([c["phi_l"], c["phi_r"]]),
-                                              velocity=np.array([c["phi_dot_l"], c["phi_dot_r"]]),
-                                              effort=np.array([c["tau_l"], c["tau_r"]]))
+        yield "/joint_states", ns, JointState(
+            header=Header(stamp=stamp, frame_id=""), name=[WHEELS[1], WHEELS[0]],
+            position=np.array([c["phi_l"], c["phi_r"]]), velocity=np.array([c["phi_dot_l"], c["phi_dot_r"]]),
+            effort=np.array([c["tau_l"], c["tau_r"]]))
         half = 0.5 * c["theta"]
         pose = g["Pose"](position=g["Point"](x=c["x"], y=c["y"], z=0.0),
                          orientation=g["Quaternion"](x=0.0, y=0.0, z=math.sin(half), w=math.cos(half)))
-        twist = Twist(linear=g["Vector3"](x=c["v"], y=0.0, z=0.0), angular=g["Vector3"](x=0.0, y=0.0, z=c["omega"]))
+        twist = Twist(linear=g["Vector3"](x=c["v"], y=0.0, z=0.0),
+                      angular=g["Vector3"](x=0.0, y=0.0, z=c["omega"]))
         yield "/odom", ns, Odometry(header=Header(stamp=stamp, frame_id="odom"), child_frame_id="base_link",
                                     pose=g["PoseWithCovariance"](pose=pose, covariance=np.zeros(36)),
                                     twist=g["TwistWithCovariance"](twist=twist, covariance=np.zeros(36)))
@@ -76,7 +78,8 @@ def write_bag2(path: Path, channels: dict[str, np.ndarray], storage: str = "sqli
 
     plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
     with Writer(path, version=9, storage_plugin=plugin) as writer:
-        connections = {topic: writer.add_connection(topic, msgtype, typestore=STORE) for topic, msgtype in TYPES.items()}
+        connections = {topic: writer.add_connection(topic, msgtype, typestore=STORE)
+                       for topic, msgtype in TYPES.items()}
         for topic, ns, message in _messages(channels):
             writer.write(connections[topic], ns, STORE.serialize_cdr(message, TYPES[topic]))
     return path
@@ -88,7 +91,8 @@ def write_bag1(path: Path, channels: dict[str, np.ndarray]) -> Path:
 
     store = get_typestore(Stores.ROS1_NOETIC)
     with Writer(path) as writer:
-        connections = {topic: writer.add_connection(topic, msgtype, typestore=store) for topic, msgtype in TYPES.items()}
+        connections = {topic: writer.add_connection(topic, msgtype, typestore=store)
+                       for topic, msgtype in TYPES.items()}
         for topic, ns, message in _messages(channels):
             writer.write(connections[topic], ns, STORE.cdr_to_ros1(STORE.serialize_cdr(message, TYPES[topic]),
                                                                    TYPES[topic]))

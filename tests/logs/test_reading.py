@@ -1,6 +1,6 @@
-"""Logs written by rosbags' own writers (rosbag2 SQLite and MCAP, rosbag1) and as CSV from a simulated run of an
-off-nominal plant, read back onto one time base: every channel as the run had it, the dropped messages and a
-spike reported and left NaN, and wrong topics, joints and columns named."""
+"""Logs written by rosbags' own writers (rosbag2 SQLite and MCAP, rosbag1) and as CSV from a simulated run of
+an off-nominal plant, read back onto one time base: every channel as the run had it, the dropped messages and
+a spike reported and left NaN, and wrong topics, joints and columns named."""
 
 from __future__ import annotations
 
@@ -26,7 +26,8 @@ def logged():
 
 WRITERS = {"rosbag2-sqlite3": lambda p, c: write_bag2(p / "log", c, "sqlite3"),
            "rosbag2-mcap": lambda p, c: write_bag2(p / "log", c, "mcap"),
-           "rosbag1": lambda p, c: write_bag1(p / "log.bag", c), "csv": lambda p, c: write_csv(p / "log.csv", c)}
+           "rosbag1": lambda p, c: write_bag1(p / "log.bag", c),
+           "csv": lambda p, c: write_csv(p / "log.csv", c)}
 
 
 @pytest.mark.parametrize("kind", list(WRITERS))
@@ -42,8 +43,9 @@ def test_a_log_reads_back_as_the_run_logged_it(kind, logged, tmp_path):
         np.testing.assert_allclose(series.channels[name][outside], truth[outside], atol=1e-6, err_msg=name)
     inside = (series.t > DROP[0]) & (series.t < DROP[1] - 0.011)
     assert all(np.isnan(values[inside]).all() for values in series.channels.values())  # never filled
-    assert {(g.topic if kind != "csv" else "csv", round(g.start, 2), round(g.end, 2)) for g in series.gaps} == {
-        (topic, 1.99, 2.3) for topic in (("/joint_states", "/odom", "/cmd_vel") if kind != "csv" else ("csv",))}
+    topics = ("/joint_states", "/odom", "/cmd_vel") if kind != "csv" else ("csv",)
+    assert {(g.topic, round(g.start, 2), round(g.end, 2)) for g in series.gaps} == {
+        (topic, 1.99, 2.3) for topic in topics}
     frame = series.to_pandas()
     assert frame.index.name == "t" and frame.attrs["units"]["tau_r"] == "N·m"
 
@@ -63,8 +65,9 @@ def test_inspect_lists_topics_rates_and_uses(logged, tmp_path):
     path = write_bag2(tmp_path / "log", logged[1], "mcap")
     summary = inspect_log(path)
     assert [(t.topic, t.msgtype, t.read_as) for t in summary.topics] == [
-        ("/cmd_vel", "geometry_msgs/msg/Twist", "cmd_vel"), ("/joint_states", "sensor_msgs/msg/JointState",
-                                                            "joint_states"), ("/odom", "nav_msgs/msg/Odometry", "odom")]
+        ("/cmd_vel", "geometry_msgs/msg/Twist", "cmd_vel"),
+        ("/joint_states", "sensor_msgs/msg/JointState", "joint_states"),
+        ("/odom", "nav_msgs/msg/Odometry", "odom")]
     assert summary.topics[0].count == len(logged[1]["t"]) and summary.duration == pytest.approx(4.0)
     assert any("identify a torque-driven robot" in use for use in summary.uses)
     done = cli_runner().invoke(app, ["log", "inspect", str(path)])

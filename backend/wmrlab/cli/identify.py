@@ -37,15 +37,18 @@ def _figures_row(label: str, figures: dict) -> list:
 
 
 def _report(result) -> str:
-    rows = [[e.name, e.value, e.low, e.high, e.unit, "" if e.identified else e.note] for e in result.estimates]
+    rows = [[e.name, e.value, e.low, e.high, e.unit, "" if e.identified else e.note]
+            for e in result.estimates]
     lines = [f"{result.source}: {result.log['duration']:.2f} s at {result.log['rate']:.4g} Hz, "
-             f"{result.log['gaps']} gaps, {result.log['outliers']} outliers; base robot {result.base_name}", "",
+             f"{result.log['gaps']} gaps, {result.log['outliers']} outliers; base robot {result.base_name}",
+             "",
              format_table(["parameter", "value", "95 % low", "95 % high", "unit", "note"], rows), ""]
     lines += [f"not from this log: {note}" for note in result.notes]
     held = result.heldout
     refined = result.refinement
     rows = [_figures_row("fit (simulated)", result.fit["simulated"]),
-            _figures_row("held-out, identified", held["identified"]), _figures_row("held-out, base", held["base"])]
+            _figures_row("held-out, identified", held["identified"]),
+            _figures_row("held-out, base", held["base"])]
     if refined.get("heldout"):
         rows.append(_figures_row("held-out, refined", refined["heldout"]))
     lines += ["", f"prediction (held-out from {held['from']:.2f} s):",
@@ -58,10 +61,12 @@ def _report(result) -> str:
 
 
 def identify_command(log: Path = LOG, robot: str = ROBOT,
-                     output: Path | None = typer.Option(None, "--output", "-o", help="Write the identified robot "
-                                                        "to this file (TOML; use it as robot = \"FILE\")."),
-                     holdout: float = typer.Option(0.3, "--holdout", help="The last fraction of the log kept out "
-                                                   "of the fit and predicted."),
+                     output: Path | None = typer.Option(
+                         None, "--output", "-o",
+                         help="Write the identified robot to this file (TOML; use it as robot = \"FILE\")."),
+                     holdout: float = typer.Option(
+                         0.3, "--holdout",
+                         help="The last fraction of the log kept out of the fit and predicted."),
                      joint_states: str = JOINT_STATES, odom: str = ODOM, cmd_vel: str = CMD_VEL,
                      wheels: str = WHEELS,
                      as_json: bool = typer.Option(False, "--json", help="Print the result as JSON.")) -> None:
@@ -90,18 +95,22 @@ def _velocity_drive(series, holdout: float, output, as_json: bool) -> None:
     from wmrlab.identification import identify_velocity_drive
 
     if output is not None:
-        raise UsageError(f"--output {output}: the log has no wheel torques, only commands and velocities; a "
-                         "velocity-commanded robot's lags are printed, a robot file has no place for them yet")
+        raise UsageError(f"--output {output}: the log has no wheel torques, only commands and velocities; "
+                         "a velocity-commanded robot's lags are printed, a robot file has no place for them "
+                         "yet")
     drive = identify_velocity_drive(series, holdout)
     if as_json:
         emit(json.dumps(drive.as_dict(), indent=2))
         return
-    rows = [[lag.channel, lag.time_constant, lag.low, lag.high, lag.peak, lag.peak_rate] for lag in drive.lags]
+    rows = [[lag.channel, lag.time_constant, lag.low, lag.high, lag.peak, lag.peak_rate]
+            for lag in drive.lags]
     held = drive.heldout
     emit("\n".join([f"{drive.source}: no wheel torques; the drive as first-order lags of its commands", "",
-                    format_table(["channel", "T s", "95 % low", "95 % high", "peak |x|", "peak |ẋ| /s"], rows), "",
+                    format_table(["channel", "T s", "95 % low", "95 % high", "peak |x|", "peak |ẋ| /s"],
+                                 rows), "",
                     f"held-out RMS v {held['lag']['rms_v']:.4g} m/s, ω {held['lag']['rms_omega']:.4g} rad/s "
-                    f"(an instant drive: {held['instant']['rms_v']:.4g}, {held['instant']['rms_omega']:.4g})"]))
+                    f"(an instant drive: {held['instant']['rms_v']:.4g}, "
+                    f"{held['instant']['rms_omega']:.4g})"]))
 
 
 def replay_command(log: Path = LOG, robot: str = ROBOT, joint_states: str = JOINT_STATES, odom: str = ODOM,
@@ -113,7 +122,8 @@ def replay_command(log: Path = LOG, robot: str = ROBOT, joint_states: str = JOIN
     from wmrlab.logs import read_log
 
     name, params = base_robot(robot)
-    figures = replay(motion(read_log(log, log_topics(joint_states, odom, cmd_vel, wheels)), params), params).figures()
+    series = read_log(log, log_topics(joint_states, odom, cmd_vel, wheels))
+    figures = replay(motion(series, params), params).figures()
     if as_json:
         emit(json.dumps({"robot": name, **figures}, indent=2))
         return

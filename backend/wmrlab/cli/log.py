@@ -33,18 +33,19 @@ def _summary_text(summary) -> str:
         f"\n  {g.topic} {g.start:.3f}–{g.end:.3f} s ({', '.join(g.channels)})" for g in summary.gaps[:20]))
     lines.append(f"outliers (left out, NaN around them): {len(summary.outliers)}" + "".join(
         f"\n  {o.topic} {o.channel} at {o.time:.3f} s: {o.value:.6g}" for o in summary.outliers[:20]))
-    lines.append("usable for: " + ("; ".join(summary.uses) if summary.uses else "nothing wmrlab does (no wheel "
-                                   "torques with speeds, no pose with velocities)"))
+    nothing = "nothing wmrlab does (no wheel torques with speeds, no pose with velocities)"
+    lines.append("usable for: " + ("; ".join(summary.uses) if summary.uses else nothing))
     return "\n".join(lines)
 
 
 @app.command("inspect")
-def inspect_command(log: Path = LOG, joint_states: str = JOINT_STATES, odom: str = ODOM, cmd_vel: str = CMD_VEL,
-                    wheels: str = WHEELS,
+def inspect_command(log: Path = LOG, joint_states: str = JOINT_STATES, odom: str = ODOM,
+                    cmd_vel: str = CMD_VEL, wheels: str = WHEELS,
                     as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON."),
-                    output: Path | None = typer.Option(None, "--output", "-o", help="Write it to this file.")) -> None:
-    """Print a log's topics (type, messages, rate, span), its duration, the channels wmrlab reads from it on one
-    time base, the gaps and outliers found, and what it can be used for."""
+                    output: Path | None = typer.Option(None, "--output", "-o",
+                                                       help="Write it to this file.")) -> None:
+    """Print a log's topics (type, messages, rate, span), its duration, the channels wmrlab reads from it on
+    one time base, the gaps and outliers found, and what it can be used for."""
     from wmrlab.logs import inspect_log
 
     summary = inspect_log(log, log_topics(joint_states, odom, cmd_vel, wheels))

@@ -3,15 +3,15 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import typer
 
-LOG = typer.Argument(..., metavar="LOG", exists=True, help="A rosbag1 .bag, a rosbag2 directory (or its .db3 / .mcap "
-                     "file), or a .csv with a `t` column and named channels.")
+LOG = typer.Argument(..., metavar="LOG", exists=True,
+                     help="A rosbag1 .bag, a rosbag2 directory (or its .db3 / .mcap file), or a .csv with a "
+                          "`t` column and named channels.")
 JOINT_STATES = typer.Option("/joint_states", "--joint-states", help="The sensor_msgs/msg/JointState topic.")
 ODOM = typer.Option("/odom", "--odom", help="The nav_msgs/msg/Odometry topic.")
-CMD_VEL = typer.Option("/cmd_vel", "--cmd-vel", help="The geometry_msgs/msg/Twist topic of velocity commands.")
+CMD_VEL = typer.Option("/cmd_vel", "--cmd-vel",
+                       help="The geometry_msgs/msg/Twist topic of velocity commands.")
 WHEELS = typer.Option("wheel_right_joint,wheel_left_joint", "--wheels",
                       help="The right and the left wheel joint's names in the joint states, comma-separated.")
 

@@ -31,13 +31,13 @@ HOLDOUT = 0.3  # the last part of the log, kept out of the fit and predicted
 
 def structural_notes(base: RobotParams) -> list[str]:
     """What wheel torques and speeds can never separate, and so what stays at the base robot's value."""
-    return [f"mass and wheel_inertia: the torques give only m_t + 2 J_w/r²; wheel_inertia stays at the base's "
-            f"{base.wheel_inertia:g} kg·m² and mass is the rest",
-            f"inertia, com_offset and wheel_inertia: the torques give only I − m_t d² + 2 J_w L²/r²; com_offset "
-            f"stays at the base's {base.com_offset:g} m and inertia is the rest",
+    return [f"mass and wheel_inertia: the torques give only m_t + 2 J_w/r²; wheel_inertia stays at the "
+            f"base's {base.wheel_inertia:g} kg·m² and mass is the rest",
+            f"inertia, com_offset and wheel_inertia: the torques give only I − m_t d² + 2 J_w L²/r²; "
+            f"com_offset stays at the base's {base.com_offset:g} m and inertia is the rest",
             f"wheel_radius {base.wheel_radius:g} m, half_track {base.half_track:g} m, friction_smoothing "
-            f"{base.friction_smoothing:g} rad/s and torque_limit: the base's (the log's torques and speeds are "
-            "read with them)",
+            f"{base.friction_smoothing:g} rad/s and torque_limit: the base's (the log's torques and speeds "
+            "are read with them)",
             "motor constants: not identified (wmrlab reads no motor currents or voltages from a log)"]
 
 
@@ -72,7 +72,8 @@ def _split(m: Motion, holdout: float) -> tuple[Motion, Motion]:
     return m.part(m.t < cut), m.part(m.t >= cut)
 
 
-def identify(series: LogSeries, base: RobotParams, base_name: str = "", holdout: float = HOLDOUT) -> Identification:
+def identify(series: LogSeries, base: RobotParams, base_name: str = "",
+             holdout: float = HOLDOUT) -> Identification:
     """Identify a torque-driven robot from its log.
 
     Parameters
@@ -80,8 +81,8 @@ def identify(series: LogSeries, base: RobotParams, base_name: str = "", holdout:
     series : LogSeries
         The log (`wmrlab.logs.read_log`), with both wheels' efforts and velocities (or the odometry's twist).
     base : RobotParams
-        The robot the log's robot is taken to be otherwise: its wheel radius, half track, centre of mass offset,
-        wheel inertia and friction smoothing are used and kept.
+        The robot the log's robot is taken to be otherwise: its wheel radius, half track, centre of mass
+        offset, wheel inertia and friction smoothing are used and kept.
     base_name : str
         What `base` is called (a preset's name), for the report.
     holdout : float
@@ -127,14 +128,15 @@ def identify(series: LogSeries, base: RobotParams, base_name: str = "", holdout:
                "base": replay(test, base).figures()}
     log = {"duration": series.duration, "rate": series.rate, "samples": int(series.t.size),
            "gaps": len(series.gaps), "outliers": len(series.outliers), "speeds_from": whole.speeds_from}
-    return Identification(series.source, base_name, base, robot, estimates, structural_notes(base), refinement,
-                          fitted, heldout, log)
+    return Identification(series.source, base_name, base, robot, estimates, structural_notes(base),
+                          refinement, fitted, heldout, log)
 
 
 def _robot(base: RobotParams, values: np.ndarray) -> RobotParams:
     robot = body_with(base, *values)
     if not robot.mass > 0 or not robot.inertia > robot.mass * robot.com_offset**2:
-        raise SpecError("robot", base.as_dict(), f"the identified effective mass {values[0]:.4g} kg and yaw inertia "
-                                                 f"{values[1]:.4g} kg·m² leave no positive mass or I − m d² with "
-                                                 "this base's wheel inertia and centre of mass: choose another base")
+        raise SpecError("robot", base.as_dict(),
+                        f"the identified effective mass {values[0]:.4g} kg and yaw inertia "
+                        f"{values[1]:.4g} kg·m² leave no positive mass or I − m d² with this base's wheel "
+                        "inertia and centre of mass: choose another base")
     return robot

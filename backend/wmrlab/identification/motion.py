@@ -1,8 +1,9 @@
 """The motion a log shows, in the model's terms: wheel speeds, body velocities, wheel torques and the pose, on
 the log's time base, with where all of them are known.
 
-Wheel speeds come from `/joint_states` when the log has them (v = r (φ̇_R + φ̇_L)/2, ω = r (φ̇_R − φ̇_L)/(2L)),
-else from the odometry's twist (φ̇_{R,L} = (v ± L ω)/r), with the base robot's r and L either way.
+Wheel speeds come from `/joint_states` when the log has them, v = r (φ̇_R + φ̇_L)/2 and
+ω = r (φ̇_R − φ̇_L)/(2L), else from the odometry's twist, φ̇_{R,L} = (v ± L ω)/r; with the base robot's r and
+L either way.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from wmrlab.logs import LogSeries
 
 @dataclass(frozen=True)
 class Motion:
-    """Arrays on the log's time base; `valid` where every one of v, ω, the wheel speeds and torques is known."""
+    """Arrays on the log's time base; `valid` where all of v, ω, the wheel speeds and torques are known."""
 
     t: np.ndarray
     v: np.ndarray
@@ -43,11 +44,11 @@ class Motion:
 
 
 def motion(series: LogSeries, robot: RobotParams) -> Motion:
-    """The motion of `series` with `robot`'s wheel radius and half track; a SpecError when the log has no wheel
-    torques or no velocities."""
+    """The motion of `series` with `robot`'s wheel radius and half track; a SpecError when the log has no
+    wheel torques or no velocities."""
     if not series.has("tau_r", "tau_l"):
         raise SpecError("log", series.source, "has no wheel torques (the effort of both wheel joints in "
-                                              "/joint_states): wmrlab identifies torque-driven robots from them")
+                        "/joint_states): wmrlab identifies torque-driven robots from them")
     r, L = robot.wheel_radius, robot.half_track
     if series.has("phi_dot_r", "phi_dot_l"):
         speed_r, speed_l = series.channels["phi_dot_r"], series.channels["phi_dot_l"]
@@ -56,13 +57,16 @@ def motion(series: LogSeries, robot: RobotParams) -> Motion:
         v, omega = series.channels["v"], series.channels["omega"]
         speed_r, speed_l, source = (v + L * omega) / r, (v - L * omega) / r, "odometry twist"
     else:
-        raise SpecError("log", series.source, "has neither the wheel joints' velocities nor the odometry's twist")
+        raise SpecError("log", series.source,
+                        "has neither the wheel joints' velocities nor the odometry's twist")
     tau_r, tau_l = series.channels["tau_r"], series.channels["tau_l"]
-    pose = np.column_stack([series.channels[c] for c in ("x", "y", "theta")]) if series.has("x", "y", "theta") else None
+    pose = (np.column_stack([series.channels[c] for c in ("x", "y", "theta")])
+            if series.has("x", "y", "theta") else None)
     valid = np.isfinite(v) & np.isfinite(omega) & np.isfinite(tau_r) & np.isfinite(tau_l)
     if valid.sum() < 20:
-        raise SpecError("log", series.source, f"has {int(valid.sum())} samples with both velocities and torques; "
-                                              "at least 20 are needed")
+        raise SpecError("log", series.source,
+                        f"has {int(valid.sum())} samples with both velocities and torques; at least 20 are "
+                        "needed")
     return Motion(series.t, v, omega, speed_r, speed_l, tau_r, tau_l, pose, valid, source)
 
 

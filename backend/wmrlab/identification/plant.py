@@ -1,6 +1,6 @@
-"""The model the identification fits and replays: the wheel torques of a log driven through the reduced dynamics
-(appendix variant) with wheel inertia and gear friction, by RK4 at the log's step, the torques at the half
-steps from the cubic through the four samples around them, and the kinematics of eq. 3.34 on top.
+"""The model the identification fits and replays: the wheel torques of a log driven through the reduced
+dynamics (appendix variant) with wheel inertia and gear friction, by RK4 at the log's step, the torques at the
+half steps from the cubic through the four samples around them, and the kinematics of eq. 3.34 on top.
 
     m_v v̇ = (τ'_R + τ'_L)/r,   J ω̇ = L (τ'_R − τ'_L)/r,   τ'_j = τ_j − c tanh(φ̇_j/ω_ε) − b φ̇_j,
 
@@ -42,7 +42,7 @@ def _accel(v, w, tr, tl, mass_v, yaw, c, b, eps, r, L):
 
 @njit(cache=True)
 def velocities(dt, tau_r, tau_l, v0, w0, mass_v, yaw, c, b, eps, r, L):  # pragma: no cover - compiled
-    """v, ω at every sample from (v0, ω0) under the sampled torques (RK4, step dt; see the module's docstring)."""
+    """v, ω at every sample from (v0, ω0) under the sampled torques (RK4, step dt; see the module)."""
     n = tau_r.size
     v, w = np.empty(n), np.empty(n)
     v[0], w[0] = v0, w0
@@ -66,7 +66,8 @@ def poses(dt: float, v: np.ndarray, omega: np.ndarray, start: np.ndarray, d: flo
     """x, y, θ at every sample from `start` under eq. 3.34 (ẋ = v cos θ − d ω sin θ, ẏ = v sin θ + d ω cos θ,
     θ̇ = ω) with v, ω linear between samples (θ by the trapezoid, x and y by the midpoint of each step)."""
     theta = start[2] + np.concatenate([[0.0], np.cumsum(0.5 * dt * (omega[1:] + omega[:-1]))])
-    mid_theta, mid_v, mid_w = 0.5 * (theta[1:] + theta[:-1]), 0.5 * (v[1:] + v[:-1]), 0.5 * (omega[1:] + omega[:-1])
+    mid_theta, mid_v = 0.5 * (theta[1:] + theta[:-1]), 0.5 * (v[1:] + v[:-1])
+    mid_w = 0.5 * (omega[1:] + omega[:-1])
     dx = dt * (mid_v * np.cos(mid_theta) - d * mid_w * np.sin(mid_theta))
     dy = dt * (mid_v * np.sin(mid_theta) + d * mid_w * np.cos(mid_theta))
     x = start[0] + np.concatenate([[0.0], np.cumsum(dx)])

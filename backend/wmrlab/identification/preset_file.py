@@ -22,19 +22,20 @@ def preset_text(result: Identification) -> str:
     """The TOML text of the identified robot (see the module's docstring)."""
     log = result.log
     lines = [f"# Identified by `wmrlab identify` from the log {result.source!r}: {log['duration']:.2f} s at "
-             f"{log['rate']:.4g} Hz, {log['samples']} samples, {log['gaps']} gaps, {log['outliers']} outliers; "
-             f"wheel speeds from its {log['speeds_from']}",
+             f"{log['rate']:.4g} Hz, {log['samples']} samples, {log['gaps']} gaps, {log['outliers']} "
+             f"outliers; wheel speeds from its {log['speeds_from']}",
              f"# base robot: {result.base_name or 'a [robot] table'}; {CONFIDENCE:.0%} confidence intervals"]
     for e in result.estimates:
         if e.identified:
-            lines.append(f"# {e.name} ({MEANING[e.name]}) = {e.value:.6g} {e.unit}, [{e.low:.6g}, {e.high:.6g}]")
+            lines.append(f"# {e.name} ({MEANING[e.name]}) = {e.value:.6g} {e.unit}, "
+                         f"[{e.low:.6g}, {e.high:.6g}]")
         else:
             lines.append(f"# {e.name} ({MEANING[e.name]}) = {e.value:.6g} {e.unit}: {e.note}")
     lines += [f"# not from this log: {note}" for note in result.notes]
     fit, held = result.fit, result.heldout
     lines.append(f"# fit on the first {fit['samples']} samples, simulated: {_figures(fit['simulated'])}")
-    lines.append(f"# held-out prediction from {held['from']:.2f} s: this robot {_figures(held['identified'])}; "
-                 f"the base {_figures(held['base'])}")
+    lines.append(f"# held-out prediction from {held['from']:.2f} s: this robot "
+                 f"{_figures(held['identified'])}; the base {_figures(held['base'])}")
     p = result.robot
     lines += ["", "[robot]", f"mass = {_number(p.mass)}", f"inertia = {_number(p.inertia)}",
               f"wheel_radius = {_number(p.wheel_radius)}", f"half_track = {_number(p.half_track)}",

@@ -1,7 +1,7 @@
-"""Refinement by simulation error: the logged wheel torques driven through the whole model (`plant.velocities`)
-from the logged velocities at the start of each segment (a run of valid samples, at most SEGMENT_SECONDS
-long), and the parameters moved (scipy.optimize.least_squares from the equations' fit) to bring the
-simulated v and ω closest to the logged ones.
+"""Refinement by simulation error: the logged wheel torques driven through the whole model
+(`plant.velocities`) from the logged velocities at the start of each segment (a run of valid samples, at most
+SEGMENT_SECONDS long), and the parameters moved (scipy.optimize.least_squares from the equations' fit) to
+bring the simulated v and ω closest to the logged ones.
 
 Reported beside the equations' fit, not in its place (see `identification`).
 """
@@ -32,7 +32,8 @@ def segments(m: Motion, seconds: float = SEGMENT_SECONDS) -> list[tuple[int, int
     longest = max(MIN_SEGMENT, int(round(seconds / m.dt)))
     out = []
     for start, stop in runs(m.valid):
-        out += [(a, min(a + longest, stop)) for a in range(start, stop, longest) if min(a + longest, stop) - a >= MIN_SEGMENT]
+        out += [(a, min(a + longest, stop)) for a in range(start, stop, longest)
+                if min(a + longest, stop) - a >= MIN_SEGMENT]
     return out
 
 
@@ -61,7 +62,8 @@ def refine(m: Motion, start: np.ndarray, free: np.ndarray, eps: float, r: float,
 
     first = residuals(start[free])
     lower = np.array([1e-9, 1e-9, 0.0, 0.0])[free]
-    solved = optimize.least_squares(residuals, start[free], bounds=(lower, np.inf), x_scale="jac", method="trf")
+    solved = optimize.least_squares(residuals, start[free], bounds=(lower, np.inf), x_scale="jac",
+                                    method="trf")
     theta = start.copy()
     theta[free] = solved.x
     return Refined(theta, float(np.sqrt(np.mean(solved.fun**2))), float(np.sqrt(np.mean(first**2))))

@@ -5,14 +5,14 @@ differentiated: over a window [t_a, t_b] of valid samples,
     f_j = c tanh(φ̇_j/ω_ε) + b φ̇_j,
 
 the integrals by Simpson's rule over the logged samples (its error falls as dt⁴: at 100 Hz the
-trapezoid's left the friction 50 % off on a noise-free log). The measured velocity changes are the data (noise in
-them does not bias the fit); each equation is weighted by its own residual scale (two passes). The covariance is
-s² (JᵀJ)⁻¹ of the weighted residuals; the windows are one sample apart, so that no two share a measured
-velocity (sharing it, the residuals of neighbouring windows are correlated and the yaw inertia's interval came
-out √2 too narrow on noisy logs of known truth). A parameter the log does not excite, a combination of parameters it
-cannot separate (a column of the scaled Jacobian nearly a combination of others) and the inertia of an equation
-that explains too little of its velocity changes (a log that never turns the robot says nothing of J) are fixed
-at the base preset's value, and said so.
+trapezoid's left the friction 50 % off on a noise-free log). The measured velocity changes are the data
+(noise in them does not bias the fit); each equation is weighted by its own residual scale (two passes). The
+covariance is s² (JᵀJ)⁻¹ of the weighted residuals; the windows are one sample apart, so that no two share a
+measured velocity (sharing it, the residuals of neighbouring windows are correlated and the yaw inertia's
+interval came out √2 too narrow on noisy logs of known truth). A parameter the log does not excite, a
+combination of parameters it cannot separate (a column of the scaled Jacobian nearly a combination of others)
+and the inertia of an equation that explains too little of its velocity changes (a log that never turns the
+robot says nothing of J) are fixed at the base preset's value, and said so.
 """
 
 from __future__ import annotations
@@ -48,7 +48,7 @@ class Fit:
         return float(self.values[i] - half), float(self.values[i] + half)
 
 
-def _simpson(values: np.ndarray, dt: float, bounds: np.ndarray) -> np.ndarray:
+def window_integrals(values: np.ndarray, dt: float, bounds: np.ndarray) -> np.ndarray:
     """∫ over each window [a, b] (sample indices, b − a even) of the sampled `values`, by Simpson's rule."""
     width = int(bounds[0, 1] - bounds[0, 0])
     weights = np.ones(width + 1)
@@ -69,10 +69,12 @@ def regressors(m: Motion, bounds: np.ndarray, eps: float, r: float, L: float) ->
     hr, hl = np.tanh(np.nan_to_num(m.speed_r) / eps), np.tanh(np.nan_to_num(m.speed_l) / eps)
     sr, sl = np.nan_to_num(m.speed_r), np.nan_to_num(m.speed_l)
     dt = m.dt
+    def integral(values):
+        return window_integrals(values, dt, bounds)
+
     return {"dv": m.v[bounds[:, 1]] - m.v[bounds[:, 0]], "dw": m.omega[bounds[:, 1]] - m.omega[bounds[:, 0]],
-            "A": _simpson(tr + tl, dt, bounds) / r, "Cs": _simpson(hr + hl, dt, bounds) / r,
-            "Vs": _simpson(sr + sl, dt, bounds) / r, "B": L * _simpson(tr - tl, dt, bounds) / r,
-            "Cd": L * _simpson(hr - hl, dt, bounds) / r, "Vd": L * _simpson(sr - sl, dt, bounds) / r}
+            "A": integral(tr + tl) / r, "Cs": integral(hr + hl) / r, "Vs": integral(sr + sl) / r,
+            "B": L * integral(tr - tl) / r, "Cd": L * integral(hr - hl) / r, "Vd": L * integral(sr - sl) / r}
 
 
 def _residuals(theta, g, scales):
@@ -108,12 +110,14 @@ def _unseparable(jac: np.ndarray, names: list[str]) -> tuple[int, str] | None:
     direction = vt[-1]
     involved = [names[i] for i in np.flatnonzero(np.abs(direction) > 0.3)]
     i = int(np.flatnonzero(np.abs(direction) > 0.3)[-1])
-    return i, f"not separable from {', '.join(n for n in involved if n != names[i]) or 'the others'} in this log"
+    others = ", ".join(n for n in involved if n != names[i]) or "the others"
+    return i, f"not separable from {others} in this log"
 
 
 def _unexplained(fun, n, scales, g, free) -> tuple[int | None, str]:
-    """The inertia of an equation that explains less than MIN_EXPLAINED of its velocity changes (the log hardly
-    accelerates the robot along v, or hardly turns it), and why; (None, "") when both explain enough."""
+    """The inertia of an equation that explains less than MIN_EXPLAINED of its velocity changes (the log
+    hardly accelerates the robot along v, or hardly turns it), and why; (None, "") when both explain
+    enough."""
     for index, (part, scale, data, words) in enumerate(((fun[:n], scales[0], g["dv"], "speeds it up or down"),
                                                         (fun[n:], scales[1], g["dw"], "turns it"))):
         total = float(data @ data)

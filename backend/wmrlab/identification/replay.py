@@ -14,8 +14,8 @@ from wmrlab.identification.plant import effective, poses, velocities
 
 @dataclass(frozen=True)
 class Replay:
-    """The simulated v, ω and pose on the log's time base (NaN where the log is not valid) and the RMS of their
-    errors [m/s, rad/s, m, rad] (pose and heading None without odometry poses)."""
+    """The simulated v, ω and pose on the log's time base (NaN where the log is not valid) and the RMS of
+    their errors [m/s, rad/s, m, rad] (pose and heading None without odometry poses)."""
 
     t: np.ndarray
     v: np.ndarray
@@ -41,8 +41,9 @@ def replay(m: Motion, robot: RobotParams) -> Replay:
     for a, b in runs(m.valid):
         if b - a < 2:
             continue
-        v[a:b], w[a:b] = velocities(m.dt, m.tau_r[a:b], m.tau_l[a:b], m.v[a], m.omega[a], mass_v, yaw, coulomb,
-                                    viscous, robot.friction_smoothing, robot.wheel_radius, robot.half_track)
+        v[a:b], w[a:b] = velocities(m.dt, m.tau_r[a:b], m.tau_l[a:b], m.v[a], m.omega[a], mass_v, yaw,
+                                    coulomb, viscous, robot.friction_smoothing, robot.wheel_radius,
+                                    robot.half_track)
         if m.pose is not None and np.isfinite(m.pose[a]).all():
             pose[a:b] = poses(m.dt, v[a:b], w[a:b], m.pose[a], robot.com_offset)
     known = np.isfinite(v)

@@ -1,8 +1,8 @@
-"""A velocity-commanded robot's drive from its log: each of v and ω following its command as a first-order lag,
-v̇ = (v_c − v)/T_v and ω̇ = (ω_c − ω)/T_ω, fitted by least squares on the lag integrated over windows (Δv = ∫
-(v_c − v) dt / T_v, Simpson's rule, windows one sample apart, as the torque fit), with 95 % intervals; and the
-drive's limits as the log shows them (the largest |v|, |ω| and window-mean |v̇|, |ω̇| reached). The held-out
-end of the log is predicted by the lag and by an instant drive (v = v_c)."""
+"""A velocity-commanded robot's drive from its log: each of v and ω following its command as a first-order
+lag, v̇ = (v_c − v)/T_v and ω̇ = (ω_c − ω)/T_ω, fitted by least squares on the lag integrated over windows
+(Δv = ∫ (v_c − v) dt / T_v, Simpson's rule, windows one sample apart, as the torque fit), with 95 %
+intervals; and the drive's limits as the log shows them (the largest |v|, |ω| and window-mean |v̇|, |ω̇|
+reached). The held-out end of the log is predicted by the lag and by an instant drive (v = v_c)."""
 
 from __future__ import annotations
 
@@ -14,6 +14,7 @@ from scipy import stats
 from wmrlab.errors import SpecError
 from wmrlab.identification.estimates import CONFIDENCE
 from wmrlab.identification.motion import runs
+from wmrlab.identification.regression import window_integrals
 from wmrlab.logs import LogSeries
 
 WINDOW_SECONDS = 0.1
@@ -53,37 +54,31 @@ def _windows(valid: np.ndarray, width: int) -> np.ndarray:
     return np.asarray(out, dtype=int).reshape(-1, 2)
 
 
-def _simpson(values, dt, bounds):
-    width = int(bounds[0, 1] - bounds[0, 0])
-    weights = np.ones(width + 1)
-    weights[1:-1:2], weights[2:-1:2] = 4.0, 2.0
-    return values[bounds[:, :1] + np.arange(width + 1)] @ weights * (dt / 3.0)
-
-
 def _fit(t, command, measured, valid, name) -> Lag:
     dt = float(t[1] - t[0])
     width = max(2, 2 * int(round(WINDOW_SECONDS / dt / 2)))
     bounds = _windows(valid, width)
     if len(bounds) < 8:
         raise SpecError("log", name, f"{len(bounds)} windows with both {name} and its command; at least 8")
-    x = _simpson(np.nan_to_num(command - measured), dt, bounds)
+    x = window_integrals(np.nan_to_num(command - measured), dt, bounds)
     y = measured[bounds[:, 1]] - measured[bounds[:, 0]]
     if not x @ x > 0:
-        raise SpecError("log", name, f"its command never differs from {name}: the drive's lag is not in the log")
+        raise SpecError("log", name,
+                        f"its command never differs from {name}: the drive's lag is not in the log")
     rate = float(x @ y / (x @ x))  # 1/T
     residual = y - rate * x
     dof = max(len(y) - 1, 1)
     half = stats.t.ppf(0.5 + CONFIDENCE / 2, dof) * np.sqrt(float(residual @ residual) / dof / float(x @ x))
     if not rate - half > 0:
-        raise SpecError("log", name, f"the lag's rate 1/T = {rate:.4g} ± {half:.2g} 1/s is not positive: the log "
-                                     f"does not show {name} following its command")
+        raise SpecError("log", name, f"the lag's rate 1/T = {rate:.4g} ± {half:.2g} 1/s is not positive: "
+                                     f"the log does not show {name} following its command")
     finite = measured[valid]
-    return Lag(name, 1.0 / rate, float(1.0 / (rate + half)), float(1.0 / (rate - half)), float(np.max(np.abs(finite))),
-               float(np.max(np.abs(y))) / (width * dt))
+    return Lag(name, 1.0 / rate, float(1.0 / (rate + half)), float(1.0 / (rate - half)),
+               float(np.max(np.abs(finite))), float(np.max(np.abs(y))) / (width * dt))
 
 
 def _predict(t, command, measured, valid, time_constant):
-    """The lag (exact for a command linear between samples) from the measured value at each valid run's start."""
+    """The lag (exact for a command linear between samples) from the measured value at each run's start."""
     out = np.full(t.size, np.nan)
     dt = float(t[1] - t[0])
     decay = np.exp(-dt / time_constant) if time_constant > 0 else 0.0
@@ -100,7 +95,8 @@ def _predict(t, command, measured, valid, time_constant):
 def identify_velocity_drive(series: LogSeries, holdout: float = 0.3) -> VelocityDrive:
     """Fit the drive's lags on the first 1 − `holdout` of the log and predict the rest (see the module)."""
     if not series.has("v_c", "omega_c", "v", "omega"):
-        raise SpecError("log", series.source, "needs the commanded (/cmd_vel) and measured (/odom twist) v and ω")
+        raise SpecError("log", series.source,
+                        "needs the commanded (/cmd_vel) and measured (/odom twist) v and ω")
     t = series.t
     cut = t[0] + (1.0 - holdout) * (t[-1] - t[0])
     lags, heldout = [], {}
@@ -113,5 +109,6 @@ def identify_velocity_drive(series: LogSeries, holdout: float = 0.3) -> Velocity
         for label, constant in (("lag", lag.time_constant), ("instant", 0.0)):
             predicted = _predict(t, u, x, test, constant)
             error = (predicted - x)[test]
-            heldout.setdefault(label, {})[f"rms_{measured}"] = float(np.sqrt(np.mean(error**2))) if error.size else None
+            rms = float(np.sqrt(np.mean(error**2))) if error.size else None
+            heldout.setdefault(label, {})[f"rms_{measured}"] = rms
     return VelocityDrive(series.source, lags, heldout)

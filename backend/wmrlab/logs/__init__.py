@@ -1,5 +1,6 @@
-"""A robot's own logs: rosbag1 (`.bag`), rosbag2 (SQLite or MCAP storage) and CSV with named columns, read into
-the time series of a run (`read_log(path).to_pandas()`) and summarised (`inspect_log`, `wmrlab log inspect`).
+"""A robot's own logs: rosbag1 (`.bag`), rosbag2 (SQLite or MCAP storage) and CSV with named columns, read
+into the time series of a run (`read_log(path).to_pandas()`) and summarised (`inspect_log`,
+`wmrlab log inspect`).
 
 Bags need the `logs` extra (`pip install 'wmrlab[logs]'`, the pure-Python `rosbags`); CSV needs nothing more.
 """

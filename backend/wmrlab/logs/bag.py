@@ -24,7 +24,7 @@ def _any_reader():
 
 
 def is_bag(path: Path) -> bool:
-    """A rosbag1 file (`.bag`) or a rosbag2 directory (with its metadata.yaml) or storage file (.db3, .mcap)."""
+    """A rosbag1 file (`.bag`), a rosbag2 directory (with metadata.yaml) or storage file (.db3, .mcap)."""
     return path.suffix in (".bag", ".db3", ".mcap") or (path.is_dir() and (path / "metadata.yaml").is_file())
 
 

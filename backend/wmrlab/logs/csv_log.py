@@ -36,7 +36,8 @@ def read_csv(path: Path) -> tuple[Stream, list[str]]:
     try:
         return _read(path)
     except (UnicodeDecodeError, csv.Error) as exc:
-        raise SpecError("log", path.name, f"allowed: a UTF-8 CSV with a header of named columns ({exc})") from None
+        raise SpecError("log", path.name,
+                        f"allowed: a UTF-8 CSV with a header of named columns ({exc})") from None
 
 
 def _read(path: Path) -> tuple[Stream, list[str]]:

@@ -14,8 +14,10 @@ from wmrlab.logs.resample import resample
 from wmrlab.logs.topics import LogTopics
 
 # what the identification needs, in words, by the channels that give it
-USES = (({"tau_r", "tau_l", "phi_dot_r", "phi_dot_l"}, "wheel torques and speeds: identify a torque-driven robot"),
-        ({"tau_r", "tau_l", "v", "omega"}, "wheel torques and body velocities: identify a torque-driven robot"),
+USES = (({"tau_r", "tau_l", "phi_dot_r", "phi_dot_l"},
+         "wheel torques and speeds: identify a torque-driven robot"),
+        ({"tau_r", "tau_l", "v", "omega"},
+         "wheel torques and body velocities: identify a torque-driven robot"),
         ({"v", "omega", "x", "y", "theta"}, "pose and velocities: compare with a simulated run (replay)"),
         ({"v_c", "omega_c", "v", "omega"}, "commanded and measured velocities: a velocity-commanded robot"))
 
@@ -52,7 +54,8 @@ class LogSummary:
     problem: str | None = None  # why the channels could not be read, if they could not
 
     def as_dict(self) -> dict:
-        return {"source": self.source, "duration": self.duration, "topics": [t.as_dict() for t in self.topics],
+        return {"source": self.source, "duration": self.duration,
+                "topics": [t.as_dict() for t in self.topics],
                 "channels": self.channels, "rate": self.rate, "gaps": [g.as_dict() for g in self.gaps],
                 "outliers": [o.as_dict() for o in self.outliers], "uses": self.uses, "problem": self.problem}
 
@@ -84,5 +87,5 @@ def inspect_log(path: str | Path, topics: LogTopics | None = None) -> LogSummary
         return LogSummary(path.name, max(ends, default=0.0), infos, problem=str(exc))
     have = set(series.channels)
     uses = [words for needed, words in USES if needed <= have]
-    return LogSummary(path.name, max(ends, default=0.0), infos, dict(series.sources), series.rate, series.gaps,
-                      series.outliers, uses)
+    return LogSummary(path.name, max(ends, default=0.0), infos, dict(series.sources), series.rate,
+                      series.gaps, series.outliers, uses)

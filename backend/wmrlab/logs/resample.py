@@ -10,9 +10,9 @@ from wmrlab.logs.series import Gap, LogSeries, Outlier
 from wmrlab.logs.stream import Stream
 
 GAP_FACTOR = 3.0  # an interval between messages this many median periods long is a gap
-# an outlier: off the median of its 2·OUTLIER_HALF_WINDOW neighbours by more than OUTLIER_SIGMAS robust standard
-# deviations of those differences, more than OUTLIER_SPREAD times the neighbours' own range (a fast but real
-# transient moves its neighbours too) and more than OUTLIER_SPAN of the channel's 1–99 % range
+# an outlier: off the median of its 2·OUTLIER_HALF_WINDOW neighbours by more than OUTLIER_SIGMAS robust
+# standard deviations of those differences, more than OUTLIER_SPREAD times the neighbours' own range (a fast
+# but real transient moves its neighbours too) and more than OUTLIER_SPAN of the channel's 1–99 % range
 OUTLIER_HALF_WINDOW = 3
 OUTLIER_SIGMAS = 10.0
 OUTLIER_SPREAD = 3.0
@@ -78,10 +78,12 @@ def resample(source: str, streams: list[Stream], rate: float | None = None) -> L
             if not np.isfinite(values).any():
                 continue  # a field the messages do not carry (e.g. an empty effort array)
             bad = outliers(stream.t, values)
-            far += [Outlier(stream.topic, name, float(stream.t[i]), float(values[i])) for i in np.flatnonzero(bad)]
+            far += [Outlier(stream.topic, name, float(stream.t[i]), float(values[i]))
+                    for i in np.flatnonzero(bad)]
             good = np.isfinite(values) & ~bad
             good_by_channel[name] = good
-            resampled = np.interp(base, stream.t[good], values[good]) if good.sum() >= 2 else np.full(base.size, np.nan)
+            resampled = (np.interp(base, stream.t[good], values[good]) if good.sum() >= 2
+                         else np.full(base.size, np.nan))
             resampled[~_bracket_ok(base, stream.t, good, longest)] = np.nan
             channels[name], sources[name] = resampled, stream.topic
         gaps += _gaps(stream, good_by_channel, longest)

@@ -16,7 +16,7 @@ if TYPE_CHECKING:
 
 @dataclass(frozen=True)
 class Gap:
-    """Messages of `topic` missing between `start` and `end` [s]: `channels` are NaN on the time base there."""
+    """Messages of `topic` missing between `start` and `end` [s]: `channels` are NaN there."""
 
     topic: str
     start: float
@@ -80,7 +80,7 @@ class LogSeries:
         return all(name in self.channels for name in names)
 
     def column(self, name: str) -> np.ndarray:
-        """One channel on the time base (`t` itself too); an unknown name is a SpecError listing those there are."""
+        """One channel on the time base (`t` too); an unknown name is a SpecError listing those there are."""
         if name == "t":
             return self.t
         if name not in self.channels:
@@ -90,8 +90,8 @@ class LogSeries:
     def window(self, start: float, end: float) -> LogSeries:
         """The part of the log with start <= t < end (gaps and outliers inside it)."""
         keep = (self.t >= start) & (self.t < end)
-        return LogSeries(self.source, self.t[keep], {k: v[keep] for k, v in self.channels.items()}, self.sources,
-                         [g for g in self.gaps if g.end > start and g.start < end],
+        return LogSeries(self.source, self.t[keep], {k: v[keep] for k, v in self.channels.items()},
+                         self.sources, [g for g in self.gaps if g.end > start and g.start < end],
                          [o for o in self.outliers if start <= o.time < end])
 
     def to_pandas(self) -> pd.DataFrame:
@@ -99,7 +99,8 @@ class LogSeries:
         try:
             import pandas as pd
         except ImportError:
-            raise SpecError("to_pandas", "pandas", "DataFrames need pandas: pip install 'wmrlab[notebook]'") from None
+            raise SpecError("to_pandas", "pandas",
+                            "DataFrames need pandas: pip install 'wmrlab[notebook]'") from None
         frame = pd.DataFrame(self.channels, index=pd.Index(self.t, name="t"))
         frame.attrs["units"] = {"t": "s", **{c: CHANNEL_UNITS[c] for c in self.channels}}
         frame.attrs["source"] = self.source

@@ -1,5 +1,5 @@
-"""A robot of one's own as a file: `robot = "myrobot.toml"` in a scenario file read by the command line names a
-TOML or JSON file (relative to the scenario file) whose `[robot]` table is put in its place, as
+"""A robot of one's own as a file: `robot = "myrobot.toml"` in a scenario file read by the command line names
+a TOML or JSON file (relative to the scenario file) whose `[robot]` table is put in its place, as
 `wmrlab identify -o myrobot.toml` writes it. The REST API takes the table itself, never a file."""
 
 from __future__ import annotations
@@ -26,13 +26,15 @@ def read_robot_file(path: Path, field: str = "robot") -> dict:
         text = path.read_text(encoding="utf-8")
         document = tomllib.loads(text) if path.suffix.lower() == ".toml" else json.loads(text)
     except (OSError, UnicodeDecodeError) as exc:
-        raise SpecError(field, str(path), f"a robot file (.toml or .json with a [robot] table) that can be read; "
-                                          f"{getattr(exc, 'strerror', None) or exc}") from None
+        reason = getattr(exc, "strerror", None) or exc
+        raise SpecError(field, str(path), f"a robot file (.toml or .json with a [robot] table) that can be "
+                                          f"read; {reason}") from None
     except (tomllib.TOMLDecodeError, json.JSONDecodeError) as exc:
         raise SpecError(field, str(path), f"a valid {path.suffix[1:].upper()} robot file: {exc}") from None
     table = document.get("robot") if isinstance(document, dict) else None
     if not isinstance(table, dict):
-        raise SpecError(field, str(path), "a robot file with a [robot] table of parameters (mass, inertia, …)")
+        raise SpecError(field, str(path),
+                        "a robot file with a [robot] table of parameters (mass, inertia, …)")
     return table
 
 

@@ -20,8 +20,9 @@ router = APIRouter(prefix="/api/identifications", tags=["identifications"])
 
 LogFormat = Literal["csv", "mcap", "db3", "bag"]
 _TOPIC = Query(min_length=2, max_length=200, pattern=r"^/[A-Za-z0-9_/~]+$")
+_BINARY = {"schema": {"type": "string", "format": "binary"}}
 _BODY = {"requestBody": {"required": True, "description": "The log file's bytes",
-                         "content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}}}}
+                         "content": {"application/octet-stream": _BINARY}}}
 
 
 def _identify(data: bytes, log_format: str, robot: str, holdout: float, wheels: str, joint_states: str,
@@ -40,8 +41,9 @@ def _identify(data: bytes, log_format: str, robot: str, holdout: float, wheels: 
         except SpecError:
             raise
         except UsageError as exc:
-            raise SpecError("body", f"{len(data)} bytes", f"a {log_format} log wmrlab can read: "
-                                                          f"{str(exc).replace(str(path), 'the log')}") from None
+            reason = str(exc).replace(str(path), "the log")
+            raise SpecError("body", f"{len(data)} bytes",
+                            f"a {log_format} log wmrlab can read: {reason}") from None
     return IdentificationPublic.of(identify(series, base, robot, holdout))
 
 
@@ -50,10 +52,13 @@ def _identify(data: bytes, log_format: str, robot: str, holdout: float, wheels: 
 async def create_identification(
         request: Request, client: ClientDep,
         log_format: Annotated[LogFormat, Query(alias="format", description="The log's file type")],
-        robot: Annotated[str, Query(min_length=1, max_length=100, description="The base robot preset")] = "thesis",
-        holdout: Annotated[float, Query(gt=0, lt=1, description="The end of the log kept out and predicted")] = 0.3,
-        wheels: Annotated[str, Query(min_length=3, max_length=401, description="The right and left wheel joints' "
-                                     "names, comma-separated")] = "wheel_right_joint,wheel_left_joint",
+        robot: Annotated[str, Query(min_length=1, max_length=100,
+                                    description="The base robot preset")] = "thesis",
+        holdout: Annotated[float, Query(gt=0, lt=1,
+                                        description="The end of the log kept out and predicted")] = 0.3,
+        wheels: Annotated[str, Query(min_length=3, max_length=401,
+                                     description="The right and left wheel joints' names, comma-separated")
+                          ] = "wheel_right_joint,wheel_left_joint",
         joint_states: Annotated[str, _TOPIC] = "/joint_states", odom: Annotated[str, _TOPIC] = "/odom",
         cmd_vel: Annotated[str, _TOPIC] = "/cmd_vel") -> IdentificationPublic:
     """Identify the effective mass, effective yaw inertia and wheel friction from the uploaded log, with
@@ -61,4 +66,5 @@ async def create_identification(
     data = await request.body()
     if not data:
         raise SpecError("body", 0, "allowed: the log file's bytes (Content-Type: application/octet-stream)")
-    return await run_in_threadpool(_identify, data, log_format, robot, holdout, wheels, joint_states, odom, cmd_vel)
+    return await run_in_threadpool(_identify, data, log_format, robot, holdout, wheels, joint_states, odom,
+                                   cmd_vel)

@@ -1,4 +1,5 @@
-"""POST /api/identifications: a robot's parameters identified from an uploaded log (`wmrlab.identification`)."""
+"""POST /api/identifications: a robot's parameters identified from an uploaded log
+(`wmrlab.identification`)."""
 
 from __future__ import annotations
 
@@ -21,8 +22,8 @@ class EstimatePublic(BaseModel):
 
 
 class IdentificationPublic(BaseModel):
-    """The estimates with their intervals, what the log cannot give, the identified `[robot]` table (use it as a
-    scenario's `robot`), the fit's and the held-out prediction's figures, and the robot file's text."""
+    """The estimates with their intervals, what the log cannot give, the identified `[robot]` table (use it as
+    a scenario's `robot`), the fit's and the held-out prediction's figures, and the robot file's text."""
 
     source: str
     base: str
@@ -31,11 +32,11 @@ class IdentificationPublic(BaseModel):
     notes: list[str]
     refinement: dict[str, Any]
     fit: dict[str, Any]
-    heldout: dict[str, Any] = Field(description="RMS of v, ω, pose and heading over the held-out end of the log, "
-                                                "of the identified robot and of the base")
+    heldout: dict[str, Any] = Field(description="RMS of v, ω, pose and heading over the held-out end of the "
+                                                "log, of the identified robot and of the base")
     log: dict[str, Any]
     confidence: float
-    robot_file: str = Field(description="The robot file `wmrlab identify -o` writes (TOML, comments included)")
+    robot_file: str = Field(description="The robot file `wmrlab identify -o` writes (TOML, with comments)")
 
     @classmethod
     def of(cls, result: Identification) -> IdentificationPublic:
