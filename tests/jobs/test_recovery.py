@@ -7,6 +7,8 @@ import signal
 import time
 from concurrent.futures import Future
 
+import pytest
+
 from wmrlab.db.records import Lease
 from wmrlab.jobs.dispatcher import Dispatcher
 from wmrlab.jobs.execution import Invocation, execute
@@ -85,6 +87,35 @@ def test_a_cancelled_simulation_ends_at_the_heartbeat_and_its_late_result_is_fen
     (invocation,) = executor.submitted
     assert execute(invocation) == "fenced"  # the computation finishing late stores nothing
     assert stores.runs.list()[1] == 0 and stores.jobs.get(job.id).status == "cancelled"
+
+
+def test_a_cancelled_tuning_that_polls_nothing_is_ended_after_its_grace_and_stores_nothing_more(
+        stores, settings, monkeypatch):
+    from wmrlab.jobs import dispatcher as dispatching
+
+    clock = [1000.0]
+    monkeypatch.setattr(dispatching.time, "monotonic", lambda: clock[0])
+    executor = _Never()  # a pool process compiling its loops: it reports nothing and polls nothing
+    settings = settings.with_overrides(lease_seconds=30, heartbeat_seconds=5 * dispatching.CANCEL_GRACE_SECONDS)
+    dispatcher = Dispatcher(stores.db, executor, settings)
+    job = submit_tuning(stores, small_tuning())
+    dispatcher._fill()
+    stores.jobs.request_cancel(job.id)
+    dispatcher.beat()  # seen: the tuning may still stop by itself, recording how far it got
+    assert stores.jobs.get(job.id).status == "running"
+    grace = dispatching.CANCEL_GRACE_SECONDS
+    assert dispatcher._until_next_beat() == pytest.approx(grace)  # sooner than the heartbeat's interval
+    clock[0] += dispatching.CANCEL_GRACE_SECONDS / 2
+    dispatcher.beat()
+    assert stores.jobs.get(job.id).status == "running"
+    clock[0] += dispatching.CANCEL_GRACE_SECONDS / 2
+    dispatcher.beat()
+    assert stores.jobs.get(job.id).status == "cancelled"
+    # ended: the heartbeat goes back to its interval although the execution has not settled yet
+    assert dispatcher.busy == 1 and dispatcher._until_next_beat() == settings.heartbeat_seconds
+    (invocation,) = executor.submitted
+    assert execute(invocation) == "fenced"  # the late tuning stores nothing
+    assert stores.jobs.get(job.id).status == "cancelled" and stores.runs.list()[1] == 0
 
 
 def test_an_attempt_whose_lease_was_reclaimed_stores_nothing(stores, settings):

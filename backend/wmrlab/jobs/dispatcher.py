@@ -60,7 +60,7 @@ class _Running:
     kind: str
     future: Future | None = None
     started: float = field(default_factory=time.monotonic)
-    cancel_seen: float | None = None  # when a heartbeat first found its cancel requested
+    cancel_due: float | None = None  # when a cooperative job found cancelled is to be ended unless it stopped
 
 
 class Dispatcher:
@@ -207,9 +207,12 @@ class Dispatcher:
         if not TASKS[entry.kind].cooperative_cancel:
             return True
         now = time.monotonic()
-        if entry.cancel_seen is None:
-            entry.cancel_seen = now
-        return now - entry.cancel_seen >= CANCEL_GRACE_SECONDS
+        if entry.cancel_due is None:
+            entry.cancel_due = now + CANCEL_GRACE_SECONDS
+        if now < entry.cancel_due:
+            return False
+        entry.cancel_due = None  # ended now: the heartbeat no longer hurries for it
+        return True
 
     def _heartbeat_loop(self) -> None:
         while not self._stop.is_set():
@@ -225,10 +228,10 @@ class Dispatcher:
     def _until_next_beat(self) -> float:
         """The heartbeat's interval, shorter when a cancelled job's grace ends before it."""
         with self._lock:
-            seen = [e.cancel_seen for e in self._running.values() if e.cancel_seen is not None]
+            due = [e.cancel_due for e in self._running.values() if e.cancel_due is not None]
         wait = self.settings.heartbeat_seconds
-        if seen:
-            wait = min(wait, min(seen) + CANCEL_GRACE_SECONDS - time.monotonic())
+        if due:
+            wait = min(wait, min(due) - time.monotonic())
         return max(0.01, wait)
 
     def beat(self) -> None:
