@@ -11,6 +11,7 @@ for one period (the hold and the delay belong to the robot, not to the law).
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from wmrlab.core import controllers, kernel
 from wmrlab.core.gains import gains_vector
@@ -59,13 +60,12 @@ class SteppingController:
         if self.controller.python_law is not None:
             self._python = self.controller.python_law(setup)
         else:
-            loop = kernel_for(self.controller)
-            self._law, self._torque = loop.sampled_law, loop._computed_torque
+            self._step = _fused_step(self.controller)
         self.reset()
 
     def reset(self) -> None:
         """The controller's states to zero, as at the start of a run."""
-        self._states = (0.0, 0.0, 0.0, 0.0)
+        self._states = np.zeros(4)
         self.command = (0.0, 0.0)  # (v_c, ω_c) of the last step
         if self._python is not None:
             self._python.reset()
@@ -89,19 +89,19 @@ class SteppingController:
         tuple of 2 floats
             (τ_r, τ_l) [N·m], or wheel speeds (φ̇_r, φ̇_l) [rad/s] with ``output="wheel_speed"``.
         """
-        x, y, th = (float(p) for p in pose)
-        v, w = (float(p) for p in velocity)
-        xr, yr, thr, vr, wr, vrd, wrd = (float(r) for r in reference)
+        x, y, th = pose
+        v, w = velocity
+        xr, yr, thr, vr, wr, vrd, wrd = reference
         if self._python is not None:
-            return self._python.step(t, (x, y, th), (v, w), (xr, yr, thr, vr, wr, vrd, wrd))
-        c0, c1, c2, c3 = self._states
-        u1, u2, vc, wc, c0, c1, c2, c3 = self._law(float(t), x, y, th, v, w, c0, c1, c2, c3, xr, yr, thr, vr, wr,
-                                                   vrd, wrd, self._G, self._P, self.period)
-        self._states = (c0, c1, c2, c3)
+            return self._python.step(float(t), (float(x), float(y), float(th)), (float(v), float(w)),
+                                     tuple(float(r) for r in reference))
+        tau_r, tau_l, vc, wc = self._step(self._states, float(t), float(x), float(y), float(th), float(v), float(w),
+                                          float(xr), float(yr), float(thr), float(vr), float(wr), float(vrd),
+                                          float(wrd), self._G, self._P, self.period)
         self.command = (vc, wc)
         if self.output == "wheel_speed":
             return wheel_speeds(vc, wc, self._radius, self._half_track)
-        return self._torque(u1, u2, v, w, self._P)
+        return tau_r, tau_l
 
     def reference_at(self, t: float) -> tuple[float, ...]:
         """The reference row of the setup's trajectory at t [s] (`reference_at`)."""
@@ -111,6 +111,30 @@ class SteppingController:
     def torque_limit(self) -> float:
         """The saturation of the torque output [N·m] (inf: none)."""
         return float(self._P[kernel.P_TORQUE_LIMIT])
+
+
+_FUSED: dict = {}
+
+
+def _fused_step(controller) -> object:
+    """One compiled call per control instant: the controller's sampled law (its states c updated in place) and
+    the computed torque, as the realistic loop evaluates them at a sample; compiled once per process."""
+    entry = _FUSED.get(controller.name)
+    if entry is not None and entry[0] is controller:
+        return entry[1]
+    loop = kernel_for(controller)
+    law, torque = loop.sampled_law, loop._computed_torque
+
+    @njit
+    def step(c, t, x, y, th, v, w, xr, yr, thr, vr, wr, vrd, wrd, G, P, T_s):
+        u1, u2, vc, wc, c0, c1, c2, c3 = law(t, x, y, th, v, w, c[0], c[1], c[2], c[3], xr, yr, thr, vr, wr, vrd,
+                                             wrd, G, P, T_s)
+        c[0], c[1], c[2], c[3] = c0, c1, c2, c3
+        tau_r, tau_l = torque(u1, u2, v, w, P)
+        return tau_r, tau_l, vc, wc
+
+    _FUSED[controller.name] = (controller, step)
+    return step
 
 
 def reference_at(trajectory: Trajectory, t: float) -> tuple[float, ...]:
