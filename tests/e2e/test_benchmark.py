@@ -47,7 +47,8 @@ def test_the_choices_are_kept_in_the_address_and_downloads_are_served(page, serv
     page.goto(server.url(f"/benchmarks/{benchmark['id']}"))
     page.wait_for_selector("[data-results=ready]")
     page.select_option("[data-control=scenario]", "circle")
-    page.wait_for_function("() => document.querySelector('[data-figure=anytime]').layout.title.text.includes('circle')")
+    # the figure is fetched from the API and drawn again: no layout until it arrives
+    page.wait_for_function("() => document.querySelector('[data-figure=anytime]').layout?.title.text.includes('circle')")
     assert "scenario=circle" in page.url
     href = page.get_attribute("[data-download=leaderboard-csv]", "href")
     assert server.http.get(href).text.startswith("scenario,controller,optimizer")
