@@ -107,3 +107,23 @@ def test_a_log_without_torques_and_a_robot_file_without_a_table_are_named(eight,
     with pytest.raises(SpecError) as caught:
         load_scenario(scenario)
     assert caught.value.field == "robot" and "[robot] table" in str(caught.value)
+
+
+def test_samples_at_the_torque_limit_are_kept_out_of_the_fit(tmp_path):
+    """The TurtleBot3 Burger (J_w = 0.01 kg·m², almost all of its effective mass) whose start clips at its
+    1.4 N·m: the clipped samples are left out, and the rest gives the truth."""
+    from dataclasses import replace
+
+    from wmrlab.identification.plant import effective
+
+    burger = robots.get("turtlebot3_burger").robot
+    plant = {"mass": 1.1 * burger.mass, "inertia": 1.2 * burger.inertia, "wheel_friction": [0.12, 0.002]}
+    run = wmrlab.simulate({"controller": "bsc", "robot": "turtlebot3_burger", "duration": 20.0,
+                           "plant": plant, "trajectory": {"type": "circle", "radius": 0.5, "omega": 0.3}})
+    truth = effective(replace(burger, mass=plant["mass"], inertia=plant["inertia"]))
+    log = read_log(write_csv(tmp_path / "burger.csv", run_channels(run)))
+    result = identify(log, burger, "turtlebot3_burger")
+    assert result.fit["saturated_samples"] > 0
+    assert result.estimate("effective_mass").value == pytest.approx(truth[0], rel=0.03)
+    assert result.estimate("yaw_inertia").value == pytest.approx(truth[1], rel=0.03)
+    assert result.estimate("coulomb").value == pytest.approx(0.12, rel=0.05)

@@ -44,6 +44,9 @@ def _report(result) -> str:
              "",
              format_table(["parameter", "value", "95 % low", "95 % high", "unit", "note"], rows), ""]
     lines += [f"not from this log: {note}" for note in result.notes]
+    if result.fit["saturated_samples"]:
+        lines.append(f"left out of the fit: {result.fit['saturated_samples']} samples at the base's "
+                     "torque limit")
     held = result.heldout
     refined = result.refinement
     rows = [_figures_row("fit (simulated)", result.fit["simulated"]),

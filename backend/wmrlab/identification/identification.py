@@ -11,7 +11,7 @@ What the torques cannot separate is said and kept at the base robot's value.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy import stats
@@ -27,6 +27,7 @@ from wmrlab.identification.replay import replay
 from wmrlab.logs import LogSeries
 
 HOLDOUT = 0.3  # the last part of the log, kept out of the fit and predicted
+SATURATED = 1e-3  # a torque within this fraction of the base's torque limit is taken as clipped
 
 
 def structural_notes(base: RobotParams) -> list[str]:
@@ -67,6 +68,18 @@ class Identification:
                 "confidence": CONFIDENCE}
 
 
+def _unsaturated(m: Motion, limit: float | None) -> tuple[Motion, int]:
+    """`m` without the samples whose torque sits at the base's torque limit (kept out of the equations' fit:
+    a clipped torque bends where the samples do not show it), and how many they were."""
+    if limit is None:
+        return m, 0
+    def clipped(tau):  # at the limit, not beyond it (a log beyond it was not clipped there)
+        return np.abs(np.abs(tau) - limit) <= SATURATED * limit
+
+    at_limit = m.valid & (clipped(m.tau_r) | clipped(m.tau_l))
+    return replace(m, valid=m.valid & ~at_limit), int(at_limit.sum())
+
+
 def _split(m: Motion, holdout: float) -> tuple[Motion, Motion]:
     cut = m.t[0] + (1.0 - holdout) * (m.t[-1] - m.t[0])
     return m.part(m.t < cut), m.part(m.t >= cut)
@@ -98,13 +111,14 @@ def identify(series: LogSeries, base: RobotParams, base_name: str = "",
     train, test = _split(whole, holdout)
     eps, r, L = base.friction_smoothing, base.wheel_radius, base.half_track
     start = np.array([*effective(base), *base.wheel_friction], dtype=float)
+    unclipped, saturated = _unsaturated(train, base.torque_limit)
     try:
-        fit = fit_equations(train, start, eps, r, L)
+        fit = fit_equations(unclipped, start, eps, r, L)
     except ValueError as exc:
         raise SpecError("log", series.source, f"too short to identify from: {exc} in the first "
                                               f"{1 - holdout:.0%}") from None
     values, covariance, dof = fit.values, fit.covariance, 2 * fit.windows - int(fit.free.sum())
-    refined = refine(train, fit.values, fit.free, eps, r, L)
+    refined = refine(unclipped, fit.values, fit.free, eps, r, L)
     quantile = stats.t.ppf(0.5 + CONFIDENCE / 2, max(dof, 1))
     estimates = []
     for i, name in enumerate(PARAMETERS):
@@ -123,7 +137,8 @@ def identify(series: LogSeries, base: RobotParams, base_name: str = "",
                           heldout=replay(test, _robot(base, refined.values)).figures())
     on_train = replay(train, robot)
     fitted = {"windows": fit.windows, "equation_rms": {"v": fit.scales[0], "omega": fit.scales[1]},
-              "simulated": on_train.figures(), "samples": int(train.valid.sum())}
+              "simulated": on_train.figures(), "samples": int(unclipped.valid.sum()),
+              "saturated_samples": saturated}
     heldout = {"from": float(test.t[0]) if test.t.size else None, "identified": replay(test, robot).figures(),
                "base": replay(test, base).figures()}
     log = {"duration": series.duration, "rate": series.rate, "samples": int(series.t.size),
