@@ -37,14 +37,14 @@ def realistic_report(rate: float, fmt: str = "text", mujoco: bool = False) -> st
         return render(realistic_tables(result, cells), fmt)
     in_mujoco = {(c.table, c.controller, c.gains, c.robot): c.status for c in cells or []}
     rows = [[r.table, r.label, r.trajectory, str([round(v, 4) for v in r.initial_pose]), r.gains, _status(r),
-             f"{r.peak_current:.2f}", f"{r.electrical_energy:.1f}", f"{100 * r.torque_limit_time:.0f} %",
+             "—" if r.physical_bound is None else f"{r.physical_bound:.4f}", f"{r.peak_current:.2f}", f"{r.electrical_energy:.1f}", f"{100 * r.torque_limit_time:.0f} %",
              f"{100 * r.current_limit_time:.0f} %",
              *([in_mujoco.get((r.table, r.controller, r.gains, robot), "—") for robot in robots] if cells else [])]
             for r in result.rows]
     lines = [f"Tables 5.10–5.15 on the thesis robot with Table 3.1's DC motors (I_max 4 A, V_max 24 V, "
              f"N_g ≈ 22.75) and the controller at {rate:g} Hz",
              format_table(["table", "controller", "trajectory", "initial pose", "gains", "e_pose RMS [m]",
-                           "peak i [A]", "energy [J]", "τ_max clips", "I_max clips",
+                           "bound [m]", "peak i [A]", "energy [J]", "τ_max clips", "I_max clips",
                            *(f"MuJoCo: {label}" for label in robots.values())], rows, align_left=5), "",
              "Ranking by RMS e_pose of the controllers that track (neither diverged nor lost tracking):"]
     ranking = [[t, " < ".join(result.printed_rankings.get(t, [])), " < ".join(result.ranking(t, "thesis")) or "none",

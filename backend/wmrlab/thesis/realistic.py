@@ -14,6 +14,7 @@ from pathlib import Path
 from wmrlab.core import simulate
 from wmrlab.core.gains import CONTROLLER_LABELS
 from wmrlab.core.limits import LOST_TRACKING_EPOSE
+from wmrlab.core.physical_bound import physical_bound
 from wmrlab.paths import experiments_dir
 from wmrlab.scenario import ScenarioSpec, load_document, load_scenario
 from wmrlab.tuning.runner import run_tuning
@@ -49,6 +50,7 @@ class RealisticRow:
     voltage_limit_time: float = 0.0
     scenario: str = ""  # the file under experiments/thesis/
     final_epose: float = 0.0  # m, the largest e_pose over the last 10 % of the run
+    physical_bound: float | None = None  # m, the RMS e_pose no controller beats here (wmrlab.core.physical_bound)
 
     @property
     def lost_tracking(self) -> bool:
@@ -144,7 +146,8 @@ def reproduce_realistic(rate: float = DEFAULT_RATE, tune: bool = True,
     printed = {t: printed_ranking([e for e in entries if e["table"] == t], specs) for t in COMPARISON_TABLES}
     rows = []
     for entry, spec, source, gains in comparison_runs(entries, specs, tuned):
-        metrics = simulate(on_the_machine(spec, rate, gains).to_setup()).metrics
+        setup = on_the_machine(spec, rate, gains).to_setup()
+        metrics = simulate(setup).metrics
         rows.append(RealisticRow(
             table=entry["table"], controller=spec.controller, label=CONTROLLER_LABELS[spec.controller],
             trajectory=spec.trajectory.type, initial_pose=list(spec.initial_pose), gains=source,
@@ -153,5 +156,6 @@ def reproduce_realistic(rate: float = DEFAULT_RATE, tune: bool = True,
             torque_limit_time=metrics.torque_limit_time, current_limit_time=metrics.current_limit_time,
             rms_ex=metrics.rms_ex, rms_ey=metrics.rms_ey, rms_eth=metrics.rms_eth,
             peak_voltage=metrics.peak_voltage, voltage_limit_time=metrics.voltage_limit_time,
-            scenario=entry["scenario"], final_epose=metrics.final_epose))
+            scenario=entry["scenario"], final_epose=metrics.final_epose,
+            physical_bound=physical_bound(setup).rms_epose))
     return RealisticReproduction(rate=rate, rows=rows, tuned_gains=tuned, printed_rankings=printed)
