@@ -13,12 +13,16 @@ from typing import get_type_hints
 import pytest
 
 import wmrlab
+from wmrlab.api.schemas.benchmarks import BenchmarkBrief, BenchmarkPublic
+from wmrlab.api.schemas.campaigns import CampaignBrief, CampaignPublic
 from wmrlab.api.schemas.jobs import JobDetail, JobPublic
 from wmrlab.api.schemas.records import record_fields
 from wmrlab.api.schemas.runs import RunSummary
 from wmrlab.api.schemas.tunings import TuningPublic
 from wmrlab.db.job_states import JobKind, JobStatus
 from wmrlab.db.records import JobRecord, RunRecord, TuningRecord
+from wmrlab.db.repositories.benchmarks import BenchmarkRecord
+from wmrlab.records.campaigns import CampaignRecord
 
 PACKAGE = Path(wmrlab.__file__).resolve().parent
 
@@ -26,7 +30,9 @@ PACKAGE = Path(wmrlab.__file__).resolve().parent
 @pytest.mark.parametrize("model, record, served_otherwise", [
     (JobPublic, JobRecord, {"kind", "status"}),  # the enums as their text
     (RunSummary, RunRecord, set()),
-    (TuningPublic, TuningRecord, set())])
+    (TuningPublic, TuningRecord, set()),
+    (CampaignPublic, CampaignRecord, {"status"}), (CampaignBrief, CampaignRecord, {"status"}),
+    (BenchmarkPublic, BenchmarkRecord, {"status"}), (BenchmarkBrief, BenchmarkRecord, {"status"})])
 def test_a_model_s_stored_fields_have_the_record_s_types(model, record, served_otherwise):
     hints = get_type_hints(record)
     shared = [f.name for f in dataclasses.fields(record) if f.name in model.model_fields]

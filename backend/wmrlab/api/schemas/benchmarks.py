@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
-from datetime import datetime
-from typing import Any, Literal
+from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from wmrlab.api.schemas.common import JobStatusName
 from wmrlab.api.schemas.jobs import JobPublic, Labelled
+from wmrlab.api.schemas.records import record_fields
+from wmrlab.db.repositories.benchmarks import BenchmarkRecord
 
 
 class BenchmarkCreate(Labelled):
@@ -21,20 +23,17 @@ class BenchmarkSubmitted(BaseModel):
     job: JobPublic
 
 
-class BenchmarkPublic(BaseModel):
-    id: int
-    job_id: int | None
-    name: str | None
-    status: Literal["queued", "running", "succeeded", "failed", "cancelled"]
+# A benchmark's stored fields as its record holds them; its status is its job's (`status` of the record is the
+# row's own), its report the one computed for the cells finished so far.
+_BENCHMARK_FIELDS = record_fields(BenchmarkRecord, name="BenchmarkFields", exclude=("status", "report"),
+                                  descriptions={"done": "Finished cells (tunings)"})
+
+
+class BenchmarkPublic(_BENCHMARK_FIELDS):
+    status: JobStatusName
     error: str | None = Field(description="Why its job failed")
-    done: int = Field(description="Finished cells (tunings)")
-    total: int
-    spec: dict[str, Any]
-    elapsed: float | None
     report: dict[str, Any] | None = Field(description="Per-cell statistics, anytime curves and tests of the "
                                           "cells finished so far (wmrlab.benchmark.benchmark_report)")
-    created_at: datetime
-    finished_at: datetime | None
 
 
 class BestRunCreate(BaseModel):
@@ -47,22 +46,18 @@ class BestRunCreate(BaseModel):
     optimizer: str = Field(max_length=32)
 
 
-class BenchmarkBrief(BaseModel):
+_BRIEF = ("id", "job_id", "name", "done", "total", "created_at", "finished_at")
+
+
+class BenchmarkBrief(record_fields(BenchmarkRecord, name="BenchmarkBriefFields", include=_BRIEF)):
     """A benchmark as the index lists it: its state and shape, without its report."""
 
-    id: int
-    job_id: int | None
-    name: str | None
-    status: Literal["queued", "running", "succeeded", "failed", "cancelled"]
-    done: int
-    total: int
+    status: JobStatusName
     controllers: list[str]
     scenarios: list[str]
     optimizers: list[str]
     seeds: int
     budget: int
-    created_at: datetime
-    finished_at: datetime | None
 
 
 class BenchmarkPage(BaseModel):
