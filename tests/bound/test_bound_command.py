@@ -29,7 +29,8 @@ def test_bound_prints_the_figure_and_its_json(tmp_path):
     path.write_text(LIMITED)
     text = cli_runner().invoke(app, ["bound", str(path)])
     data = json.loads(cli_runner().invoke(app, ["bound", "--json", str(path)]).stdout)
-    assert text.exit_code == 0 and text.stdout.startswith("bound ≥ 0.304 m\n") and "A* = 2.525 m/s²" in text.stdout
+    assert text.exit_code == 0 and text.stdout.startswith("bound ≥ 0.304 m\n")
+    assert "A* = 2.525 m/s²" in text.stdout
     assert abs(data["rms_epose"] - 0.305) < 0.003 and data["torque_limit"] == 20.45 and data["reason"] == ""
 
 

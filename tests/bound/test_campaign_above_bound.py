@@ -1,5 +1,5 @@
-"""No run of the torque-limit campaign (the thesis's three controllers, their GA gains, τ_max from 20.45 N·m to
-1000 N·m) goes below the physical bound of its own scenario."""
+"""No run of the torque-limit campaign (the thesis's three controllers, their GA gains, τ_max from 20.45 N·m
+to 1000 N·m) goes below the physical bound of its own scenario."""
 
 from __future__ import annotations
 

@@ -79,7 +79,8 @@ def test_the_floor_is_the_optimum_of_the_convex_problem():
 def test_does_not_apply_without_a_limit_or_with_the_text_dynamics():
     free = physical_bound(setup(robot=RobotParams()))
     text = physical_bound(setup(dynamics="text"))
-    assert not free.applies and "torque_limit" in free.reason and free.describe().startswith("no physical bound")
+    assert not free.applies and "torque_limit" in free.reason
+    assert free.describe().startswith("no physical bound")
     assert not text.applies and "text dynamics" in text.reason
 
 

@@ -1,4 +1,5 @@
-"""A tuning under the torque limit: its record carries the physical bound, and its page shows it beside the gains."""
+"""A tuning under the torque limit: its record carries the physical bound, and its page shows it beside the
+gains."""
 
 from __future__ import annotations
 
@@ -16,5 +17,5 @@ def test_the_tuning_page_shows_the_bound_and_the_ratio(page, server, screenshot)
     line = page.wait_for_selector("[data-physical-bound]")
     screenshot(page, "tuning-physical-bound")
     ratio = entry["metrics"]["rms_epose"] / bound
-    assert line.inner_text() == (f"physical bound ≥ {bound:.3f} m (no controller does better under τ_max 20.45 N·m)"
-                                 f"; these gains are {ratio:.2f}× it")
+    assert line.inner_text() == (f"physical bound ≥ {bound:.3f} m (no controller does better under τ_max "
+                                 f"20.45 N·m); these gains are {ratio:.2f}× it")

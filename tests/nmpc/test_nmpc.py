@@ -1,4 +1,5 @@
-"""NMPC against the finite-horizon LQR of its linearisation (small errors, no limits), and within its limits."""
+"""NMPC against the finite-horizon LQR of its linearisation (small errors, no limits), and within its
+limits."""
 
 from __future__ import annotations
 
@@ -18,7 +19,7 @@ SETTINGS = NmpcSettings(horizon=0.6, steps=12, w_pose=100.0, w_heading=10.0, w_v
 
 
 def rk4(state, torque, h, substeps=2):
-    """The thesis's appendix model (`accelerations_closed_form`), RK4 in `substeps` steps: numpy, not CasADi."""
+    """The thesis's appendix model (`accelerations_closed_form`), RK4 in `substeps` steps, in numpy."""
     def rates(s):
         x, y, th, v, w = s
         dv, dw = accelerations_closed_form(ROBOT, v, w, *torque)

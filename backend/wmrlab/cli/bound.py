@@ -12,7 +12,8 @@ from wmrlab.cli.output import print_json
 def bound_command(
     scenario_file: Path = typer.Argument(..., metavar="SCENARIO", help="Scenario file (.toml or .json) or "
                                          "preset:NAME."),
-    as_json: bool = typer.Option(False, "--json", help="Print the bound, τ_max, A* and the catch-up time as JSON."),
+    as_json: bool = typer.Option(False, "--json", help="Print the bound, τ_max, A* and the catch-up time as "
+                                 "JSON."),
 ) -> None:
     """Print the lower bound on RMS e_pose that no controller beats under the scenario's torque limit: the
     tracked point cannot cover more than |v0| t + A* t²/2, so it stays behind a reference that runs away."""

@@ -37,7 +37,8 @@ def realistic_report(rate: float, fmt: str = "text", mujoco: bool = False) -> st
         return render(realistic_tables(result, cells), fmt)
     in_mujoco = {(c.table, c.controller, c.gains, c.robot): c.status for c in cells or []}
     rows = [[r.table, r.label, r.trajectory, str([round(v, 4) for v in r.initial_pose]), r.gains, _status(r),
-             "—" if r.physical_bound is None else f"{r.physical_bound:.4f}", f"{r.peak_current:.2f}", f"{r.electrical_energy:.1f}", f"{100 * r.torque_limit_time:.0f} %",
+             "—" if r.physical_bound is None else f"{r.physical_bound:.4f}", f"{r.peak_current:.2f}",
+             f"{r.electrical_energy:.1f}", f"{100 * r.torque_limit_time:.0f} %",
              f"{100 * r.current_limit_time:.0f} %",
              *([in_mujoco.get((r.table, r.controller, r.gains, robot), "—") for robot in robots] if cells else [])]
             for r in result.rows]

@@ -169,12 +169,13 @@ def text_summary(result: TuningResult, thesis: dict[str, float]) -> str:
 
 
 def bound_lines(entry: dict) -> list[str]:
-    """"physical bound ≥ 0.304 m; this run is 1.57× the bound" for a scenario under torque limits, else none."""
+    """"physical bound ≥ 0.304 m (…); the tuned gains are 1.57× the bound" under torque limits, else none."""
     bound = entry.get("physical_bound") or {}
     value = bound.get("rms_epose")
     if value is None:
         return []
-    line = f"physical bound ≥ {value:.3f} m (no controller does better under τ_max {bound['torque_limit']:g} N·m)"
+    line = (f"physical bound ≥ {value:.3f} m (no controller does better under τ_max "
+            f"{bound['torque_limit']:g} N·m)")
     if value > 0:
         line += f"; the tuned gains are {entry['metrics']['rms_epose'] / value:.2f}× the bound"
     return [line]

@@ -2,13 +2,14 @@
 
 Along its heading the robot is a double integrator: the axle centre moves at v with
 |v̇| ≤ A = 2 τ_max/(r m_v), m_v = m_t + 2 J_w/r² (appendix model, v̇ = (τ_r + τ_l)/(r m_v)). The tracked point
-p = axle + d (cos θ, sin θ) also moves by turning: |ω̇| ≤ B = 2 L τ_max/(r I_ω), I_ω = I − m_t d² + 2 J_w L²/r².
+p = axle + d (cos θ, sin θ) also moves by turning: |ω̇| ≤ B = 2 L τ_max/(r I_ω),
+I_ω = I − m_t d² + 2 J_w L²/r².
 From p's start p_0 the distance it can have covered by t is therefore at most
 
     reach(t) = (|v_0| + d |ω_0|) t + A* t²/2,   A* = max(A, d B),
 
-since |v̇| + d |ω̇| over the torque box |τ_r|, |τ_l| ≤ τ_max is largest at a corner, and the gear friction only
-ever opposes v and ω. Hence at every sample, for any controller,
+since |v̇| + d |ω̇| over the torque box |τ_r|, |τ_l| ≤ τ_max is largest at a corner, and the gear friction
+only ever opposes v and ω. Hence at every sample, for any controller,
 
     e_pose(t_k) ≥ |p_r(t_k) − p_0| − reach(t_k)   (and ≥ 0),
 

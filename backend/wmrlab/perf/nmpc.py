@@ -51,18 +51,20 @@ def _run_figures(setup: SimulationSetup, label: str) -> list[dict]:
     bound = physical_bound(setup).rms_epose
     rms, period = run.metrics.rms_epose, 1.0 / RATE
     what = f"NMPC, thesis robot τ_max 20.45 N·m{label}, {RATE:g} Hz, linear from rest, 10 s"
+    met = "met" if rms <= TARGET_EPOSE else "not met"
+    accuracy = f"target ≤ {TARGET_EPOSE:g} m: {met}" if not label else \
+        "the motors' voltage limit binds in the chase (no target)"
+    timing = (f"{len(solves)} solves took {solves.sum():.2f} s of it, the rest is the Python-level loop "
+              f"(plant, drive, recording); CPU time {cpu:.2f} s, load average {os.getloadavg()[0]:.1f}; "
+              "target within real time (ratio ≤ 1), goal ≤ 0.1")
+    worst = (f"worst {1e3 * solves.max():.1f} ms ({solves.max() / period:.2f}× the period), "
+             f"{laws[-1].solver.failures} solves short of IPOPT's tolerance")
+    median = float(np.median(solves))
     return [
-        {"name": f"{what}: RMS e_pose beside the physical bound", "value": rms, "unit": "m", "baseline": bound,
-         "ratio": rms / bound, "note": f"target ≤ {TARGET_EPOSE:g} m: {'met' if rms <= TARGET_EPOSE else 'not met'}"
-                                       if not label else "the motors' voltage limit binds in the chase (no target)"},
+        {"name": f"{what}: RMS e_pose beside the physical bound", "value": rms, "unit": "m",
+         "baseline": bound, "ratio": rms / bound, "note": accuracy},
         {"name": f"{what}: wall time of the run beside the 10 s it simulates", "value": wall, "unit": "s",
-         "baseline": setup.duration, "ratio": wall / setup.duration,
-         "note": f"{len(solves)} solves took {solves.sum():.2f} s of it, the rest is the Python-level loop (plant, "
-                 f"drive, recording); CPU time {cpu:.2f} s, load average {os.getloadavg()[0]:.1f}; target within "
-                 "real time (ratio ≤ 1), goal ≤ 0.1"},
+         "baseline": setup.duration, "ratio": wall / setup.duration, "note": timing},
         {"name": f"{what}: solve time per control instant, median (worst {1e3 * solves.max():.1f} ms)",
-         "value": 1e3 * float(np.median(solves)), "unit": "ms", "baseline": 1e3 * period,
-         "ratio": float(np.median(solves)) / period,
-         "note": f"worst {1e3 * solves.max():.1f} ms ({solves.max() / period:.2f}× the period), "
-                 f"{laws[-1].solver.failures} solves short of IPOPT's tolerance"},
+         "value": 1e3 * median, "unit": "ms", "baseline": 1e3 * period, "ratio": median / period, "note": worst},
     ]

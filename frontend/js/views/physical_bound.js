@@ -10,8 +10,9 @@ export function physicalBoundLines(tuning) {
     const rms = e.metrics && e.metrics.rms_epose;
     const ratio = bound > 0 && Number.isFinite(rms) ? `; these gains are ${(rms / bound).toFixed(2)}× it` : "";
     const where = entries.length > 1 ? `${e.name}: ` : "";
+    const limit = `under τ_max ${e.physical_bound.torque_limit} N·m`;
     return h("p", { class: "small", "data-physical-bound": String(bound) },
-      `${where}physical bound ≥ ${bound.toFixed(3)} m (no controller does better under τ_max ${e.physical_bound.torque_limit} N·m)${ratio}`);
+      `${where}physical bound ≥ ${bound.toFixed(3)} m (no controller does better ${limit})${ratio}`);
   });
   return lines.length ? lines : null;
 }

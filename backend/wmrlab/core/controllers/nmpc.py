@@ -32,7 +32,7 @@ def recording_laws() -> Iterator[list]:
 
 
 class NmpcLaw:
-    """The NMPC of one run of `setup` (the PythonLaw protocol); `solver.solve_times` holds each solve's time."""
+    """The NMPC of one run of `setup` (the PythonLaw protocol); `solver.solve_times`: each solve's time."""
 
     def __init__(self, setup):
         from wmrlab.core.nmpc.settings import NmpcSettings

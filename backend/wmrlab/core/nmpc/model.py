@@ -2,7 +2,8 @@
 
 State (x, y, θ, v, ω) of the tracked point p (d ahead of the axle), wheel torques (τ_r, τ_l):
 ẋ = v cos θ − d ω sin θ, ẏ = v sin θ + d ω cos θ, θ̇ = ω and (v̇, ω̇) of
-`wmrlab.core.robot.accelerations_closed_form` (either dynamics variant, wheel inertia and gear friction included).
+`wmrlab.core.robot.accelerations_closed_form` (either dynamics variant, wheel inertia and gear friction
+included).
 Limits: |τ_j| ≤ τ_max (the torque limit, and N_g k_m I_max with DC motors) and, with DC motors, the drive's
 voltage |R_a τ_j/(N_g k_m) + k_b N_g φ̇_j| ≤ V_max at each interval's start.
 """
@@ -54,7 +55,7 @@ def discrete_step(p: RobotParams, variant: str, interval: float, substeps: int =
 
 
 def torque_limit(p: RobotParams, actuator: Actuator) -> float:
-    """τ_max per wheel [N·m]: the torque limit, the drive's current limit with DC motors; inf without either."""
+    """τ_max per wheel [N·m]: the torque limit, the drive's current limit with DC motors (inf without)."""
     limit = torque_limit_of(p, actuator)
     return math.inf if limit is None else limit
 

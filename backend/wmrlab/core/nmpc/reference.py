@@ -1,4 +1,5 @@
-"""The reference at the NMPC's prediction nodes: (x_r, y_r, θ_r, v_r, ω_r) from the trajectory's derivatives."""
+"""The reference at the NMPC's prediction nodes: (x_r, y_r, θ_r, v_r, ω_r) from the trajectory's
+derivatives."""
 
 from __future__ import annotations
 

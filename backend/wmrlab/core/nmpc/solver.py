@@ -3,8 +3,8 @@
 Multiple shooting over `steps` intervals of the horizon: decision variables the states X_0..X_N and the held
 torques U_0..U_{N−1}; constraints X_0 = the measured state, X_{j+1} = F(X_j, U_j) (RK4 on the nominal model,
 `wmrlab.core.nmpc.model`), |U_j| ≤ τ_max and, with DC motors, the drive's voltage limit; cost
-h Σ_j [w_pose |p_j − p_r,j|² + w_heading 2(1 − cos(θ_j − θ_r,j)) + w_velocity ((v_j − v_r,j)² + (ω_j − ω_r,j)²)
-+ w_torque |U_j|²/τ²], τ = τ_max (100 N·m without a limit). IPOPT solves it; each solve starts from the last
+h Σ_j [w_pose |p_j − p_r,j|² + w_heading 2(1 − cos(θ_j − θ_r,j))
++ w_velocity ((v_j − v_r,j)² + (ω_j − ω_r,j)²) + w_torque |U_j|²/τ²], τ = τ_max (100 N·m without a limit). IPOPT solves it; each solve starts from the last
 solution shifted by one interval (primal and dual).
 """
 
@@ -59,14 +59,15 @@ class NmpcSolver:
         g = [X[:, 0] - x0, ca.reshape(X[:, 1:] - stepped, -1, 1)]
         self.motor = actuator.is_motor
         if self.motor:
-            g.append(ca.reshape(ca.horzcat(*(drive_voltages(robot, actuator, X[:, j], U[:, j]) for j in range(n))),
-                                -1, 1))
+            volts = [drive_voltages(robot, actuator, X[:, j], U[:, j]) for j in range(n)]
+            g.append(ca.reshape(ca.horzcat(*volts), -1, 1))
         e = X[:, 1:] - ref[:, 1:]
         cost = (settings.w_pose * ca.sumsqr(e[0:2, :]) + settings.w_velocity * ca.sumsqr(e[3:5, :])
                 + settings.w_heading * 2.0 * ca.sum2(1.0 - ca.cos(e[2, :]))
                 + settings.w_torque * ca.sumsqr(U) / scale**2) * h
         problem = {"x": ca.veccat(X, U), "p": ca.veccat(x0, ref), "f": cost, "g": ca.vertcat(*g)}
-        self._solve = ca.nlpsol("nmpc", "ipopt", problem, {"ipopt": _IPOPT, "print_time": False, "expand": True})
+        options = {"ipopt": _IPOPT, "print_time": False, "expand": True}  # expand: SX, evaluated fast
+        self._solve = ca.nlpsol("nmpc", "ipopt", problem, options)
         self._n, self._h = n, h
         bound = self.limit if math.isfinite(self.limit) else math.inf
         self._lbx = np.concatenate([np.full(5 * (n + 1), -math.inf), np.full(2 * n, -bound)])
@@ -91,8 +92,8 @@ class NmpcSolver:
         ref[:, 2] = state[2] + _wrapped(ref[:, 2] - state[2])  # θ_r next to θ (the cost reads cos only)
         guess = self._initial_guess(np.asarray(state, dtype=float), ref)
         start = time.perf_counter()
-        sol = self._solve(x0=guess[0], lam_x0=guess[1], lam_g0=guess[2], p=np.concatenate([state, ref.ravel()]),
-                          lbx=self._lbx, ubx=self._ubx, lbg=self._lbg, ubg=self._ubg)
+        sol = self._solve(x0=guess[0], lam_x0=guess[1], lam_g0=guess[2],
+                          p=np.concatenate([state, ref.ravel()]), lbx=self._lbx, ubx=self._ubx, lbg=self._lbg, ubg=self._ubg)
         self.solve_times.append(time.perf_counter() - start)
         if not self._solve.stats()["success"]:
             self.failures += 1
