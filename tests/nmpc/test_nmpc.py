@@ -105,3 +105,14 @@ def test_it_plans_with_the_limit_the_actuators_apply():
     assert NmpcLaw(setup).solver.limit == 20.45
     motors = replace(setup, plant=RobotParams(torque_limit=40.0), actuator=Actuator(type="dc_motor"))
     assert NmpcLaw(motors).solver.limit == pytest.approx(20.45)
+
+
+def test_without_a_control_rate_it_replans_every_20_ms_and_holds_between():
+    from wmrlab.core.controllers.nmpc import recording_laws
+
+    setup = SimulationSetup("nmpc", duration=0.5, robot=RobotParams(torque_limit=20.45))
+    with recording_laws() as laws:
+        run = simulate(setup)
+    assert len(laws[-1].solver.solve_times) == 26  # t = 0, 0.02, …, 0.5
+    held = run["tau_r"][:20]
+    assert np.all(held == held[0]) and run["tau_r"][20] != held[0]

@@ -2,7 +2,7 @@
 tracking error over a horizon on the nominal model, within the torque, current and voltage limits.
 
 The problem (`wmrlab.core.nmpc.solver`) is built once per run and solved with warm start at the scenario's
-control rate (every dt without `[control] rate`, which is slow). Its settings are its gains, tunable like any
+control rate; without `[control] rate` it re-plans every CONTINUOUS_PERIOD (20 ms) and holds its torque between. Its settings are its gains, tunable like any
 others: `horizon` [s], `steps` (intervals, rounded), and the weights on pose, heading, velocity and torque.
 Needs CasADi. Defaults (0.6 s in 15 intervals): on the thesis robot under τ_max = 20.45 N·m at 50 Hz, linear
 reference from rest, 10 s, RMS e_pose 0.473 m (the physical bound is 0.304 m).
@@ -18,6 +18,7 @@ from wmrlab.core.controllers.base import Gain
 from wmrlab.core.controllers.python_law import python_controller
 
 _RECORDERS: list[list] = []
+CONTINUOUS_PERIOD = 0.02  # s: how often NMPC re-plans in a setup without [control] rate (50 Hz)
 
 
 @contextmanager
@@ -44,14 +45,20 @@ class NmpcLaw:
         # the nominal model's equations with the limit the actuators apply (the plant's, as the loop clips)
         robot = replace(setup.robot, torque_limit=setup.plant_params.torque_limit)
         self.solver = NmpcSolver(robot, setup.actuator, setup.dynamics, self.settings, setup.trajectory)
+        # called at every dt without a control rate: re-plan every CONTINUOUS_PERIOD, hold the torque between
+        self.period = 0.0 if setup.control.sampled else max(CONTINUOUS_PERIOD, setup.dt)
         for laws in _RECORDERS:
             laws.append(self)
 
     def reset(self) -> None:
         self.solver.reset()
+        self._next, self._held = 0.0, (0.0, 0.0)
 
     def step(self, t, pose, velocity, reference):
-        return self.solver.step(t, (*pose, *velocity), reference[2])
+        if t + 1e-9 >= self._next:
+            self._held = self.solver.step(t, (*pose, *velocity), reference[2])
+            self._next = t + self.period
+        return self._held
 
 
 CONTROLLER = python_controller(
