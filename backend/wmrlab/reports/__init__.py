@@ -5,8 +5,8 @@
 
 Builders (`comparison`, `gains`, `history`, `reproduction`) make format-neutral `Table`s from plain records;
 `render` prints them as CSV, Markdown, LaTeX or JSON; `timeseries` and `mat` export one run's signals.
-The records come from the caller (`wmrlab.db.selection` reads them for the CLI, the API and the notebook);
-no module here talks to storage. `figures` defines every figure the dashboard draws and the exports render.
+The records come from the caller (the storage layer's `selection` reads them for the CLI, the API and the
+notebook); no module here talks to storage. `figures` defines every figure the dashboard draws and the exports render.
 """
 
 from wmrlab.reports.compared_run import ComparedRun
