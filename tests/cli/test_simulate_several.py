@@ -79,7 +79,7 @@ def test_a_glob_runs_its_matches_in_order_and_json_names_each_file(runs):
 def test_one_file_keeps_the_single_document(runs):
     result = cli_runner().invoke(app, ["simulate", str(runs / "eight.toml"), "--json"])
     assert result.exit_code == 0, result.output
-    assert json.loads(result.output).keys() == {"scenario", "metrics"}
+    assert json.loads(result.output).keys() == {"scenario", "metrics", "verdicts"}
 
 
 def test_a_bad_file_is_named_and_nothing_runs_before_it_is_reported(runs, failing):
