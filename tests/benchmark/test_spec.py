@@ -11,13 +11,24 @@ from wmrlab.benchmark.suite import SHAPES, suite_names, suite_scenario
 from wmrlab.scenario import ScenarioSpec, SpecValidationError
 
 
-def test_defaults_cover_every_controller_the_suite_and_five_optimizers():
+def test_defaults_cover_every_compiled_controller_the_suite_and_five_optimizers():
+    from wmrlab.core import controllers
+
     spec = BenchmarkSpec.parse({})
-    assert spec.controllers == list(CONTROLLERS)
+    compiled = [name for name in CONTROLLERS if controllers.get(name).compiled]
+    assert spec.controllers == compiled and {"bsc", "bsc_pid", "bsc_npid"} <= set(compiled)
     assert spec.scenarios == list(suite_names()) and len(spec.scenarios) == 2 * len(SHAPES)
     assert spec.optimizer_names == ["ga", "de", "cmaes", "tpe", "random"]
     assert (spec.seeds, spec.budget, spec.population) == (10, 900, 30)
-    assert spec.cell_count == len(CONTROLLERS) * 2 * len(SHAPES) * 5 * 10 == len(spec.cells())
+    assert spec.cell_count == len(compiled) * 2 * len(SHAPES) * 5 * 10 == len(spec.cells())
+
+
+def test_a_python_level_controller_is_benchmarked_only_when_named():
+    from wmrlab.core import controllers
+
+    slow = [c.name for c in controllers.all() if not c.compiled]
+    assert "nmpc" in slow and not set(slow) & set(BenchmarkSpec.parse({}).controllers)
+    assert BenchmarkSpec.parse({"controllers": ["nmpc", "bsc"]}).controllers == ["nmpc", "bsc"]
 
 
 def test_every_cell_is_a_tuning_at_the_shared_budget():

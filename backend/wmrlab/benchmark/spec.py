@@ -2,7 +2,7 @@
 budget, over how many seeds. Written as TOML or JSON (see `experiments/benchmarks/`):
 
     name = "fair benchmark"
-    controllers = ["bsc_pid", "bsc_npid"]   # default: every registered controller
+    controllers = ["bsc_pid", "bsc_npid"]   # default: every controller compiled into the loop (not NMPC)
     scenarios = ["linear-origin", "eight-p1_2_90+disturbance"]   # default: the whole suite (`suite.py`)
                                   # also "suite:machine", "preset:NAME", inline tables with a name and, on
                                   # the command line, scenario files (`scenario_sources.py`)
@@ -26,7 +26,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError, model_validator
 
 from wmrlab.errors import SpecError, WmrlabError
-from wmrlab.benchmark.controllers import registered_controllers
+from wmrlab.benchmark.controllers import default_controllers, registered_controllers
 from wmrlab.benchmark.scenario_sources import name_problem, scenario_document, split_entries
 from wmrlab.benchmark.suite import suite_names
 from wmrlab.scenario.errors import SpecValidationError, describe_errors, field_error
@@ -44,7 +44,7 @@ class BenchmarkSpec(BaseModel):
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
 
     name: str | None = Field(None, max_length=200)
-    controllers: list[str] = Field(default_factory=lambda: list(registered_controllers()), min_length=1)
+    controllers: list[str] = Field(default_factory=lambda: list(default_controllers()), min_length=1)
     scenarios: list[str] = Field(default_factory=lambda: list(suite_names()), min_length=1)
     scenario_tables: dict[str, dict] = Field(default_factory=dict, description=(
         "The inline scenarios by name, as `parse` takes them out of `scenarios` (written there, not here)"))
