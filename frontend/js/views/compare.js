@@ -18,6 +18,7 @@ import { plot, plotly, purge, TimeAxisGroup } from "../plots.js";
 import { disturbanceOf, initialPoseOf, runTitle, trajectoryOf } from "../runs_data.js";
 import { gainsTable, improvementTable, metricTable } from "./compare_tables.js";
 import { groupingControls } from "./compare_groups.js";
+import { boundLines } from "./compare_bound.js";
 
 // The figures are defined once, server-side (GET /api/figures), and drawn here as served; the same definitions
 // are rendered to SVG, PDF and PNG by GET /api/export/figure. The API cuts a series into buckets and keeps each
@@ -52,12 +53,13 @@ export async function render(root, { query: search }) {
 
   const grouping = ["controller", "scenario"].includes(search.get("group")) && ids.length >= 3 ? search.get("group") : null;
   const figuresOf = (group, kinds = "all") => get(`/figures${query({ runs: ids, kinds, max_points: MAX_POINTS, group })}`);
-  const [, compare, runs, served, verdicts] = await Promise.all([
+  const [, compare, runs, served, verdicts, bound] = await Promise.all([
     plotly(),
     get(`/compare${query({ runs: ids })}`),
     Promise.all(ids.map((id) => get(`/runs/${id}`))),
     figuresOf(grouping),
     Promise.all(ids.map((id) => get(`/runs/${id}/verdicts`))),
+    get(`/compare/bound${query({ runs: ids })}`).catch(() => null),
   ]);
   const styles = runStyles(runs);
   const items = runs.map((run, i) => ({ run, style: styles[i] }));
@@ -71,7 +73,7 @@ export async function render(root, { query: search }) {
   const failures = verdictsSection(items, verdicts);
   if (failures) root.append(failures);
   root.append(section("What differs", differencesTable(compare, items)));
-  root.append(section("Metrics", durationWarning(runs, compare.metrics), metricTable(compare, items),
+  root.append(section("Metrics", durationWarning(runs, compare.metrics), metricTable(compare, items), boundLines(bound),
     h("p", { class: "small" }, "Download ", tableDownloads({ runs: ids }), "; ", seriesDownloads(ids)),
     h("p", { class: "small" }, runControllerDownloads(ids))));
   annotateMetricHeadings(root).catch(() => {});

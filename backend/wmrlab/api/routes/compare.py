@@ -11,11 +11,12 @@ from wmrlab.api.routes import exports
 from wmrlab.api.schemas.common import ERRORS
 from wmrlab.api.schemas.runs import ComparisonPublic, ComparisonRow, DifferencePublic
 from wmrlab.core.gains import CONTROLLER_LABELS
+from wmrlab.core.physical_bound import PhysicalBound, physical_bound
 from wmrlab.reports.best_run import compare
 from wmrlab.db.records import RUN_METRICS, RUN_REALISM_METRICS
 from wmrlab.reports.compared_run import ComparedRun
 from wmrlab.reports.differences import differences, run_labels
-from wmrlab.scenario import SpecValidationError
+from wmrlab.scenario import ScenarioSpec, SpecValidationError
 
 router = APIRouter(prefix="/api/compare", tags=["runs"])
 
@@ -67,3 +68,24 @@ def compare_runs(
         best=table.best,
         improvement={m: {str(i): v for i, v in per.items()} for m, per in table.improvement.items()},
     )
+
+
+@router.get("/bound", responses={404: ERRORS[404], 422: ERRORS[422]})
+def compare_bound(
+    services: ServicesDep,
+    runs: Annotated[str, Query(max_length=2000, description="Run ids, e.g. 1,2,3")],
+) -> dict:
+    """Each run's physical bound (`wmrlab.core.physical_bound`) from its stored scenario, beside its RMS e_pose:
+    {"runs": [{"id", "rms_epose", "bound": {...}, "ratio", "text"}]}; the bound's rms_epose is null, with the
+    reason, where it does not apply (no torque limit, the text dynamics, another engine)."""
+    rows = []
+    for record in services.runs.get_many(parse_ids(runs), full=True):
+        try:
+            bound = physical_bound(ScenarioSpec.parse(dict(record.scenario)).to_setup())
+        except (SpecValidationError, ValueError) as error:  # a scenario this version no longer reads
+            bound = PhysicalBound(None, reason=f"its stored scenario does not load: {error}")
+        rms = record.metrics.get("rms_epose")
+        ratio = None if rms is None else bound.ratio(rms)
+        rows.append({"id": record.id, "rms_epose": rms, "bound": bound.as_dict(), "ratio": ratio,
+                     "text": bound.describe(rms)})
+    return {"runs": rows}
