@@ -37,7 +37,7 @@ def law(t, x, y, th, v, w, c0, c1, c2, c3, xr, yr, thr, vr, wr, vrd, wrd, G, P):
 CONTROLLER = Controller(
     name=NAME,
     label="BSC (K_θ = 0)",
-    colour="#CC79A7",
+    colour="#117733",
     gains=(
         Gain("kx", "K_x", "1/s", 9.7540, (0.0, 100.0)),
         Gain("ky", "K_y", "rad/m²", 79.0517, (0.0, 100.0)),
