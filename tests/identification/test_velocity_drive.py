@@ -47,15 +47,10 @@ def test_the_lags_are_found_within_3_percent_and_within_their_intervals(tmp_path
     assert clean.lag("v").peak == pytest.approx(np.max(np.abs(_log(0.0)["v"])), rel=1e-6)
 
 
-def test_identify_prints_the_drive_of_a_log_without_torques_and_refuses_a_robot_file(tmp_path):
+def test_identify_prints_the_drive_of_a_log_without_torques(tmp_path):
     from tests.cli_runner import cli_runner
     from wmrlab.cli.main import app
-    from wmrlab.errors import UsageError
 
     path = write_csv(tmp_path / "drive.csv", _log(0.0))
     done = cli_runner().invoke(app, ["identify", str(path)])
     assert done.exit_code == 0 and "first-order lags" in done.output and "0.2490" in done.output, done.output
-    done = cli_runner().invoke(app, ["identify", str(path), "-o", str(tmp_path / "robot.toml")])
-    # a UsageError: `wmrlab` exits 2 with it
-    assert isinstance(done.exception, UsageError) and "--output" in str(done.exception)
-    assert not (tmp_path / "robot.toml").exists()

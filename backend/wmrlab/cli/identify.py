@@ -77,14 +77,15 @@ def identify_command(log: Path = LOG, robot: str = ROBOT,
     and the wheels' Coulomb and viscous friction, with 95 % confidence intervals, by least squares on the
     equations of motion; what the log cannot separate is said and kept at the base robot's value. Prints the
     fit and the prediction of the held-out end of the log (identified against base robot). A log with
-    commands and velocities but no wheel torques gives the drive's time constants and limits instead."""
+    commands and velocities but no wheel torques gives the drive's time constants and limits instead, and
+    with -o the base robot with that drive as a velocity servo ([actuator] type = "velocity_servo")."""
     from wmrlab.identification import identify, preset_text
     from wmrlab.logs import read_log
 
     name, base = base_robot(robot)
     series = read_log(log, log_topics(joint_states, odom, cmd_vel, wheels))
     if not series.has("tau_r", "tau_l") and series.has("v_c", "omega_c", "v", "omega"):
-        _velocity_drive(series, holdout, output, as_json)
+        _velocity_drive(series, (name, base), holdout, output, as_json)
         return
     result = identify(series, base, name, holdout)
     if output is not None:
@@ -92,18 +93,27 @@ def identify_command(log: Path = LOG, robot: str = ROBOT,
     emit(json.dumps(result.as_dict(), indent=2) if as_json else _report(result))
 
 
-def _velocity_drive(series, holdout: float, output, as_json: bool) -> None:
-    """A log without wheel torques but with commands and velocities: the drive's lags and limits."""
-    from wmrlab.errors import UsageError
-    from wmrlab.identification import identify_velocity_drive
+def base_servo(name: str):
+    """The velocity servo of the preset `name` if it has one, else wmrlab's assumed servo."""
+    from wmrlab.core.motor import Actuator
+    from wmrlab.scenario import robots
 
-    if output is not None:
-        raise UsageError(f"--output {output}: the log has no wheel torques, only commands and velocities; "
-                         "a velocity-commanded robot's lags are printed, a robot file has no place for them "
-                         "yet")
+    preset = robots.get(name) if name in robots.names() else None
+    return preset.servo if preset is not None and preset.servo is not None else Actuator("velocity_servo")
+
+
+def _velocity_drive(series, base, holdout: float, output, as_json: bool) -> None:
+    """A log without wheel torques but with commands and velocities: the drive's lags and limits, and with
+    `output` the base robot with the identified velocity servo."""
+    from wmrlab.identification import identify_servo, identify_velocity_drive, servo_text
+
+    name, robot = base
     drive = identify_velocity_drive(series, holdout)
+    servo = identify_servo(series, robot, base_servo(name), holdout)
+    if output is not None:
+        write_output(output, servo_text(drive, servo, robot, name))
     if as_json:
-        emit(json.dumps(drive.as_dict(), indent=2))
+        emit(json.dumps({**drive.as_dict(), "servo": servo.as_dict()}, indent=2))
         return
     rows = [[lag.channel, lag.time_constant, lag.low, lag.high, lag.peak, lag.peak_rate]
             for lag in drive.lags]
@@ -113,7 +123,11 @@ def _velocity_drive(series, holdout: float, output, as_json: bool) -> None:
                                  rows), "",
                     f"held-out RMS v {held['lag']['rms_v']:.4g} m/s, ω {held['lag']['rms_omega']:.4g} rad/s "
                     f"(an instant drive: {held['instant']['rms_v']:.4g}, "
-                    f"{held['instant']['rms_omega']:.4g})"]))
+                    f"{held['instant']['rms_omega']:.4g})", "",
+                    f"velocity servo: speed_time_constant {servo.time_constant:.4g} s "
+                    f"[{servo.low:.4g}, {servo.high:.4g}], speed_limit {servo.speed_limit:.4g} rad/s, "
+                    f"servo_torque_limit {servo.servo_torque_limit:.4g} N·m",
+                    *(f"  {note}" for note in servo.notes)]))
 
 
 def replay_command(log: Path = LOG, robot: str = ROBOT, joint_states: str = JOINT_STATES, odom: str = ODOM,

@@ -12,9 +12,11 @@ The package sits beside the tuning on the core (it uses the core's robot and not
 from wmrlab.identification.estimates import CONFIDENCE, PARAMETERS, Estimate
 from wmrlab.identification.identification import Identification, identify
 from wmrlab.identification.motion import motion
-from wmrlab.identification.preset_file import preset_text
+from wmrlab.identification.preset_file import preset_text, servo_text
+from wmrlab.identification.servo import ServoEstimate, identify_servo
 from wmrlab.identification.replay import Replay, replay
 from wmrlab.identification.velocity_drive import VelocityDrive, identify_velocity_drive
 
-__all__ = ["CONFIDENCE", "PARAMETERS", "Estimate", "Identification", "Replay", "VelocityDrive", "identify",
-           "identify_velocity_drive", "motion", "preset_text", "replay"]
+__all__ = ["CONFIDENCE", "PARAMETERS", "Estimate", "Identification", "Replay", "ServoEstimate", "VelocityDrive",
+           "identify", "identify_servo", "identify_velocity_drive", "motion", "preset_text", "replay",
+           "servo_text"]

@@ -1,12 +1,16 @@
 """The identified robot as a file: a `[robot]` table that a scenario names as `robot = "myrobot.toml"` (or
-pastes), with the log it came from and the fit's figures as comments."""
+pastes), with the log it came from and the fit's figures as comments; for a velocity-commanded robot, with
+its velocity servo's `[actuator]` table."""
 
 from __future__ import annotations
 
 import math
 
 from wmrlab.identification.estimates import CONFIDENCE, MEANING
+from wmrlab.core.robot import RobotParams
 from wmrlab.identification.identification import Identification
+from wmrlab.identification.servo import ServoEstimate
+from wmrlab.identification.velocity_drive import VelocityDrive
 
 
 def _number(value: float) -> str:
@@ -36,13 +40,40 @@ def preset_text(result: Identification) -> str:
     lines.append(f"# fit on the first {fit['samples']} samples, simulated: {_figures(fit['simulated'])}")
     lines.append(f"# held-out prediction from {held['from']:.2f} s: this robot "
                  f"{_figures(held['identified'])}; the base {_figures(held['base'])}")
-    p = result.robot
-    lines += ["", "[robot]", f"mass = {_number(p.mass)}", f"inertia = {_number(p.inertia)}",
-              f"wheel_radius = {_number(p.wheel_radius)}", f"half_track = {_number(p.half_track)}",
-              f"com_offset = {_number(p.com_offset)}"]
+    return "\n".join(lines + ["", *_robot_table(result.robot)]) + "\n"
+
+
+def _robot_table(p: RobotParams) -> list[str]:
+    lines = ["[robot]", f"mass = {_number(p.mass)}", f"inertia = {_number(p.inertia)}",
+             f"wheel_radius = {_number(p.wheel_radius)}", f"half_track = {_number(p.half_track)}",
+             f"com_offset = {_number(p.com_offset)}"]
     if p.torque_limit is not None:
         lines.append(f"torque_limit = {_number(p.torque_limit)}")
-    lines += [f"wheel_inertia = {_number(p.wheel_inertia)}",
-              f"wheel_friction = [{_number(p.wheel_friction[0])}, {_number(p.wheel_friction[1])}]",
-              f"friction_smoothing = {_number(p.friction_smoothing)}"]
+    return lines + [f"wheel_inertia = {_number(p.wheel_inertia)}",
+                    f"wheel_friction = [{_number(p.wheel_friction[0])}, {_number(p.wheel_friction[1])}]",
+                    f"friction_smoothing = {_number(p.friction_smoothing)}"]
+
+
+def servo_text(drive: VelocityDrive, servo: ServoEstimate, base: RobotParams, base_name: str) -> str:
+    """The TOML text of a velocity-commanded robot: the base's `[robot]` table and the identified velocity
+    servo as an `[actuator]` table, with the log and the fit's figures as comments. `robot = "FILE"` takes
+    the `[robot]` table only: the `[actuator]` table goes into the scenario."""
+    lags = "; ".join(f"T_{lag.channel} {lag.time_constant:.4g} s [{lag.low:.4g}, {lag.high:.4g}]"
+                     for lag in drive.lags)
+    held = drive.heldout
+    lines = [f"# Identified by `wmrlab identify` from the log {drive.source!r}: a velocity-commanded robot "
+             f"(commands and velocities, no wheel torques)",
+             f"# base robot: {base_name or 'a [robot] table'} (its [robot] table, unchanged: the log has no "
+             f"torques); {CONFIDENCE:.0%} confidence intervals",
+             f"# the drive as first-order lags of v and ω: {lags}",
+             f"# held-out RMS v {held['lag']['rms_v']:.4g} m/s, ω {held['lag']['rms_omega']:.4g} rad/s "
+             f"(an instant drive: {held['instant']['rms_v']:.4g}, {held['instant']['rms_omega']:.4g})",
+             f"# speed_time_constant (both wheels' lag) = {servo.time_constant:.6g} s, "
+             f"[{servo.low:.6g}, {servo.high:.6g}]"]
+    lines += [f"# {note}" for note in servo.notes]
+    lines += ["# robot = \"FILE\" takes the [robot] table; copy the [actuator] table into the scenario",
+              "", *_robot_table(base), "", "[actuator]", 'type = "velocity_servo"',
+              f"speed_time_constant = {_number(servo.time_constant)}",
+              f"speed_limit = {_number(servo.speed_limit)}",
+              f"servo_torque_limit = {_number(servo.servo_torque_limit)}"]
     return "\n".join(lines) + "\n"

@@ -54,7 +54,9 @@ def _windows(valid: np.ndarray, width: int) -> np.ndarray:
     return np.asarray(out, dtype=int).reshape(-1, 2)
 
 
-def _fit(t, command, measured, valid, name) -> Lag:
+def lag_terms(t, command, measured, valid, name) -> tuple[np.ndarray, np.ndarray, float]:
+    """The lag's regression over windows one sample apart: x = ∫ (u − x) dt, y = Δx (y = x/T), and the
+    windows' length [s]."""
     dt = float(t[1] - t[0])
     width = max(2, 2 * int(round(WINDOW_SECONDS / dt / 2)))
     bounds = _windows(valid, width)
@@ -62,6 +64,11 @@ def _fit(t, command, measured, valid, name) -> Lag:
         raise SpecError("log", name, f"{len(bounds)} windows with both {name} and its command; at least 8")
     x = window_integrals(np.nan_to_num(command - measured), dt, bounds)
     y = measured[bounds[:, 1]] - measured[bounds[:, 0]]
+    return x, y, width * dt
+
+
+def lag_rate(x: np.ndarray, y: np.ndarray, name: str) -> tuple[float, float]:
+    """The least-squares rate 1/T of y = x/T and the half width of its interval."""
     if not x @ x > 0:
         raise SpecError("log", name,
                         f"its command never differs from {name}: the drive's lag is not in the log")
@@ -72,12 +79,18 @@ def _fit(t, command, measured, valid, name) -> Lag:
     if not rate - half > 0:
         raise SpecError("log", name, f"the lag's rate 1/T = {rate:.4g} ± {half:.2g} 1/s is not positive: "
                                      f"the log does not show {name} following its command")
+    return rate, float(half)
+
+
+def _fit(t, command, measured, valid, name) -> Lag:
+    x, y, window = lag_terms(t, command, measured, valid, name)
+    rate, half = lag_rate(x, y, name)
     finite = measured[valid]
     return Lag(name, 1.0 / rate, float(1.0 / (rate + half)), float(1.0 / (rate - half)),
-               float(np.max(np.abs(finite))), float(np.max(np.abs(y))) / (width * dt))
+               float(np.max(np.abs(finite))), float(np.max(np.abs(y))) / window)
 
 
-def _predict(t, command, measured, valid, time_constant):
+def predict_lag(t, command, measured, valid, time_constant):
     """The lag (exact for a command linear between samples) from the measured value at each run's start."""
     out = np.full(t.size, np.nan)
     dt = float(t[1] - t[0])
@@ -107,7 +120,7 @@ def identify_velocity_drive(series: LogSeries, holdout: float = 0.3) -> Velocity
         lags.append(lag)
         test = valid & (t >= cut)
         for label, constant in (("lag", lag.time_constant), ("instant", 0.0)):
-            predicted = _predict(t, u, x, test, constant)
+            predicted = predict_lag(t, u, x, test, constant)
             error = (predicted - x)[test]
             rms = float(np.sqrt(np.mean(error**2))) if error.size else None
             heldout.setdefault(label, {})[f"rms_{measured}"] = rms
