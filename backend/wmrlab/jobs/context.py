@@ -73,6 +73,7 @@ class TaskContext:
                 same = self.runs.stored_with_hash(session, new.content_hash) if dedupe else None
                 if same is not None:
                     reused_now[new.slot] = same
+                    self.runs.link_tuning(session, same, new.tuning_id)
             by_slot = {**(stored or {}), **reused_now}
             for new in new_runs:
                 if new.slot not in reused_now:
@@ -95,6 +96,7 @@ class TaskContext:
                 return earlier, False
             same = self.runs.stored_with_hash(session, new.content_hash) if dedupe else None
             if same is not None:
+                self.runs.link_tuning(session, same, new.tuning_id)
                 return same, True
             return self.runs.add(session, self.job_id, new), False
 

@@ -156,5 +156,6 @@ def submit(jobs: JobStore, runs: RunStore, kind: JobKind, payload: dict[str, Any
         existing = [runs.find_by_hash(r["content_hash"]) for r in payload["runs"]]
         if all(run_id is not None for run_id in existing):
             finished = {"run_ids": existing, "reused_run_ids": existing}
+            runs.label_with_tuning(existing, payload.get("tuning_id"))  # the tuning's gains: its runs
     return jobs.submit(kind, payload, max_attempts=max_attempts, idempotency_key=idempotency_key,
                        request_hash=body_hash, finished_result=finished, client=client)

@@ -103,6 +103,24 @@ class RunStore:
         return self.find_by_hash(content_hash, session)
 
     @staticmethod
+    def link_tuning(session: Session, run_id: int, tuning_id: int | None) -> None:
+        """Label a stored run with the tuning whose gains it ran, when it has none: a run reused for a request
+        naming a tuning is then read as that tuning's, not as custom gains (a link it has already stays)."""
+        if tuning_id is None:
+            return
+        run = session.get(Run, run_id)
+        if run is not None and run.tuning_id is None:
+            run.tuning_id = tuning_id
+
+    def label_with_tuning(self, run_ids: Sequence[int], tuning_id: int | None) -> None:
+        """`link_tuning` for each of the stored runs, in a write transaction of its own."""
+        if tuning_id is None:
+            return
+        with self.db.write() as session:
+            for run_id in run_ids:
+                self.link_tuning(session, run_id, tuning_id)
+
+    @staticmethod
     def in_slot(session: Session, job_id: int, slot: int) -> int | None:
         """The run job `job_id` stored in `slot`, if it stored one."""
         return session.scalar(select(Run.id).where(Run.job_id == job_id, Run.job_slot == slot))

@@ -23,6 +23,7 @@ class StoredRuns:
         self.reused: dict[int, int] = {}
         self.stored: dict[int, int] = {}
         self.forced = False  # a run simulated again although one with its hash is stored (`force`)
+        self.tunings: dict[int, int] = {}  # reused run id -> the tuning whose gains this job ran with it
 
     def add(self, slot: int, spec: ScenarioSpec, *, reuse: bool = True, **run: Any) -> bool:
         """Simulate `spec` as run `slot`, or (with `reuse`) take the stored run with its hash; True when it
@@ -32,6 +33,8 @@ class StoredRuns:
             existing = self.ctx.runs.find_by_hash(spec.content_hash())
             if existing is not None:
                 self.reused[slot] = existing
+                if run.get("tuning_id") is not None:
+                    self.tunings[existing] = run["tuning_id"]
                 return False
         new = new_run(slot, spec, simulate(spec.to_setup()), job_id=self.ctx.job_id,
                       attempt=self.ctx.lease.attempt, **run)
@@ -44,6 +47,15 @@ class StoredRuns:
 
     def complete(self, **finish: Any) -> list[int]:
         """Store them and finish the job in one fenced transaction (`TaskContext.complete`'s keywords); a run
-        another job stored meanwhile is reused, unless the job forces its runs."""
+        another job stored meanwhile is reused, unless the job forces its runs. A reused run without a tuning
+        is labelled with the tuning whose gains this job ran, in the same transaction."""
+        before = finish.pop("before", None)
+
+        def link_then(session) -> None:
+            for run_id, tuning_id in self.tunings.items():
+                self.ctx.runs.link_tuning(session, run_id, tuning_id)
+            if before is not None:
+                before(session)
+
         return self.ctx.complete(self.computed, self.reused, stored=self.stored,
-                                 **{"dedupe": not self.forced, **finish})
+                                 **{"dedupe": not self.forced, **finish, "before": link_then})
