@@ -225,7 +225,13 @@ def machine_figure(runs: Sequence[FigureRun]) -> Figure:
 
 
 def motor_runs(runs: Sequence[FigureRun]) -> list[FigureRun]:
-    return [r for r in runs if "i_r" in r.series]
+    """The runs driven by DC motors: every run of the realism layers stores currents and voltages, zero
+    without motors (sampled control alone, a velocity servo), which the figure does not draw."""
+    return [r for r in runs if has_dc_motors(r)]
+
+
+def has_dc_motors(run: FigureRun) -> bool:
+    return "i_r" in run.series and (run.scenario.get("actuator") or {}).get("type") == "dc_motor"
 
 
 RUN_FIGURES: dict[str, Callable[[Sequence[FigureRun]], Figure]] = {

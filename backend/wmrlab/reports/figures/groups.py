@@ -143,7 +143,7 @@ def _bands(groups: Sequence[RunGroup], panels: Sequence[Panel]) -> list[tuple[in
 def grouped_figure(kind: str, groups: Sequence[RunGroup]) -> Figure:
     """The figure `kind` (one of GROUPED_KINDS) with one mean line and band per group."""
     if kind == "machine":
-        groups = [g for g in groups if "i_r" in g.mean.series]
+        groups = [g for g in groups if compare.has_dc_motors(g.mean)]
     means = [g.mean for g in groups]
     members = [m for g in groups for m in g.members]
     panels, heading, extra = {
