@@ -2,7 +2,8 @@
 tracking error over a horizon on the nominal model, within the torque, current and voltage limits.
 
 The problem (`wmrlab.core.nmpc.solver`) is built once per run and solved with warm start at the scenario's
-control rate; without `[control] rate` it re-plans every CONTINUOUS_PERIOD (20 ms) and holds its torque between. Its settings are its gains, tunable like any
+control rate, from the state the pending commands carry the plant to under `[control] delay`
+(`wmrlab.core.nmpc.delay`); without `[control] rate` it re-plans every CONTINUOUS_PERIOD (20 ms) and holds its torque between. Its settings are its gains, tunable like any
 others: `horizon` [s], `steps` (intervals, rounded), and the weights on pose, heading, velocity and torque.
 Needs CasADi. Defaults (0.6 s in 15 intervals): on the thesis robot under τ_max = 20.45 N·m at 50 Hz, linear
 reference from rest, 10 s, RMS e_pose 0.473 m (the physical bound is 0.304 m).
@@ -35,7 +36,10 @@ def recording_laws() -> Iterator[list]:
 class NmpcLaw:
     """The NMPC of one run of `setup` (the PythonLaw protocol); `solver.solve_times`: each solve's time."""
 
+    compensates_delay = True  # predict over the commands still pending under [control] delay
+
     def __init__(self, setup):
+        from wmrlab.core.nmpc.delay import PendingCommands
         from wmrlab.core.nmpc.settings import NmpcSettings
         from wmrlab.core.nmpc.solver import NmpcSolver
 
@@ -47,16 +51,22 @@ class NmpcLaw:
         self.solver = NmpcSolver(robot, setup.actuator, setup.dynamics, self.settings, setup.trajectory)
         # called at every dt without a control rate: re-plan every CONTINUOUS_PERIOD, hold the torque between
         self.period = 0.0 if setup.control.sampled else max(CONTINUOUS_PERIOD, setup.dt)
+        delay = setup.control.delay if self.compensates_delay else 0
+        period = setup.control.steps_per_sample(setup.dt) * setup.dt if delay else 0.0
+        self.pending = PendingCommands(robot, setup.dynamics, period, delay)
         for laws in _RECORDERS:
             laws.append(self)
 
     def reset(self) -> None:
         self.solver.reset()
+        self.pending.reset()
         self._next, self._held = 0.0, (0.0, 0.0)
 
     def step(self, t, pose, velocity, reference):
         if t + 1e-9 >= self._next:
-            self._held = self.solver.step(t, (*pose, *velocity), reference[2])
+            lead = self.pending.delay * self.pending.period
+            self._held = self.solver.step(t + lead, self.pending.ahead((*pose, *velocity)), reference[2])
+            self.pending.sent(self._held)
             self._next = t + self.period
         return self._held
 
