@@ -226,12 +226,18 @@ def machine_figure(runs: Sequence[FigureRun]) -> Figure:
 
 def motor_runs(runs: Sequence[FigureRun]) -> list[FigureRun]:
     """The runs driven by DC motors: every run of the realism layers stores currents and voltages, zero
-    without motors (sampled control alone, a velocity servo), which the figure does not draw."""
+    without motors (sampled control alone), which the figure does not draw."""
     return [r for r in runs if has_dc_motors(r)]
 
 
 def has_dc_motors(run: FigureRun) -> bool:
-    return "i_r" in run.series and (run.scenario.get("actuator") or {}).get("type") == "dc_motor"
+    """Currents and voltages stored, and its scenario's actuator a dc_motor or, when the scenario does not say
+    so (a run handed without it), any of them not zero."""
+    if "i_r" not in run.series:
+        return False
+    if (run.scenario.get("actuator") or {}).get("type") == "dc_motor":
+        return True
+    return any(np.any(np.nan_to_num(run.series[c]) != 0) for c in ("i_r", "i_l", "u_r", "u_l") if c in run.series)
 
 
 RUN_FIGURES: dict[str, Callable[[Sequence[FigureRun]], Figure]] = {
