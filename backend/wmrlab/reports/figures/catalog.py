@@ -15,10 +15,11 @@ from wmrlab.reports.differences import run_labels
 from wmrlab.reports.figures.compare import RUN_FIGURES, Figure
 from wmrlab.reports.figures.convergence import convergence_figure
 from wmrlab.reports.figures.groups import GROUPED_KINDS, check_grouping, group_runs, grouped_figure
-from wmrlab.reports.figures.loading import MAX_POINTS, downsampled, figure_runs
+from wmrlab.reports.figures.loading import MAX_POINTS, downsampled, figure_run, figure_runs
 from wmrlab.reports.figures.runs import styled
 from wmrlab.reports.figures.pareto_fronts import pareto_figure, tuning_fronts
 from wmrlab.reports.figures.window import TimeWindow
+from wmrlab.reports.run_series import figure_series
 
 RUN_KINDS = tuple(RUN_FIGURES)
 TUNING_KINDS = ("convergence", "pareto")
@@ -39,24 +40,48 @@ def check_kinds(kinds: Sequence[str] | str, allowed: Sequence[str] = KINDS) -> l
 
 
 def run_figures(stored: Iterable[StoredRun], kinds: Sequence[str] = RUN_KINDS, window: TimeWindow = TimeWindow(),
-                max_points: int = MAX_POINTS, group: str | None = None) -> dict[str, Figure]:
-    """The figures of the runs handed (in that order), each cut to `window`; with `group` (controller or
-    scenario) the time figures draw each group's mean ± 1σ instead of every run."""
+                max_points: int = MAX_POINTS, group: str | None = None,
+                path_window: TimeWindow | None = None) -> dict[str, Figure]:
+    """The figures of the runs handed (in that order), each cut to `window` (the path to `path_window` when
+    one is handed: a paper's path spans the whole run); with `group` (controller or scenario) the time figures
+    draw each group's mean ± 1σ instead of every run."""
     kinds = check_kinds(kinds, RUN_KINDS)
     if group is not None:
         check_grouping(group)
+    path_window = window if path_window is None or "path" not in kinds else path_window
+    grouping = group is not None and any(k in GROUPED_KINDS for k in kinds)  # statistics on every sample
+    loaded, paths = _loaded(stored, window, path_window, FULL_RESOLUTION if grouping else max_points, max_points)
     groups = None
-    if group is not None and any(k in GROUPED_KINDS for k in kinds):
-        full = figure_runs(stored, window, FULL_RESOLUTION)  # group statistics on every stored sample
-        groups = group_runs(full, group, max_points)
-        loaded = [downsampled(r, max_points) for r in full]
-    else:
-        loaded = figure_runs(stored, window, max_points)
+    if grouping:
+        groups = group_runs(loaded, group, max_points)
+        loaded = [downsampled(r, max_points) for r in loaded]
     labels = run_labels([ComparedRun(id=r.id, controller=r.controller, scenario=r.scenario, gains=r.gains,
                                       tuning_id=r.tuning_id) for r in loaded])
     runs = styled(loaded, [labels[r.id] for r in loaded])
-    return {kind: windowed(grouped_figure(kind, groups) if groups is not None and kind in GROUPED_KINDS
-                           else RUN_FIGURES[kind](runs), kind, window) for kind in kinds}
+    path_runs = runs if paths is None else styled(paths, [labels[r.id] for r in paths])
+    figures = {}
+    for kind in kinds:
+        if groups is not None and kind in GROUPED_KINDS:
+            figures[kind] = windowed(grouped_figure(kind, groups), kind, window)
+        elif kind == "path":
+            figures[kind] = windowed(RUN_FIGURES[kind](path_runs), kind, path_window)
+        else:
+            figures[kind] = windowed(RUN_FIGURES[kind](runs), kind, window)
+    return figures
+
+
+def _loaded(stored: Iterable[StoredRun], window: TimeWindow, path_window: TimeWindow, resolution: int,
+            max_points: int):
+    """The runs cut to `window` at `resolution`, and, when `path_window` differs, cut to it too (None else),
+    in one pass: each run's series is read once."""
+    if path_window == window:
+        return figure_runs(stored, window, resolution), None
+    cut, paths = [], []
+    for run in stored:
+        series = figure_series(run)
+        cut.append(figure_run(run.record, series, window, resolution))
+        paths.append(figure_run(run.record, series, path_window, max_points))
+    return cut, paths
 
 
 def tuning_figure(record: TuningRecord, log: bool = True) -> Figure:

@@ -22,6 +22,8 @@ from wmrlab.reports.figures.render import MEDIA_TYPES, FigureSize, check_figure_
 from wmrlab.reports.figures.window import TimeWindow
 from wmrlab.reports.campaign_exports import ReadRows
 
+UNTITLED_TOP = 12  # px above the plot of a figure without a title (the legend sits below it)
+
 
 def export_figure(runs: Iterable[StoredRun], tuning: TuningRecord | None, selection: RunSelection, *,
                   kinds: Sequence[str] | str = "path", fmt: str = "svg", size: FigureSize = FigureSize(),
@@ -29,7 +31,8 @@ def export_figure(runs: Iterable[StoredRun], tuning: TuningRecord | None, select
     """One figure as one file; several kinds (or `all`) as a .zip of one file per kind: of the tuning's record
     when one is handed (its convergence, and its Pareto front after NSGA-II), else of the runs (read by the
     storage layer's `selection.figure_records`; `selection` names the file); `group` as in `run_figures` (the
-    time figures as group mean ± 1σ)."""
+    time figures as group mean ± 1σ). The time figures keep `window`; the path spans the whole run, and in
+    SVG, PDF and PNG it has no title (the paper's caption says what it shows; JSON keeps the page's)."""
     check_figure_format(fmt)
     wanted = check_kinds(kinds, KINDS)
     if tuning is not None:
@@ -42,11 +45,21 @@ def export_figure(runs: Iterable[StoredRun], tuning: TuningRecord | None, select
         if tuning_kinds and wanted != list(KINDS):
             raise SpecError("kind", tuning_kinds[0],
                             f"the {tuning_kinds[0]} figure is a tuning's: name it with tuning")
-        figures = run_figures(runs, [k for k in wanted if k in RUN_KINDS], window, group=group)
+        figures = run_figures(runs, [k for k in wanted if k in RUN_KINDS], window, group=group,
+                              path_window=TimeWindow())
+        if "path" in figures and fmt != "json":
+            figures["path"] = untitled(figures["path"])
         if kinds == "all":  # every figure of the view: the motors' one only when a run has DC motors
             figures = {k: f for k, f in figures.items() if k != "machine" or f["data"]}
         stem = selection_stem(selection)
     return figure_files(figures, stem, fmt, size)
+
+
+def untitled(figure: Figure) -> Figure:
+    """The figure without its title, and without the room above the plot kept for it."""
+    layout = {k: v for k, v in figure["layout"].items() if k != "title"}
+    layout["margin"] = {**layout.get("margin", {}), "t": UNTITLED_TOP}
+    return {**figure, "layout": layout}
 
 
 def export_campaign_figure(record: CampaignRecord, read_rows: ReadRows | None,
