@@ -14,6 +14,10 @@ from wmrlab.cli.output import emit, format_table, write_output
 ROBOT = typer.Option("thesis", "--robot", "-r", help="The base robot: a preset's name (`wmrlab robots`) or a "
                      "robot file (.toml or .json with a [robot] table, as `wmrlab identify -o` writes).")
 
+RIGID_BODY = typer.Option(False, "--rigid-body", help="Use the rigid body's equations, with the terms m d ω² and "
+                          "m d ω v that wmrlab's model leaves out: for a robot whose centre of mass is off its "
+                          "axle, as MuJoCo's plant simulates it (a log of `[plant] engine = \"mujoco\"`).")
+
 
 def base_robot(value: str):
     """(name, RobotParams) of --robot: a preset's name or a robot file."""
@@ -72,6 +76,7 @@ def identify_command(log: Path = LOG, robot: str = ROBOT,
                          help="The last fraction of the log kept out of the fit and predicted."),
                      joint_states: str = JOINT_STATES, odom: str = ODOM, cmd_vel: str = CMD_VEL,
                      wheels: str = WHEELS,
+                     rigid_body: bool = RIGID_BODY,
                      as_json: bool = typer.Option(False, "--json", help="Print the result as JSON.")) -> None:
     """Identify a torque-driven robot from its log: the effective mass m + 2 J_w/r², the effective yaw inertia
     and the wheels' Coulomb and viscous friction, with 95 % confidence intervals, by least squares on the
@@ -87,7 +92,7 @@ def identify_command(log: Path = LOG, robot: str = ROBOT,
     if not series.has("tau_r", "tau_l") and series.has("v_c", "omega_c", "v", "omega"):
         _velocity_drive(series, (name, base), holdout, output, as_json)
         return
-    result = identify(series, base, name, holdout)
+    result = identify(series, base, name, holdout, rigid_body)
     if output is not None:
         write_output(output, preset_text(result))
     emit(json.dumps(result.as_dict(), indent=2) if as_json else _report(result))
@@ -131,7 +136,7 @@ def _velocity_drive(series, base, holdout: float, output, as_json: bool) -> None
 
 
 def replay_command(log: Path = LOG, robot: str = ROBOT, joint_states: str = JOINT_STATES, odom: str = ODOM,
-                   cmd_vel: str = CMD_VEL, wheels: str = WHEELS,
+                   cmd_vel: str = CMD_VEL, wheels: str = WHEELS, rigid_body: bool = RIGID_BODY,
                    as_json: bool = typer.Option(False, "--json", help="Print the figures as JSON.")) -> None:
     """Drive a log's wheel torques through a robot's model from the logged state and compare with the logged
     motion: RMS of v, ω, the pose and the heading (how wrong the model is)."""
@@ -140,7 +145,7 @@ def replay_command(log: Path = LOG, robot: str = ROBOT, joint_states: str = JOIN
 
     name, params = base_robot(robot)
     series = read_log(log, log_topics(joint_states, odom, cmd_vel, wheels))
-    figures = replay(motion(series, params), params).figures()
+    figures = replay(motion(series, params), params, rigid_body).figures()
     if as_json:
         emit(json.dumps({"robot": name, **figures}, indent=2))
         return

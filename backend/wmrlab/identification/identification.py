@@ -20,7 +20,7 @@ from wmrlab.core.robot import RobotParams
 from wmrlab.errors import SpecError
 from wmrlab.identification.estimates import CONFIDENCE, PARAMETERS, Estimate
 from wmrlab.identification.motion import Motion, motion
-from wmrlab.identification.plant import body_with, effective
+from wmrlab.identification.plant import body_with, coupling, effective
 from wmrlab.identification.refinement import refine
 from wmrlab.identification.regression import fit_equations
 from wmrlab.identification.replay import replay
@@ -85,8 +85,8 @@ def _split(m: Motion, holdout: float) -> tuple[Motion, Motion]:
     return m.part(m.t < cut), m.part(m.t >= cut)
 
 
-def identify(series: LogSeries, base: RobotParams, base_name: str = "",
-             holdout: float = HOLDOUT) -> Identification:
+def identify(series: LogSeries, base: RobotParams, base_name: str = "", holdout: float = HOLDOUT,
+             rigid_body: bool = False) -> Identification:
     """Identify a torque-driven robot from its log.
 
     Parameters
@@ -100,6 +100,9 @@ def identify(series: LogSeries, base: RobotParams, base_name: str = "",
         What `base` is called (a preset's name), for the report.
     holdout : float
         The last fraction of the log kept out of the fit and predicted (0 < holdout < 1).
+    rigid_body : bool
+        Fit, refine and predict with the rigid body's terms m_t d ω² and m_t d ω v that wmrlab's appendix
+        model leaves out (`plant`): a robot whose centre of mass is off its axle, as MuJoCo's plant is.
 
     Returns
     -------
@@ -113,12 +116,12 @@ def identify(series: LogSeries, base: RobotParams, base_name: str = "",
     start = np.array([*effective(base), *base.wheel_friction], dtype=float)
     unclipped, saturated = _unsaturated(train, base.torque_limit)
     try:
-        fit = fit_equations(unclipped, start, eps, r, L)
+        fit = fit_equations(unclipped, start, eps, r, L, coupling=coupling(base, rigid_body))
     except ValueError as exc:
         raise SpecError("log", series.source, f"too short to identify from: {exc} in the first "
                                               f"{1 - holdout:.0%}") from None
     values, covariance, dof = fit.values, fit.covariance, 2 * fit.windows - int(fit.free.sum())
-    refined = refine(unclipped, fit.values, fit.free, eps, r, L)
+    refined = refine(unclipped, fit.values, fit.free, eps, r, L, coupling(base, rigid_body))
     quantile = stats.t.ppf(0.5 + CONFIDENCE / 2, max(dof, 1))
     estimates = []
     for i, name in enumerate(PARAMETERS):
@@ -128,23 +131,34 @@ def identify(series: LogSeries, base: RobotParams, base_name: str = "",
                                       float(values[i] + half)))
         else:
             estimates.append(Estimate(name, float(start[i]), None, None, False,
-                                      f"{fit.notes[name]}; kept at the base's value"))
+                                      f"{fit.notes[name]}; kept at the base's value{_hint(base, rigid_body)}"))
     robot = _robot(base, values)
     refinement = {"done": refined is not None}
     if refined is not None:
         refinement.update(values=dict(zip(PARAMETERS, refined.values.tolist())),
                           simulation_error_before=refined.start_cost, simulation_error_after=refined.cost,
-                          heldout=replay(test, _robot(base, refined.values)).figures())
-    on_train = replay(train, robot)
+                          heldout=replay(test, _robot(base, refined.values), rigid_body).figures())
+    on_train = replay(train, robot, rigid_body)
     fitted = {"windows": fit.windows, "equation_rms": {"v": fit.scales[0], "omega": fit.scales[1]},
               "simulated": on_train.figures(), "samples": int(unclipped.valid.sum()),
-              "saturated_samples": saturated}
-    heldout = {"from": float(test.t[0]) if test.t.size else None, "identified": replay(test, robot).figures(),
-               "base": replay(test, base).figures()}
+              "saturated_samples": saturated, "dynamics": "rigid body" if rigid_body else "appendix"}
+    heldout = {"from": float(test.t[0]) if test.t.size else None,
+               "identified": replay(test, robot, rigid_body).figures(),
+               "base": replay(test, base, rigid_body).figures()}
     log = {"duration": series.duration, "rate": series.rate, "samples": int(series.t.size),
            "gaps": len(series.gaps), "outliers": len(series.outliers), "speeds_from": whole.speeds_from}
     return Identification(series.source, base_name, base, robot, estimates, structural_notes(base),
                           refinement, fitted, heldout, log)
+
+
+def _hint(base: RobotParams, rigid_body: bool) -> str:
+    """What else may explain an unexplained equation: a centre of mass off the axle, whose terms only the
+    rigid body's equations have (a log of MuJoCo's plant: 63 % of Δω explained without them, enough to
+    identify J with them)."""
+    if rigid_body or base.com_offset == 0:
+        return ""
+    return (f"; with the centre of mass {base.com_offset:g} m off the axle, the rigid body's equations "
+            "(rigid_body, --rigid-body) may explain it")
 
 
 def _robot(base: RobotParams, values: np.ndarray) -> RobotParams:

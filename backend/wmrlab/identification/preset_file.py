@@ -37,7 +37,8 @@ def preset_text(result: Identification) -> str:
             lines.append(f"# {e.name} ({MEANING[e.name]}) = {e.value:.6g} {e.unit}: {e.note}")
     lines += [f"# not from this log: {note}" for note in result.notes]
     fit, held = result.fit, result.heldout
-    lines.append(f"# fit on the first {fit['samples']} samples, simulated: {_figures(fit['simulated'])}")
+    lines.append(f"# fit on the first {fit['samples']} samples ({fit['dynamics']} equations), simulated: "
+                 f"{_figures(fit['simulated'])}")
     lines.append(f"# held-out prediction from {held['from']:.2f} s: this robot "
                  f"{_figures(held['identified'])}; the base {_figures(held['base'])}")
     return "\n".join(lines + ["", *_robot_table(result.robot)]) + "\n"

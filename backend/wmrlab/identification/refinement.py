@@ -38,18 +38,20 @@ def segments(m: Motion, seconds: float = SEGMENT_SECONDS) -> list[tuple[int, int
 
 
 def simulation_error(theta: np.ndarray, m: Motion, parts, eps: float, r: float, L: float,
-                     scales: tuple[float, float]) -> np.ndarray:
+                     scales: tuple[float, float], coupling: tuple[float, float] = (0.0, 0.0)) -> np.ndarray:
     """(v_sim − v)/scale_v and (ω_sim − ω)/scale_ω over every segment, its first sample left out."""
     out = []
     for a, b in parts:
         v, w = velocities(m.dt, m.tau_r[a:b], m.tau_l[a:b], m.v[a], m.omega[a], theta[0], theta[1], theta[2],
-                          theta[3], eps, r, L)
+                          theta[3], eps, r, L, *coupling)
         out += [(v[1:] - m.v[a + 1:b]) / scales[0], (w[1:] - m.omega[a + 1:b]) / scales[1]]
     return np.concatenate(out)
 
 
-def refine(m: Motion, start: np.ndarray, free: np.ndarray, eps: float, r: float, L: float) -> Refined | None:
-    """The simulation-error fit from `start` over the `free` entries; None without a segment to simulate."""
+def refine(m: Motion, start: np.ndarray, free: np.ndarray, eps: float, r: float, L: float,
+           coupling: tuple[float, float] = (0.0, 0.0)) -> Refined | None:
+    """The simulation-error fit from `start` over the `free` entries (`coupling` as `plant.velocities`);
+    None without a segment to simulate."""
     parts = segments(m)
     if not parts:
         return None
@@ -58,7 +60,7 @@ def refine(m: Motion, start: np.ndarray, free: np.ndarray, eps: float, r: float,
     def residuals(x):
         theta = start.copy()
         theta[free] = x
-        return simulation_error(theta, m, parts, eps, r, L, scales)
+        return simulation_error(theta, m, parts, eps, r, L, scales, coupling)
 
     first = residuals(start[free])
     lower = np.array([1e-9, 1e-9, 0.0, 0.0])[free]

@@ -63,8 +63,10 @@ def windows(m: Motion, seconds: float = WINDOW_SECONDS) -> np.ndarray:
     return np.asarray(out, dtype=int).reshape(-1, 2)
 
 
-def regressors(m: Motion, bounds: np.ndarray, eps: float, r: float, L: float) -> dict[str, np.ndarray]:
-    """Δv, Δω and the window integrals of the torque, Coulomb and viscous terms of both equations."""
+def regressors(m: Motion, bounds: np.ndarray, eps: float, r: float, L: float,
+               d: float = 0.0) -> dict[str, np.ndarray]:
+    """Δv, Δω and the window integrals of the torque, Coulomb and viscous terms of both equations, and of
+    the rigid body's d ω² and d ω v (`plant`; zero for d = 0)."""
     tr, tl = np.nan_to_num(m.tau_r), np.nan_to_num(m.tau_l)
     hr, hl = np.tanh(np.nan_to_num(m.speed_r) / eps), np.tanh(np.nan_to_num(m.speed_l) / eps)
     sr, sl = np.nan_to_num(m.speed_r), np.nan_to_num(m.speed_l)
@@ -74,13 +76,16 @@ def regressors(m: Motion, bounds: np.ndarray, eps: float, r: float, L: float) ->
 
     return {"dv": m.v[bounds[:, 1]] - m.v[bounds[:, 0]], "dw": m.omega[bounds[:, 1]] - m.omega[bounds[:, 0]],
             "A": integral(tr + tl) / r, "Cs": integral(hr + hl) / r, "Vs": integral(sr + sl) / r,
-            "B": L * integral(tr - tl) / r, "Cd": L * integral(hr - hl) / r, "Vd": L * integral(sr - sl) / r}
+            "B": L * integral(tr - tl) / r, "Cd": L * integral(hr - hl) / r, "Vd": L * integral(sr - sl) / r,
+            "Qv": d * integral(np.nan_to_num(m.omega) ** 2),
+            "Qw": d * integral(np.nan_to_num(m.omega) * np.nan_to_num(m.v))}
 
 
 def _residuals(theta, g, scales):
     mass_v, yaw, c, b = theta
-    rv = g["dv"] - (g["A"] - c * g["Cs"] - b * g["Vs"]) / mass_v
-    rw = g["dw"] - (g["B"] - c * g["Cd"] - b * g["Vd"]) / yaw
+    mass_t = mass_v - g["wheel_mass"]
+    rv = g["dv"] - (g["A"] - c * g["Cs"] - b * g["Vs"] + mass_t * g["Qv"]) / mass_v
+    rw = g["dw"] - (g["B"] - c * g["Cd"] - b * g["Vd"] - mass_t * g["Qw"]) / yaw
     return np.concatenate([rv / scales[0], rw / scales[1]])
 
 
@@ -129,12 +134,13 @@ def _unexplained(fun, n, scales, g, free) -> tuple[int | None, str]:
 
 
 def fit_equations(m: Motion, base: np.ndarray, eps: float, r: float, L: float,
-                  seconds: float = WINDOW_SECONDS) -> Fit:
-    """The least-squares fit from the base vector (m_v, J, c, b); see the module's docstring."""
+                  seconds: float = WINDOW_SECONDS, coupling: tuple[float, float] = (0.0, 0.0)) -> Fit:
+    """The least-squares fit from the base vector (m_v, J, c, b); see the module's docstring. `coupling`:
+    the rigid body's (d, 2 J_w/r²) (`plant`), (0, 0) for the appendix model."""
     bounds = windows(m, seconds)
     if len(bounds) < 8:
         raise ValueError(f"{len(bounds)} windows of valid samples")
-    g = regressors(m, bounds, eps, r, L)
+    g = {**regressors(m, bounds, eps, r, L, coupling[0]), "wheel_mass": coupling[1]}
     free, notes = np.ones(4, bool), {}
     scales = (float(np.std(g["dv"])) or 1.0, float(np.std(g["dw"])) or 1.0)
     start = base.astype(float).copy()

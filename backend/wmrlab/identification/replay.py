@@ -9,7 +9,7 @@ import numpy as np
 
 from wmrlab.core.robot import RobotParams
 from wmrlab.identification.motion import Motion, runs
-from wmrlab.identification.plant import effective, poses, velocities
+from wmrlab.identification.plant import coupling, effective, poses, velocities
 
 
 @dataclass(frozen=True)
@@ -32,8 +32,9 @@ class Replay:
                 "rms_theta": self.rms_theta, "samples": self.samples}
 
 
-def replay(m: Motion, robot: RobotParams) -> Replay:
-    """Simulate `robot` under the log's torques (see the module's docstring)."""
+def replay(m: Motion, robot: RobotParams, rigid_body: bool = False) -> Replay:
+    """Simulate `robot` under the log's torques (see the module's docstring); as a rigid body with
+    `rigid_body` (`plant`)."""
     mass_v, yaw = effective(robot)
     coulomb, viscous = robot.wheel_friction
     n = m.t.size
@@ -43,7 +44,7 @@ def replay(m: Motion, robot: RobotParams) -> Replay:
             continue
         v[a:b], w[a:b] = velocities(m.dt, m.tau_r[a:b], m.tau_l[a:b], m.v[a], m.omega[a], mass_v, yaw,
                                     coulomb, viscous, robot.friction_smoothing, robot.wheel_radius,
-                                    robot.half_track)
+                                    robot.half_track, *coupling(robot, rigid_body))
         if m.pose is not None and np.isfinite(m.pose[a]).all():
             pose[a:b] = poses(m.dt, v[a:b], w[a:b], m.pose[a], robot.com_offset)
     known = np.isfinite(v)

@@ -26,7 +26,7 @@ _BODY = {"requestBody": {"required": True, "description": "The log file's bytes"
 
 
 def _identify(data: bytes, log_format: str, robot: str, holdout: float, wheels: str, joint_states: str,
-              odom: str, cmd_vel: str) -> IdentificationPublic:
+              odom: str, cmd_vel: str, rigid_body: bool = False) -> IdentificationPublic:
     from wmrlab.identification import identify
     from wmrlab.logs import LogTopics, read_log
     from wmrlab.scenario import robots
@@ -44,7 +44,7 @@ def _identify(data: bytes, log_format: str, robot: str, holdout: float, wheels: 
             reason = str(exc).replace(str(path), "the log")
             raise SpecError("body", f"{len(data)} bytes",
                             f"a {log_format} log wmrlab can read: {reason}") from None
-    return IdentificationPublic.of(identify(series, base, robot, holdout))
+    return IdentificationPublic.of(identify(series, base, robot, holdout, rigid_body))
 
 
 @router.post("", response_model=IdentificationPublic, openapi_extra=_BODY,
@@ -60,11 +60,14 @@ async def create_identification(
                                      description="The right and left wheel joints' names, comma-separated")
                           ] = "wheel_right_joint,wheel_left_joint",
         joint_states: Annotated[str, _TOPIC] = "/joint_states", odom: Annotated[str, _TOPIC] = "/odom",
-        cmd_vel: Annotated[str, _TOPIC] = "/cmd_vel") -> IdentificationPublic:
+        cmd_vel: Annotated[str, _TOPIC] = "/cmd_vel",
+        rigid_body: Annotated[bool, Query(description="The rigid body's equations, with the terms m d ω² and "
+                                          "m d ω v wmrlab's model leaves out (a log of MuJoCo's plant)")
+                              ] = False) -> IdentificationPublic:
     """Identify the effective mass, effective yaw inertia and wheel friction from the uploaded log, with
     confidence intervals, the held-out prediction against the base robot and the identified [robot] table."""
     data = await request.body()
     if not data:
         raise SpecError("body", 0, "allowed: the log file's bytes (Content-Type: application/octet-stream)")
     return await run_in_threadpool(_identify, data, log_format, robot, holdout, wheels, joint_states, odom,
-                                   cmd_vel)
+                                   cmd_vel, rigid_body)
