@@ -82,7 +82,10 @@ def test_a_cancel_stops_a_tuning_and_a_benchmark_inside_their_batches(tmp_path):
                     client.post(f"/api/jobs/{job}/cancel").raise_for_status()
                 ended = wait_all(client, [tuning, benchmark], timeout=120)
                 assert [j["status"] for j in ended] == ["cancelled"] * 2
-                assert client.get(f"/api/tunings/{ended[0]['tuning_id']}").json()["history"] == []
+                # no generation stored: it stopped inside its first batch, by itself or, on a loaded machine whose
+                # chunk of steps outlasts the cancel's grace, ended by the dispatcher (then its result names none)
+                (row,) = [t for t in client.get("/api/tunings").json()["items"] if t["job_id"] == tuning]
+                assert row["generations"] == 0
                 assert client.get(f"/api/benchmarks/{submitted['benchmark_id']}").json()["done"] == 0
         finally:
             server.stop()
