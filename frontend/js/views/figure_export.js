@@ -38,7 +38,9 @@ export function figureExport({ runs = null, tuning = null, kinds, timeAxes = nul
       params.t1 = Number(range[1]);
     }
     link.href = `/api/export/figure${query(params)}`;
-    note.textContent = range ? `time window ${num(params.t0, 4)} s – ${num(params.t1, 4)} s, as in view` : "whole run";
+    // The path always spans the whole run (a paper's figure); the time figures keep the window in view.
+    const windowed = range ? `time window ${num(params.t0, 4)} s – ${num(params.t1, 4)} s, as in view` : "whole run";
+    note.textContent = params.kind === "path" ? "whole run" : range && params.kind === "all" ? `${windowed}; the path: whole run` : windowed;
   };
   form.addEventListener("change", update);
   form.addEventListener("submit", (event) => event.preventDefault());
