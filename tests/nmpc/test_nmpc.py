@@ -110,7 +110,7 @@ def test_it_plans_with_the_limit_the_actuators_apply():
 def test_without_a_control_rate_it_replans_every_20_ms_and_holds_between():
     from wmrlab.core.controllers.nmpc import recording_laws
 
-    setup = SimulationSetup("nmpc", duration=0.5, robot=RobotParams(torque_limit=20.45))
+    setup = SimulationSetup("nmpc", duration=0.5)  # no torque limit: no two plans both sit on it
     with recording_laws() as laws:
         run = simulate(setup)
     assert len(laws[-1].solver.solve_times) == 26  # t = 0, 0.02, …, 0.5
