@@ -4,7 +4,8 @@ The thesis robot under τ_max = 20.45 N·m per wheel, its controller at 50 Hz, t
 10 s, NMPC with its default settings:
 - RMS e_pose (target ≤ 0.48 m) beside the physical bound (`wmrlab.core.physical_bound`, 0.304 m);
 - the wall time of the run against the 10 s it simulates (target: within real time; goal 10× faster), the note
-  giving what its solves took of it;
+  giving what its solves took of it and its CPU time; timed after a 0.1-s run of the same setup, which loads (or
+  compiles) the loop's kernels once per process;
 - the solve time per control instant, median and worst, against the 20-ms control period.
 Without `--quick` also the same case with Table 3.1's DC motors (their voltage limit binds during the chase).
 """
@@ -26,6 +27,7 @@ from wmrlab.scenario import robots
 
 RATE = 50.0  # Hz
 TARGET_EPOSE = 0.48  # m
+WARM_UP = 0.1  # s: a short run of the same setup before the timed one
 
 
 def case() -> SimulationSetup:
@@ -43,6 +45,9 @@ def figures(quick: bool) -> list[dict]:
 
 
 def _run_figures(setup: SimulationSetup, label: str) -> list[dict]:
+    warm_up = time.perf_counter()
+    simulate(replace(setup, duration=WARM_UP))  # the loop's kernels loaded or compiled, once per process
+    warm_up = time.perf_counter() - warm_up
     with recording_laws() as laws:
         start, cpu = time.perf_counter(), time.process_time()
         run = simulate(setup)
@@ -55,7 +60,8 @@ def _run_figures(setup: SimulationSetup, label: str) -> list[dict]:
     accuracy = f"target ≤ {TARGET_EPOSE:g} m: {met}" if not label else \
         "the motors' voltage limit binds in the chase (no target)"
     timing = (f"{len(solves)} solves took {solves.sum():.2f} s of it, the rest is the Python-level loop "
-              f"(plant, drive, recording); CPU time {cpu:.2f} s, load average {os.getloadavg()[0]:.1f}; "
+              f"(plant, drive, recording); CPU time {cpu:.2f} s, load average {os.getloadavg()[0]:.1f}; after a "
+              f"{WARM_UP:g}-s warm-up run ({warm_up:.2f} s: the loop's kernels loaded once per process); "
               "target within real time (ratio ≤ 1), goal ≤ 0.1")
     worst = (f"worst {1e3 * solves.max():.1f} ms ({solves.max() / period:.2f}× the period), "
              f"{laws[-1].solver.failures} solves short of IPOPT's tolerance")
