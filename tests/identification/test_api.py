@@ -41,6 +41,16 @@ def test_an_uploaded_log_is_identified(service, mcap):
     assert body["robot"]["mass"] == pytest.approx(132.0, rel=0.03)
     assert body["heldout"]["identified"]["rms_v"] < body["heldout"]["base"]["rms_v"]
     assert "\n[robot]\n" in body["robot_file"]
+    # the residual plot: v and ω over the log; min/max downsampling keeps each extremum, and no residual of
+    # the held-out end can be below its RMS everywhere
+    figure = body["residual_figure"]
+    traces = {trace["meta"]["channel"]: trace for trace in figure["data"]}
+    start = body["heldout"]["from"]
+    assert figure["layout"]["shapes"][0]["x0"] == start
+    for channel in ("v", "omega"):
+        pairs = zip(traces[channel]["x"], traces[channel]["y"])
+        held = [abs(y) for x, y in pairs if x >= start and y is not None]
+        assert max(held) >= body["heldout"]["identified"][f"rms_{channel}"] > 0
     # the [robot] table is a scenario's robot as it is
     scenario = wmrlab.simulate({"controller": "bsc", "duration": 0.5, "robot": body["robot"]})
     assert scenario.spec.robot.mass == body["robot"]["mass"]

@@ -1,5 +1,5 @@
-"""Identification from a log of MuJoCo's plant (`[plant] engine = "mujoco"`): a rigid body whose centre of mass
-sits d = 0.1 m ahead of the axle, with the terms m d ω² and m d ω v that wmrlab's appendix model leaves out.
+"""Identification from a log of MuJoCo's plant (`[plant] engine = "mujoco"`): a rigid body whose centre of
+mass sits d = 0.1 m ahead of the axle, with the terms m d ω² and m d ω v that wmrlab's appendix model leaves out.
 The same off-nominal thesis robot as `test_identify` (mass +10 %, yaw inertia +20 %); MuJoCo's wheels add
 2 · 1e-3 m_w r² of their own, 0.003 kg to m_v, well inside the 3 %."""
 

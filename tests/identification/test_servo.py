@@ -1,5 +1,5 @@
-"""A velocity-commanded robot's drive as wmrlab's velocity servo, from a log of known truth: each wheel's speed
-the exact first-order lag (scipy's lsim) of its setpoint (v_c ± L ω_c)/r clipped at a known speed limit,
+"""A velocity-commanded robot's drive as wmrlab's velocity servo, from a log of known truth: each wheel's
+speed the exact first-order lag (scipy's lsim) of its setpoint (v_c ± L ω_c)/r clipped at a known speed limit,
 logged at 50 Hz as CSV without torques, with a gap."""
 
 from __future__ import annotations
@@ -27,7 +27,8 @@ def _servo_log(limit: float) -> dict[str, np.ndarray]:
     lag = ([1.0], [T_SERVO, 1.0])
     right = signal.lsim(lag, np.clip((v_c + L * w_c) / r, -limit, limit), t)[1]
     left = signal.lsim(lag, np.clip((v_c - L * w_c) / r, -limit, limit), t)[1]
-    channels = {"t": t, "v_c": v_c, "omega_c": w_c, "v": r * (right + left) / 2, "omega": r * (right - left) / (2 * L)}
+    channels = {"t": t, "v_c": v_c, "omega_c": w_c, "v": r * (right + left) / 2,
+                "omega": r * (right - left) / (2 * L)}
     channels = {k: a[::20] for k, a in channels.items()}
     keep = (channels["t"] < 9.0) | (channels["t"] >= 9.4)
     return {k: a[keep] for k, a in channels.items()}

@@ -14,9 +14,10 @@ from wmrlab.cli.output import emit, format_table, write_output
 ROBOT = typer.Option("thesis", "--robot", "-r", help="The base robot: a preset's name (`wmrlab robots`) or a "
                      "robot file (.toml or .json with a [robot] table, as `wmrlab identify -o` writes).")
 
-RIGID_BODY = typer.Option(False, "--rigid-body", help="Use the rigid body's equations, with the terms m d ω² and "
-                          "m d ω v that wmrlab's model leaves out: for a robot whose centre of mass is off its "
-                          "axle, as MuJoCo's plant simulates it (a log of `[plant] engine = \"mujoco\"`).")
+RIGID_BODY = typer.Option(False, "--rigid-body", help="Use the rigid body's equations, with the terms "
+                          "m d ω² and m d ω v that wmrlab's model leaves out: for a robot whose centre of "
+                          "mass is off its axle, as MuJoCo's plant simulates it (a log of "
+                          "`[plant] engine = \"mujoco\"`).")
 
 
 def base_robot(value: str):

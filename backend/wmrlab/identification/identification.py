@@ -57,6 +57,8 @@ class Identification:
     fit: dict
     heldout: dict
     log: dict = field(default_factory=dict)
+    residuals: dict = field(default_factory=dict)  # t, v, omega: the identified robot simulated − the log
+
 
     def estimate(self, name: str) -> Estimate:
         return next(e for e in self.estimates if e.name == name)
@@ -130,25 +132,27 @@ def identify(series: LogSeries, base: RobotParams, base_name: str = "", holdout:
             estimates.append(Estimate(name, float(values[i]), max(float(values[i] - half), 0.0),
                                       float(values[i] + half)))
         else:
-            estimates.append(Estimate(name, float(start[i]), None, None, False,
-                                      f"{fit.notes[name]}; kept at the base's value{_hint(base, rigid_body)}"))
+            note = f"{fit.notes[name]}; kept at the base's value{_hint(base, rigid_body)}"
+            estimates.append(Estimate(name, float(start[i]), None, None, False, note))
     robot = _robot(base, values)
     refinement = {"done": refined is not None}
     if refined is not None:
         refinement.update(values=dict(zip(PARAMETERS, refined.values.tolist())),
                           simulation_error_before=refined.start_cost, simulation_error_after=refined.cost,
                           heldout=replay(test, _robot(base, refined.values), rigid_body).figures())
-    on_train = replay(train, robot, rigid_body)
+    on_train, on_test = replay(train, robot, rigid_body), replay(test, robot, rigid_body)
     fitted = {"windows": fit.windows, "equation_rms": {"v": fit.scales[0], "omega": fit.scales[1]},
               "simulated": on_train.figures(), "samples": int(unclipped.valid.sum()),
               "saturated_samples": saturated, "dynamics": "rigid body" if rigid_body else "appendix"}
     heldout = {"from": float(test.t[0]) if test.t.size else None,
-               "identified": replay(test, robot, rigid_body).figures(),
+               "identified": on_test.figures(),
                "base": replay(test, base, rigid_body).figures()}
     log = {"duration": series.duration, "rate": series.rate, "samples": int(series.t.size),
            "gaps": len(series.gaps), "outliers": len(series.outliers), "speeds_from": whole.speeds_from}
+    residuals = {"t": whole.t, "v": np.concatenate([on_train.v - train.v, on_test.v - test.v]),
+                 "omega": np.concatenate([on_train.omega - train.omega, on_test.omega - test.omega])}
     return Identification(series.source, base_name, base, robot, estimates, structural_notes(base),
-                          refinement, fitted, heldout, log)
+                          refinement, fitted, heldout, log, residuals)
 
 
 def _hint(base: RobotParams, rigid_body: bool) -> str:

@@ -1,9 +1,9 @@
-"""A velocity-commanded robot's drive as wmrlab's velocity servo (`[actuator] type = "velocity_servo"`): each
-wheel's speed φ̇ follows its setpoint φ̇* = (v_c ± L ω_c)/r, clipped to ±speed_limit, as one first-order lag of
-T_v (`wmrlab.core.motor`).
+"""A velocity-commanded robot's drive as wmrlab's velocity servo (`[actuator] type = "velocity_servo"`):
+each wheel's speed φ̇ follows its setpoint φ̇* = (v_c ± L ω_c)/r, clipped to ±speed_limit, as one
+first-order lag of T_v (`wmrlab.core.motor`).
 
-T_v is fitted on both wheels together (the lag's windows as in `velocity_drive`). The speed limit is the largest
-wheel speed the log reaches only where the log shows the drive saturating there: the unclipped lag would have
+T_v is fitted on both wheels together (the lag's windows as in `velocity_drive`). The speed limit is the
+largest wheel speed the log reaches only where the log shows the drive saturating there: the unclipped lag would have
 gone more than `SATURATION_MARGIN` beyond it. Then T_v is fitted again with the setpoints clipped there.
 Otherwise, and always for the torque limit (the log has no torques), the base servo's values are kept.
 """
@@ -38,8 +38,8 @@ class ServoEstimate:
     notes: list[str] = field(default_factory=list)
 
     def actuator(self) -> Actuator:
-        return Actuator("velocity_servo", speed_time_constant=self.time_constant, speed_limit=self.speed_limit,
-                        servo_torque_limit=self.servo_torque_limit)
+        return Actuator("velocity_servo", speed_time_constant=self.time_constant,
+                        speed_limit=self.speed_limit, servo_torque_limit=self.servo_torque_limit)
 
     def as_dict(self) -> dict:
         return dict(self.__dict__)
@@ -73,7 +73,8 @@ def identify_servo(series: LogSeries, robot: RobotParams, base_servo: Actuator,
                    holdout: float = 0.3) -> ServoEstimate:
     """The velocity servo of a log with commands and velocities (see the module), fitted on its first
     1 − `holdout`; `robot` gives r and L, `base_servo` the values the log cannot give."""
-    if not series.has("v_c", "omega_c") or not (series.has("v", "omega") or series.has("phi_dot_r", "phi_dot_l")):
+    measured = series.has("v", "omega") or series.has("phi_dot_r", "phi_dot_l")
+    if not series.has("v_c", "omega_c") or not measured:
         raise SpecError("log", series.source, "needs the commanded (/cmd_vel) v and ω and the measured wheel "
                                               "speeds (/joint_states) or v and ω (/odom twist)")
     t = series.t

@@ -1,6 +1,7 @@
 """POST /api/identifications: identify a torque-driven robot from a log uploaded as the request's body (CSV,
 MCAP, rosbag2 SQLite or ROS 1 bag; at most the service's body limit, WMRLAB_MAX_BODY_BYTES) against a robot
-preset. Answered at once (a second or so); nothing is stored and no path is ever taken from the request."""
+preset. Answered at once (a second or so) with the residual plot as Plotly figure JSON; nothing is stored
+and no path is ever taken from the request."""
 
 from __future__ import annotations
 
@@ -29,6 +30,7 @@ def _identify(data: bytes, log_format: str, robot: str, holdout: float, wheels: 
               odom: str, cmd_vel: str, rigid_body: bool = False) -> IdentificationPublic:
     from wmrlab.identification import identify
     from wmrlab.logs import LogTopics, read_log
+    from wmrlab.reports.figures.identification import residual_figure
     from wmrlab.scenario import robots
 
     base = robots.get(robot).robot
@@ -44,7 +46,9 @@ def _identify(data: bytes, log_format: str, robot: str, holdout: float, wheels: 
             reason = str(exc).replace(str(path), "the log")
             raise SpecError("body", f"{len(data)} bytes",
                             f"a {log_format} log wmrlab can read: {reason}") from None
-    return IdentificationPublic.of(identify(series, base, robot, holdout, rigid_body))
+    result = identify(series, base, robot, holdout, rigid_body)
+    figure = residual_figure(result.residuals["t"], result.residuals, result.heldout["from"])
+    return IdentificationPublic.of(result).model_copy(update={"residual_figure": figure})
 
 
 @router.post("", response_model=IdentificationPublic, openapi_extra=_BODY,

@@ -37,6 +37,10 @@ class IdentificationPublic(BaseModel):
     log: dict[str, Any]
     confidence: float
     robot_file: str = Field(description="The robot file `wmrlab identify -o` writes (TOML, with comments)")
+    residual_figure: dict[str, Any] = Field(
+        default_factory=dict,
+        description="Plotly figure JSON: the identified robot simulated minus the logged v and ω over time, "
+                    "the held-out end marked")
 
     @classmethod
     def of(cls, result: Identification) -> IdentificationPublic:
