@@ -12,7 +12,8 @@ import numpy as np
 from wmrlab.campaigns.runner import CampaignProgress
 
 
-def campaign_checkpoint(spec: dict[str, Any], tuning_id: int | None, progress: CampaignProgress) -> dict[str, Any]:
+def campaign_checkpoint(spec: dict[str, Any], tuning_id: int | None,
+                        progress: CampaignProgress) -> dict[str, Any]:
     """The checkpoint of a campaign stopped at `progress`, running the normalised `spec`."""
     metrics = np.ascontiguousarray(progress.metrics, dtype="<f8")
     return {"spec": spec, "tuning_id": tuning_id, "seed": progress.seed, "samples": progress.samples,
