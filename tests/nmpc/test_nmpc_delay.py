@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from dataclasses import replace
 
+import numpy as np
+
+from tests.nmpc.test_nmpc import rk4
 from wmrlab.core import Linear, RobotParams, SimulationSetup, simulate
 from wmrlab.core.control_rate import SampledControl
 from wmrlab.core.controllers.nmpc import NmpcLaw
@@ -49,18 +50,7 @@ def test_the_pending_commands_carry_the_state_as_the_plant_would():
 
 
 def _rk4(s, torque, h):
-    from wmrlab.core.robot import accelerations_closed_form
-
-    def rates(s):
-        _, _, th, v, w = s
-        dv, dw = accelerations_closed_form(ROBOT, v, w, *torque)
-        d = ROBOT.com_offset
-        return np.array([v * np.cos(th) - d * w * np.sin(th), v * np.sin(th) + d * w * np.cos(th), w, dv, dw])
-    k1 = rates(s)
-    k2 = rates(s + 0.5 * h * k1)
-    k3 = rates(s + 0.5 * h * k2)
-    k4 = rates(s + h * k3)
-    return s + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return rk4(s, torque, h, substeps=1)
 
 
 def _coast(start, duration):
