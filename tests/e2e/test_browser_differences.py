@@ -21,6 +21,7 @@ def test_the_differences_table_lists_exactly_the_differing_fields(page, server, 
     assert any("plant mass 132 kg" in name for name in legend)
     header = page.locator(f".chip[data-run='{limited}'] .chip-label").inner_text()
     assert "τ_max 20.45 N·m" in header
+    assert page.locator("[data-run-bound]").evaluate_all("ps => ps.map(p => p.dataset.runBound)") == [str(limited)]
     screenshot(page, "compare-differences")
 
 
