@@ -20,6 +20,7 @@ def test_the_choices_are_the_suites_presets_controllers_and_optimizers(client):
     assert body["suites"] == {"default": list(suite_names()), "machine": list(machine_names())}
     assert "preset:thesis/eight-origin-bsc_npid" in [p["name"] for p in body["presets"]]
     assert {"name": "bsc_npid", "label": "BSC+NPID"} in body["controllers"]
+    assert body["default_controllers"] == ["bsc", "bsc_pid", "bsc_npid"]  # the thesis's, checked at first
     assert body["optimizers"] == ["ga", "de", "cmaes", "tpe", "random"]
 
 

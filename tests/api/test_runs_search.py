@@ -75,11 +75,11 @@ def test_ids_list_only_the_runs_named_that_are_stored(client, labelled):
 def test_each_run_says_which_layers_it_was_simulated_with(client, labelled):
     thesis = client.get(f"/api/runs/{labelled['bsc']}").json()["layers"]
     assert thesis == {"control_rate": None, "control_delay": 0, "encoder_ticks": None, "pose_noise": None,
-                      "actuator": "ideal"}
+                      "actuator": "ideal", "robot_preset": None, "as_built": False, "engine": "wmrlab"}
     built = {"duration": 0.5, "trajectory": {"type": "linear"}, "control": {"rate": 100, "delay": 1},
              "sensors": {"encoder_ticks": 2048}, "actuator": {"type": "dc_motor"}}
     job = run_job(client, {"kind": "simulate", "scenario": built, "controllers": ["bsc"], "name": "layered run"})
     (row,) = client.get("/api/runs", params={"q": "layered run"}).json()["items"]
     assert row["id"] == job["run_ids"][0]
     assert row["layers"] == {"control_rate": 100.0, "control_delay": 1, "encoder_ticks": 2048, "pose_noise": None,
-                             "actuator": "dc_motor"}
+                             "actuator": "dc_motor", "robot_preset": None, "as_built": False, "engine": "wmrlab"}

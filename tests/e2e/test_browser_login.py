@@ -4,6 +4,8 @@ and the dashboard sends the browser back to the login page."""
 
 from __future__ import annotations
 
+import re
+
 import httpx
 from playwright.sync_api import expect
 
@@ -15,7 +17,8 @@ def test_logging_out_ends_the_session_on_the_server(page, server):
     (cookie,) = [c["value"] for c in page.context.cookies(server.base_url) if c["name"] == "wmrlab_session"]
     assert httpx.get(server.url("/api/runs"), cookies={"wmrlab_session": cookie}).status_code == 200
     logout.click()
-    page.wait_for_url(server.url("/login"))
+    # the login page; a request of the page that meets the ended session on the way may add where it was
+    page.wait_for_url(re.compile(re.escape(server.url("/login")) + r"(\?next=%2Fruns)?$"))
     assert httpx.get(server.url("/api/runs"), cookies={"wmrlab_session": cookie}).status_code == 401
     page.goto(server.url("/runs"))
     page.wait_for_url(server.url("/login?next=%2Fruns"))

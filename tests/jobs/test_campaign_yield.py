@@ -4,6 +4,7 @@ stores, in the task run in this process on each backend."""
 
 from __future__ import annotations
 
+from wmrlab.campaigns import runner
 from wmrlab.db.repositories import JobStore
 from wmrlab.db.repositories.campaigns import CampaignStore
 from wmrlab.jobs import context
@@ -38,6 +39,7 @@ def test_a_yielded_campaign_resumes_after_its_samples_to_the_result_of_one_never
 
     job, campaign_id = _submitted(stores, "yields once")
     monkeypatch.setattr(turns, "YIELD_CHECK_SECONDS", 0.0)
+    monkeypatch.setattr(runner, "CHUNK_SECONDS", 0.005)  # chunks after the first of a few samples, on any machine
     calls = []
 
     def yield_at_the_second_poll(self, lease):

@@ -85,9 +85,11 @@ def reference_scale(robot: str, shape: str) -> float:
 
 def peak_speed(trajectory: dict, samples: int = 2001) -> float:
     """max |ṗ_r| [m/s] of a trajectory table over the suite's horizon, from its exact first derivatives."""
+    from wmrlab.core import controllers
     from wmrlab.scenario import ScenarioSpec
 
-    spec = ScenarioSpec.parse({"controller": "bsc", "duration": HORIZON, "trajectory": trajectory})
+    any_controller = controllers.names()[0]  # the reference alone matters here
+    spec = ScenarioSpec.parse({"controller": any_controller, "duration": HORIZON, "trajectory": trajectory})
     derivatives = spec.trajectory.build().derivatives(np.linspace(0.0, HORIZON, samples))
     return float(np.max(np.hypot(derivatives[1, 0], derivatives[1, 1])))
 

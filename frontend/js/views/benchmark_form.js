@@ -8,7 +8,6 @@ import { duration, num } from "../format.js";
 import { optimizerLabel } from "./benchmark_tables.js";
 import { clearFieldErrors, showFieldErrors } from "./field_errors.js";
 
-const DEFAULT_CONTROLLERS = ["bsc", "bsc_pid", "bsc_npid"];
 const DEFAULT_OPTIMIZERS = ["ga", "de", "random"];
 const SUITE_TITLES = { default: "Default suite (the thesis's references and more, 5 s at 5 ms)", machine: "Machine suite (robots as built at their controller rates)" };
 
@@ -65,7 +64,7 @@ export async function render(root, { navigate }) {
   const estimate = h("div", { "data-role": "estimate", "aria-live": "polite" });
   const status = h("div", {});
   const form = h("form", { class: "benchmark-form", novalidate: true, onsubmit: (e) => { e.preventDefault(); start(); } },
-    section("Controllers", h("div", { "data-field": "controllers" }, choices.controllers.map((c) => box("controllers", c.name, c.label, DEFAULT_CONTROLLERS.includes(c.name))))),
+    section("Controllers", h("div", { "data-field": "controllers" }, choices.controllers.map((c) => box("controllers", c.name, c.label, choices.default_controllers.includes(c.name))))),
     section("Scenarios", h("div", { "data-field": "scenarios" },
       Object.entries(choices.suites).map(([suite, names], i) => h("details", { open: i === 0 }, h("summary", {}, `${SUITE_TITLES[suite] || suite}: ${names.length}`),
         h("div", { class: "check-grid" }, names.map((n) => box("scenarios", n, n, i === 0 && (n === "linear-origin" || n === "circle")))))),

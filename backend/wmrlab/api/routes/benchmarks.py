@@ -57,16 +57,18 @@ def list_benchmarks(services: ServicesDep, limit: Annotated[int, Query(ge=1, le=
 
 @router.get("/choices", response_model=BenchmarkChoices)
 def benchmark_choices() -> BenchmarkChoices:
-    """The controllers, the suites' scenarios (default, machine), the shipped scenario presets (as
-    preset:NAME) and the optimizers a benchmark spec may name."""
+    """The controllers (the form checks the thesis's three at first), the suites' scenarios (default,
+    machine), the shipped scenario presets (as preset:NAME) and the optimizers a benchmark spec may name."""
     from wmrlab.benchmark.controllers import registered_controllers
     from wmrlab.benchmark.scenario_sources import SUITES
     from wmrlab.benchmark.tables import controller_label
+    from wmrlab.core import controllers
     from wmrlab.scenario.presets import PRESET_PREFIX, presets
     from wmrlab.tuning.optimizer_spec import OPTIMIZERS
 
     return BenchmarkChoices(
         controllers=[{"name": c, "label": controller_label(c)} for c in registered_controllers()],
+        default_controllers=[c.name for c in controllers.thesis()],
         suites={name: list(names()) for name, names in SUITES.items()},
         presets=[{"name": PRESET_PREFIX + p.name, "title": p.title} for p in presets("scenario")],
         optimizers=list(OPTIMIZERS))

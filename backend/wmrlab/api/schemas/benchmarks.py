@@ -85,6 +85,7 @@ class BenchmarkChoices(BaseModel):
     optimizers, each by the name a spec uses."""
 
     controllers: list[dict[str, str]]
+    default_controllers: list[str]
     suites: dict[str, list[str]]
     presets: list[dict[str, str | None]]
     optimizers: list[str]
