@@ -19,7 +19,7 @@ def cells(page, run_id: int) -> dict[str, str]:
 
 def test_the_runs_table_on_a_phone(page, server, screenshot):
     # a horizon no other browser test uses: an identical run stored before under another name would not match q
-    thesis = server.simulate({"duration": 0.45, "trajectory": {"type": "linear"}, "name": "narrow thesis"},
+    thesis = server.simulate({"duration": 0.437, "trajectory": {"type": "linear"}, "name": "narrow thesis"},
                              ["bsc"])[0]
     scenario = {"duration": 0.5, "robot": BURGER.name, "as_built": True, "name": "narrow burger",
                 "trajectory": {"type": "circle", "radius": 0.5, "omega": 0.2}}
