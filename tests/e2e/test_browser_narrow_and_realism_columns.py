@@ -18,7 +18,8 @@ def cells(page, run_id: int) -> dict[str, str]:
 
 
 def test_the_runs_table_on_a_phone(page, server, screenshot):
-    # a horizon no other browser test uses (the paging fixture has 0.25–0.65 s by 0.05): an identical run stored before under another name would not match q
+    # a horizon no other browser test uses (the paging fixture has 0.25–0.65 s by 0.05): an identical run
+    # stored before under another name would not match q
     thesis = server.simulate({"duration": 0.437, "trajectory": {"type": "linear"}, "name": "narrow thesis"},
                              ["bsc"])[0]
     scenario = {"duration": 0.5, "robot": BURGER.name, "as_built": True, "name": "narrow burger",
