@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 import numpy as np
+from scipy.integrate import trapezoid  # np.trapezoid needs numpy 2; wmrlab allows 1.26
 
 from wmrlab.core.kernel import M_NAMES
 
@@ -111,12 +112,12 @@ def metrics_from_series(series: np.ndarray, diverged_at: float | None = None,
 
     return Metrics(
         rms_ex=rms(col["e_x"]), rms_ey=rms(col["e_y"]), rms_eth=rms(col["e_theta"]), rms_epose=rms(e_pose),
-        itae=float(np.trapezoid(t * np.abs(errors).sum(axis=0), t)),
-        iae=float(np.trapezoid(np.abs(errors).sum(axis=0), t)),
-        ise=float(np.trapezoid((errors**2).sum(axis=0), t)),
+        itae=float(trapezoid(t * np.abs(errors).sum(axis=0), t)),
+        iae=float(trapezoid(np.abs(errors).sum(axis=0), t)),
+        ise=float(trapezoid((errors**2).sum(axis=0), t)),
         peak_epose=peak, peak_epose_time=float(t[peak_index]) if len(t) else 0.0, settling_time=settling,
         peak_torque=float(np.max(np.abs([col["tau_r"], col["tau_l"]]))) if len(t) else 0.0,
-        control_energy=float(np.trapezoid(tau_sq, t)),
+        control_energy=float(trapezoid(tau_sq, t)),
         final_epose=float(e_pose[t >= (1.0 - TAIL_FRACTION) * t[-1] - 1e-12].max()) if len(t) else 0.0,
         diverged=diverged_at is not None, diverged_at=diverged_at, samples=len(t),
     )

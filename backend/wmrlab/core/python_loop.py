@@ -13,6 +13,7 @@ import math
 from collections import deque
 
 import numpy as np
+from scipy.integrate import trapezoid  # np.trapezoid needs numpy 2; wmrlab allows 1.26
 
 from wmrlab.core import controllers, kernel, realistic_kernel
 from wmrlab.core.controllers.python_law import SLOWER_NOTE
@@ -150,7 +151,7 @@ def _metrics(setup: SimulationSetup, series: np.ndarray, flags: np.ndarray, dive
         **metrics.as_dict(),
         peak_current=0.0 if empty else float(np.max(np.abs([col["i_r"], col["i_l"]]))),
         peak_voltage=0.0 if empty else float(np.max(np.abs([col["u_r"], col["u_l"]]))),
-        electrical_energy=float(np.trapezoid(power, col["t"])),
+        electrical_energy=float(trapezoid(power, col["t"])),
         torque_limit_time=0.0 if empty else float(flags[:, 0].mean()),
         current_limit_time=0.0 if empty else float(flags[:, 1].mean()),
         voltage_limit_time=0.0 if empty else float(flags[:, 2].mean()))
