@@ -32,7 +32,8 @@ def warm_in_processes(processes: int) -> tuple[float, list[str]]:
     """
     from wmrlab.core import controllers
 
-    names = controllers.names()
+    # compiled loops dealt out evenly first (they are the cost), laws that run in Python last
+    names = sorted(controllers.names(), key=lambda name: not controllers.get(name).compiled)
     shares = [names[i::processes] for i in range(max(1, min(processes, len(names))))]
     start = time.monotonic()
     children = [subprocess.Popen([sys.executable, "-c", _WARM, *share]) for share in shares]
