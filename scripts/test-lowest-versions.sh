@@ -32,6 +32,8 @@ fi
 # The loops are compiled once into it before the workers start (tests/conftest.py), then shared by both workers.
 export NUMBA_CACHE_DIR="${WMRLAB_LOWEST_NUMBA_CACHE:-$PWD/.cache/numba-lowest}"
 export WMRLAB_KERNEL_DIR="$NUMBA_CACHE_DIR/wmrlab-kernels"
+# The subset simulates the thesis's three controllers: only theirs are warmed (any other compiles on first call).
+export WMRLAB_TEST_CONTROLLERS="${WMRLAB_TEST_CONTROLLERS:-bsc bsc_pid bsc_npid}"
 exec "$VENV/bin/python" -m pytest -x -q -p no:cacheprovider -n "${TEST_WORKERS:-auto}" --dist loadgroup --durations=10 \
     tests/cli/test_simulate.py tests/cli/test_reproduce.py tests/cli/test_tune.py tests/cli/test_conventions.py \
     tests/cli/test_presets.py tests/db/test_migrate.py tests/api/test_jobs_routes.py tests/api/test_docs_routes.py \

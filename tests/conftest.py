@@ -15,7 +15,7 @@ import pytest
 os.environ.setdefault("WMRLAB_AUTH", "off")
 
 from tests.cluster import start_cluster, wait_for_workers
-from tests.kernel_cache import warm_in_processes
+from tests.kernel_cache import warm_in_processes, warmed_controllers
 
 
 def pytest_sessionstart(session):
@@ -50,7 +50,7 @@ def compiled_loops():
     pool process starts or a job's timeout runs: each process then loads them in about a second."""
     from wmrlab.core.specialise import warm_kernels
 
-    warm_kernels()
+    warm_kernels(warmed_controllers())
 
 
 @pytest.fixture(scope="session")
