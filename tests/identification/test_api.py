@@ -1,8 +1,11 @@
-"""POST /api/identifications: a log uploaded as the body (MCAP of known truth) is identified against a preset;
-a body that is no log, a wrong wheel name, an unknown preset and a body over the service's limit are 4xx
-naming the field."""
+"""/api/identifications: a log uploaded as the body (MCAP of known truth) is identified against a preset and
+stored: read back, listed, its robot file downloaded (a scenario's robot as it is) and deleted; a body that is
+no log, a wrong wheel name, an unknown preset and a body over the service's limit are 4xx naming the field,
+and store nothing."""
 
 from __future__ import annotations
+
+import tomllib
 
 import pytest
 from fastapi.testclient import TestClient
@@ -31,11 +34,17 @@ def mcap(tmp_path_factory):
     return next(directory.glob("*.mcap")).read_bytes()
 
 
-def test_an_uploaded_log_is_identified(service, mcap):
-    answer = service.post("/api/identifications?format=mcap&robot=thesis", content=mcap,
-                          headers={"Content-Type": "application/octet-stream"})
-    assert answer.status_code == 200, answer.text
-    body = answer.json()
+@pytest.fixture(scope="module")
+def posted(service, mcap):
+    answer = service.post("/api/identifications", content=mcap, headers={"Content-Type": "application/octet-stream"},
+                          params={"format": "mcap", "robot": "thesis", "name": "lab run 7",
+                                  "source": "C:\\logs/../run\n7.mcap"})
+    assert answer.status_code == 201, answer.text
+    return answer.json()
+
+
+def test_an_uploaded_log_is_identified(posted):
+    body = posted
     estimates = {e["name"]: e for e in body["estimates"]}
     assert estimates["effective_mass"]["value"] == pytest.approx(132.0, rel=0.03)
     assert body["robot"]["mass"] == pytest.approx(132.0, rel=0.03)
@@ -56,8 +65,34 @@ def test_an_uploaded_log_is_identified(service, mcap):
     assert scenario.spec.robot.mass == body["robot"]["mass"]
 
 
+def test_the_identification_is_stored_listed_downloaded_and_deleted(service, posted):
+    ident = posted["id"]
+    assert (posted["name"], posted["source"], posted["base"]) == ("lab run 7", "run 7.mcap", "thesis")
+    stored = service.get(f"/api/identifications/{ident}").json()
+    assert stored == posted  # the residual plot drawn again from the stored residuals, too
+    listed = service.get("/api/identifications").json()
+    brief = next(item for item in listed["items"] if item["id"] == ident)
+    assert brief["estimates"] == posted["estimates"] and brief["heldout"] == posted["heldout"]
+    download = service.get(f"/api/identifications/{ident}/robot.toml")
+    assert download.headers["content-type"].startswith("application/toml")
+    assert "attachment" in download.headers["content-disposition"] and "'run 7.mcap'" in download.text
+    table = tomllib.loads(download.text)["robot"]
+    assert table == {k: v for k, v in posted["robot"].items() if v is not None}
+    run = wmrlab.simulate({"controller": "bsc", "duration": 0.5, "robot": table})
+    assert run.spec.robot.mass == pytest.approx(posted["robot"]["mass"], rel=1e-12)
+    plan = service.get(f"/api/identifications/{ident}/deletion").json()
+    assert plan["removes"] == [{"what": "identifications", "count": 1, "text": "1 identification", "ids": [ident]}]
+    assert service.delete(f"/api/identifications/{ident}").json() == plan
+    for path in (f"/api/identifications/{ident}", f"/api/identifications/{ident}/robot.toml"):
+        gone = service.get(path)
+        assert gone.status_code == 404 and gone.json()["detail"][0]["message"] == f"no identification with id {ident}"
+    assert service.delete(f"/api/identifications/{ident}").status_code == 404
+    assert ident not in [item["id"] for item in service.get("/api/identifications").json()["items"]]
+
+
 def test_what_is_not_a_log_is_refused_naming_the_field(service, mcap):
     post = service.post
+    stored = service.get("/api/identifications").json()["total"]
     headers = {"Content-Type": "application/octet-stream"}
     answer = post("/api/identifications?format=mcap", content=b"not a bag at all", headers=headers)
     assert answer.status_code == 422 and answer.json()["detail"][0]["field"] == "body"
@@ -71,3 +106,4 @@ def test_what_is_not_a_log_is_refused_naming_the_field(service, mcap):
     assert answer.status_code == 422 and answer.json()["detail"][0]["field"] == "body"
     answer = post("/api/identifications?format=csv", content=b"t,v\n" + b"0,1\n" * 1_100_000, headers=headers)
     assert answer.status_code == 413
+    assert service.get("/api/identifications").json()["total"] == stored  # nothing partial was stored
