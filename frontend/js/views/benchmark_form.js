@@ -7,13 +7,10 @@ import { append, h, notice, replace, section } from "../dom.js";
 import { duration, num } from "../format.js";
 import { optimizerLabel } from "./benchmark_tables.js";
 import { clearFieldErrors, showFieldErrors } from "./field_errors.js";
+import { field } from "./form_fields.js";
 
 const DEFAULT_OPTIMIZERS = ["ga", "de", "random"];
 const SUITE_TITLES = { default: "Default suite (the thesis's references and more, 5 s at 5 ms)", machine: "Machine suite (robots as built at their controller rates)" };
-
-function field(path, label, control, hint) {
-  return h("div", { class: "field", "data-field": path }, h("label", {}, h("span", { class: "label" }, label), control), hint ? h("div", { class: "hint" }, hint) : null);
-}
 
 const box = (group, value, label, checked) => h("label", { class: "inline check" },
   h("input", { type: "checkbox", name: group, value, checked }), " ", label);

@@ -5,6 +5,7 @@
 import { ApiError, post } from "../api.js";
 import { h, notice, replace } from "../dom.js";
 import { clearFieldErrors, showFieldErrors } from "./field_errors.js";
+import { field } from "./form_fields.js";
 
 const LIST_FORMS = new Set(["values", "linspace", "percent", "uniform"]);
 const FORM_HINTS = {
@@ -42,11 +43,6 @@ function axes(spec) {
     }
   }
   return out;
-}
-
-function field(path, label, input, hint) {
-  return h("div", { class: "field", "data-field": path }, h("label", {}, h("span", { class: "label" }, label), input),
-    hint ? h("div", { class: "hint" }, hint) : null);
 }
 
 /** The editor of one preset: `onSubmitted(body)` with POST /api/campaigns's answer. */

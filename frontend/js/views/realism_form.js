@@ -5,6 +5,7 @@
 
 import { h } from "../dom.js";
 import { num } from "../format.js";
+import { field, filledTable } from "./form_fields.js";
 
 const MOTOR_FIELDS = [
   ["resistance", "R_a [Ω]"], ["inductance", "L_a [H]"], ["torque_constant", "k_m [N·m/A]"],
@@ -12,11 +13,6 @@ const MOTOR_FIELDS = [
   ["current_limit", "I_max [A]"],
 ];
 const INTEGER = new Set(["control.delay", "sensors.encoder_ticks", "seed"]);
-
-function field(path, label, control, hint) {
-  return h("div", { class: "field", "data-field": path }, h("label", {}, h("span", { class: "label" }, label), control),
-    hint ? h("div", { class: "hint" }, hint) : null);
-}
 
 export class RealismForm {
   /** `robots`: the presets (GET /api/robots); `input(path, placeholder)` makes a text input like the form's. */
@@ -108,14 +104,7 @@ export class RealismForm {
       const v = this.parse(this.inputs[path].value);
       return INTEGER.has(path) && typeof v === "number" && Number.isInteger(v) ? Math.trunc(v) : v;
     };
-    const table = (prefix, keys) => {
-      const t = {};
-      for (const key of keys) {
-        const v = read(`${prefix}.${key}`);
-        if (v !== undefined) t[key] = v;
-      }
-      return Object.keys(t).length ? t : undefined;
-    };
+    const table = (prefix, keys) => filledTable(read, prefix, keys);
     if (this.presetName()) {
       out.robot = this.presetName();
       if (this.asBuilt.checked) out.as_built = true;

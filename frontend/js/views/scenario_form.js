@@ -5,6 +5,7 @@
 import { h } from "../dom.js";
 import { num } from "../format.js";
 import { RealismForm } from "./realism_form.js";
+import { field, filledTable } from "./form_fields.js";
 
 const ROBOT_FIELDS = [
   ["mass", "m_t [kg]", 120.0], ["inertia", "I [kg·m²]", 15.0656], ["wheel_radius", "r [m]", 0.135],
@@ -27,10 +28,6 @@ export function parseNumber(text) {
 
 function input(name, placeholder, value, extra = {}) {
   return h("input", { type: "text", name, placeholder: placeholder === "" ? "off" : String(placeholder), value: value ?? "", autocomplete: "off", inputmode: "decimal", size: 9, ...extra });
-}
-
-function field(path, label, control, hint) {
-  return h("div", { class: "field", "data-field": path }, h("label", {}, h("span", { class: "label" }, label), control), hint ? h("div", { class: "hint" }, hint) : null);
 }
 
 export class ScenarioForm {
@@ -149,14 +146,7 @@ export class ScenarioForm {
       const v = read(`trajectory.${p.name}`);
       if (v !== undefined) out.trajectory[p.name] = v;
     }
-    const table = (prefix, keys) => {
-      const t = {};
-      for (const key of keys) {
-        const v = read(`${prefix}.${key}`);
-        if (v !== undefined) t[key] = v;
-      }
-      return Object.keys(t).length ? t : undefined;
-    };
+    const table = (prefix, keys) => filledTable(read, prefix, keys);
     const disturbance = table("disturbance", ["amplitude", "frequency"]);
     if (disturbance) out.disturbance = disturbance;
     const robot = table("robot", ROBOT_FIELDS.map(([k]) => k));

@@ -2,12 +2,9 @@
 
 import { h } from "../dom.js";
 import { parseNumber } from "./scenario_form.js";
+import { field } from "./form_fields.js";
 
 const OBJECTIVES = [["itae", "ITAE (eq. 4.70)"], ["iae", "IAE"], ["ise", "ISE"], ["rms_epose", "RMS e_pose"]];
-
-function field(path, label, control, hint) {
-  return h("div", { class: "field", "data-field": path }, h("label", {}, h("span", { class: "label" }, label), control), hint ? h("div", { class: "hint" }, hint) : null);
-}
 
 export class TuningForm {
   constructor() {
