@@ -20,19 +20,25 @@ RIGID_BODY = typer.Option(False, "--rigid-body", help="Use the rigid body's equa
                           "`[plant] engine = \"mujoco\"`).")
 
 
+def _built(spec, table: dict, prefix: str):
+    """`spec(**table).build()`, a table's invalid fields named as a scenario's (`prefix`.field)."""
+    from wmrlab.scenario.errors import SpecValidationError, describe_errors
+    from pydantic import ValidationError
+
+    try:
+        return spec(**table).build()
+    except ValidationError as exc:
+        raise SpecValidationError(describe_errors(exc, prefix=prefix)) from None
+
+
 def base_robot(value: str):
     """(name, RobotParams) of --robot: a preset's name or a robot file."""
     from wmrlab.scenario import robots
     from wmrlab.scenario.robot import RobotSpec
     from wmrlab.scenario.robot_file import is_robot_file, read_robot_file
-    from wmrlab.scenario.errors import SpecValidationError, describe_errors
-    from pydantic import ValidationError
 
     if is_robot_file(value):
-        try:
-            return value, RobotSpec(**read_robot_file(Path(value), "--robot")).build()
-        except ValidationError as exc:
-            raise SpecValidationError(describe_errors(exc, prefix="robot")) from None
+        return value, _built(RobotSpec, read_robot_file(Path(value), "--robot"), "robot")
     return value, robots.get(value).robot
 
 
@@ -100,10 +106,17 @@ def identify_command(log: Path = LOG, robot: str = ROBOT,
 
 
 def base_servo(name: str):
-    """The velocity servo of the preset `name` if it has one, else wmrlab's assumed servo."""
+    """The velocity servo of --robot: a robot file's `[actuator]` table of type velocity_servo, or the preset
+    `name`'s servo if it has one, else wmrlab's assumed servo."""
     from wmrlab.core.motor import Actuator
     from wmrlab.scenario import robots
+    from wmrlab.scenario.realism import ActuatorSpec
+    from wmrlab.scenario.robot_file import is_robot_file, read_robot_document
 
+    if is_robot_file(name):
+        table = read_robot_document(Path(name), "--robot")[1]
+        if table is not None and table.get("type") == "velocity_servo":
+            return _built(ActuatorSpec, table, "actuator")
     preset = robots.get(name) if name in robots.names() else None
     return preset.servo if preset is not None and preset.servo is not None else Actuator("velocity_servo")
 
@@ -139,16 +152,29 @@ def _velocity_drive(series, base, holdout: float, output, as_json: bool) -> None
 def replay_command(log: Path = LOG, robot: str = ROBOT, joint_states: str = JOINT_STATES, odom: str = ODOM,
                    cmd_vel: str = CMD_VEL, wheels: str = WHEELS, rigid_body: bool = RIGID_BODY,
                    as_json: bool = typer.Option(False, "--json", help="Print the figures as JSON.")) -> None:
-    """Drive a log's wheel torques through a robot's model from the logged state and compare with the logged
-    motion: RMS of v, ω, the pose and the heading (how wrong the model is)."""
-    from wmrlab.identification import motion, replay
+    """Drive a log through a robot's model from the logged state and compare with the logged motion: RMS of v,
+    ω, the pose and the heading (how wrong the model is). A log with wheel torques drives the body model with
+    them; one with commands (/cmd_vel) and no torques drives the robot's velocity servo (a robot file's
+    [actuator] table, else the preset's servo, else wmrlab's assumed one)."""
+    from wmrlab.identification import replay_log
+    from wmrlab.identification.replay import BY_TORQUES
     from wmrlab.logs import read_log
 
     name, params = base_robot(robot)
     series = read_log(log, log_topics(joint_states, odom, cmd_vel, wheels))
-    figures = replay(motion(series, params), params, rigid_body).figures()
+    servo = base_servo(robot)
+    result = replay_log(series, params, servo, rigid_body)
+    figures = result.figures()
+    by_servo = result.driven_by != BY_TORQUES
     if as_json:
-        emit(json.dumps({"robot": name, **figures}, indent=2))
+        extra = {"servo": servo.as_dict()} if by_servo else {}
+        emit(json.dumps({"robot": name, "driven_by": result.driven_by, **figures, **extra,
+                         "notes": list(result.notes)}, indent=2))
         return
-    emit(format_table(["robot", "RMS v m/s", "RMS ω rad/s", "RMS pose m", "RMS θ rad", "samples"],
-                      [_figures_row(name, figures)]))
+    lines = [f"driven by: {result.driven_by}"]
+    if by_servo:
+        lines[0] += (f" (T_v {servo.speed_time_constant:.4g} s, speed_limit {servo.speed_limit:.4g} rad/s, "
+                     f"servo_torque_limit {servo.servo_torque_limit:.4g} N·m)")
+    lines += ["", format_table(["robot", "RMS v m/s", "RMS ω rad/s", "RMS pose m", "RMS θ rad", "samples"],
+                               [_figures_row(name, figures)]), *result.notes]
+    emit("\n".join(lines))

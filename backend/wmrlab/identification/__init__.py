@@ -9,6 +9,7 @@ through a robot's model.
 The package sits beside the tuning on the core (it uses the core's robot and nothing above it).
 """
 
+from wmrlab.identification.command_replay import command_replay, replay_log
 from wmrlab.identification.estimates import CONFIDENCE, PARAMETERS, Estimate
 from wmrlab.identification.identification import Identification, identify
 from wmrlab.identification.motion import motion
@@ -18,5 +19,5 @@ from wmrlab.identification.replay import Replay, replay
 from wmrlab.identification.velocity_drive import VelocityDrive, identify_velocity_drive
 
 __all__ = ["CONFIDENCE", "PARAMETERS", "Estimate", "Identification", "Replay", "ServoEstimate", "VelocityDrive",
-           "identify", "identify_servo", "identify_velocity_drive", "motion", "preset_text", "replay",
-           "servo_text"]
+           "command_replay", "identify", "identify_servo", "identify_velocity_drive", "motion", "preset_text",
+           "replay", "replay_log", "servo_text"]

@@ -1,6 +1,6 @@
 """The identified robot as a file: a `[robot]` table that a scenario names as `robot = "myrobot.toml"` (or
-pastes), with the log it came from and the fit's figures as comments; for a velocity-commanded robot, with
-its velocity servo's `[actuator]` table."""
+pastes), with the log it came from and the fit's figures as comments; with the DC motors' `[actuator]` table
+when the log had their currents, and for a velocity-commanded robot with its velocity servo's."""
 
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ import math
 from wmrlab.identification.estimates import CONFIDENCE, MEANING
 from wmrlab.core.robot import RobotParams
 from wmrlab.identification.identification import Identification
+from wmrlab.identification.motor_constants import MEANING as MOTOR_MEANING, MotorConstants
 from wmrlab.identification.servo import ServoEstimate
 from wmrlab.identification.velocity_drive import VelocityDrive
 
@@ -41,7 +42,20 @@ def preset_text(result: Identification) -> str:
                  f"{_figures(fit['simulated'])}")
     lines.append(f"# held-out prediction from {held['from']:.2f} s: this robot "
                  f"{_figures(held['identified'])}; the base {_figures(held['base'])}")
-    return "\n".join(lines + ["", *_robot_table(result.robot)]) + "\n"
+    motors = [] if result.motors is None else _motor_lines(result.motors)
+    return "\n".join(lines + ["", *_robot_table(result.robot), *motors]) + "\n"
+
+
+def _motor_lines(motors: MotorConstants) -> list[str]:
+    """The DC motors' estimates as comments, and their `[actuator]` table."""
+    lines = ["", f"# the wheel motors from the log's currents and voltages, {CONFIDENCE:.0%} confidence intervals"]
+    for e in motors.estimates:
+        found = f"[{e.low:.6g}, {e.high:.6g}]" if e.identified else e.note
+        lines.append(f"# {e.name} ({MOTOR_MEANING[e.name]}) = {e.value:.6g} {e.unit}, {found}")
+    lines += [f"# {note}" for note in motors.notes]
+    lines += ["# robot = \"FILE\" takes the [robot] table; copy the [actuator] table into the scenario",
+              "[actuator]", 'type = "dc_motor"']
+    return lines + [f"{k} = {_number(v)}" for k, v in motors.motor.as_dict().items() if k != "type"]
 
 
 def _robot_table(p: RobotParams) -> list[str]:
@@ -72,7 +86,7 @@ def servo_text(drive: VelocityDrive, servo: ServoEstimate, base: RobotParams, ba
              f"# speed_time_constant (both wheels' lag) = {servo.time_constant:.6g} s, "
              f"[{servo.low:.6g}, {servo.high:.6g}]"]
     lines += [f"# {note}" for note in servo.notes]
-    lines += ["# robot = \"FILE\" takes the [robot] table; copy the [actuator] table into the scenario",
+    lines += ["# robot = \"FILE\" takes the [robot] and [actuator] tables (a scenario's own actuator wins)",
               "", *_robot_table(base), "", "[actuator]", 'type = "velocity_servo"',
               f"speed_time_constant = {_number(servo.time_constant)}",
               f"speed_limit = {_number(servo.speed_limit)}",

@@ -45,8 +45,16 @@ class ServoEstimate:
         return dict(self.__dict__)
 
 
-def _wheels(series: LogSeries, robot: RobotParams, cut: float):
-    """(t, [(setpoint, speed, valid)] for the right and left wheel) on the part of the log before `cut`."""
+def require_commands(series: LogSeries) -> None:
+    """A SpecError unless the log has the commanded v, ω and measured wheel speeds or v, ω."""
+    measured = series.has("v", "omega") or series.has("phi_dot_r", "phi_dot_l")
+    if not series.has("v_c", "omega_c") or not measured:
+        raise SpecError("log", series.source, "needs the commanded (/cmd_vel) v and ω and the measured wheel "
+                                              "speeds (/joint_states) or v and ω (/odom twist)")
+
+
+def wheels(series: LogSeries, robot: RobotParams, cut: float = np.inf):
+    """[(setpoint, speed, valid)] for the right and left wheel, valid on the part of the log before `cut`."""
     r, L = robot.wheel_radius, robot.half_track
     ch = series.channels
     if series.has("phi_dot_r", "phi_dot_l"):
@@ -58,12 +66,21 @@ def _wheels(series: LogSeries, robot: RobotParams, cut: float):
     return [(u, x, np.isfinite(u) & np.isfinite(x) & before) for u, x in zip(setpoints, speeds)]
 
 
+def _clipped(setpoint: np.ndarray, limit: float | None) -> np.ndarray:
+    return setpoint if limit is None else np.clip(setpoint, -limit, limit)
+
+
+def servo_speeds(t, setpoint, speed, valid, time_constant: float, limit: float | None = None) -> np.ndarray:
+    """The servo's wheel speed: the lag of `time_constant` T_v behind its setpoint clipped at ±`limit` (None:
+    unclipped), from the measured `speed` at the start of each run of `valid` samples."""
+    return predict_lag(t, _clipped(setpoint, limit), speed, valid, time_constant)
+
+
 def _fit(t, wheels, limit: float | None) -> tuple[float, float]:
     """The rate 1/T_v of both wheels together, with the setpoints clipped at `limit` if any."""
     xs, ys = [], []
     for u, x, valid in wheels:
-        u = u if limit is None else np.clip(u, -limit, limit)
-        x_terms, y_terms, _ = lag_terms(t, u, x, valid, "the wheel speeds")
+        x_terms, y_terms, _ = lag_terms(t, _clipped(u, limit), x, valid, "the wheel speeds")
         xs.append(x_terms)
         ys.append(y_terms)
     return lag_rate(np.concatenate(xs), np.concatenate(ys), "the wheel speeds")
@@ -73,19 +90,16 @@ def identify_servo(series: LogSeries, robot: RobotParams, base_servo: Actuator,
                    holdout: float = 0.3) -> ServoEstimate:
     """The velocity servo of a log with commands and velocities (see the module), fitted on its first
     1 − `holdout`; `robot` gives r and L, `base_servo` the values the log cannot give."""
-    measured = series.has("v", "omega") or series.has("phi_dot_r", "phi_dot_l")
-    if not series.has("v_c", "omega_c") or not measured:
-        raise SpecError("log", series.source, "needs the commanded (/cmd_vel) v and ω and the measured wheel "
-                                              "speeds (/joint_states) or v and ω (/odom twist)")
+    require_commands(series)
     t = series.t
-    wheels = _wheels(series, robot, t[0] + (1.0 - holdout) * (t[-1] - t[0]))
-    rate, half = _fit(t, wheels, None)
-    peak = max(float(np.max(np.abs(x[valid]))) for _, x, valid in wheels)
-    unclipped = max(float(np.nanmax(np.abs(predict_lag(t, u, x, valid, 1.0 / rate)[valid])))
-                    for u, x, valid in wheels)
+    both = wheels(series, robot, t[0] + (1.0 - holdout) * (t[-1] - t[0]))
+    rate, half = _fit(t, both, None)
+    peak = max(float(np.max(np.abs(x[valid]))) for _, x, valid in both)
+    unclipped = max(float(np.nanmax(np.abs(servo_speeds(t, u, x, valid, 1.0 / rate)[valid])))
+                    for u, x, valid in both)
     saturated = peak > 0 and unclipped > (1.0 + SATURATION_MARGIN) * peak
     if saturated:
-        rate, half = _fit(t, wheels, peak)
+        rate, half = _fit(t, both, peak)
     notes = [f"servo_torque_limit: the base's {base_servo.servo_torque_limit:g} N·m (the log has no torques)"]
     if saturated:
         notes.append(f"speed_limit: the largest wheel speed reached, {peak:.4g} rad/s; the unclipped lag "

@@ -1,6 +1,8 @@
 """A robot of one's own as a file: `robot = "myrobot.toml"` in a scenario file read by the command line names
 a TOML or JSON file (relative to the scenario file) whose `[robot]` table is put in its place, as
-`wmrlab identify -o myrobot.toml` writes it. The REST API takes the table itself, never a file."""
+`wmrlab identify -o myrobot.toml` writes it; the file's `[actuator]` table (a velocity-commanded robot's
+servo), if it has one, becomes the scenario's actuator unless the scenario has an `actuator` of its own, which
+wins. The REST API takes the tables themselves, never a file."""
 
 from __future__ import annotations
 
@@ -18,8 +20,9 @@ def is_robot_file(value: object) -> bool:
     return isinstance(value, str) and value.lower().endswith(ROBOT_FILE_SUFFIXES)
 
 
-def read_robot_file(path: Path, field: str = "robot") -> dict:
-    """The `[robot]` table of a robot file; a SpecError naming `field` when it cannot be read or has none."""
+def read_robot_document(path: Path, field: str = "robot") -> tuple[dict, dict | None]:
+    """The `[robot]` table of a robot file and its `[actuator]` table (None without one); a SpecError naming
+    `field` when it cannot be read, has no `[robot]` table or an `actuator` that is not a table."""
     try:
         if path.stat().st_size > MAX_ROBOT_FILE_BYTES:
             raise SpecError(field, str(path), f"a robot file of at most {MAX_ROBOT_FILE_BYTES} bytes")
@@ -35,12 +38,27 @@ def read_robot_file(path: Path, field: str = "robot") -> dict:
     if not isinstance(table, dict):
         raise SpecError(field, str(path),
                         "a robot file with a [robot] table of parameters (mass, inertia, …)")
-    return table
+    actuator = document.get("actuator")
+    if actuator is not None and not isinstance(actuator, dict):
+        raise SpecError(field, str(path), "a robot file whose actuator, if any, is an [actuator] table "
+                                          "(type = \"velocity_servo\", …)")
+    return table, actuator
+
+
+def read_robot_file(path: Path, field: str = "robot") -> dict:
+    """The `[robot]` table of a robot file (`read_robot_document`)."""
+    return read_robot_document(path, field)[0]
 
 
 def inline_robot_file(data: dict, directory: Path) -> dict:
-    """A scenario document whose `robot` names a robot file: that file's `[robot]` table in its place."""
+    """A scenario document whose `robot` names a robot file: that file's `[robot]` table in its place, and its
+    `[actuator]` table as the scenario's `actuator` when the scenario has none of its own (the scenario's own
+    wins)."""
     value = data.get("robot")
     if not is_robot_file(value):
         return data
-    return {**data, "robot": read_robot_file((directory / value).expanduser())}
+    robot, actuator = read_robot_document((directory / value).expanduser())
+    inlined = {**data, "robot": robot}
+    if actuator is not None and "actuator" not in data:
+        inlined["actuator"] = actuator
+    return inlined
