@@ -1,5 +1,6 @@
 """Logs written the way a robot writes them, with rosbags' own writers: a simulated wmrlab run's wheel
-joints, odometry and commanded velocities as real rosbag2 (SQLite, MCAP) and rosbag1 files, or as CSV."""
+joints, odometry and commanded velocities (and with DC motors their currents and voltages, as ros2_control's
+/dynamic_joint_states) as real rosbag2 (SQLite, MCAP) and rosbag1 files, or as CSV."""
 
 from __future__ import annotations
 
@@ -8,16 +9,23 @@ import math
 from pathlib import Path
 
 import numpy as np
-from rosbags.typesys import Stores, get_typestore
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 STORE = get_typestore(Stores.ROS2_HUMBLE)
 WHEELS = ("wheel_right_joint", "wheel_left_joint")
+# ros2_control's messages, not in rosbags' own type store: a bag carries their definitions
+CONTROL_MSGS = {"control_msgs/msg/InterfaceValue": "string[] interface_names\nfloat64[] values\n",
+                "control_msgs/msg/DynamicJointState": "std_msgs/Header header\nstring[] joint_names\n"
+                                                      "control_msgs/InterfaceValue[] interface_values\n"}
+for _name, _text in CONTROL_MSGS.items():
+    STORE.register(get_types_from_msg(_text, _name))
 
 
 def run_channels(run, every: int = 10, noise: dict[str, float] | None = None, seed: int = 0,
                  drop: tuple[float, float] | None = None) -> dict[str, np.ndarray]:
     """A run's channels as a log holds them, every `every`-th sample: wheel angles and speeds (from v, ω, r,
-    L), efforts, pose and twist, commanded velocities; Gaussian `noise` (standard deviation by channel) added,
+    L), efforts, pose and twist, commanded velocities, and a DC-motor run's currents i_r, i_l and voltages
+    u_r, u_l; Gaussian `noise` (standard deviation by channel) added,
     and the samples with drop[0] <= t < drop[1] left out (a dropped-message gap)."""
     p = run.spec.plant.over(run.spec.robot).build() if run.spec.plant else run.spec.robot.build()
     frame = run.to_pandas()
@@ -31,6 +39,8 @@ def run_channels(run, every: int = 10, noise: dict[str, float] | None = None, se
            "tau_r": frame["tau_r"].to_numpy(), "tau_l": frame["tau_l"].to_numpy(), "x": frame["x"].to_numpy(),
            "y": frame["y"].to_numpy(), "theta": frame["theta"].to_numpy(), "v": v, "omega": omega,
            "v_c": frame["v_c"].to_numpy(), "omega_c": frame["omega_c"].to_numpy()}
+    if run.spec.actuator.type == "dc_motor":
+        out.update({name: run.channel(name) for name in ("i_r", "i_l", "u_r", "u_l")})
     out = {k: a[::every].copy() for k, a in out.items()}
     rng = np.random.default_rng(seed)
     for name, sigma in (noise or {}).items():
@@ -66,10 +76,27 @@ def _messages(channels: dict[str, np.ndarray]):
                                     twist=g["TwistWithCovariance"](twist=twist, covariance=np.zeros(36)))
         yield "/cmd_vel", ns, Twist(linear=g["Vector3"](x=c["v_c"], y=0.0, z=0.0),
                                     angular=g["Vector3"](x=0.0, y=0.0, z=c["omega_c"]))
+        if "i_r" in c:
+            yield MOTOR_TOPIC, ns, _motor_states(Header(stamp=stamp, frame_id=""), c)
+
+
+def _motor_states(header, c: dict[str, float]):
+    """ros2_control's joint states with each wheel's current and voltage interfaces (the left wheel first)."""
+    value = STORE.types["control_msgs/msg/InterfaceValue"]
+    return STORE.types["control_msgs/msg/DynamicJointState"](
+        header=header, joint_names=[WHEELS[1], WHEELS[0]],
+        interface_values=[value(interface_names=["velocity", "current", "voltage"],
+                                values=np.array([c[f"phi_dot_{j}"], c[f"i_{j}"], c[f"u_{j}"]]))
+                          for j in ("l", "r")])
 
 
 TYPES = {"/joint_states": "sensor_msgs/msg/JointState", "/odom": "nav_msgs/msg/Odometry",
          "/cmd_vel": "geometry_msgs/msg/Twist"}
+MOTOR_TOPIC = "/dynamic_joint_states"
+
+
+def _types(channels: dict[str, np.ndarray]) -> dict[str, str]:
+    return {**TYPES, MOTOR_TOPIC: "control_msgs/msg/DynamicJointState"} if "i_r" in channels else TYPES
 
 
 def write_bag2(path: Path, channels: dict[str, np.ndarray], storage: str = "sqlite3") -> Path:
@@ -78,22 +105,23 @@ def write_bag2(path: Path, channels: dict[str, np.ndarray], storage: str = "sqli
 
     plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
     with Writer(path, version=9, storage_plugin=plugin) as writer:
+        types = _types(channels)
         connections = {topic: writer.add_connection(topic, msgtype, typestore=STORE)
-                       for topic, msgtype in TYPES.items()}
+                       for topic, msgtype in types.items()}
         for topic, ns, message in _messages(channels):
-            writer.write(connections[topic], ns, STORE.serialize_cdr(message, TYPES[topic]))
+            writer.write(connections[topic], ns, STORE.serialize_cdr(message, types[topic]))
     return path
 
 
 def write_bag1(path: Path, channels: dict[str, np.ndarray]) -> Path:
-    """A ROS 1 bag of the channels."""
+    """A ROS 1 bag of the channels (without the motors' topic)."""
     from rosbags.rosbag1 import Writer
 
     store = get_typestore(Stores.ROS1_NOETIC)
     with Writer(path) as writer:
         connections = {topic: writer.add_connection(topic, msgtype, typestore=store)
                        for topic, msgtype in TYPES.items()}
-        for topic, ns, message in _messages(channels):
+        for topic, ns, message in (item for item in _messages(channels) if item[0] in TYPES):
             writer.write(connections[topic], ns, STORE.cdr_to_ros1(STORE.serialize_cdr(message, TYPES[topic]),
                                                                    TYPES[topic]))
     return path

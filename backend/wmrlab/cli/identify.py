@@ -8,7 +8,7 @@ from pathlib import Path
 
 import typer
 
-from wmrlab.cli.log_options import CMD_VEL, JOINT_STATES, LOG, ODOM, WHEELS, log_topics
+from wmrlab.cli.log_options import CMD_VEL, JOINT_STATES, LOG, MOTOR_STATES, ODOM, WHEELS, log_topics
 from wmrlab.cli.output import emit, format_table, write_output
 
 ROBOT = typer.Option("thesis", "--robot", "-r", help="The base robot: a preset's name (`wmrlab robots`) or a "
@@ -71,6 +71,15 @@ def _report(result) -> str:
         values = ", ".join(f"{k} {v:.6g}" for k, v in refined["values"].items())
         lines += ["", f"refinement by simulation error (reported, not adopted): {values}; simulation error "
                       f"{refined['simulation_error_before']:.4g} → {refined['simulation_error_after']:.4g}"]
+    if result.motors is not None:
+        rows = [[e.name, e.value, e.low, e.high, e.unit, "" if e.identified else e.note]
+                for e in result.motors.estimates]
+        motor = result.motors.motor
+        lines += ["", "wheel motors (from the log's currents and voltages):",
+                  format_table(["parameter", "value", "95 % low", "95 % high", "unit", "note"], rows),
+                  f"as [actuator] dc_motor: torque_constant {motor.torque_constant:.6g} N·m/A, back_emf_constant "
+                  f"{motor.back_emf_constant:.6g} V·s/rad at gear_ratio {motor.gear_ratio:.6g}",
+                  *(f"not from this log: {note}" for note in result.motors.notes)]
     return "\n".join(lines)
 
 
@@ -82,7 +91,7 @@ def identify_command(log: Path = LOG, robot: str = ROBOT,
                          0.3, "--holdout",
                          help="The last fraction of the log kept out of the fit and predicted."),
                      joint_states: str = JOINT_STATES, odom: str = ODOM, cmd_vel: str = CMD_VEL,
-                     wheels: str = WHEELS,
+                     wheels: str = WHEELS, motor_states: str = MOTOR_STATES,
                      rigid_body: bool = RIGID_BODY,
                      as_json: bool = typer.Option(False, "--json", help="Print the result as JSON.")) -> None:
     """Identify a torque-driven robot from its log: the effective mass m + 2 J_w/r², the effective yaw inertia
@@ -90,16 +99,20 @@ def identify_command(log: Path = LOG, robot: str = ROBOT,
     equations of motion; what the log cannot separate is said and kept at the base robot's value. Prints the
     fit and the prediction of the held-out end of the log (identified against base robot). A log with
     commands and velocities but no wheel torques gives the drive's time constants and limits instead, and
-    with -o the base robot with that drive as a velocity servo ([actuator] type = "velocity_servo")."""
+    with -o the base robot with that drive as a velocity servo ([actuator] type = "velocity_servo"). A log
+    with the motors' currents (and voltages) gives their constants too (the preset's motor kept for the gear
+    ratio and the limits), and with -o their [actuator] table (type = "dc_motor")."""
     from wmrlab.identification import identify, preset_text
     from wmrlab.logs import read_log
+    from wmrlab.scenario import robots
 
     name, base = base_robot(robot)
-    series = read_log(log, log_topics(joint_states, odom, cmd_vel, wheels))
+    series = read_log(log, log_topics(joint_states, odom, cmd_vel, wheels, motor_states))
     if not series.has("tau_r", "tau_l") and series.has("v_c", "omega_c", "v", "omega"):
         _velocity_drive(series, (name, base), holdout, output, as_json)
         return
-    result = identify(series, base, name, holdout, rigid_body)
+    motor = robots.get(name).motor if name in robots.names() else None
+    result = identify(series, base, name, holdout, rigid_body, motor)
     if output is not None:
         write_output(output, preset_text(result))
     emit(json.dumps(result.as_dict(), indent=2) if as_json else _report(result))

@@ -8,7 +8,7 @@ from pathlib import Path
 import typer
 
 from wmrlab.cli.groups import command_group
-from wmrlab.cli.log_options import CMD_VEL, JOINT_STATES, LOG, ODOM, WHEELS, log_topics
+from wmrlab.cli.log_options import CMD_VEL, JOINT_STATES, LOG, MOTOR_STATES, ODOM, WHEELS, log_topics
 from wmrlab.cli.output import emit, format_table
 
 app = command_group("A robot's own logs: what they hold and what wmrlab can use of them.")
@@ -40,7 +40,7 @@ def _summary_text(summary) -> str:
 
 @app.command("inspect")
 def inspect_command(log: Path = LOG, joint_states: str = JOINT_STATES, odom: str = ODOM,
-                    cmd_vel: str = CMD_VEL, wheels: str = WHEELS,
+                    cmd_vel: str = CMD_VEL, wheels: str = WHEELS, motor_states: str = MOTOR_STATES,
                     as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON."),
                     output: Path | None = typer.Option(None, "--output", "-o",
                                                        help="Write it to this file.")) -> None:
@@ -48,5 +48,5 @@ def inspect_command(log: Path = LOG, joint_states: str = JOINT_STATES, odom: str
     one time base, the gaps and outliers found, and what it can be used for."""
     from wmrlab.logs import inspect_log
 
-    summary = inspect_log(log, log_topics(joint_states, odom, cmd_vel, wheels))
+    summary = inspect_log(log, log_topics(joint_states, odom, cmd_vel, wheels, motor_states))
     emit(json.dumps(summary.as_dict(), indent=2) if as_json else _summary_text(summary), output)

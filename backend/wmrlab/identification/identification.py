@@ -6,7 +6,8 @@ The equations' fit (`regression`) gives the estimates and their intervals. The r
 and its held-out prediction), not put in their place: a simulation integrates the torques' noise into a random
 walk, whose optimum drifts and whose intervals understate it (on a noisy log of known truth it put the
 Coulomb friction at 0 against 0.05 N·m, outside its own interval, where the equations' interval held it).
-What the torques cannot separate is said and kept at the base robot's value.
+What the torques cannot separate is said and kept at the base robot's value. A log with the motors' currents
+(and voltages) gives their constants too (`motor_constants`, over the whole log).
 """
 
 from __future__ import annotations
@@ -16,10 +17,12 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from scipy import stats
 
+from wmrlab.core.motor import Actuator
 from wmrlab.core.robot import RobotParams
 from wmrlab.errors import SpecError
 from wmrlab.identification.estimates import CONFIDENCE, PARAMETERS, Estimate
 from wmrlab.identification.motion import Motion, motion
+from wmrlab.identification.motor_constants import MotorConstants, identify_motors
 from wmrlab.identification.plant import body_with, coupling, effective
 from wmrlab.identification.refinement import refine
 from wmrlab.identification.regression import fit_equations
@@ -30,16 +33,17 @@ HOLDOUT = 0.3  # the last part of the log, kept out of the fit and predicted
 SATURATED = 1e-3  # a torque within this fraction of the base's torque limit is taken as clipped
 
 
-def structural_notes(base: RobotParams) -> list[str]:
-    """What wheel torques and speeds can never separate, and so what stays at the base robot's value."""
+def structural_notes(base: RobotParams, motors: bool = False) -> list[str]:
+    """What wheel torques and speeds can never separate, and so what stays at the base robot's value (and,
+    without `motors` identified, that the motor constants are not)."""
     return [f"mass and wheel_inertia: the torques give only m_t + 2 J_w/r²; wheel_inertia stays at the "
             f"base's {base.wheel_inertia:g} kg·m² and mass is the rest",
             f"inertia, com_offset and wheel_inertia: the torques give only I − m_t d² + 2 J_w L²/r²; "
             f"com_offset stays at the base's {base.com_offset:g} m and inertia is the rest",
             f"wheel_radius {base.wheel_radius:g} m, half_track {base.half_track:g} m, friction_smoothing "
             f"{base.friction_smoothing:g} rad/s and torque_limit: the base's (the log's torques and speeds "
-            "are read with them)",
-            "motor constants: not identified (wmrlab reads no motor currents or voltages from a log)"]
+            "are read with them)"] + (
+        [] if motors else ["motor constants: not identified (the log has no motor currents i_r, i_l)"])
 
 
 @dataclass(frozen=True)
@@ -58,7 +62,7 @@ class Identification:
     heldout: dict
     log: dict = field(default_factory=dict)
     residuals: dict = field(default_factory=dict)  # t, v, omega: the identified robot simulated − the log
-
+    motors: MotorConstants | None = None  # from a log with the motors' currents, else None
 
     def estimate(self, name: str) -> Estimate:
         return next(e for e in self.estimates if e.name == name)
@@ -67,7 +71,7 @@ class Identification:
         return {"source": self.source, "base": self.base_name, "robot": self.robot.as_dict(),
                 "estimates": [e.as_dict() for e in self.estimates], "notes": self.notes,
                 "refinement": self.refinement, "fit": self.fit, "heldout": self.heldout, "log": self.log,
-                "confidence": CONFIDENCE}
+                "confidence": CONFIDENCE, "motors": None if self.motors is None else self.motors.as_dict()}
 
 
 def _unsaturated(m: Motion, limit: float | None) -> tuple[Motion, int]:
@@ -88,7 +92,7 @@ def _split(m: Motion, holdout: float) -> tuple[Motion, Motion]:
 
 
 def identify(series: LogSeries, base: RobotParams, base_name: str = "", holdout: float = HOLDOUT,
-             rigid_body: bool = False) -> Identification:
+             rigid_body: bool = False, motor: Actuator | None = None) -> Identification:
     """Identify a torque-driven robot from its log.
 
     Parameters
@@ -105,6 +109,9 @@ def identify(series: LogSeries, base: RobotParams, base_name: str = "", holdout:
     rigid_body : bool
         Fit, refine and predict with the rigid body's terms m_t d ω² and m_t d ω v that wmrlab's appendix
         model leaves out (`plant`): a robot whose centre of mass is off its axle, as MuJoCo's plant is.
+    motor : Actuator, optional
+        The base robot's DC motor, whose gear ratio and limits a log with the motors' currents keeps (and
+        whose values stand for what it does not determine); default wmrlab's (Table 3.1's).
 
     Returns
     -------
@@ -151,8 +158,10 @@ def identify(series: LogSeries, base: RobotParams, base_name: str = "", holdout:
            "gaps": len(series.gaps), "outliers": len(series.outliers), "speeds_from": whole.speeds_from}
     residuals = {"t": whole.t, "v": np.concatenate([on_train.v - train.v, on_test.v - test.v]),
                  "omega": np.concatenate([on_train.omega - train.omega, on_test.omega - test.omega])}
-    return Identification(series.source, base_name, base, robot, estimates, structural_notes(base),
-                          refinement, fitted, heldout, log, residuals)
+    motors = identify_motors(series, whole, motor or Actuator("dc_motor"))
+    return Identification(series.source, base_name, base, robot, estimates,
+                          structural_notes(base, motors is not None), refinement, fitted, heldout, log, residuals,
+                          motors)
 
 
 def _hint(base: RobotParams, rigid_body: bool) -> str:

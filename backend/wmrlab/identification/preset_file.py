@@ -53,7 +53,7 @@ def _motor_lines(motors: MotorConstants) -> list[str]:
         found = f"[{e.low:.6g}, {e.high:.6g}]" if e.identified else e.note
         lines.append(f"# {e.name} ({MOTOR_MEANING[e.name]}) = {e.value:.6g} {e.unit}, {found}")
     lines += [f"# {note}" for note in motors.notes]
-    lines += ["# robot = \"FILE\" takes the [robot] table; copy the [actuator] table into the scenario",
+    lines += ["# robot = \"FILE\" takes the [robot] and [actuator] tables (a scenario's own actuator wins)",
               "[actuator]", 'type = "dc_motor"']
     return lines + [f"{k} = {_number(v)}" for k, v in motors.motor.as_dict().items() if k != "type"]
 

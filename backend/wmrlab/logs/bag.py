@@ -10,9 +10,11 @@ import numpy as np
 
 from wmrlab.errors import SpecError, UsageError
 from wmrlab.logs.stream import Stream
-from wmrlab.logs.topics import JOINT_STATE, ODOMETRY, ROLE_CHANNELS, TWIST, TWIST_STAMPED, LogTopics
+from wmrlab.logs.topics import (DYNAMIC_JOINT_STATE, JOINT_STATE, MOTOR_INTERFACES, ODOMETRY, ROLE_CHANNELS, TWIST,
+                                TWIST_STAMPED, LogTopics)
 
-READ_TYPES = {"joint_states": (JOINT_STATE,), "odom": (ODOMETRY,), "cmd_vel": (TWIST, TWIST_STAMPED)}
+READ_TYPES = {"joint_states": (JOINT_STATE,), "odom": (ODOMETRY,), "cmd_vel": (TWIST, TWIST_STAMPED),
+              "motor_states": (DYNAMIC_JOINT_STATE,)}
 
 
 def _any_reader():
@@ -123,19 +125,34 @@ def _unwrap(angle: np.ndarray) -> np.ndarray:
     return out
 
 
-def _joint_row(message, topics: LogTopics, topic: str) -> list[float]:
-    names = list(message.name)
-    missing = [w for w in topics.wheels if w not in names]
-    if missing:
+def _wheel_indices(names: list[str], topics: LogTopics, topic: str) -> tuple[int, int]:
+    """Where the right and the left wheel joint are in a message's joint names."""
+    if any(w not in names for w in topics.wheels):
         raise SpecError("wheels", list(topics.wheels), f"{topic} has the joints {names[:20]}; name the right "
                                                         "and the left wheel's")
-    right, left = names.index(topics.wheels[0]), names.index(topics.wheels[1])
+    return names.index(topics.wheels[0]), names.index(topics.wheels[1])
+
+
+def _joint_row(message, topics: LogTopics, topic: str) -> list[float]:
+    right, left = _wheel_indices(list(message.name), topics, topic)
 
     def pick(array, i):
         return float(array[i]) if len(array) > i else math.nan
 
     return [pick(message.position, right), pick(message.position, left), pick(message.velocity, right),
             pick(message.velocity, left), pick(message.effort, right), pick(message.effort, left)]
+
+
+def _motor_row(message, topics: LogTopics, topic: str) -> list[float]:
+    """The wheel joints' `current` and `voltage` interfaces (NaN where a joint does not have one)."""
+    wheels = _wheel_indices(list(message.joint_names), topics, topic)
+
+    def interface(wheel: int, name: str) -> float:
+        state = message.interface_values[wheel]
+        found = list(state.interface_names)
+        return float(state.values[found.index(name)]) if name in found else math.nan
+
+    return [interface(wheel, name) for name in MOTOR_INTERFACES for wheel in wheels]
 
 
 def _odom_row(message, topics, topic) -> list[float]:
@@ -150,4 +167,4 @@ def _twist_row(message, topics, topic) -> list[float]:
     return [twist.linear.x, twist.angular.z]
 
 
-_ROW = {"joint_states": _joint_row, "odom": _odom_row, "cmd_vel": _twist_row}
+_ROW = {"joint_states": _joint_row, "odom": _odom_row, "cmd_vel": _twist_row, "motor_states": _motor_row}

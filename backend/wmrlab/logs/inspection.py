@@ -19,7 +19,10 @@ USES = (({"tau_r", "tau_l", "phi_dot_r", "phi_dot_l"},
         ({"tau_r", "tau_l", "v", "omega"},
          "wheel torques and body velocities: identify a torque-driven robot"),
         ({"v", "omega", "x", "y", "theta"}, "pose and velocities: compare with a simulated run (replay)"),
-        ({"v_c", "omega_c", "v", "omega"}, "commanded and measured velocities: a velocity-commanded robot"))
+        ({"v_c", "omega_c", "v", "omega"}, "commanded and measured velocities: a velocity-commanded robot"),
+        ({"i_r", "i_l", "tau_r", "tau_l"}, "motor currents and wheel torques: the motors' torque per amp"),
+        ({"i_r", "i_l", "u_r", "u_l", "phi_dot_r", "phi_dot_l"},
+         "motor currents, voltages and wheel speeds: the motors' resistance, inductance and back-EMF"))
 
 
 @dataclass(frozen=True)
@@ -32,7 +35,7 @@ class TopicInfo:
     rate: float | None
     start: float | None
     end: float | None
-    read_as: str | None = None  # the role wmrlab reads it in (joint_states, odom, cmd_vel), None if unread
+    read_as: str | None = None  # the role it is read in (joint_states, odom, cmd_vel, motor_states) or None
 
     def as_dict(self) -> dict:
         return dict(self.__dict__)

@@ -52,8 +52,8 @@ class LogSeries:
         The time base [s].
     channels : dict of str to numpy.ndarray
         Each channel the log has (`x`, `y`, `theta`, `v`, `omega`, `v_c`, `omega_c`, `phi_r`, `phi_l`,
-        `phi_dot_r`, `phi_dot_l`, `tau_r`, `tau_l`) on the time base; NaN inside a gap or around an outlier,
-        never filled.
+        `phi_dot_r`, `phi_dot_l`, `tau_r`, `tau_l`, the motors' currents `i_r`, `i_l` and voltages `u_r`,
+        `u_l`) on the time base; NaN inside a gap or around an outlier, never filled.
     sources : dict of str to str
         The topic each channel came from.
     gaps, outliers : list

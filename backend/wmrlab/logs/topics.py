@@ -10,6 +10,9 @@ JOINT_STATE = "sensor_msgs/msg/JointState"
 ODOMETRY = "nav_msgs/msg/Odometry"
 TWIST = "geometry_msgs/msg/Twist"
 TWIST_STAMPED = "geometry_msgs/msg/TwistStamped"
+# ros2_control's joint_state_broadcaster publishes every state interface of every joint in it
+DYNAMIC_JOINT_STATE = "control_msgs/msg/DynamicJointState"
+MOTOR_INTERFACES = ("current", "voltage")  # the wheel joints' interfaces read from it, [A] and [V]
 
 # A log's channels, named as a run's where they mean the same, with their units
 CHANNEL_UNITS = {
@@ -17,11 +20,14 @@ CHANNEL_UNITS = {
     "v_c": "m/s", "omega_c": "rad/s",  # /cmd_vel: the commanded velocities
     "phi_r": "rad", "phi_l": "rad", "phi_dot_r": "rad/s", "phi_dot_l": "rad/s",  # /joint_states: the wheels
     "tau_r": "N·m", "tau_l": "N·m",  # /joint_states effort
+    "i_r": "A", "i_l": "A", "u_r": "V", "u_l": "V",  # /dynamic_joint_states: the wheel motors' current, voltage
 }
+MOTOR_CHANNELS = ("i_r", "i_l", "u_r", "u_l")
 LOG_CHANNELS = tuple(CHANNEL_UNITS)
 # the channels each role of topic gives
 ROLE_CHANNELS = {"joint_states": ("phi_r", "phi_l", "phi_dot_r", "phi_dot_l", "tau_r", "tau_l"),
-                 "odom": ("x", "y", "theta", "v", "omega"), "cmd_vel": ("v_c", "omega_c")}
+                 "odom": ("x", "y", "theta", "v", "omega"), "cmd_vel": ("v_c", "omega_c"),
+                 "motor_states": MOTOR_CHANNELS}
 
 
 @dataclass(frozen=True)
@@ -35,15 +41,19 @@ class LogTopics:
         (or `TwistStamped`) messages.
     wheels : tuple of str
         The right and the left wheel joint's names (TurtleBot3's by default).
+    motor_states : str
+        Topic name of the `control_msgs/msg/DynamicJointState` messages (ros2_control's), whose wheel joints'
+        `current` [A] and `voltage` [V] interfaces are the motors' (`i_r`, `i_l`, `u_r`, `u_l`).
     """
 
     joint_states: str = "/joint_states"
     odom: str = "/odom"
     cmd_vel: str = "/cmd_vel"
     wheels: tuple[str, str] = ("wheel_right_joint", "wheel_left_joint")
+    motor_states: str = "/dynamic_joint_states"
 
     def __post_init__(self):
-        for name in ("joint_states", "odom", "cmd_vel"):
+        for name in ("joint_states", "odom", "cmd_vel", "motor_states"):
             value = getattr(self, name)
             if not isinstance(value, str) or not value.startswith("/") or len(value) > 200:
                 raise SpecError(name, value, "allowed: a topic name starting with '/'")
@@ -52,5 +62,6 @@ class LogTopics:
             raise SpecError("wheels", self.wheels, "allowed: two different joint names, right then left")
 
     def role(self, topic: str) -> str | None:
-        """`joint_states`, `odom`, `cmd_vel` or None for a topic wmrlab does not read."""
-        return {self.joint_states: "joint_states", self.odom: "odom", self.cmd_vel: "cmd_vel"}.get(topic)
+        """`joint_states`, `odom`, `cmd_vel`, `motor_states` or None for a topic wmrlab does not read."""
+        return {self.joint_states: "joint_states", self.odom: "odom", self.cmd_vel: "cmd_vel",
+                self.motor_states: "motor_states"}.get(topic)
