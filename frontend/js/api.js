@@ -31,7 +31,10 @@ function describe(status, body, path) {
 
 export async function api(path, { method = "GET", body, signal, headers } = {}) {
   const init = { method, signal, headers: { Accept: "application/json", ...(headers || {}) } };
-  if (body !== undefined) {
+  if (body instanceof Blob) {  // a file's bytes, as they are (an uploaded log)
+    init.body = body;
+    init.headers["Content-Type"] = "application/octet-stream";
+  } else if (body !== undefined) {
     init.body = JSON.stringify(body);
     init.headers["Content-Type"] = "application/json";
   }

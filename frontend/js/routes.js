@@ -21,6 +21,9 @@ export const ROUTES = [
   { pattern: /^\/benchmarks\/?$/, section: "benchmarks", load: () => import("./views/benchmarks_index.js") },
   { pattern: /^\/benchmarks\/new\/?$/, section: "benchmarks", load: () => import("./views/benchmark_form.js") },
   { pattern: /^\/benchmarks\/(?<id>\d+)\/?$/, section: "benchmarks", load: () => import("./views/benchmark.js") },
+  // Robots identified from their logs: the list with the upload form, and one identification.
+  { pattern: /^\/identifications\/?$/, section: "identifications", load: () => import("./views/identifications_index.js") },
+  { pattern: /^\/identifications\/(?<id>\d+)\/?$/, section: "identifications", load: () => import("./views/identification.js") },
 ];
 
 export function match(pathname) {

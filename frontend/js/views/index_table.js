@@ -9,7 +9,8 @@ export const PAGE = 25;
 
 /**
  * Fill `box` with the page at `offset` of `api` (answering {items, total}); `columns` = [[heading, item =>
- * content]], `row(item)` = {id, attribute, deletePath, title}; `reload()` after a deletion.
+ * content]], `row(item)` = {id, attribute, deletePath, title, withRuns (default true: offer deleting its runs)};
+ * `reload()` after a deletion.
  */
 export async function indexTable(box, { api, params = {}, address, offset, columns, row, empty, reload }) {
   let page;
@@ -26,7 +27,7 @@ export async function indexTable(box, { api, params = {}, address, offset, colum
   const rows = page.items.map((item) => {
     const meta = row(item);
     const remove = h("button", { type: "button", class: "link danger", "data-action": "delete", onclick: async () => {
-      const answer = await confirmDeletion(meta.deletePath, { withRuns: true, title: `Delete ${meta.title}?` });
+      const answer = await confirmDeletion(meta.deletePath, { withRuns: meta.withRuns ?? true, title: `Delete ${meta.title}?` });
       if (answer) reload();
     } }, "delete");
     return h("tr", { [meta.attribute]: meta.id }, columns.map(([, cell]) => h("td", {}, cell(item))), h("td", {}, remove));

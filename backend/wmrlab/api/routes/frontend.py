@@ -13,7 +13,7 @@ from wmrlab.paths import frontend_dir
 
 VIEWS = ("/", "/runs", "/new", "/compare", "/thesis", "/thesis/realistic", "/jobs", "/jobs/{job_id}", "/tunings",
          "/tunings/{tuning_id}", "/campaigns", "/campaigns/{campaign_id}", "/benchmarks",
-         "/benchmarks/{benchmark_id}")
+         "/benchmarks/{benchmark_id}", "/identifications", "/identifications/{identification_id}")
 
 router = APIRouter(include_in_schema=False)
 

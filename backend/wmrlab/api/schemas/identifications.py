@@ -3,11 +3,11 @@ stored (`wmrlab.db.repositories.identifications`)."""
 
 from __future__ import annotations
 
-from datetime import datetime
 from typing import Any
 
 from pydantic import BaseModel, Field
 
+from wmrlab.api.schemas.records import record_fields
 from wmrlab.records.identifications import IdentificationRecord
 
 
@@ -25,14 +25,11 @@ class EstimatePublic(BaseModel):
 _HELDOUT = "RMS of v, ω, pose and heading over the held-out end of the log, of the identified robot and of the base"
 
 
-class IdentificationBrief(BaseModel):
+class IdentificationBrief(record_fields(IdentificationRecord, include=("id", "name", "base", "source", "created_at"),
+                                        descriptions={"base": "The base robot preset",
+                                                      "source": "The log file's name as uploaded (a label)"})):
     """An identification as the index lists it: its labels, estimates and held-out prediction."""
 
-    id: int
-    name: str | None
-    base: str = Field(description="The base robot preset")
-    source: str = Field(description="The log file's name as uploaded (a label)")
-    created_at: datetime
     estimates: list[EstimatePublic]
     heldout: dict[str, Any] = Field(description=_HELDOUT)
 
