@@ -1,6 +1,6 @@
-"""The identifications page at 390 px (a phone): a CSV log of known truth uploaded through its form (the format
-taken from the file's extension) is identified, stored and opened, with its estimates, held-out prediction and
-residual plot, and listed on the index; the page does not scroll sideways."""
+"""The identifications page at 390 px (a phone): a CSV log of known truth uploaded through its form (the
+format taken from the file's extension) is identified, stored and opened, with its estimates, held-out
+prediction and residual plot, and listed on the index; the page does not scroll sideways."""
 
 from __future__ import annotations
 
@@ -21,7 +21,8 @@ def test_a_log_uploaded_on_a_phone_is_identified_and_stored(page, server, tmp_pa
     log = write_csv(tmp_path / "robot run.csv", run_channels(run, every=10))
     page.set_viewport_size(PHONE)
     page.goto(server.url("/identifications"))
-    current = "() => [...document.querySelectorAll('.mainnav a[aria-current=page]')].map(a => a.dataset.section)"
+    current = ("() => [...document.querySelectorAll('.mainnav a[aria-current=page]')]"
+               ".map(a => a.dataset.section)")
     assert page.evaluate(current) == ["identifications"]
     page.set_input_files("input[name=log]", str(log))
     assert page.input_value("select[name=format]") == "csv"

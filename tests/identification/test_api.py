@@ -36,7 +36,8 @@ def mcap(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def posted(service, mcap):
-    answer = service.post("/api/identifications", content=mcap, headers={"Content-Type": "application/octet-stream"},
+    answer = service.post("/api/identifications", content=mcap,
+                          headers={"Content-Type": "application/octet-stream"},
                           params={"format": "mcap", "robot": "thesis", "name": "lab run 7",
                                   "source": "C:\\logs/../run\n7.mcap"})
     assert answer.status_code == 201, answer.text
@@ -81,11 +82,13 @@ def test_the_identification_is_stored_listed_downloaded_and_deleted(service, pos
     run = wmrlab.simulate({"controller": "bsc", "duration": 0.5, "robot": table})
     assert run.spec.robot.mass == pytest.approx(posted["robot"]["mass"], rel=1e-12)
     plan = service.get(f"/api/identifications/{ident}/deletion").json()
-    assert plan["removes"] == [{"what": "identifications", "count": 1, "text": "1 identification", "ids": [ident]}]
+    assert plan["removes"] == [{"what": "identifications", "count": 1, "text": "1 identification",
+                                "ids": [ident]}]
     assert service.delete(f"/api/identifications/{ident}").json() == plan
     for path in (f"/api/identifications/{ident}", f"/api/identifications/{ident}/robot.toml"):
         gone = service.get(path)
-        assert gone.status_code == 404 and gone.json()["detail"][0]["message"] == f"no identification with id {ident}"
+        assert gone.status_code == 404
+        assert gone.json()["detail"][0]["message"] == f"no identification with id {ident}"
     assert service.delete(f"/api/identifications/{ident}").status_code == 404
     assert ident not in [item["id"] for item in service.get("/api/identifications").json()["items"]]
 

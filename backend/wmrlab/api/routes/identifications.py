@@ -1,8 +1,8 @@
 """/api/identifications: a torque-driven robot identified from a log uploaded as the request's body (CSV,
 MCAP, rosbag2 SQLite or ROS 1 bag; at most the service's body limit, WMRLAB_MAX_BODY_BYTES) against a robot
-preset, answered at once (a second or so) and stored once it succeeded: the estimates, the figures, the robot
-file and the residuals (to draw the residual plot again), never the log's bytes. No path is ever taken from the
-request: the file's name is a label."""
+preset, answered at once (a second or so) and stored once it succeeded: the estimates, the figures, the
+robot file and the residuals (to draw the residual plot again), never the log's bytes. No path is ever taken
+from the request: the file's name is a label."""
 
 from __future__ import annotations
 
@@ -138,7 +138,7 @@ async def create_identification(
 @router.get("", response_model=IdentificationPage, responses={422: ERRORS[422]})
 def list_identifications(services: ServicesDep, limit: Annotated[int, Query(ge=1, le=200)] = 20,
                          offset: Annotated[int, Query(ge=0, le=10**9)] = 0) -> IdentificationPage:
-    """Newest first, with their estimates and held-out prediction (GET /api/identifications/{id} has the rest)."""
+    """Newest first, with their estimates and held-out prediction (GET …/{id} has the rest)."""
     items, total = _store(services).list(limit=limit, offset=offset)
     return IdentificationPage(items=[IdentificationBrief.of(i) for i in items], total=total, limit=limit,
                               offset=offset)

@@ -22,12 +22,14 @@ class EstimatePublic(BaseModel):
     note: str = Field(description="Why the log does not determine it, when it does not")
 
 
-_HELDOUT = "RMS of v, ω, pose and heading over the held-out end of the log, of the identified robot and of the base"
+_HELDOUT = ("RMS of v, ω, pose and heading over the held-out end of the log, of the identified robot and of "
+            "the base")
+_LABELS = record_fields(IdentificationRecord, include=("id", "name", "base", "source", "created_at"),
+                        descriptions={"base": "The base robot preset",
+                                      "source": "The log file's name as uploaded (a label)"})
 
 
-class IdentificationBrief(record_fields(IdentificationRecord, include=("id", "name", "base", "source", "created_at"),
-                                        descriptions={"base": "The base robot preset",
-                                                      "source": "The log file's name as uploaded (a label)"})):
+class IdentificationBrief(_LABELS):
     """An identification as the index lists it: its labels, estimates and held-out prediction."""
 
     estimates: list[EstimatePublic]
@@ -49,8 +51,8 @@ class IdentificationPage(BaseModel):
 
 class IdentificationPublic(IdentificationBrief):
     """A stored identification: the estimates with their intervals, what the log cannot give, the identified
-    `[robot]` table (use it as a scenario's `robot`), the fit's and the held-out prediction's figures, the robot
-    file's text and the residual plot. The log's bytes are not stored."""
+    `[robot]` table (use it as a scenario's `robot`), the fit's and the held-out prediction's figures, the
+    robot file's text and the residual plot. The log's bytes are not stored."""
 
     robot: dict[str, Any] = Field(description="The identified robot as a scenario's [robot] table")
     notes: list[str]
@@ -66,7 +68,8 @@ class IdentificationPublic(IdentificationBrief):
                     "the held-out end marked")
 
     @classmethod
-    def of(cls, record: IdentificationRecord, residual_figure: dict[str, Any] | None = None) -> IdentificationPublic:
+    def of(cls, record: IdentificationRecord,
+           residual_figure: dict[str, Any] | None = None) -> IdentificationPublic:
         return cls(**{**record.result, "id": record.id, "name": record.name, "base": record.base,
-                      "source": record.source, "created_at": record.created_at, "robot_file": record.robot_file,
-                      "residual_figure": residual_figure or {}})
+                      "source": record.source, "created_at": record.created_at,
+                      "robot_file": record.robot_file, "residual_figure": residual_figure or {}})

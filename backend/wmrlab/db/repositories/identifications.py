@@ -1,4 +1,4 @@
-"""Stored identifications: written once, when an uploaded log was identified, then read, listed and deleted."""
+"""Stored identifications: written once, when an uploaded log was identified; then read, listed, deleted."""
 
 from __future__ import annotations
 
@@ -32,8 +32,9 @@ class IdentificationStore:
     def create(self, *, name: str | None, base: str, source: str, client: str | None, result: dict[str, Any],
                robot_file: str, residuals: dict[str, Any]) -> int:
         with self.db.write() as session:
-            row = Identification(name=name, base=base, source=source, client=client, result=finite_json(result),
-                                 robot_file=robot_file, residuals=finite_json(residuals), created_at=utcnow())
+            row = Identification(name=name, base=base, source=source, client=client,
+                                 result=finite_json(result), robot_file=robot_file,
+                                 residuals=finite_json(residuals), created_at=utcnow())
             session.add(row)
             session.flush()
             return row.id
