@@ -1,7 +1,7 @@
-"""The motors' constants from logs of known truth: a 10 s run of the thesis robot whose DC motors have R_a +15 %,
-L_a +20 %, k_m −10 % and k_b +25 % off Table 3.1's (gear ratio the thesis preset's), logged with currents and
-voltages at 1 kHz as CSV (noise-free, and with measurement noise) and at 100 Hz as an MCAP bag with
-ros2_control's /dynamic_joint_states; identified against the thesis preset and its motor."""
+"""The motors' constants from logs of known truth: a 10 s run of the thesis robot whose DC motors have
+R_a +15 %, L_a +20 %, k_m −10 % and k_b +25 % off Table 3.1's (gear ratio the thesis preset's), logged with
+currents and voltages at 1 kHz as CSV (noise-free, and with measurement noise) and at 100 Hz as an MCAP bag
+with ros2_control's /dynamic_joint_states; identified against the thesis preset and its motor."""
 
 from __future__ import annotations
 
@@ -21,8 +21,8 @@ from wmrlab.scenario.loading import load_scenario
 THESIS = robots.get("thesis")
 BASE, BASE_MOTOR = THESIS.robot, THESIS.motor
 GEAR = BASE_MOTOR.gear_ratio
-MOTOR = {"type": "dc_motor", "resistance": 1.15 * BASE_MOTOR.resistance, "inductance": 1.2 * BASE_MOTOR.inductance,
-         "torque_constant": 0.9 * BASE_MOTOR.torque_constant,
+MOTOR = {"type": "dc_motor", "resistance": 1.15 * BASE_MOTOR.resistance,
+         "inductance": 1.2 * BASE_MOTOR.inductance, "torque_constant": 0.9 * BASE_MOTOR.torque_constant,
          "back_emf_constant": 1.25 * BASE_MOTOR.back_emf_constant}
 TRUTH = {"torque_per_amp": GEAR * MOTOR["torque_constant"], "resistance": MOTOR["resistance"],
          "inductance": MOTOR["inductance"], "back_emf_per_speed": GEAR * MOTOR["back_emf_constant"]}
@@ -32,8 +32,9 @@ NOISE = {"i_r": 0.02, "i_l": 0.02, "u_r": 0.05, "u_l": 0.05, "tau_r": 0.3, "tau_
 
 @pytest.fixture(scope="module")
 def motor_run():
-    return wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0}, "trajectory": {"type": "eight"},
-                            "duration": 10.0, "dt": 0.001, "actuator": MOTOR})
+    return wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0},
+                            "trajectory": {"type": "eight"}, "duration": 10.0, "dt": 0.001,
+                            "actuator": MOTOR})
 
 
 def _found(motors) -> str:
@@ -68,7 +69,8 @@ def test_a_bag_at_100_hz_keeps_the_inductance_and_its_actuator_table_loads(motor
     summary = inspect_log(bag)
     assert {summary.channels[c] for c in ("i_r", "i_l", "u_r", "u_l")} == {"/dynamic_joint_states"}
     assert any("back-EMF" in use for use in summary.uses), summary.uses
-    done = cli_runner().invoke(app, ["identify", str(bag), "--robot", "thesis", "-o", str(tmp_path / "mine.toml")])
+    done = cli_runner().invoke(app, ["identify", str(bag), "--robot", "thesis",
+                                     "-o", str(tmp_path / "mine.toml")])
     assert done.exit_code == 0, done.output
     assert "wheel motors" in done.output and "back_emf_per_speed" in done.output
     text = (tmp_path / "mine.toml").read_text()
@@ -79,7 +81,8 @@ def test_a_bag_at_100_hz_keeps_the_inductance_and_its_actuator_table_loads(motor
     assert table["back_emf_constant"] == pytest.approx(MOTOR["back_emf_constant"], rel=0.03), text
     assert table["torque_constant"] == pytest.approx(MOTOR["torque_constant"], rel=0.03), text
     scenario = tmp_path / "scenario.toml"
-    scenario.write_text('controller = "bsc"\nrobot = "mine.toml"\nduration = 1.0\n[trajectory]\ntype = "eight"\n')
+    scenario.write_text('controller = "bsc"\nrobot = "mine.toml"\nduration = 1.0\n'
+                        '[trajectory]\ntype = "eight"\n')
     actuator = load_scenario(scenario).actuator.build()  # robot = FILE takes the file's [actuator] table
     assert actuator.is_motor and actuator.resistance == table["resistance"] and actuator.gear_ratio == GEAR
 

@@ -77,8 +77,9 @@ def _report(result) -> str:
         motor = result.motors.motor
         lines += ["", "wheel motors (from the log's currents and voltages):",
                   format_table(["parameter", "value", "95 % low", "95 % high", "unit", "note"], rows),
-                  f"as [actuator] dc_motor: torque_constant {motor.torque_constant:.6g} N·m/A, back_emf_constant "
-                  f"{motor.back_emf_constant:.6g} V·s/rad at gear_ratio {motor.gear_ratio:.6g}",
+                  f"as [actuator] dc_motor: torque_constant {motor.torque_constant:.6g} N·m/A, "
+                  f"back_emf_constant {motor.back_emf_constant:.6g} V·s/rad at gear_ratio "
+                  f"{motor.gear_ratio:.6g}",
                   *(f"not from this log: {note}" for note in result.motors.notes)]
     return "\n".join(lines)
 

@@ -160,8 +160,8 @@ def identify(series: LogSeries, base: RobotParams, base_name: str = "", holdout:
                  "omega": np.concatenate([on_train.omega - train.omega, on_test.omega - test.omega])}
     motors = identify_motors(series, whole, motor or Actuator("dc_motor"))
     return Identification(series.source, base_name, base, robot, estimates,
-                          structural_notes(base, motors is not None), refinement, fitted, heldout, log, residuals,
-                          motors)
+                          structural_notes(base, motors is not None), refinement, fitted, heldout, log,
+                          residuals, motors)
 
 
 def _hint(base: RobotParams, rigid_body: bool) -> str:

@@ -9,12 +9,18 @@ pooled, Simpson's rule), so that no current is differentiated:
     ∫τ_j dt = K_t ∫i_j dt,   Δi_j = (∫u_j dt − R_a ∫i_j dt − K_e ∫φ̇_j dt) / L_a.
 
 The current's changes Δi are the data of the second (noise in them does not bias the fit): it is linear in
-(1/L_a, R_a/L_a, K_e/L_a), whose covariance gives the intervals of L_a, R_a and K_e (delta method). A log whose
-sample period is longer than the electrical time constant L_a/R_a does not resolve the current's transients
-(on a noise-free log of known truth at 100 Hz, L_a/R_a = 1.7 ms, L_a came out twice its value, outside its
-interval), and one that leaves L_a's interval wider than ±50 % says little of it: then L_a stays at the base
-motor's and ∫u − L_a Δi = R_a ∫i + K_e ∫φ̇ gives R_a and K_e. The log holds only the products with the gear
-ratio: N_g stays at the base motor's, k_m = K_t/N_g and k_b = K_e/N_g; so do the voltage and current limits.
+(1/L_a, R_a/L_a, K_e/L_a), whose covariance gives the intervals of L_a, R_a and K_e (delta method). The
+integrals u ≈ R_a i + K_e φ̇ nearly cancel in it, so that even the little noise left in the integrated
+regressors pulls 1/L_a down: the normal equations are corrected for it, with each channel's noise read off its
+second differences (on noisy logs of known truth L_a's interval held the truth in 33 of 40 draws uncorrected,
+40 of 40 corrected; R_a's and K_e's in 37 or 38 of 40 either way).
+
+A log whose sample period is longer than the electrical time constant L_a/R_a does not resolve the current's
+transients (on a noise-free log of known truth at 100 Hz, L_a/R_a = 1.7 ms, L_a came out twice its value,
+outside its interval), and one that leaves L_a's interval wider than ±50 % says little of it: then L_a stays
+at the base motor's and ∫u − L_a Δi = R_a ∫i + K_e ∫φ̇ gives R_a and K_e. The log holds only the products
+with the gear ratio: N_g stays at the base motor's, k_m = K_t/N_g and k_b = K_e/N_g; so do the voltage and
+current limits.
 """
 
 from __future__ import annotations
@@ -190,9 +196,10 @@ def _armature_fit(m: Motion, series: LogSeries, base: Actuator) -> tuple[list[Mo
     norms = np.linalg.norm(X, axis=0)
     figures = {"windows": len(bounds), "sample_period": m.dt}
     if (norms == 0).any() or np.linalg.cond(X / norms) > MAX_CONDITION:
-        return all_kept("the log does not separate R_a from k_b N_g (currents and wheel speeds move together)",
-                        figures)
-    variances = np.array([noise(ch["u_r"], ch["u_l"]), noise(ch["i_r"], ch["i_l"]), noise(m.speed_r, m.speed_l)])
+        return all_kept("the log does not separate R_a from k_b N_g (its currents and wheel speeds move "
+                        "together)", figures)
+    variances = np.array([noise(ch["u_r"], ch["u_l"]), noise(ch["i_r"], ch["i_l"]),
+                          noise(m.speed_r, m.speed_l)])
     solved = _least_squares(X, di, variances)
     a, b, c = solved.values
     if a > 0:
@@ -204,13 +211,16 @@ def _armature_fit(m: Motion, series: LogSeries, base: Actuator) -> tuple[list[Mo
                      for k, (name, value) in enumerate((("inductance", L), ("resistance", R),
                                                         ("back_emf_per_speed", K)))]
         inductance = estimates[0]
-        resolved = R > 0 and m.dt <= L / R
-        narrow = inductance.high - inductance.low <= 2 * MAX_RELATIVE_HALF_WIDTH * L
-        if resolved and narrow:
+        if R <= 0:
+            why = f"the fit gave R_a = {R:.4g} Ω with it"
+        elif m.dt > L / R:
+            why = (f"the log's sample period {m.dt * 1e3:.3g} ms does not resolve L_a/R_a "
+                   f"({L / R * 1e3:.3g} ms by this fit)")
+        elif inductance.high - inductance.low > 2 * MAX_RELATIVE_HALF_WIDTH * L:
+            why = (f"its interval [{inductance.low:.3g}, {inductance.high:.3g}] H is wider than "
+                   f"±{MAX_RELATIVE_HALF_WIDTH:.0%}")
+        else:
             return [estimates[1], inductance, estimates[2]], {**figures, "rms_di": solved.rms}
-        why = (f"the log's sample period {m.dt * 1e3:.3g} ms does not resolve L_a/R_a ≈ {L / R * 1e3:.3g} ms"
-               if not resolved else f"its interval [{inductance.low:.3g}, {inductance.high:.3g}] H is wider "
-                                    f"than ±{MAX_RELATIVE_HALF_WIDTH:.0%}")
     else:
         why = "the log's current changes do not show it"
     # L_a at the base's: ∫u − L_a Δi = R_a ∫i + K_e ∫φ̇

@@ -48,7 +48,8 @@ def preset_text(result: Identification) -> str:
 
 def _motor_lines(motors: MotorConstants) -> list[str]:
     """The DC motors' estimates as comments, and their `[actuator]` table."""
-    lines = ["", f"# the wheel motors from the log's currents and voltages, {CONFIDENCE:.0%} confidence intervals"]
+    lines = ["", f"# the wheel motors from the log's currents and voltages; {CONFIDENCE:.0%} confidence "
+                 "intervals"]
     for e in motors.estimates:
         found = f"[{e.low:.6g}, {e.high:.6g}]" if e.identified else e.note
         lines.append(f"# {e.name} ({MOTOR_MEANING[e.name]}) = {e.value:.6g} {e.unit}, {found}")

@@ -10,8 +10,8 @@ import numpy as np
 
 from wmrlab.errors import SpecError, UsageError
 from wmrlab.logs.stream import Stream
-from wmrlab.logs.topics import (DYNAMIC_JOINT_STATE, JOINT_STATE, MOTOR_INTERFACES, ODOMETRY, ROLE_CHANNELS, TWIST,
-                                TWIST_STAMPED, LogTopics)
+from wmrlab.logs.topics import (DYNAMIC_JOINT_STATE, JOINT_STATE, MOTOR_INTERFACES, ODOMETRY, ROLE_CHANNELS,
+                                TWIST, TWIST_STAMPED, LogTopics)
 
 READ_TYPES = {"joint_states": (JOINT_STATE,), "odom": (ODOMETRY,), "cmd_vel": (TWIST, TWIST_STAMPED),
               "motor_states": (DYNAMIC_JOINT_STATE,)}

@@ -20,7 +20,7 @@ CHANNEL_UNITS = {
     "v_c": "m/s", "omega_c": "rad/s",  # /cmd_vel: the commanded velocities
     "phi_r": "rad", "phi_l": "rad", "phi_dot_r": "rad/s", "phi_dot_l": "rad/s",  # /joint_states: the wheels
     "tau_r": "N·m", "tau_l": "N·m",  # /joint_states effort
-    "i_r": "A", "i_l": "A", "u_r": "V", "u_l": "V",  # /dynamic_joint_states: the wheel motors' current, voltage
+    "i_r": "A", "i_l": "A", "u_r": "V", "u_l": "V",  # /dynamic_joint_states: the motors' currents, voltages
 }
 MOTOR_CHANNELS = ("i_r", "i_l", "u_r", "u_l")
 LOG_CHANNELS = tuple(CHANNEL_UNITS)
