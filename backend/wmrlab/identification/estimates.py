@@ -6,9 +6,13 @@ from dataclasses import dataclass
 
 # the parameters the wheel torques determine, in the order of the fit's vector
 PARAMETERS = ("effective_mass", "yaw_inertia", "coulomb", "viscous")
-UNITS = {"effective_mass": "kg", "yaw_inertia": "kg·m²", "coulomb": "N·m", "viscous": "N·m·s/rad"}
+UNITS = {"effective_mass": "kg", "yaw_inertia": "kg·m²", "coulomb": "N·m", "viscous": "N·m·s/rad",
+         # the wheel motors' (`motor_constants`)
+         "torque_per_amp": "N·m/A", "resistance": "Ω", "inductance": "H", "back_emf_per_speed": "V·s/rad"}
 MEANING = {"effective_mass": "m_t + 2 J_w/r²", "yaw_inertia": "I − m_t d² + 2 J_w L²/r²",
-           "coulomb": "wheel_friction[0], c", "viscous": "wheel_friction[1], b"}
+           "coulomb": "wheel_friction[0], c", "viscous": "wheel_friction[1], b",
+           "torque_per_amp": "N_g k_m", "resistance": "R_a", "inductance": "L_a",
+           "back_emf_per_speed": "k_b N_g"}
 CONFIDENCE = 0.95
 
 

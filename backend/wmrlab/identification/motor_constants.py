@@ -31,41 +31,13 @@ import numpy as np
 from scipy import stats
 
 from wmrlab.core.motor import Actuator
-from wmrlab.identification.estimates import CONFIDENCE
+from wmrlab.identification.estimates import CONFIDENCE, Estimate
 from wmrlab.identification.motion import Motion
 from wmrlab.identification.regression import MAX_CONDITION, window_integrals, windows
 from wmrlab.logs import LogSeries
 
-MOTOR_PARAMETERS = ("torque_per_amp", "resistance", "inductance", "back_emf_per_speed")
-UNITS = {"torque_per_amp": "N·m/A", "resistance": "Ω", "inductance": "H", "back_emf_per_speed": "V·s/rad"}
-MEANING = {"torque_per_amp": "N_g k_m", "resistance": "R_a", "inductance": "L_a",
-           "back_emf_per_speed": "k_b N_g"}
 MIN_WINDOWS = 8
 MAX_RELATIVE_HALF_WIDTH = 0.5  # of L_a's interval: wider, the log says too little of L_a
-
-
-@dataclass(frozen=True)
-class MotorEstimate:
-    """`value` with its `CONFIDENCE` interval; `identified` False when the log cannot determine it (then
-    `value` is the base motor's and `note` says why)."""
-
-    name: str
-    value: float
-    low: float | None
-    high: float | None
-    identified: bool = True
-    note: str = ""
-
-    @property
-    def unit(self) -> str:
-        return UNITS[self.name]
-
-    def contains(self, value: float) -> bool:
-        return self.low is not None and self.low <= value <= self.high
-
-    def as_dict(self) -> dict:
-        return {"name": self.name, "meaning": MEANING[self.name], "value": self.value, "low": self.low,
-                "high": self.high, "unit": self.unit, "identified": self.identified, "note": self.note}
 
 
 @dataclass(frozen=True)
@@ -73,13 +45,13 @@ class MotorConstants:
     """The estimates, the identified DC motor (gear ratio and limits the base motor's), the base motor, what
     the log cannot give, and the fits' figures."""
 
-    estimates: list[MotorEstimate]
+    estimates: list[Estimate]
     motor: Actuator
     base: Actuator
     notes: list[str] = field(default_factory=list)
     fit: dict = field(default_factory=dict)
 
-    def estimate(self, name: str) -> MotorEstimate:
+    def estimate(self, name: str) -> Estimate:
         return next(e for e in self.estimates if e.name == name)
 
     def as_dict(self) -> dict:
@@ -125,13 +97,13 @@ def _integral_noise(arrays: list[np.ndarray], dt: float, width: int) -> float:
     return sigma**2 * (dt / 3.0) ** 2 * float(weights @ weights)
 
 
-def _estimate(name: str, value: float, variance: float, dof: int) -> MotorEstimate:
+def _estimate(name: str, value: float, variance: float, dof: int) -> Estimate:
     half = stats.t.ppf(0.5 + CONFIDENCE / 2, dof) * float(np.sqrt(max(variance, 0.0)))
-    return MotorEstimate(name, float(value), float(value - half), float(value + half))
+    return Estimate(name, float(value), float(value - half), float(value + half))
 
 
-def _kept(name: str, value: float, why: str) -> MotorEstimate:
-    return MotorEstimate(name, float(value), None, None, False, f"{why}; kept at the base motor's value")
+def _kept(name: str, value: float, why: str) -> Estimate:
+    return Estimate(name, float(value), None, None, False, f"{why}; kept at the base motor's value")
 
 
 def _base_values(base: Actuator) -> dict[str, float]:
@@ -157,7 +129,7 @@ def _windowed(m: Motion, series: LogSeries, names: tuple[str, ...]):
     return bounds, integral, noise
 
 
-def _torque_fit(m: Motion, series: LogSeries, base: Actuator) -> tuple[MotorEstimate, dict]:
+def _torque_fit(m: Motion, series: LogSeries, base: Actuator) -> tuple[Estimate, dict]:
     ch = series.channels
     bounds, integral, noise = _windowed(m, series, ("i_r", "i_l"))
     K = _base_values(base)["torque_per_amp"]
@@ -171,12 +143,12 @@ def _torque_fit(m: Motion, series: LogSeries, base: Actuator) -> tuple[MotorEsti
     return estimate, {"windows": len(bounds), "rms": solved.rms}
 
 
-def _armature_fit(m: Motion, series: LogSeries, base: Actuator) -> tuple[list[MotorEstimate], dict]:
+def _armature_fit(m: Motion, series: LogSeries, base: Actuator) -> tuple[list[Estimate], dict]:
     """R_a, L_a and K_e, or the base's with why (see the module's docstring)."""
     ch = series.channels
     base_values = {k: v for k, v in _base_values(base).items() if k != "torque_per_amp"}
 
-    def all_kept(why: str, figures: dict) -> tuple[list[MotorEstimate], dict]:
+    def all_kept(why: str, figures: dict) -> tuple[list[Estimate], dict]:
         return [_kept(name, value, why) for name, value in base_values.items()], figures
 
     if not series.has("u_r", "u_l"):

@@ -9,7 +9,7 @@ import math
 from wmrlab.identification.estimates import CONFIDENCE, MEANING
 from wmrlab.core.robot import RobotParams
 from wmrlab.identification.identification import Identification
-from wmrlab.identification.motor_constants import MEANING as MOTOR_MEANING, MotorConstants
+from wmrlab.identification.motor_constants import MotorConstants
 from wmrlab.identification.servo import ServoEstimate
 from wmrlab.identification.velocity_drive import VelocityDrive
 
@@ -52,7 +52,7 @@ def _motor_lines(motors: MotorConstants) -> list[str]:
                  "intervals"]
     for e in motors.estimates:
         found = f"[{e.low:.6g}, {e.high:.6g}]" if e.identified else e.note
-        lines.append(f"# {e.name} ({MOTOR_MEANING[e.name]}) = {e.value:.6g} {e.unit}, {found}")
+        lines.append(f"# {e.name} ({MEANING[e.name]}) = {e.value:.6g} {e.unit}, {found}")
     lines += [f"# {note}" for note in motors.notes]
     lines += ["# robot = \"FILE\" takes the [robot] and [actuator] tables (a scenario's own actuator wins)",
               "[actuator]", 'type = "dc_motor"']
