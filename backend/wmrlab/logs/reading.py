@@ -20,7 +20,8 @@ def read_log(path: str | Path, topics: LogTopics | None = None, rate: float | No
     path : str or Path
         A rosbag1 `.bag`, a rosbag2 directory or its `.db3` / `.mcap` file, or a `.csv` with named columns.
     topics : LogTopics, optional
-        The topics and wheel joints to read (default: /joint_states, /odom, /cmd_vel, TurtleBot3's wheels).
+        The topics and wheel joints to read (default: /joint_states, /odom, /cmd_vel, /dynamic_joint_states,
+        TurtleBot3's wheels).
     rate : float, optional
         The time base's rate [Hz]; default the fastest topic's median rate.
 
