@@ -12,8 +12,9 @@ from fastapi.testclient import TestClient
 
 import wmrlab
 from tests.api.conftest import api_settings
-from tests.logs.bags import run_channels, write_bag2
+from tests.logs.bags import run_channels, write_bag2, write_csv
 from wmrlab.api import create_app
+from wmrlab.scenario import robots
 
 PLANT = {"mass": 132.0, "inertia": 18.08, "wheel_friction": [0.05, 0.01]}
 
@@ -91,6 +92,22 @@ def test_the_identification_is_stored_listed_downloaded_and_deleted(service, pos
         assert gone.json()["detail"][0]["message"] == f"no identification with id {ident}"
     assert service.delete(f"/api/identifications/{ident}").status_code == 404
     assert ident not in [item["id"] for item in service.get("/api/identifications").json()["items"]]
+
+
+def test_a_log_with_the_motors_currents_stores_their_constants(service, tmp_path):
+    # the thesis robot's own DC motors, logged with currents and voltages at 250 Hz as CSV
+    run = wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0}, "trajectory": {"type": "eight"},
+                           "duration": 6.0, "dt": 0.001, "actuator": {"type": "dc_motor"}})
+    log = write_csv(tmp_path / "motors.csv", run_channels(run, every=4)).read_bytes()
+    answer = service.post("/api/identifications", params={"format": "csv"}, content=log,
+                          headers={"Content-Type": "application/octet-stream"})
+    assert answer.status_code == 201, answer.text
+    motors = service.get(f"/api/identifications/{answer.json()['id']}").json()["motors"]
+    estimates = {e["name"]: e for e in motors["estimates"]}
+    motor = robots.get("thesis").motor
+    assert estimates["torque_per_amp"]["value"] == pytest.approx(motor.gear_ratio * motor.torque_constant, rel=0.01)
+    assert estimates["resistance"]["value"] == pytest.approx(motor.resistance, rel=0.01)
+    assert motors["motor"]["torque_constant"] == pytest.approx(motor.torque_constant, rel=0.01)
 
 
 def test_what_is_not_a_log_is_refused_naming_the_field(service, mcap):

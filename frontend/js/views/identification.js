@@ -13,12 +13,12 @@ function table(heads, rows, attributes = {}) {
     h("thead", {}, h("tr", {}, heads.map((head) => h("th", {}, head)))), h("tbody", {}, rows)));
 }
 
-function estimatesTable(item) {
+function estimatesTable(item, name = "estimates") {
   const percent = Math.round(100 * item.confidence);
   return table(["parameter", "meaning", "value", `${percent} % interval`, "unit", "identified"], item.estimates.map((e) => h("tr", { "data-estimate": e.name },
     h("td", {}, h("code", {}, e.name)), h("td", {}, e.meaning), h("td", { class: "num" }, num(e.value, 6)),
     h("td", { class: "num" }, e.identified ? `[${num(e.low, 6)}, ${num(e.high, 6)}]` : "—"), h("td", {}, e.unit),
-    h("td", {}, e.identified ? "yes" : h("span", { class: "muted" }, `no: ${e.note}`)))), { "data-table": "estimates" });
+    h("td", {}, e.identified ? "yes" : h("span", { class: "muted" }, `no: ${e.note}`)))), { "data-table": name });
 }
 
 function heldoutTable(item) {
@@ -35,6 +35,13 @@ function heldoutTable(item) {
 function robotTable(robot) {
   return table(["quantity", "value"], Object.entries(robot).map(([key, value]) => h("tr", {},
     h("td", {}, h("code", {}, key)), h("td", { class: "num" }, Array.isArray(value) ? value.map((v) => num(v, 6)).join(", ") : num(value, 6)))));
+}
+
+/** The motors' constants, from a log with the motors' currents: their estimates, notes and identified motor. */
+function motorsSection(motors) {
+  return section("The motors", estimatesTable(motors, "motor-estimates"),
+    motors.notes && motors.notes.length ? h("ul", {}, motors.notes.map((note) => h("li", {}, note))) : null,
+    motors.motor ? h("details", {}, h("summary", {}, "The identified motor"), robotTable(motors.motor)) : null);
 }
 
 function logLine(item) {
@@ -66,9 +73,9 @@ export async function render(root, { params, navigate }) {
     section("Not from this log", h("ul", { "data-role": "notes" }, item.notes.map((note) => h("li", {}, note)))),
     section(`Held-out prediction (from ${num(item.heldout.from)} s)`, heldoutTable(item)),
     section("Residuals", figure),
+    item.motors && Array.isArray(item.motors.estimates) ? motorsSection(item.motors) : null,
     section("The identified robot", robotTable(item.robot),
       h("p", {}, download, " — a scenario names it as ", h("code", {}, 'robot = "myrobot.toml"'), "."),
-      item.motors ? h("details", {}, h("summary", {}, "Motors"), h("pre", { class: "json" }, JSON.stringify(item.motors, null, 2))) : null,
       h("details", {}, h("summary", {}, "The robot file"), h("pre", { class: "json", "data-role": "robot-file" }, item.robot_file))),
     h("div", { class: "form-actions" }, remove),
   );

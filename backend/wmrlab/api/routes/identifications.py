@@ -46,27 +46,30 @@ def label(text: str | None) -> str:
     return _CONTROL.sub(" ", last).strip()[:_LABEL]
 
 
-def _identify(data: bytes, log_format: str, robot: str, holdout: float, wheels: str, joint_states: str,
-              odom: str, cmd_vel: str, rigid_body: bool, source: str):
-    """The Identification of the log's bytes, named `source`."""
+def _identify(data: bytes, log_format: str, robot: str, holdout: float, wheels: str, topics: tuple[str, ...],
+              rigid_body: bool, source: str):
+    """The Identification of the log's bytes, named `source`; with the motors' constants when the log has
+    their currents (the preset's motor kept for the gear ratio and the limits)."""
     from wmrlab.identification import identify
     from wmrlab.logs import LogTopics, read_log
     from wmrlab.scenario import robots
 
-    base = robots.get(robot).robot
-    topics = LogTopics(joint_states, odom, cmd_vel, tuple(w.strip() for w in wheels.split(",")))
+    preset = robots.get(robot)
+    joint_states, odom, cmd_vel, motor_states = topics
+    read = LogTopics(joint_states, odom, cmd_vel, tuple(w.strip() for w in wheels.split(",")), motor_states)
     with tempfile.TemporaryDirectory(prefix="wmrlab-log-") as directory:
         path = Path(directory) / f"log.{log_format}"
         path.write_bytes(data)
         try:
-            series = read_log(path, topics)
+            series = read_log(path, read)
         except SpecError:
             raise
         except UsageError as exc:
             reason = str(exc).replace(str(path), "the log")
             raise SpecError("body", f"{len(data)} bytes",
                             f"a {log_format} log wmrlab can read: {reason}") from None
-    return dataclasses.replace(identify(series, base, robot, holdout, rigid_body), source=source)
+    result = identify(series, preset.robot, robot, holdout, rigid_body, preset.motor)
+    return dataclasses.replace(result, source=source)
 
 
 def _residuals(residuals: dict[str, np.ndarray]) -> dict[str, list[float]]:
@@ -114,6 +117,7 @@ async def create_identification(
                           ] = "wheel_right_joint,wheel_left_joint",
         joint_states: Annotated[str, _TOPIC] = "/joint_states", odom: Annotated[str, _TOPIC] = "/odom",
         cmd_vel: Annotated[str, _TOPIC] = "/cmd_vel",
+        motor_states: Annotated[str, _TOPIC] = "/dynamic_joint_states",
         rigid_body: Annotated[bool, Query(description="The rigid body's equations, with the terms m d ω² and "
                                           "m d ω v wmrlab's model leaves out (a log of MuJoCo's plant)")
                               ] = False,
@@ -128,8 +132,9 @@ async def create_identification(
     if not data:
         raise SpecError("body", 0, "allowed: the log file's bytes (Content-Type: application/octet-stream)")
     shown = label(source) or f"upload.{log_format}"
-    result = await run_in_threadpool(_identify, data, log_format, robot, holdout, wheels, joint_states, odom,
-                                     cmd_vel, rigid_body, shown)
+    topics = (joint_states, odom, cmd_vel, motor_states)
+    result = await run_in_threadpool(_identify, data, log_format, robot, holdout, wheels, topics, rigid_body,
+                                     shown)
     store = _store(services)
     identification_id = await run_in_threadpool(_store_result, store, result, label(name) or None, client)
     return await run_in_threadpool(lambda: _public(store.get(identification_id)))
