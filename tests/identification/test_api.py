@@ -96,8 +96,9 @@ def test_the_identification_is_stored_listed_downloaded_and_deleted(service, pos
 
 def test_a_log_with_the_motors_currents_stores_their_constants(service, tmp_path):
     # the thesis robot's own DC motors, logged with currents and voltages at 250 Hz as CSV
-    run = wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0}, "trajectory": {"type": "eight"},
-                           "duration": 6.0, "dt": 0.001, "actuator": {"type": "dc_motor"}})
+    run = wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0},
+                           "trajectory": {"type": "eight"}, "duration": 6.0, "dt": 0.001,
+                           "actuator": {"type": "dc_motor"}})
     log = write_csv(tmp_path / "motors.csv", run_channels(run, every=4)).read_bytes()
     answer = service.post("/api/identifications", params={"format": "csv"}, content=log,
                           headers={"Content-Type": "application/octet-stream"})
@@ -105,7 +106,8 @@ def test_a_log_with_the_motors_currents_stores_their_constants(service, tmp_path
     motors = service.get(f"/api/identifications/{answer.json()['id']}").json()["motors"]
     estimates = {e["name"]: e for e in motors["estimates"]}
     motor = robots.get("thesis").motor
-    assert estimates["torque_per_amp"]["value"] == pytest.approx(motor.gear_ratio * motor.torque_constant, rel=0.01)
+    torque_per_amp = motor.gear_ratio * motor.torque_constant
+    assert estimates["torque_per_amp"]["value"] == pytest.approx(torque_per_amp, rel=0.01)
     assert estimates["resistance"]["value"] == pytest.approx(motor.resistance, rel=0.01)
     assert motors["motor"]["torque_constant"] == pytest.approx(motor.torque_constant, rel=0.01)
 
