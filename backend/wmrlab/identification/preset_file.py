@@ -73,7 +73,7 @@ def _robot_table(p: RobotParams) -> list[str]:
 def servo_text(drive: VelocityDrive, servo: ServoEstimate, base: RobotParams, base_name: str) -> str:
     """The TOML text of a velocity-commanded robot: the base's `[robot]` table and the identified velocity
     servo as an `[actuator]` table, with the log and the fit's figures as comments. `robot = "FILE"` takes
-    the `[robot]` table only: the `[actuator]` table goes into the scenario."""
+    both tables (a scenario's own `actuator` wins)."""
     lags = "; ".join(f"T_{lag.channel} {lag.time_constant:.4g} s [{lag.low:.4g}, {lag.high:.4g}]"
                      for lag in drive.lags)
     held = drive.heldout
