@@ -341,9 +341,10 @@ def run_batch(s0, ref, G_rows, P, out):
     """`run` for every gain row, in parallel over the population, keeping no series."""
     n = int(P[P_STEPS])
     empty = np.empty((0, N_CHANNELS))
+    record = empty.shape[0] > 0  # False as a run-time bool: a literal False would compile `run` anew
     for i in prange(G_rows.shape[0]):
         epose = np.empty(n + 1)
-        run(s0, ref, G_rows[i], P, empty, False, epose, out[i])
+        run(s0, ref, G_rows[i], P, empty, record, epose, out[i])
 
 
 @njit(cache=True, parallel=True)
@@ -351,6 +352,7 @@ def run_ensemble(S0, ref, G, P, out):
     """`run` for every row of (S0, G, P), in parallel over the setups, keeping no series."""
     n = int(P[0, P_STEPS])
     empty = np.empty((0, N_CHANNELS))
+    record = empty.shape[0] > 0  # False as a run-time bool: a literal False would compile `run` anew
     for i in prange(S0.shape[0]):
         epose = np.empty(n + 1)
-        run(S0[i], ref, G[i], P[i], empty, False, epose, out[i])
+        run(S0[i], ref, G[i], P[i], empty, record, epose, out[i])

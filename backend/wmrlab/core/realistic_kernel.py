@@ -360,9 +360,10 @@ def run_realistic_batch(s0, ref, G_rows, P, R, noise, out):
     """`run_realistic` for every gain row, in parallel over the population, keeping no series."""
     n = int(P[P_STEPS])
     empty = np.empty((0, N_REALISTIC_CHANNELS))
+    record = empty.shape[0] > 0  # False as a run-time bool: a literal False would compile `run` anew
     for i in prange(G_rows.shape[0]):
         epose = np.empty(n + 1)
-        run_realistic(s0, ref, G_rows[i], P, R, noise, empty, False, epose, out[i])
+        run_realistic(s0, ref, G_rows[i], P, R, noise, empty, record, epose, out[i])
 
 
 @njit(cache=True, parallel=True)
@@ -370,6 +371,7 @@ def run_realistic_ensemble(S0, ref, G, P, R, noise, out):
     """`run_realistic` for every row of (S0, G, P, R, noise), in parallel over the setups, keeping no series."""
     n = int(P[0, P_STEPS])
     empty = np.empty((0, N_REALISTIC_CHANNELS))
+    record = empty.shape[0] > 0  # False as a run-time bool: a literal False would compile `run` anew
     for i in prange(S0.shape[0]):
         epose = np.empty(n + 1)
-        run_realistic(S0[i], ref, G[i], P[i], R[i], noise[i], empty, False, epose, out[i])
+        run_realistic(S0[i], ref, G[i], P[i], R[i], noise[i], empty, record, epose, out[i])
