@@ -1,7 +1,7 @@
 """Identification from logs of known truth: a simulated run of the thesis robot with mass +10 %, yaw inertia
 +20 % and gear friction (0.05 N·m Coulomb, 0.01 N·m·s/rad viscous), written as real bags (rosbag2 SQLite
-noise-free, MCAP with measurement noise) with a dropped-message gap, identified against the thesis preset.
-The truth: m_v = 132 kg (no wheel inertia), J = I − m d² = 1.2 · 15.0656 − 132 · 0.1² kg·m²."""
+and ROS 1 noise-free, MCAP with measurement noise) with a dropped-message gap, identified against the thesis
+preset. The truth: m_v = 132 kg (no wheel inertia), J = I − m d² = 1.2 · 15.0656 − 132 · 0.1² kg·m²."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import pytest
 
 import wmrlab
 from tests.cli_runner import cli_runner
-from tests.logs.bags import run_channels, write_bag2, write_csv
+from tests.logs.bags import run_channels, write_bag1, write_bag2, write_csv
 from wmrlab.cli.main import app
 from wmrlab.errors import SpecError
 from wmrlab.identification import identify, motion, replay
@@ -35,18 +35,29 @@ def eight():
                             "trajectory": {"type": "eight"}, "duration": 40.0, "dt": 0.001, "plant": PLANT})
 
 
-def test_a_noise_free_log_gives_the_truth_within_3_percent_and_friction_within_5(eight, tmp_path):
-    log = read_log(write_bag2(tmp_path / "log", run_channels(eight, every=10, drop=GAP), "sqlite3"))
-    result = identify(log, BASE, "thesis")
+def _assert_the_truth_within_3_percent_and_friction_within_5(result):
     for name, truth in TRUTH.items():
         estimate = result.estimate(name)
         tolerance = 0.05 if name in ("coulomb", "viscous") else 0.03
         assert estimate.identified and estimate.value == pytest.approx(truth, rel=tolerance), name
+
+
+def test_a_noise_free_log_gives_the_truth_within_3_percent_and_friction_within_5(eight, tmp_path):
+    log = read_log(write_bag2(tmp_path / "log", run_channels(eight, every=10, drop=GAP), "sqlite3"))
+    result = identify(log, BASE, "thesis")
+    _assert_the_truth_within_3_percent_and_friction_within_5(result)
     assert result.robot.mass == pytest.approx(PLANT["mass"], rel=0.03)
     assert result.robot.inertia == pytest.approx(PLANT["inertia"], rel=0.03)
     assert result.log["gaps"] == 3  # each topic's messages missing over the same half second
     held, base = result.heldout["identified"], result.heldout["base"]
     assert all(held[k] < base[k] for k in ("rms_v", "rms_omega", "rms_pose"))
+
+
+def test_a_ros1_bag_of_the_same_run_gives_the_same_truth(eight, tmp_path):
+    log = read_log(write_bag1(tmp_path / "log.bag", run_channels(eight, every=10, drop=GAP)))
+    result = identify(log, BASE, "thesis")
+    _assert_the_truth_within_3_percent_and_friction_within_5(result)
+    assert result.log["gaps"] == 3 and result.source.endswith("log.bag")
 
 
 def test_a_noisy_log_gives_the_truth_within_its_own_intervals(eight, tmp_path):

@@ -1,7 +1,9 @@
 """Identification from a log of MuJoCo's plant (`[plant] engine = "mujoco"`): a rigid body whose centre of
-mass sits d = 0.1 m ahead of the axle, with the terms m d ω² and m d ω v that wmrlab's appendix model leaves out.
-The same off-nominal thesis robot as `test_identify` (mass +10 %, yaw inertia +20 %); MuJoCo's wheels add
-2 · 1e-3 m_w r² of their own, 0.003 kg to m_v, well inside the 3 %."""
+mass sits d = 0.1 m ahead of the axle, with the terms m d ω² and m d ω v that wmrlab's appendix model leaves
+out. The same off-nominal thesis robot as `test_identify` (mass +10 %, yaw inertia +20 %, friction 0.05 N·m
+and 0.01 N·m·s/rad); MuJoCo's wheels add 2 · 1e-3 m_w r² of their own, 0.003 kg to m_v (0.002 %). On this
+noise-free log the rigid body's equations give m_v +0.05 %, J +0.02 %, Coulomb +1.4 % and viscous +0.7 %
+(what remains is MuJoCo's sideways creep of its wheel contacts, about half a step × v ω)."""
 
 from __future__ import annotations
 
@@ -24,11 +26,12 @@ def mujoco_log(tmp_path_factory):
     return write_csv(path, run_channels(run, every=10, drop=(3.0, 3.3)))
 
 
-def test_the_rigid_body_equations_recover_mass_and_yaw_inertia_within_3_percent(mujoco_log):
+def test_the_rigid_body_equations_recover_the_truth_within_3_percent_and_friction_within_5(mujoco_log):
     result = identify(read_log(mujoco_log), BASE, "thesis", rigid_body=True)
-    for name in ("effective_mass", "yaw_inertia"):
+    for name, truth in TRUTH.items():
         estimate = result.estimate(name)
-        assert estimate.identified and estimate.value == pytest.approx(TRUTH[name], rel=0.03), estimate
+        tolerance = 0.05 if name in ("coulomb", "viscous") else 0.03
+        assert estimate.identified and estimate.value == pytest.approx(truth, rel=tolerance), estimate
     held, base = result.heldout["identified"], result.heldout["base"]
     assert all(held[k] < base[k] for k in ("rms_v", "rms_omega", "rms_pose"))
     assert result.fit["dynamics"] == "rigid body"

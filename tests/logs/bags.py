@@ -35,8 +35,9 @@ def run_channels(run, every: int = 10, noise: dict[str, float] | None = None, se
     speed_l = (v - p.half_track * omega) / p.wheel_radius
     dt = np.diff(t)
     angle = [np.concatenate([[0.0], np.cumsum(0.5 * (s[1:] + s[:-1]) * dt)]) for s in (speed_r, speed_l)]
+    tau_r, tau_l = (_effort(run, frame[name].to_numpy()) for name in ("tau_r", "tau_l"))
     out = {"t": t, "phi_r": angle[0], "phi_l": angle[1], "phi_dot_r": speed_r, "phi_dot_l": speed_l,
-           "tau_r": frame["tau_r"].to_numpy(), "tau_l": frame["tau_l"].to_numpy(), "x": frame["x"].to_numpy(),
+           "tau_r": tau_r, "tau_l": tau_l, "x": frame["x"].to_numpy(),
            "y": frame["y"].to_numpy(), "theta": frame["theta"].to_numpy(), "v": v, "omega": omega,
            "v_c": frame["v_c"].to_numpy(), "omega_c": frame["omega_c"].to_numpy()}
     if run.spec.actuator.type == "dc_motor":
@@ -49,6 +50,16 @@ def run_channels(run, every: int = 10, noise: dict[str, float] | None = None, se
         keep = (out["t"] < drop[0]) | (out["t"] >= drop[1])
         out = {k: a[keep] for k, a in out.items()}
     return out
+
+
+def _effort(run, tau: np.ndarray) -> np.ndarray:
+    """The wheel effort at each sample instant. MuJoCo's plant holds each row's torque over the step after
+    it, so the effort at t_k is the mean of the torques held on either side (the row's own torque, written at
+    t_k, put a half-step shift into a log of it: the Coulomb friction identified from it came out 5–10 % low);
+    wmrlab's own plant records the torque at t_k itself."""
+    if run.spec.plant is None or run.spec.plant.engine != "mujoco":
+        return tau
+    return np.concatenate([tau[:1], 0.5 * (tau[1:] + tau[:-1])])
 
 
 def _messages(channels: dict[str, np.ndarray]):

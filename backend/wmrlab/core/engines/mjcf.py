@@ -1,15 +1,20 @@
 """MJCF of a robot: generated from its parameters, or a user's model checked to be self-contained.
 
 The generated model reproduces wmrlab's `appendix` dynamics as rigid bodies: a chassis on a free joint whose
-mass, centre of mass (`com_offset` ahead of the axle) and yaw inertia give the whole robot the mass m and the
-inertia I − m d² about the axle midpoint; two wheels of radius r at ±L on hinge joints (axis +y, so that a
-positive turn of either drives forward) with `wheel_inertia` as armature and `wheel_friction` as friction loss
-and damping (the friction loss made stiff, solimpfriction 0.999, so that it holds a wheel under a smaller
-torque instead of letting it creep); a frictionless sphere caster on the side of the centre of mass; a ground
-plane; torque motors on the wheel joints. A wheel touches the ground as a sphere of its radius (one contact
-point, as a thin wheel) with the sliding friction given; the plane and the caster have none, so that each
-contact's friction is the wheel's. The wheels weigh 1 % of the robot each and have a small rotational inertia
-of their own (1e-3 m_w r²) beside the armature.
+mass, centre of mass and yaw inertia give the whole robot the mass m, its centre of mass `com_offset` ahead of
+the axle and the inertia I − m d² about the axle midpoint; two wheels of radius r at ±L on hinge joints (axis
++y, so that a positive turn of either drives forward) with `wheel_inertia` as armature and `wheel_friction` as
+friction loss and damping; a frictionless sphere caster on the side of the centre of mass; a ground plane;
+torque motors on the wheel joints. A wheel touches the ground as a sphere of its radius (one contact point, as
+a thin wheel) with the sliding friction given; the plane and the caster have none, so that each contact's
+friction is the wheel's. The wheels weigh 1 % of the robot each and have a small rotational inertia of their
+own (1e-3 m_w r²) beside the armature.
+
+The wheels' contacts and friction loss are as stiff as MuJoCo allows (time constant two steps, solimpfriction
+0.999). With its default 0.02 s the wheels crept sideways at 9 ms × v ω (a tenth of the rigid body's d ω² in
+the forward equation) and the friction loss reversed a wheel's friction some 14 ms before its speed crossed
+zero: the Coulomb friction identified from a noise-free log of the plant came out 71 % low (1.4 % high now).
+What remains is MuJoCo's own sideways creep, about half a step × v ω.
 """
 
 from __future__ import annotations
@@ -22,6 +27,7 @@ from wmrlab.errors import SpecError
 MAX_MODEL_BYTES = 512 * 1024  # an inline MJCF model
 WHEEL_MASS_FRACTION = 0.01
 WHEEL_OWN_INERTIA = 1e-3  # × m_w r², about every axis of a wheel body
+STIFF_STEPS = 2.0  # the time constant of the wheels' contacts and friction loss in steps: MuJoCo's stiffest
 # elements and attributes of MJCF that read files from the disk where the model is compiled
 _FILE_ELEMENTS = {"include", "plugin", "extension"}
 _FILE_ATTRIBUTES = ("file", "dir")
@@ -42,7 +48,8 @@ def generated_model(p: RobotParams, friction: float = 1.0, timestep: float = 0.0
     m_w = WHEEL_MASS_FRACTION * m
     own = WHEEL_OWN_INERTIA * m_w * r * r
     m_c = m - 2.0 * m_w
-    yaw = (p.inertia - m * d * d) - m_c * d * d - 2.0 * (own + m_w * L * L)  # the chassis's, about its centre
+    d_c = m * d / m_c  # the chassis's centre of mass: the wheels' sit on the axle, the whole robot's at d
+    yaw = (p.inertia - m * d * d) - m_c * d_c * d_c - 2.0 * (own + m_w * L * L)  # the chassis's own
     if yaw <= 0:
         raise SpecError("robot.inertia", p.inertia, "too small for a rigid chassis with these wheels: "
                                                     f"I − m d² must exceed {p.inertia - yaw:.4g} kg·m²")
@@ -52,20 +59,23 @@ def generated_model(p: RobotParams, friction: float = 1.0, timestep: float = 0.0
     ET.SubElement(root, "option", timestep=_n(timestep), integrator="implicitfast", cone="elliptic",
                   impratio="10")
     world = ET.SubElement(root, "worldbody")
-    ET.SubElement(world, "geom", name="ground", type="plane", size="0 0 1", friction="0 0 0", condim="3")
+    stiff = _n(STIFF_STEPS * timestep, 1)  # a contact pair's is the mean of its geoms': the ground's as well
+    ET.SubElement(world, "geom", name="ground", type="plane", size="0 0 1", friction="0 0 0", condim="3",
+                  solref=stiff)
     base = ET.SubElement(world, "body", name="base", pos=_n(0, 0, r))
     ET.SubElement(base, "freejoint", name="base_free")
-    ET.SubElement(base, "inertial", pos=_n(d, 0, 0), mass=_n(m_c), diaginertia=_n(yaw, yaw, yaw))
+    ET.SubElement(base, "inertial", pos=_n(d_c, 0, 0), mass=_n(m_c), diaginertia=_n(yaw, yaw, yaw))
     ET.SubElement(base, "geom", name="caster", type="sphere", size=_n(caster_r),
                   pos=_n(caster_x, 0, caster_r - r), friction="0 0 0", condim="1", mass="0")
     actuators = ET.Element("actuator")
     for side, y in (("right", -L), ("left", L)):
         wheel = ET.SubElement(base, "body", name=f"wheel_{side}_link", pos=_n(0, y, 0))
         ET.SubElement(wheel, "joint", name=f"wheel_{side}", type="hinge", axis="0 1 0", armature=_n(inertia),
-                      frictionloss=_n(coulomb), solimpfriction="0.999 0.9999 0.001", damping=_n(viscous))
+                      frictionloss=_n(coulomb), solimpfriction="0.999 0.9999 0.001", solreffriction=stiff,
+                      damping=_n(viscous))
         ET.SubElement(wheel, "inertial", pos="0 0 0", mass=_n(m_w), diaginertia=_n(own, own, own))
         ET.SubElement(wheel, "geom", name=f"wheel_{side}_contact", type="sphere", size=_n(r),
-                      friction=_n(friction, 0, 0), condim="3")
+                      friction=_n(friction, 0, 0), condim="3", solref=stiff)
         ET.SubElement(wheel, "geom", type="cylinder", size=_n(r, 0.2 * r), zaxis="0 1 0", contype="0",
                       conaffinity="0", mass="0")  # what it looks like
         motor = ET.SubElement(actuators, "motor", name=f"motor_{side}", joint=f"wheel_{side}", gear="1")

@@ -189,6 +189,14 @@ class _Robot:
         fwd /= np.linalg.norm(fwd)
         return float(np.dot(fwd, lin)), float(res[2])
 
+    def refresh(self) -> None:
+        """The positions and velocities of the bodies at the current state: `mj_step` leaves those of the
+        state it stepped from (read after it, v and ω lagged the torques by a step)."""
+        m, data = self.model, self.data
+        mujoco.mj_kinematics(m, data)
+        mujoco.mj_comPos(m, data)
+        mujoco.mj_comVel(m, data)
+
     def angles(self) -> tuple[float, float]:
         return tuple(s * self.data.qpos[a] for s, a in zip(self.signs, self.qadr))
 
@@ -351,6 +359,7 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
             data.ctrl[robot.actuators[0]] = robot.signs[0] * (torques[0] + dist)
             data.ctrl[robot.actuators[1]] = robot.signs[1] * (torques[1] + dist)
             mujoco.mj_step(m, data)
+        robot.refresh()
     return _series(setup, ref, robot, raw[:count], commands[:count], bound)
 
 
