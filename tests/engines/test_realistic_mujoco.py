@@ -43,7 +43,7 @@ def test_the_column_has_every_gain_set_on_every_robot_and_agrees_with_wmrlabs_ma
 
     own = simulate(on_the_machine(load_scenario(directory / "short.toml"), 100.0, GAINS).to_setup()).metrics
     assert tuned.diverged_at is None
-    # a start at the current limit, turning 1.9 rad/s towards a 2.2-m/s reference: MuJoCo's soft wheel contacts
-    # creep sideways (median slip 0.14) where wmrlab's wheels cannot, and the robot lags 14 % less
+    # a start at the current limit, turning 1.9 rad/s towards a 2.2-m/s reference: MuJoCo's wheels slip
+    # (median slip 0.02) where wmrlab's wheels cannot, and the robot lags 15 % less
     assert tuned.rms_epose == pytest.approx(own.rms_epose, rel=0.25)
     assert all(c.as_dict()["status"] for c in cells)
