@@ -1,7 +1,7 @@
 """wmrlab: simulate, GA-tune and compare trajectory-tracking controllers for two-wheeled mobile robots.
 
 `import wmrlab` stays cheap: the Python API (`wmrlab.simulate`, `tune`, `campaign`, `presets`, `preset`,
-`plot`, `connect`, `open`, `controller`; see `wmrlab.lab`) is imported on first use.
+`plot`, `log`, `connect`, `open`, `controller`; see `wmrlab.lab`) is imported on first use.
 
 Examples
 --------
@@ -16,9 +16,9 @@ from __future__ import annotations
 __version__ = "0.1.0"
 
 # Bumped whenever a change alters simulation results; part of every run's provenance hash.
-MODEL_VERSION = "3"
+MODEL_VERSION = "4"
 
-_API = ("simulate", "tune", "campaign", "presets", "preset", "plot", "connect", "open", "controller")
+_API = ("simulate", "tune", "campaign", "presets", "preset", "plot", "log", "connect", "open", "controller")
 __all__ = ["MODEL_VERSION", "__version__", *_API]
 
 
