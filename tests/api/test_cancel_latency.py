@@ -56,6 +56,17 @@ def _status_after(client: httpx.Client, job_id: int, leaving: str, timeout: floa
     return status
 
 
+def _cancel_within_bound(client: httpx.Client, job: int, what: str, server) -> None:
+    """Cancel the running `job` and check that it reads cancelled within CANCEL_BOUND (printing how long)."""
+    started = time.monotonic()
+    assert client.post(f"/api/jobs/{job}/cancel").status_code == 202
+    status = _status_after(client, job, "running", timeout=60)
+    took = time.monotonic() - started
+    print(f"{what}: cancelled {took:.2f} s after the request")
+    assert status == "cancelled"
+    assert took < CANCEL_BOUND, f"the {what} job took {took:.1f} s to cancel:\n{server.log()[-3000:]}"
+
+
 @pytest.mark.parametrize("kind", list(CANCELLED_JOBS))
 def test_a_computing_job_of_each_kind_is_cancelled_within_seconds(server, kind):
     route, body = CANCELLED_JOBS[kind]
@@ -63,13 +74,7 @@ def test_a_computing_job_of_each_kind_is_cancelled_within_seconds(server, kind):
         job, submitted = _submitted(client.post(route, json=body))
         assert _status_after(client, job, "queued", timeout=60) == "running"
         time.sleep(1.0)  # inside its first batch, cell or chunk (or still loading its loops)
-        started = time.monotonic()
-        assert client.post(f"/api/jobs/{job}/cancel").status_code == 202
-        status = _status_after(client, job, "running", timeout=60)
-        took = time.monotonic() - started
-        print(f"{kind}: cancelled {took:.2f} s after the request")
-        assert status == "cancelled"
-        assert took < CANCEL_BOUND, f"the {kind} job took {took:.1f} s to cancel:\n{server.log()[-3000:]}"
+        _cancel_within_bound(client, job, kind, server)
         assert client.get("/api/runs").json()["total"] == 0  # no run of any cancelled job
         if kind in ("benchmark", "campaign"):  # its record reads cancelled: no cell finished, no summary
             record = client.get(f"/api/{kind}s/{submitted[kind + '_id']}").json()
@@ -92,13 +97,7 @@ def test_a_job_still_compiling_its_loops_is_cancelled_within_seconds(cold_server
         while client.get(f"/api/jobs/{job}").json()["compiling"] is None:  # polls nothing while it compiles
             assert time.monotonic() < deadline, f"the {kind} job never said that it compiles"
             time.sleep(0.02)
-        started = time.monotonic()
-        assert client.post(f"/api/jobs/{job}/cancel").status_code == 202
-        status = _status_after(client, job, "running", timeout=60)
-        took = time.monotonic() - started
-        print(f"{kind}, compiling: cancelled {took:.2f} s after the request")
-        assert status == "cancelled"
-        assert took < CANCEL_BOUND, f"the {kind} job took {took:.1f} s to cancel:\n{cold_server.log()[-3000:]}"
+        _cancel_within_bound(client, job, f"{kind}, compiling", cold_server)
         assert client.get("/api/runs").json()["total"] == 0
     if kind != "simulate":  # a cooperative job that polls nothing meanwhile: the dispatcher ended it
         assert f"job {job}: not stopped" in cold_server.log()
