@@ -166,7 +166,7 @@ def identify(series: LogSeries, base: RobotParams, base_name: str = "", holdout:
 
 def _hint(base: RobotParams, rigid_body: bool) -> str:
     """What else may explain an unexplained equation: a centre of mass off the axle, whose terms only the
-    rigid body's equations have (a log of MuJoCo's plant: 63 % of Δω explained without them, enough to
+    rigid body's equations have (a log of MuJoCo's plant: 65 % of Δω explained without them, enough to
     identify J with them)."""
     if rigid_body or base.com_offset == 0:
         return ""
