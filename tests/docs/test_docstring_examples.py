@@ -8,7 +8,7 @@ import importlib
 import pytest
 
 MODULES = ("wmrlab", "wmrlab.lab.simulation", "wmrlab.lab.tuning", "wmrlab.lab.campaign", "wmrlab.lab.inputs",
-           "wmrlab.lab.client", "wmrlab.lab.store", "wmrlab.lab.deploy")
+           "wmrlab.lab.client", "wmrlab.lab.store", "wmrlab.lab.deploy", "wmrlab.lab.log")
 
 
 @pytest.mark.parametrize("name", MODULES)

@@ -20,28 +20,6 @@ RIGID_BODY = typer.Option(False, "--rigid-body", help="Use the rigid body's equa
                           "`[plant] engine = \"mujoco\"`).")
 
 
-def _built(spec, table: dict, prefix: str):
-    """`spec(**table).build()`, a table's invalid fields named as a scenario's (`prefix`.field)."""
-    from wmrlab.scenario.errors import SpecValidationError, describe_errors
-    from pydantic import ValidationError
-
-    try:
-        return spec(**table).build()
-    except ValidationError as exc:
-        raise SpecValidationError(describe_errors(exc, prefix=prefix)) from None
-
-
-def base_robot(value: str):
-    """(name, RobotParams) of --robot: a preset's name or a robot file."""
-    from wmrlab.scenario import robots
-    from wmrlab.scenario.robot import RobotSpec
-    from wmrlab.scenario.robot_file import is_robot_file, read_robot_file
-
-    if is_robot_file(value):
-        return value, _built(RobotSpec, read_robot_file(Path(value), "--robot"), "robot")
-    return value, robots.get(value).robot
-
-
 def _figures_row(label: str, figures: dict) -> list:
     return [label, figures["rms_v"], figures["rms_omega"], figures["rms_pose"], figures["rms_theta"],
             figures["samples"]]
@@ -105,44 +83,28 @@ def identify_command(log: Path = LOG, robot: str = ROBOT,
     ratio and the limits), and with -o their [actuator] table (type = "dc_motor")."""
     from wmrlab.identification import identify, preset_text
     from wmrlab.logs import read_log
-    from wmrlab.scenario import robots
+    from wmrlab.scenario.base_robot import base_motor, base_robot
 
-    name, base = base_robot(robot)
+    name, base = base_robot(robot, "--robot")
     series = read_log(log, log_topics(joint_states, odom, cmd_vel, wheels, motor_states))
     if not series.has("tau_r", "tau_l") and series.has("v_c", "omega_c", "v", "omega"):
         _velocity_drive(series, (name, base), holdout, output, as_json)
         return
-    motor = robots.get(name).motor if name in robots.names() else None
-    result = identify(series, base, name, holdout, rigid_body, motor)
+    result = identify(series, base, name, holdout, rigid_body, base_motor(name))
     if output is not None:
         write_output(output, preset_text(result))
     emit(json.dumps(result.as_dict(), indent=2) if as_json else _report(result))
-
-
-def base_servo(name: str):
-    """The velocity servo of --robot: a robot file's `[actuator]` table of type velocity_servo, or the preset
-    `name`'s servo if it has one, else wmrlab's assumed servo."""
-    from wmrlab.core.motor import Actuator
-    from wmrlab.scenario import robots
-    from wmrlab.scenario.realism import ActuatorSpec
-    from wmrlab.scenario.robot_file import is_robot_file, read_robot_document
-
-    if is_robot_file(name):
-        table = read_robot_document(Path(name), "--robot")[1]
-        if table is not None and table.get("type") == "velocity_servo":
-            return _built(ActuatorSpec, table, "actuator")
-    preset = robots.get(name) if name in robots.names() else None
-    return preset.servo if preset is not None and preset.servo is not None else Actuator("velocity_servo")
 
 
 def _velocity_drive(series, base, holdout: float, output, as_json: bool) -> None:
     """A log without wheel torques but with commands and velocities: the drive's lags and limits, and with
     `output` the base robot with the identified velocity servo."""
     from wmrlab.identification import identify_servo, identify_velocity_drive, servo_text
+    from wmrlab.scenario.base_robot import base_servo
 
     name, robot = base
     drive = identify_velocity_drive(series, holdout)
-    servo = identify_servo(series, robot, base_servo(name), holdout)
+    servo = identify_servo(series, robot, base_servo(name, "--robot"), holdout)
     if output is not None:
         write_output(output, servo_text(drive, servo, robot, name))
     if as_json:
@@ -173,10 +135,11 @@ def replay_command(log: Path = LOG, robot: str = ROBOT, joint_states: str = JOIN
     from wmrlab.identification import replay_log
     from wmrlab.identification.replay import BY_TORQUES
     from wmrlab.logs import read_log
+    from wmrlab.scenario.base_robot import base_robot, base_servo
 
-    name, params = base_robot(robot)
+    name, params = base_robot(robot, "--robot")
     series = read_log(log, log_topics(joint_states, odom, cmd_vel, wheels))
-    servo = base_servo(robot)
+    servo = base_servo(robot, "--robot")
     result = replay_log(series, params, servo, rigid_body)
     figures = result.figures()
     by_servo = result.driven_by != BY_TORQUES

@@ -17,6 +17,7 @@ if TYPE_CHECKING:
     import plotly.graph_objects as go
 
     from wmrlab.core import SimulationResult
+    from wmrlab.lab.log import Log
     from wmrlab.scenario import ScenarioSpec
 
 
@@ -98,8 +99,9 @@ class Simulation:
         path.write_bytes(series_mat(self._series()))
         return path
 
-    def plot(self, kind: FigureKind = "path", *others: Simulation) -> go.Figure:
-        """A figure of this run, and of `others` beside it (see `plot`); a notebook shows it inline."""
+    def plot(self, kind: FigureKind = "path", *others: Simulation | Log) -> go.Figure:
+        """A figure of this run, and of `others` (runs or logs) beside it (see `plot`); a notebook shows it
+        inline."""
         return plot([self, *others], kind)
 
     def __repr__(self) -> str:
@@ -149,14 +151,18 @@ def simulate(scenario: Source, *, controller: str | None = None, gains: Mapping[
     return Simulation(spec, run(spec.to_setup()))
 
 
-def plot(runs: Sequence[Simulation], kind: FigureKind = "path", labels: Sequence[str] | None = None
+def plot(runs: Sequence[Simulation | Log], kind: FigureKind = "path", labels: Sequence[str] | None = None
          ) -> go.Figure:
-    """One figure of several simulations, as the dashboard and `wmrlab export figure` draw it.
+    """One figure of several simulations, and of robots' logs beside them, as the dashboard and `wmrlab export
+    figure` draw it.
 
     Parameters
     ----------
-    runs : Sequence[Simulation]
-        The runs to draw, e.g. the three controllers on one scenario; each controller in its own colour.
+    runs : Sequence[Simulation or Log]
+        The runs to draw, e.g. the three controllers on one scenario; each controller in its own colour. A
+        log (`wmrlab.log`) is drawn as a run of its own, in grey, named by its file: its logged x, y
+        ("path"), v, ω and commands ("velocities"), efforts ("torques") or currents and voltages
+        ("machine").
     kind : {"path", "errors", "velocities", "torques", "machine"}
         The x–y paths over the reference, the tracking errors, v and ω against their commands, the wheel
         torques, or the motors' currents and voltages (runs with the realism layers).
@@ -168,6 +174,12 @@ def plot(runs: Sequence[Simulation], kind: FigureKind = "path", labels: Sequence
     plotly.graph_objects.Figure
         Drawn from the figure definitions the dashboard and the exports share (`wmrlab.reports.figures`).
 
+    Raises
+    ------
+    SpecError
+        For an unknown kind, a kind a log has no channels for (naming those it has), or a run that is neither
+        a Simulation nor a Log.
+
     Examples
     --------
     >>> import wmrlab
@@ -177,6 +189,7 @@ def plot(runs: Sequence[Simulation], kind: FigureKind = "path", labels: Sequence
     import plotly.graph_objects as go
 
     from wmrlab.errors import SpecError
+    from wmrlab.lab.log import Log
     from wmrlab.reports.figures.compare import RUN_FIGURES
     from wmrlab.reports.figures.loading import series_figure_run
     from wmrlab.reports.figures.runs import styled
@@ -185,6 +198,16 @@ def plot(runs: Sequence[Simulation], kind: FigureKind = "path", labels: Sequence
         raise SpecError("kind", kind, f"allowed: {', '.join(RUN_FIGURES)}")
     figure_runs = []
     for number, run in enumerate(runs, start=1):
+        if isinstance(run, Log):
+            figure_runs.append(run.figure_run(number, kind))
+            continue
+        if not isinstance(run, Simulation):
+            raise SpecError(f"runs[{number - 1}]", type(run).__name__, "a Simulation (wmrlab.simulate) or a "
+                                                                       "Log (wmrlab.log)")
         series = run._series()
         figure_runs.append(series_figure_run(number, run.controller, series, series.scenario, run.gains))
-    return go.Figure(RUN_FIGURES[kind](styled(figure_runs, labels)))
+    figure = RUN_FIGURES[kind](styled(figure_runs, labels))
+    # a log has no reference: its empty reference line is left out
+    figure["data"] = [trace for trace in figure["data"]
+                      if trace.get("meta", {}).get("role") != "reference" or any(x is not None for x in trace["x"])]
+    return go.Figure(figure)
