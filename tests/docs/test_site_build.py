@@ -81,7 +81,7 @@ def test_the_python_reference_documents_the_notebook_api(built_site):
     import wmrlab
 
     page = (built_site / "reference" / "python" / "index.html").read_text()
-    for name in ("simulate", "tune", "campaign", "presets", "preset", "plot", "connect", "open"):
+    for name in ("simulate", "tune", "campaign", "presets", "preset", "plot", "log", "connect", "open"):
         function = getattr(wmrlab, name)
         assert f'id="{function.__module__}.{name}"' in page, name
 
