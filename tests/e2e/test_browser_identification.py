@@ -35,6 +35,8 @@ def test_a_log_uploaded_on_a_phone_is_identified_and_stored(page, server, tmp_pa
     held = page.locator("[data-table=heldout] tr[data-row=identified] td.num").all_inner_texts()
     base = page.locator("[data-table=heldout] tr[data-row=base] td.num").all_inner_texts()
     assert float(held[0]) < float(base[0])  # RMS v: the identified robot predicts the held-out end better
+    # a log without motor currents has no motors' section, and nothing stands in its place
+    assert "null" not in page.inner_text("main").split()
     assert page.evaluate("() => document.documentElement.scrollWidth") <= PHONE["width"]
     screenshot(page, "identification-390px", full_page=False)
     ident = page.url.rsplit("/", 1)[1]

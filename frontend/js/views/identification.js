@@ -4,7 +4,7 @@
 
 import { ApiError, get } from "../api.js";
 import { confirmDeletion } from "../deletion.js";
-import { h, notice, section } from "../dom.js";
+import { append, h, notice, section } from "../dom.js";
 import { num, timestamp } from "../format.js";
 import { plot, purge } from "../plots.js";
 
@@ -66,7 +66,7 @@ export async function render(root, { params, navigate }) {
     if (await confirmDeletion(`/identifications/${id}`, { title: `Delete identification ${id}?` })) navigate("/identifications");
   } }, "Delete");
   const download = h("a", { href: `/api/identifications/${id}/robot.toml`, download: `identification-${id}.toml`, "data-action": "download-robot" }, "Download the robot file");
-  root.append(
+  append(root, [
     h("div", { class: "view-head" }, h("h1", {}, `Identification ${id} `, item.name ? h("span", { class: "muted" }, item.name) : null)),
     h("p", { class: "muted small", "data-role": "log" }, logLine(item)),
     section("Estimates", estimatesTable(item)),
@@ -78,7 +78,7 @@ export async function render(root, { params, navigate }) {
       h("p", {}, download, " — a scenario names it as ", h("code", {}, 'robot = "myrobot.toml"'), "."),
       h("details", {}, h("summary", {}, "The robot file"), h("pre", { class: "json", "data-role": "robot-file" }, item.robot_file))),
     h("div", { class: "form-actions" }, remove),
-  );
+  ]);  // dom.js's append leaves out a section the record has not (no motors); Node.append writes "null"
   await plot(figure, item.residual_figure.data, item.residual_figure.layout);
   return () => purge(figure);
 }
