@@ -20,8 +20,8 @@ EVERY = 10  # the log keeps every 10th sample of the 1-kHz run
 
 @pytest.fixture(scope="module")
 def run():
-    return wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0}, "trajectory": {"type": "eight"},
-                            "duration": 3.0, "dt": 0.001, "plant": PLANT})
+    return wmrlab.simulate({"controller": "bsc", "gains": {"k1": 5.0, "k2": 5.0},
+                            "trajectory": {"type": "eight"}, "duration": 3.0, "dt": 0.001, "plant": PLANT})
 
 
 @pytest.fixture(scope="module")
@@ -78,7 +78,8 @@ def test_plot_draws_the_log_as_its_own_run_with_the_logged_values(run, log):
     figure = wmrlab.plot([run, log], "velocities")
     runs = {trace.meta["run"] for trace in figure.data}
     assert runs == {1, 2}
-    logged = {(trace.meta["panel"], trace.meta["role"]): trace for trace in figure.data if trace.meta["run"] == 2}
+    logged = {(trace.meta["panel"], trace.meta["role"]): trace
+              for trace in figure.data if trace.meta["run"] == 2}
     assert all(trace.name.startswith("robot.csv") for trace in logged.values())
     for (panel, role), channel in {("v [m/s]", "run"): "v", ("v [m/s]", "command"): "v_c",
                                    ("ω [rad/s]", "run"): "omega"}.items():
@@ -98,7 +99,8 @@ def test_a_figure_the_log_has_no_channels_for_is_refused_by_name(run, log, tmp_p
     with pytest.raises(SpecError) as error:
         twist.plot("torques")
     assert error.value.field == "kind" and "has v, omega" in error.value.allowed
-    for call, field in ((lambda: log.identify(holdout=1.5), "holdout"), (lambda: log.identify("nobody"), "robot"),
+    for call, field in ((lambda: log.identify(holdout=1.5), "holdout"),
+                        (lambda: log.identify("nobody"), "robot"),
                         (lambda: wmrlab.log(tmp_path / "none.csv"), "path"),
                         (lambda: wmrlab.plot([run, "robot.csv"], "path"), "runs[1]")):
         with pytest.raises(SpecError) as error:

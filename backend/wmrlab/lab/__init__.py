@@ -24,5 +24,5 @@ from wmrlab.lab.store import Store, open
 from wmrlab.lab.tuning import History, Tuning, tune
 
 __all__ = ["Campaign", "Client", "History", "Identified", "Log", "MissingExtraError", "Simulation", "Store",
-           "Summary", "Tuning", "campaign", "connect", "controller", "log", "open", "plot", "preset", "presets",
-           "simulate", "tune"]
+           "Summary", "Tuning", "campaign", "connect", "controller", "log", "open", "plot", "preset",
+           "presets", "simulate", "tune"]

@@ -23,7 +23,7 @@ BY_SERVO = "velocity servo"
 
 
 def robot_table(robot: RobotParams) -> dict:
-    """A RobotParams as a scenario's `robot` table (wheel_friction a list, no torque_limit when it has none)."""
+    """A RobotParams as a scenario's `robot` table (wheel_friction a list, no torque_limit if it has none)."""
     table = {**robot.as_dict(), "wheel_friction": [float(part) for part in robot.wheel_friction]}
     return {k: v if isinstance(v, list) else float(v) for k, v in table.items() if v is not None}
 

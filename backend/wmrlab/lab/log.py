@@ -72,7 +72,7 @@ class Log:
     @cached_property
     def summary(self) -> dict:
         """What `wmrlab log inspect --json` reports: the topics (type, messages, rate, span), the duration,
-        the channels read and their topics, the rate, the gaps, the outliers and what the log is usable for."""
+        the channels read and their topics, the rate, the gaps, the outliers and what the log is good for."""
         from wmrlab.logs import inspect_log
 
         return inspect_log(self.path, self.topics).as_dict()
@@ -148,7 +148,8 @@ class Log:
         -------
         dict
             ``robot``, ``driven_by``, RMS ``rms_v`` [m/s], ``rms_omega`` [rad/s], ``rms_pose`` [m] and
-            ``rms_theta`` [rad] (None without logged poses), ``samples``, ``notes``; with the ``servo`` it ran.
+            ``rms_theta`` [rad] (None without logged poses), ``samples``, ``notes``; and the ``servo`` it
+            ran, if any.
         """
         from wmrlab.identification import replay_log
         from wmrlab.identification.replay import BY_TORQUES
@@ -171,17 +172,18 @@ class Log:
 
         return plot([self, *others], kind)
 
-    def figure_run(self, number: int, kind: str) -> FigureRun:
+    def _figure_run(self, number: int, kind: str) -> FigureRun:
         """The log as a figure draws a run (every channel of a run's figures, NaN where the log has none),
         named by its file; a SpecError naming `kind` when the log has none of that figure's channels."""
         from wmrlab.reports.figures.compare import CHANNELS, MACHINE_CHANNELS
         from wmrlab.reports.figures.loading import series_figure_run
         from wmrlab.reports.timeseries import DERIVED, ChannelSeries
 
-        drawable = [k for k, needed in FIGURE_CHANNELS.items() if any(c in self.series.channels for c in needed)]
+        have = self.series.channels
+        drawable = [k for k, needed in FIGURE_CHANNELS.items() if any(c in have for c in needed)]
         if kind not in drawable:
-            raise SpecError("kind", kind, f"{self.source} has {', '.join(self.channels)}: a figure of it is one "
-                                          f"of {', '.join(drawable) or 'none'}")
+            raise SpecError("kind", kind, f"{self.source} has {', '.join(self.channels)}: a figure of it is "
+                                          f"one of {', '.join(drawable) or 'none'}")
         names = ["t", *(c for c in CHANNELS if c not in DERIVED),
                  *(c for c in MACHINE_CHANNELS if c in self.series.channels)]
         blank = np.full(self.series.t.size, np.nan)

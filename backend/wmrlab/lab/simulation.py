@@ -199,7 +199,7 @@ def plot(runs: Sequence[Simulation | Log], kind: FigureKind = "path", labels: Se
     figure_runs = []
     for number, run in enumerate(runs, start=1):
         if isinstance(run, Log):
-            figure_runs.append(run.figure_run(number, kind))
+            figure_runs.append(run._figure_run(number, kind))
             continue
         if not isinstance(run, Simulation):
             raise SpecError(f"runs[{number - 1}]", type(run).__name__, "a Simulation (wmrlab.simulate) or a "
@@ -208,6 +208,6 @@ def plot(runs: Sequence[Simulation | Log], kind: FigureKind = "path", labels: Se
         figure_runs.append(series_figure_run(number, run.controller, series, series.scenario, run.gains))
     figure = RUN_FIGURES[kind](styled(figure_runs, labels))
     # a log has no reference: its empty reference line is left out
-    figure["data"] = [trace for trace in figure["data"]
-                      if trace.get("meta", {}).get("role") != "reference" or any(x is not None for x in trace["x"])]
+    figure["data"] = [trace for trace in figure["data"] if trace.get("meta", {}).get("role") != "reference"
+                      or any(x is not None for x in trace["x"])]
     return go.Figure(figure)
