@@ -74,9 +74,6 @@ class SimulationSetup:
         self.plant_params.check_step(self.dt)
         if self.engine is not None:
             self.engine.steps_per_sample(self.dt)
-            if self.actuator.is_servo:
-                raise SpecError("actuator.type", self.actuator.type, "with plant.engine = mujoco: allowed: ideal, "
-                                                                     "dc_motor")
         if controller.validate is not None:
             controller.validate(self)
 

@@ -10,7 +10,9 @@ perpendicular to the axle, v is the midpoint's forward speed and ω the chassis'
 coordinates of the robot, read from whatever the user's model calls its frames. The sensors are the realism
 layer's: encoders read the wheel joints' angles, pose noise is added to the pose at each sample. With the
 realism layer's DC motors (`[actuator] type = "dc_motor"`) the drive turns each torque command into a voltage
-and the motors' currents give the joint torques (`motors.WheelMotors`, stepped at MuJoCo's step).
+and the motors' currents give the joint torques (`motors.WheelMotors`, stepped at MuJoCo's step). A velocity
+servo (`[actuator] type = "velocity_servo"`) is sent wheel-speed setpoints and applies the torques of its own
+speed loop, at each MuJoCo step from the wheel joints' speeds (`servo.WheelServo`).
 
 Recorded at every dt sample: the realistic loop's channels (currents and voltages, 0 with ideal actuators; the
 measured velocities and applied torque commands as held), plus per wheel the slip (the speed of the wheel's material
@@ -31,6 +33,7 @@ import numpy as np
 from wmrlab.core import kernel, realistic_kernel
 from wmrlab.core.engines.mjcf import check_self_contained, generated_model
 from wmrlab.core.engines.motors import WheelMotors, drive
+from wmrlab.core.engines.servo import WheelServo
 from wmrlab.core.engines.spec import ENGINE_CHANNELS
 from wmrlab.core.gains import gains_vector
 from wmrlab.core.metrics import MachineMetrics, metrics_from_series
@@ -281,7 +284,7 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
     """One run of `setup` (with the gains of `gain_row` in kernel layout, if given) in MuJoCo against the
     reference table `ref` (`simulate.reference_table`): (series rows × CHANNELS, Metrics). Without `wheels`
     the slip and load channels are left 0 (for the metrics alone, which do not read them)."""
-    from wmrlab.core.simulate import kernel_parameters, noise_table
+    from wmrlab.core.simulate import kernel_parameters, noise_table, realism_vector
 
     _refuse_unsupported(setup)
     engine, plant, nominal = setup.engine, setup.plant_params, setup.robot
@@ -311,8 +314,9 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
     motors = WheelMotors(setup.actuator, m.opt.timestep) if setup.actuator.is_motor else None
     if motors is not None:
         m.dof_damping[robot.dofadr] += motors.damping
+    servo = WheelServo(loop, P, realism_vector(setup), plant, m.opt.timestep) if setup.actuator.is_servo else None
     vc = wc = v_m = w_m = 0.0
-    held = (0.0,) * 6  # torque commands, voltages, whether the current and the voltage limit clip them
+    held = (0.0,) * 6  # torque commands (a servo's setpoints), voltages, whether the current and voltage limit clip
     th = setup.initial_pose[2]
     count = 0
     for k in range(n + 1):
@@ -340,20 +344,24 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
             row = ref[2 * k]
             u1, u2, vc, wc, *states = loop.sampled_law(t, x_m, y_m, th_m, v_m, w_m, *states, *row[:7], G, P,
                                                        period)
-            queue.append(_command(loop._computed_torque(u1, u2, v_m, w_m, P), speeds, setup.actuator, motors))
+            if servo is not None:
+                queue.append((*servo.setpoints(vc, wc), 0.0, 0.0, 0.0, 0.0))
+            else:
+                queue.append(_command(loop._computed_torque(u1, u2, v_m, w_m, P), speeds, setup.actuator, motors))
             if sample >= delay:
                 held = queue.pop(0)
         robot.record(raw[k], wheels)
-        wheel = motors.wheel_torques() if motors is not None else held[:2]
+        wheel = _wheel_torques(robot, held, motors, servo)
         currents = motors.currents if motors is not None else (0.0, 0.0)
-        commands[k] = vc, wc, *held[:2], v_m, w_m, *currents, *held[2:4], *wheel, *held[4:]
+        applied = wheel if servo is not None else held[:2]  # a servo's command being applied is its own torque
+        commands[k] = vc, wc, *applied, v_m, w_m, *currents, *held[2:4], *wheel, *held[4:]
         count += 1
         if k == n:
             break
         for _ in range(substeps):
             dist = amplitude * math.sin(frequency * data.time) if amplitude else 0.0
             if motors is None:
-                torques = held[:2]
+                torques = _wheel_torques(robot, held, None, servo)
             else:
                 torques = [motors.step(j, held[2 + j], speed) for j, speed in enumerate(robot.wheel_speeds())]
             data.ctrl[robot.actuators[0]] = robot.signs[0] * (torques[0] + dist)
@@ -366,6 +374,14 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
 # the columns of the commands recorded at each sample beside the raw state
 _COMMANDS = ("v_c", "omega_c", "tau_c_r", "tau_c_l", "v_m", "omega_m", "i_r", "i_l", "u_r", "u_l", "tau_r",
              "tau_l", "current_limited", "voltage_limited")
+
+
+def _wheel_torques(robot, held, motors, servo) -> tuple[float, float]:
+    """The wheel torques now: the motors' N_g k_m i, the servo's towards its held setpoints at the wheel joints'
+    speeds, else the held torque commands."""
+    if servo is not None:
+        return servo.torques(held[:2], robot.wheel_speeds())
+    return motors.wheel_torques() if motors is not None else held[:2]
 
 
 def _command(torques, speeds, actuator, motors) -> tuple[float, ...]:
@@ -412,7 +428,7 @@ def _machine_metrics(series, commands, setup) -> dict[str, float]:
     if not len(series):
         return {}
     col = {name: commands[:, i] for i, name in enumerate(_COMMANDS)}
-    limit = setup.plant_params.torque_limit
+    limit = setup.actuator.servo_torque_limit if setup.actuator.is_servo else setup.plant_params.torque_limit
     limit = limit if limit is not None else math.inf
     power = col["u_r"] * col["i_r"] + col["u_l"] * col["i_l"]
     peak = {name: np.maximum(np.abs(col[f"{name}_r"]), np.abs(col[f"{name}_l"])) for name in ("i", "u", "tau_c")}
