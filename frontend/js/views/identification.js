@@ -1,6 +1,7 @@
 // A stored identification: /identifications/{id} — the estimates with their confidence intervals (or why the
 // log does not give one), what the torques never separate, the held-out prediction of the identified robot
-// against the base, the residual plot (the server's figure), the identified robot and its file, delete.
+// against the base, the residual plot (the server's figure), the identified robot (simulated on any scenario from
+// /new) and its file, delete.
 
 import { ApiError, get } from "../api.js";
 import { confirmDeletion } from "../deletion.js";
@@ -75,6 +76,8 @@ export async function render(root, { params, navigate }) {
     section("Residuals", figure),
     item.motors && Array.isArray(item.motors.estimates) ? motorsSection(item.motors) : null,
     section("The identified robot", robotTable(item.robot),
+      h("p", {}, h("a", { href: `/new?identification=${id}`, "data-nav": true, class: "button primary", "data-action": "simulate-robot" },
+        "Simulate with this robot"), " — a new experiment on any scenario, with this robot", item.motors && item.motors.motor ? " and its motors" : null, "."),
       h("p", {}, download, " — a scenario names it as ", h("code", {}, 'robot = "myrobot.toml"'), "."),
       h("details", {}, h("summary", {}, "The robot file"), h("pre", { class: "json", "data-role": "robot-file" }, item.robot_file))),
     h("div", { class: "form-actions" }, remove),

@@ -1,6 +1,7 @@
 // New experiment: /new — a preset or a hand-written scenario, one controller or all registered, optionally
 // GA-tuned first. A scenario preset leaves the controller choice alone; runs are named per controller.
-// Validation messages from the API appear next to the field they name.
+// Validation messages from the API appear next to the field they name. ?identification=5 takes a stored
+// identification's robot (identified_robot.js), kept when a scenario preset is loaded.
 
 import { get, query } from "../api.js";
 import { controllerCatalog, orderedControllers, robotCatalog, trajectoryCatalog } from "../catalog.js";
@@ -10,6 +11,7 @@ import { isTerminal, jobLine } from "../jobs.js";
 import { submitExperiment } from "./experiment_submit.js";
 import { clearFieldErrors } from "./field_errors.js";
 import { GainsForm } from "./gains_form.js";
+import { identifiedRobot } from "./identified_robot.js";
 import { presetPicker, scenarioName } from "./presets.js";
 import { ScenarioForm } from "./scenario_form.js";
 import { TuningForm } from "./tuning_form.js";
@@ -21,6 +23,7 @@ export async function render(root, { navigate, query: search }) {
   const scenario = new ScenarioForm(await trajectoryCatalog(), await robotCatalog());
   const gains = new GainsForm(catalog);
   const tuning = new TuningForm();
+  const identified = search.get("identification") ? await identifiedRobot(search.get("identification"), scenario) : null;
 
   const boxes = Object.fromEntries(controllers.map((c) => [c, h("input", { type: "checkbox", name: "controllers", value: c, checked: true })]));
   const tune = h("input", { type: "checkbox", name: "tune" });
@@ -48,6 +51,7 @@ export async function render(root, { navigate, query: search }) {
         h("span", { class: "swatch", style: { background: controllerColour(c) } }), " ", controllerLabel(c))),
       " ", h("button", { type: "button", class: "link", onclick: only(controllers) }, "all"),
       controllers.map((c) => h("button", { type: "button", class: "link", onclick: only([c]) }, `only ${controllerLabel(c)}`))),
+    identified ? identified.node : null,
     scenario.node,
     h("fieldset", {}, h("legend", {}, "Gains"),
       h("label", { class: "inline" }, tune, " Tune each controller by GA first, then run it with the tuned gains"),
@@ -84,6 +88,7 @@ export async function render(root, { navigate, query: search }) {
     // A scenario preset sets the scenario only: the controllers stay as chosen, and its name loses its own
     // controller's label (each run's name starts with its controller's, see wmrlab.jobs.run_names).
     scenario.load({ ...sc, name: scenarioName(sc.name, controller) });
+    if (identified) identified.apply();
     if (isTuning && controller && boxes[controller]) only([controller])();
     // Gains only from a file that sets them (a tuning's bounds, a scenario's own gains): typed ones stay.
     if (controller && catalog[controller] && (isTuning || sc.gains)) {

@@ -98,6 +98,14 @@ export class RealismForm {
     this.refresh();
   }
 
+  /** A DC motor per wheel with `motor`'s constants (a table of MOTOR_FIELDS), or, with null, the default
+   * actuator with blank motor fields. */
+  useMotor(motor) {
+    this.actuator.value = motor ? "dc_motor" : "";
+    for (const [k] of MOTOR_FIELDS) this.inputs[`actuator.${k}`].value = motor && motor[k] != null ? String(motor[k]) : "";
+    this.refresh();
+  }
+
   /** Add the filled-in layers to `out` (a scenario request body whose robot and plant tables are set). */
   apply(out) {
     const read = (path) => {

@@ -40,6 +40,7 @@ export class ScenarioForm {
     this.trajectoryNote = h("div", { class: "hint" });
     this.trajectoryType.addEventListener("change", () => this.showTrajectory({}));
     this.inputs = {};
+    this.carried = {};  // robot table entries the form has no field for (useRobot), sent as they are
     const add = (path, label, placeholder, hint, extra) => {
       this.inputs[path] = input(path, placeholder, "", extra);
       return field(path, label, this.inputs[path], hint);
@@ -60,7 +61,7 @@ export class ScenarioForm {
       h("fieldset", {}, h("legend", {}, "Disturbance τ_d = A·sin(f t) on both wheels"),
         h("div", { class: "field-row" }, add("disturbance.amplitude", "A [N·m]", 0, "the thesis uses 4"), add("disturbance.frequency", "f [rad/s]", 2))),
       this.realism.node,
-      h("details", {}, h("summary", {}, "Robot (nominal model, Table 3.1)"),
+      this.robotBox = h("details", {}, h("summary", {}, "Robot (nominal model, Table 3.1)"),
         h("div", { class: "field-row" }, ROBOT_FIELDS.map(([k, label, p]) => add(`robot.${k}`, label, p, k === "torque_limit" ? "blank: no saturation; thesis lists 20.45" : null)))),
       h("details", {}, h("summary", {}, "Plant (the simulated robot, where it differs: model uncertainty)"),
         h("div", { class: "field-row" }, ROBOT_FIELDS.map(([k, label]) => add(`plant.${k}`, label, "= robot")))),
@@ -99,9 +100,22 @@ export class ScenarioForm {
     return path.startsWith("trajectory.") && parameters.some((p) => `trajectory.${p.name}` === path && p.kind === "expression");
   }
 
+  /** The robot table `robot` (with no preset): its figures in the robot fields, the entries the form has no
+   * field for (wheel_inertia, wheel_friction, friction_smoothing) carried as they are; `motor`, a DC motor's
+   * constants or null, in the actuator's fields. useRobot(null) blanks them all (a chosen preset stays). */
+  useRobot(robot, motor = null) {
+    const table = robot || {};
+    for (const [k] of ROBOT_FIELDS) this.inputs[`robot.${k}`].value = table[k] === undefined || table[k] === null ? "" : String(table[k]);
+    this.carried = Object.fromEntries(Object.entries(table).filter(([k, v]) => !ROBOT_FIELDS.some(([f]) => f === k) && v !== null));
+    if (robot) this.realism.preset.value = "";
+    this.realism.useMotor(motor);
+    this.robotBox.open = Boolean(robot);
+  }
+
   /** Fill the form from a scenario document (a preset or a stored run's scenario). */
   load(scenario) {
     for (const el of Object.values(this.inputs)) el.value = "";
+    this.carried = {};
     const t = scenario.trajectory || {};
     this.trajectoryType.value = this.trajectories[t.type] ? t.type : this.trajectoryType.options[0].value;
     this.showTrajectory(t);
@@ -149,8 +163,8 @@ export class ScenarioForm {
     const table = (prefix, keys) => filledTable(read, prefix, keys);
     const disturbance = table("disturbance", ["amplitude", "frequency"]);
     if (disturbance) out.disturbance = disturbance;
-    const robot = table("robot", ROBOT_FIELDS.map(([k]) => k));
-    if (robot) out.robot = robot;
+    const robot = { ...table("robot", ROBOT_FIELDS.map(([k]) => k)), ...this.carried };
+    if (Object.keys(robot).length) out.robot = robot;
     const plant = table("plant", ROBOT_FIELDS.map(([k]) => k));
     if (plant) out.plant = plant;
     if (this.dynamics.value !== "appendix") out.dynamics = this.dynamics.value;
