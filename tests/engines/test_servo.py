@@ -113,3 +113,20 @@ def test_the_wheels_follow_the_lag_of_the_setpoints_the_run_sent(runs):
         setpoints = np.clip((mj["v_c"] + sign * half_track * mj["omega_c"]) / r, -top, top)
         lag = _lag(setpoints, 0.0, a)
         assert np.abs(wheel - lag)[settled].max() < 1e-3 * np.abs(wheel).max()
+
+
+def test_a_tunings_validation_and_a_campaigns_engine_axis_take_the_servo_to_mujoco():
+    from wmrlab.campaigns.quantities import apply_to_setup
+    from wmrlab.scenario import ScenarioSpec
+    from wmrlab.tuning import TuningSpec
+    from wmrlab.tuning.validation import validate_gains
+
+    scenario = {"robot": "turtlebot3_burger", "duration": 0.5, "control": {"rate": 30.0},
+                "actuator": {"type": "velocity_servo"}, "trajectory": {"type": "circle", "radius": 0.5, "omega": 0.2}}
+    spec = TuningSpec.parse({"controller": "bsc", "objective": "rms_epose", "scenario": scenario})
+    dynamic = {"k1": 5.0, "k2": 5.0}  # genes the servo does not use
+    sets = [{"kx": 2.0, "ky": 30.0, "kth": 5.0, **dynamic}, {"kx": 0.5, "ky": 2.0, "kth": 1.0, **dynamic}]
+    out = validate_gains(spec, sets)
+    assert len(out["sets"]) == 2 and all(entry["ratio"] == pytest.approx(1.0, rel=0.01) for entry in out["sets"])
+    setup = apply_to_setup(ScenarioSpec.parse({**scenario, "controller": "bsc"}).to_setup(), {"plant.engine": 1.0})
+    assert setup.engine.name == "mujoco" and setup.actuator == SERVO
