@@ -7,7 +7,8 @@ baseline.
 - Agreement: the largest distance between the MuJoCo robot and wmrlab's over the run, over the distance
   travelled, on a gentle circle (0.1 m/s) with wheel–ground friction 1 (target < 1 %), and with friction 0.1
   and aggressive gains (all five BSC gains at 100), where the wheels must slip; the median slip of each; and
-  with the Burger's DC motors on both plants (BSC with k1 = k2 = 5), with their RMS currents.
+  with the Burger's DC motors on both plants (BSC with k1 = k2 = 5), with their RMS currents; and with its
+  velocity servo on both plants, with their RMS e_pose and peak servo torques.
 - Validation of a tuning's 10 best gain sets in MuJoCo (`wmrlab.tuning.validation`, a 10-s Burger scenario
   each; target ≤ 2 s) against the same 10 in wmrlab's own model; the note gives Spearman's rho of the two.
 """
@@ -39,7 +40,7 @@ def figures(quick: bool) -> list[dict]:
     except ImportError:
         return [{"name": "MuJoCo as the plant", "value": float("nan"), "unit": "s",
                  "note": "not measured: needs the mujoco package, pip install 'wmrlab[mujoco]'"}]
-    return [_speed(quick), *_agreement(), _motor_agreement(), _validation(quick)]
+    return [_speed(quick), *_agreement(), _motor_agreement(), _servo_agreement(), _validation(quick)]
 
 
 def _burger(gains=None) -> SimulationSetup:
@@ -113,6 +114,20 @@ def _motor_agreement() -> dict:
             "note": f"target < 1 %; BSC with k1 = k2 = 5; RMS current {rms[0]:.4f} A in MuJoCo, {rms[1]:.4f} A in "
                     f"wmrlab's model; electrical energy {in_engine.metrics.electrical_energy:.2f} J and "
                     f"{in_own.metrics.electrical_energy:.2f} J"}
+
+
+def _servo_agreement() -> dict:
+    preset = robots.get("turtlebot3_burger")
+    own = replace(_burger(), actuator=preset.servo)
+    in_engine, in_own = simulate(replace(own, engine=PlantEngine())), simulate(own)
+    gap, distance = _gap(in_engine, in_own)
+    rms = [run.metrics.rms_epose for run in (in_engine, in_own)]
+    peak = [run.metrics.peak_torque for run in (in_engine, in_own)]
+    return {"name": "MuJoCo against wmrlab's model, TurtleBot3 Burger with its velocity servo, gentle circle",
+            "value": 100 * gap / distance, "unit": "% of the distance",
+            "note": f"target < 1 %; RMS e_pose {1000 * rms[0]:.3f} mm in MuJoCo, {1000 * rms[1]:.3f} mm in wmrlab's "
+                    f"model; peak servo torque {peak[0]:.3f} and {peak[1]:.3f} N·m (limit "
+                    f"{preset.servo.servo_torque_limit:g})"}
 
 
 VALIDATED = 10

@@ -358,12 +358,12 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
         count += 1
         if k == n:
             break
-        for _ in range(substeps):
+        for step in range(substeps):
             dist = amplitude * math.sin(frequency * data.time) if amplitude else 0.0
-            if motors is None:
-                torques = _wheel_torques(robot, held, None, servo)
-            else:
+            if motors is not None:
                 torques = [motors.step(j, held[2 + j], speed) for j, speed in enumerate(robot.wheel_speeds())]
+            else:  # at the first step those just recorded, at the same state
+                torques = wheel if step == 0 else _wheel_torques(robot, held, None, servo)
             data.ctrl[robot.actuators[0]] = robot.signs[0] * (torques[0] + dist)
             data.ctrl[robot.actuators[1]] = robot.signs[1] * (torques[1] + dist)
             mujoco.mj_step(m, data)
