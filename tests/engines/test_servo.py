@@ -1,6 +1,6 @@
-"""The realism layer's velocity servo on MuJoCo's wheel joints: a held setpoint step followed as the first-order
-lag's closed form at the joints' own speeds, the torque within its limit when the limit binds, and a TurtleBot3
-Burger in velocity mode against wmrlab's own plant with the same servo."""
+"""The realism layer's velocity servo on MuJoCo's wheel joints: a held setpoint step followed as the
+first-order lag's closed form at the joints' own speeds, the torque within its limit when the limit binds,
+and a TurtleBot3 Burger in velocity mode against wmrlab's own plant with the same servo."""
 
 from __future__ import annotations
 
@@ -23,7 +23,7 @@ from wmrlab.scenario.robots.turtlebot3_burger import PRESET
 
 DT = 1.0 / 990.0  # 33 steps per sample of the 30-Hz controller
 SERVO = PRESET.servo  # T_v 50 ms, speed limit 5.97 rad/s, torque limit 1.4 N·m
-SETTLED = 0.1  # s: the contacts have settled (the robot starts unloaded on its wheels) and the start's lag decayed
+SETTLED = 0.1  # s: the contacts settled (the robot starts unloaded on its wheels), the start's lag decayed
 
 
 def _setup(servo=SERVO, duration: float = 5.0) -> SimulationSetup:
@@ -32,7 +32,8 @@ def _setup(servo=SERVO, duration: float = 5.0) -> SimulationSetup:
 
 
 def _lag(setpoints: np.ndarray, start: float, a: float) -> np.ndarray:
-    """The first-order lag's exact samples for setpoints held over each step: φ̇_{k+1} = φ̇_k + a (φ̇*_k − φ̇_k)."""
+    """The first-order lag's exact samples for setpoints held over each step:
+    φ̇_{k+1} = φ̇_k + a (φ̇*_k − φ̇_k)."""
     out = np.empty(len(setpoints))
     out[0] = start
     for k in range(len(setpoints) - 1):
@@ -62,12 +63,13 @@ def _step_response(servo, before, after, seconds_before=0.5, seconds_after=0.25)
 
 
 def test_a_setpoint_step_is_followed_as_the_lags_closed_form_at_the_wheel_joints():
-    # rolling at 0.1 m/s turning left, then turning right as fast: one wheel steps up, the other down, by 2.4 rad/s
+    # rolling at 0.1 m/s turning left, then turning right as fast: a wheel steps up, the other down, 2.4 rad/s
     speeds, torques, setpoints = _step_response(SERVO, (0.1, 0.5), (0.1, -0.5))
     t = DT * np.arange(len(speeds))
     for wheel in (0, 1):
-        closed = setpoints[wheel] + (speeds[0, wheel] - setpoints[wheel]) * np.exp(-t / SERVO.speed_time_constant)
-        step = abs(setpoints[wheel] - speeds[0, wheel])
+        start, target = speeds[0, wheel], setpoints[wheel]
+        closed = target + (start - target) * np.exp(-t / SERVO.speed_time_constant)
+        step = abs(target - start)
         assert step > 2.0  # rad/s
         assert np.abs(speeds[:, wheel] - closed).max() < 0.002 * step
     assert np.abs(torques).max() < SERVO.servo_torque_limit  # the limit did not bind
@@ -75,7 +77,8 @@ def test_a_setpoint_step_is_followed_as_the_lags_closed_form_at_the_wheel_joints
 
 def test_a_binding_torque_limit_clips_the_servo_and_slows_the_wheels():
     tight = replace(SERVO, servo_torque_limit=0.3)  # a start to 0.15 m/s takes some 0.5 N·m per wheel
-    speeds, torques, setpoints = _step_response(tight, (0.0, 0.0), (0.15, 0.0), seconds_before=0.05, seconds_after=0.6)
+    speeds, torques, setpoints = _step_response(tight, (0.0, 0.0), (0.15, 0.0), seconds_before=0.05,
+                                                seconds_after=0.6)
     assert np.abs(torques).max() == pytest.approx(tight.servo_torque_limit, rel=1e-12)
     assert np.isclose(np.abs(torques), tight.servo_torque_limit).mean() > 0.2
     t = DT * np.arange(len(speeds))
@@ -122,11 +125,14 @@ def test_a_tunings_validation_and_a_campaigns_engine_axis_take_the_servo_to_mujo
     from wmrlab.tuning.validation import validate_gains
 
     scenario = {"robot": "turtlebot3_burger", "duration": 0.5, "control": {"rate": 30.0},
-                "actuator": {"type": "velocity_servo"}, "trajectory": {"type": "circle", "radius": 0.5, "omega": 0.2}}
+                "actuator": {"type": "velocity_servo"},
+                "trajectory": {"type": "circle", "radius": 0.5, "omega": 0.2}}
     spec = TuningSpec.parse({"controller": "bsc", "objective": "rms_epose", "scenario": scenario})
     dynamic = {"k1": 5.0, "k2": 5.0}  # genes the servo does not use
     sets = [{"kx": 2.0, "ky": 30.0, "kth": 5.0, **dynamic}, {"kx": 0.5, "ky": 2.0, "kth": 1.0, **dynamic}]
     out = validate_gains(spec, sets)
-    assert len(out["sets"]) == 2 and all(entry["ratio"] == pytest.approx(1.0, rel=0.01) for entry in out["sets"])
-    setup = apply_to_setup(ScenarioSpec.parse({**scenario, "controller": "bsc"}).to_setup(), {"plant.engine": 1.0})
+    assert len(out["sets"]) == 2
+    assert all(entry["ratio"] == pytest.approx(1.0, rel=0.01) for entry in out["sets"])
+    base = ScenarioSpec.parse({**scenario, "controller": "bsc"}).to_setup()
+    setup = apply_to_setup(base, {"plant.engine": 1.0})  # the axis's index of MuJoCo
     assert setup.engine.name == "mujoco" and setup.actuator == SERVO

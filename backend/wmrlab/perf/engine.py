@@ -125,8 +125,8 @@ def _servo_agreement() -> dict:
     peak = [run.metrics.peak_torque for run in (in_engine, in_own)]
     return {"name": "MuJoCo against wmrlab's model, TurtleBot3 Burger with its velocity servo, gentle circle",
             "value": 100 * gap / distance, "unit": "% of the distance",
-            "note": f"target < 1 %; RMS e_pose {1000 * rms[0]:.3f} mm in MuJoCo, {1000 * rms[1]:.3f} mm in wmrlab's "
-                    f"model; peak servo torque {peak[0]:.3f} and {peak[1]:.3f} N·m (limit "
+            "note": f"target < 1 %; RMS e_pose {1000 * rms[0]:.3f} mm in MuJoCo, {1000 * rms[1]:.3f} mm in "
+                    f"wmrlab's model; peak servo torque {peak[0]:.3f} and {peak[1]:.3f} N·m (limit "
                     f"{preset.servo.servo_torque_limit:g})"}
 
 

@@ -314,9 +314,11 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
     motors = WheelMotors(setup.actuator, m.opt.timestep) if setup.actuator.is_motor else None
     if motors is not None:
         m.dof_damping[robot.dofadr] += motors.damping
-    servo = WheelServo(loop, P, realism_vector(setup), plant, m.opt.timestep) if setup.actuator.is_servo else None
+    servo = None
+    if setup.actuator.is_servo:
+        servo = WheelServo(loop, P, realism_vector(setup), plant, m.opt.timestep)
     vc = wc = v_m = w_m = 0.0
-    held = (0.0,) * 6  # torque commands (a servo's setpoints), voltages, whether the current and voltage limit clip
+    held = (0.0,) * 6  # torque commands (a servo's setpoints), voltages, whether the current/voltage limit clip
     th = setup.initial_pose[2]
     count = 0
     for k in range(n + 1):
@@ -347,13 +349,14 @@ def simulate(setup: SimulationSetup, ref: np.ndarray, gain_row: np.ndarray | Non
             if servo is not None:
                 queue.append((*servo.setpoints(vc, wc), 0.0, 0.0, 0.0, 0.0))
             else:
-                queue.append(_command(loop._computed_torque(u1, u2, v_m, w_m, P), speeds, setup.actuator, motors))
+                tau = loop._computed_torque(u1, u2, v_m, w_m, P)
+                queue.append(_command(tau, speeds, setup.actuator, motors))
             if sample >= delay:
                 held = queue.pop(0)
         robot.record(raw[k], wheels)
         wheel = _wheel_torques(robot, held, motors, servo)
         currents = motors.currents if motors is not None else (0.0, 0.0)
-        applied = wheel if servo is not None else held[:2]  # a servo's command being applied is its own torque
+        applied = wheel if servo is not None else held[:2]  # the command a servo applies: its own torque
         commands[k] = vc, wc, *applied, v_m, w_m, *currents, *held[2:4], *wheel, *held[4:]
         count += 1
         if k == n:
@@ -377,8 +380,8 @@ _COMMANDS = ("v_c", "omega_c", "tau_c_r", "tau_c_l", "v_m", "omega_m", "i_r", "i
 
 
 def _wheel_torques(robot, held, motors, servo) -> tuple[float, float]:
-    """The wheel torques now: the motors' N_g k_m i, the servo's towards its held setpoints at the wheel joints'
-    speeds, else the held torque commands."""
+    """The wheel torques now: the motors' N_g k_m i, the servo's towards its held setpoints at the wheel
+    joints' speeds, else the held torque commands."""
     if servo is not None:
         return servo.torques(held[:2], robot.wheel_speeds())
     return motors.wheel_torques() if motors is not None else held[:2]

@@ -1,5 +1,5 @@
-"""The realism layer's velocity servo between the held wheel-speed setpoints and the torque on an engine's wheel
-joint.
+"""The realism layer's velocity servo between the held wheel-speed setpoints and the torque on an engine's
+wheel joint.
 
 The same law as wmrlab's own realistic loop (`realistic_kernel._setpoints`, `_servo_torques`, called here from
 the controller's compiled module): the setpoints are (v_c ± L ω_c)/r within ±the speed limit, and the servo
@@ -28,7 +28,8 @@ def step_time_constant(time_constant: float, h: float) -> float:
 
 
 class WheelServo:
-    """The two wheels' speed loops (right, left) of `loop` (the controller's compiled module), stepped at `h`."""
+    """The two wheels' speed loops (right, left) of `loop` (the controller's compiled module), stepped at
+    `h`."""
 
     def __init__(self, loop, P: np.ndarray, R: np.ndarray, plant: RobotParams, h: float):
         self._setpoints, self._torques = loop._setpoints, loop._servo_torques
@@ -44,5 +45,5 @@ class WheelServo:
     def torques(self, setpoints, wheel_speeds) -> tuple[float, float]:
         """τ_R, τ_L of the speed loops at the wheels' speeds (φ̇_R, φ̇_L) towards the held setpoints."""
         (speed_r, speed_l), r, half_track = wheel_speeds, self.wheel_radius, self.half_track
-        v, w = 0.5 * r * (speed_r + speed_l), 0.5 * r * (speed_r - speed_l) / half_track  # gives back φ̇_R, φ̇_L
+        v, w = 0.5 * r * (speed_r + speed_l), 0.5 * r * (speed_r - speed_l) / half_track  # → φ̇_R, φ̇_L again
         return self._torques(setpoints[0], setpoints[1], v, w, self.P, self.R)
