@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Every dependency at the lowest version pyproject.toml allows, in a venv of its own, with wmrlab installed from
 # this checkout as a wheel would be (not editable), then a smoke subset of the tests against it: simulate,
-# reproduce, tune, db upgrade, serve with one job and its Server-Sent
-# Events, the Python API. A lower bound that does not hold fails here. Usage: scripts/test-lowest-versions.sh [PYTHON] (default python3).
+# reproduce, tune, db upgrade, serve with one job and its Server-Sent Events, the Python API, robot logs (the
+# bags rosbags reads and writes). A lower bound that does not hold fails here.
+# Usage: scripts/test-lowest-versions.sh [PYTHON] (default python3).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON="${1:-python3}"
@@ -14,10 +15,10 @@ INPUTS="$(cat pyproject.toml scripts/lowest_constraints.py scripts/test-lowest-v
 if [ "$(cat "$VENV/inputs" 2>/dev/null)" != "$INPUTS" ]; then
     "$PYTHON" -m venv --clear "$VENV"
     "$VENV/bin/pip" install --quiet --upgrade pip
-    "$VENV/bin/python" scripts/lowest_constraints.py notebook > "$VENV/lowest-constraints.txt"
+    "$VENV/bin/python" scripts/lowest_constraints.py notebook logs > "$VENV/lowest-constraints.txt"
     echo "lowest versions:" $(cat "$VENV/lowest-constraints.txt")
     # The constraints pin wmrlab's own dependencies; their dependencies and the test runner resolve as pip likes.
-    "$VENV/bin/pip" install --quiet -c "$VENV/lowest-constraints.txt" '.[notebook]' 'pytest>=8.0' 'pytest-xdist>=3.5'
+    "$VENV/bin/pip" install --quiet -c "$VENV/lowest-constraints.txt" '.[notebook,logs]' 'pytest>=8.0' 'pytest-xdist>=3.5'
     echo "$INPUTS" > "$VENV/inputs"
 else
     echo "lowest versions (venv reused, wmrlab reinstalled):" $(cat "$VENV/lowest-constraints.txt")
@@ -37,4 +38,4 @@ export WMRLAB_TEST_CONTROLLERS="${WMRLAB_TEST_CONTROLLERS:-bsc bsc_pid bsc_npid}
 exec "$VENV/bin/python" -m pytest -x -q -p no:cacheprovider -n "${TEST_WORKERS:-auto}" --dist loadgroup --durations=10 \
     tests/cli/test_simulate.py tests/cli/test_reproduce.py tests/cli/test_tune.py tests/cli/test_conventions.py \
     tests/cli/test_presets.py tests/db/test_migrate.py tests/api/test_jobs_routes.py tests/api/test_docs_routes.py \
-    tests/lab tests/tuning/test_tpe_batch.py -k 'not postgresql'
+    tests/lab tests/logs tests/tuning/test_tpe_batch.py -k 'not postgresql'
