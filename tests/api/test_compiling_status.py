@@ -31,8 +31,13 @@ def service(tmp_path):
 
 def compiling(client: TestClient, job_id: int) -> dict | None:
     one = client.get(f"/api/jobs/{job_id}").json()["compiling"]
-    listed = [j for j in client.get("/api/jobs").json()["items"] if j["id"] == job_id]
-    assert listed[0]["compiling"] == one  # the jobs table says what the job page says
+    listed = [j for j in client.get("/api/jobs").json()["items"] if j["id"] == job_id][0]["compiling"]
+    if one is None or listed is None:
+        assert listed == one
+        return one
+    # the jobs table says what the job page says; the elapsed time as of its own, later, request
+    assert {**listed, "elapsed_seconds": None} == {**one, "elapsed_seconds": None}
+    assert listed["elapsed_seconds"] >= one["elapsed_seconds"]
     return one
 
 
