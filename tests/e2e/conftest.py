@@ -186,6 +186,28 @@ def page(browser, request):
     assert not errors, f"script errors in the page: {errors}"
 
 
+LOG_TAIL = 60  # lines of a server's log a failed test's report carries
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """A failed test's report carries what its servers logged last and the text its page showed."""
+    report = (yield).get_result()
+    if not report.failed:
+        return
+    for name in SERVER_FIXTURES:
+        running = item.funcargs.get(name)
+        if running is not None:
+            lines = running.log.read_text(errors="replace").splitlines()[-LOG_TAIL:]
+            report.sections.append((f"{name}: the last {len(lines)} lines of {running.log}", "\n".join(lines)))
+    page = item.funcargs.get("page")
+    if page is not None and not page.is_closed():
+        try:
+            report.sections.append((f"the page at {page.url}", page.inner_text("body", timeout=2_000)))
+        except Exception as exc:  # a page that cannot be read still leaves its failure reported
+            report.sections.append(("the page", f"could not be read: {exc}"))
+
+
 @pytest.fixture(scope="session")
 def artifacts_dir() -> Path:
     ARTIFACTS.mkdir(parents=True, exist_ok=True)

@@ -3,6 +3,7 @@ the thesis's and the machine-tuned gains, as the API computed them; the rankings
 
 from __future__ import annotations
 
+import re
 import time
 
 from tests.e2e.test_browser_accessibility import CURRENT
@@ -61,3 +62,38 @@ def test_the_machine_views_downloads_are_the_apis_tables(page, server):
     with page.expect_download() as info:
         page.click("[data-download=table-csv]")
     assert info.value.suggested_filename == "wmrlab-thesis-realistic-100hz.csv"
+
+
+_COMPARISON = re.compile(r".*/api/thesis/realistic(\?.*)?$")
+
+
+def test_a_lost_answer_is_asked_again_and_a_failed_computation_can_be_computed_again(page, server):
+    data = _computed(server)
+    answers: list[str] = []
+
+    def first_lost_then_busy(route):
+        answers.append("lost" if not answers else "busy" if len(answers) == 1 else "served")
+        if answers[-1] == "lost":
+            route.abort("connectionreset")
+        elif answers[-1] == "busy":
+            route.fulfill(status=503, json={"detail": "busy"})
+        else:
+            route.continue_()
+
+    page.route(_COMPARISON, first_lost_then_busy)
+    page.goto(server.url("/thesis/realistic"))
+    page.wait_for_selector(".notice-warn:has-text('asking again')")
+    page.wait_for_selector("[data-realistic-table='5.15']")
+    assert answers[:3] == ["lost", "busy", "served"]
+    assert page.locator(".notice-warn").count() == 0
+
+    page.unroute(_COMPARISON)
+    failed = {"field": "rate", "value": 100.0, "message": "the computation failed: BrokenProcessPool: worker died"}
+    page.route(_COMPARISON, lambda route: route.fulfill(status=500, json={"detail": [failed]}), times=1)
+    page.reload()
+    alert = page.wait_for_selector("[role=alert]")
+    assert "rate: the computation failed: BrokenProcessPool: worker died" in alert.inner_text()
+    page.click("[data-action=compute-again]")
+    page.wait_for_selector("[data-realistic-table='5.15']")
+    shown = page.locator("[data-realistic-table='5.10'] tbody tr").count()
+    assert shown == sum(r["table"] == "5.10" for r in data["rows"])

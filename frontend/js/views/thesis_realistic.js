@@ -3,7 +3,8 @@
 // same layers at the thesis's GA budget: which controllers survive, which ranking holds, peak current and
 // electrical energy (GET /api/thesis/realistic, computed once per rate on the server; 202 while computing).
 
-import { get, query } from "../api.js";
+import { query } from "../api.js";
+import { pollComputed } from "../computed.js";
 import { controllerColour, controllerLabel } from "../controllers.js";
 import { h, link, notice, replace, section } from "../dom.js";
 import { num, pose } from "../format.js";
@@ -123,33 +124,28 @@ export async function render(root, { query: params }) {
       link("/thesis", "The thesis's own model"), " is the continuous one with unlimited torque."));
   const body = h("div", {}, h("p", { class: "muted", "data-state": "computing" }, "Simulating and tuning on the server…"));
   root.append(body);
-  let timer = null;
   let stopped = false;
-  const load = async () => {
-    let data;
-    try {
-      data = await get(`/thesis/realistic${query({ rate })}`);
-    } catch (err) {
-      replace(body, notice("error", err.message));
-      return;
-    }
-    if (stopped) return;
-    if (data.status !== "ready") {
-      replace(body, h("p", { class: "muted", "data-state": "computing" }, `Simulating Tables 5.10–5.15 and tuning three controllers at ${num(data.rate)} Hz on the server… (this page updates itself)`));
-      timer = setTimeout(load, POLL_MS);
-      return;
-    }
-    replace(body, page(data));
-    root.dataset.ready = "true";
-    body.querySelector("[data-action=run-mujoco]").addEventListener("click", (event) => {
-      event.target.disabled = true;
-      event.target.textContent = "Simulating every run in MuJoCo on the server…";
-      fillMujoco(body, data.rate, () => stopped);
-    });
-  };
+  const computing = (at) => h("p", { class: "muted", "data-state": "computing" }, `Simulating Tables 5.10–5.15 and tuning three controllers${at === undefined ? "" : ` at ${num(at)} Hz`} on the server… (this page updates itself)`);
+  const load = () => pollComputed(`/thesis/realistic${query({ rate })}`, {
+    interval: POLL_MS,
+    stopped: () => stopped,
+    onWaiting: (data, err) => replace(body, data ? computing(data.rate) : [computing(rate),
+      notice("warn", `The server did not answer (${err.message}); asking again.`)]),
+    onFailed: (err) => replace(body, notice("error", err.message, " ",
+      h("button", { type: "button", "data-action": "compute-again", onclick: () => { replace(body, computing(rate)); load(); } },
+        "Compute again"))),
+    onReady: (data) => {
+      replace(body, page(data));
+      root.dataset.ready = "true";
+      body.querySelector("[data-action=run-mujoco]").addEventListener("click", (event) => {
+        event.target.disabled = true;
+        event.target.textContent = "Simulating every run in MuJoCo on the server…";
+        fillMujoco(body, data.rate, () => stopped);
+      });
+    },
+  });
   await load();
   return () => {
     stopped = true;
-    if (timer) clearTimeout(timer);
   };
 }
