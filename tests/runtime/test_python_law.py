@@ -1,6 +1,7 @@
 """A controller whose law runs in Python: registered like the others, marked as outside the compiled loop, and
 simulated by the realistic loop's plant with its `step` called at the control rate — BSC stepped from Python
-gives the compiled BSC's run."""
+gives the compiled BSC's run, on torque and DC-motor drives and on a velocity servo through its velocity
+command; a law without one is refused a servo."""
 
 from __future__ import annotations
 
@@ -16,7 +17,8 @@ from wmrlab.core.robot import RobotParams
 from wmrlab.core.sensors import Sensors
 from wmrlab.core.setup import SimulationSetup
 from wmrlab.core.simulate import simulate, simulate_batch
-from wmrlab.core.trajectories import Eight
+from wmrlab.core.trajectories import Eight, Linear
+from wmrlab.errors import SpecError
 from tests.runtime import python_bsc
 
 
@@ -34,6 +36,16 @@ def pair(**layers):
     return SimulationSetup("bsc", **common), SimulationSetup("python_bsc", **common)  # the same default gains
 
 
+def assert_same_run(a, b):
+    """b (stepped from Python) is a (compiled): the same channels, series and metrics."""
+    assert b.channel_names == a.channel_names and b.series.shape == a.series.shape
+    np.testing.assert_allclose(b.series, a.series, rtol=1e-12, atol=1e-12)
+    for name, value in a.metrics.as_dict().items():
+        expected = value if value is None or isinstance(value, bool) else pytest.approx(value, rel=1e-9, abs=1e-12)
+        assert b.metrics.as_dict()[name] == expected, name
+    assert b.notes and "slower" in b.notes[0] and not a.notes
+
+
 def test_it_is_marked_as_running_outside_the_compiled_loop():
     assert controllers.get("python_bsc").compiled is False
     assert [c.name for c in controllers.built_in() if not c.compiled] == ["nmpc"]  # NMPC runs in Python
@@ -46,13 +58,29 @@ def test_it_is_marked_as_running_outside_the_compiled_loop():
 ], ids=["encoders-delay", "dc-motor"])
 def test_bsc_stepped_from_python_runs_as_the_compiled_bsc(layers):
     compiled, stepped = pair(**layers)
+    assert_same_run(simulate(compiled), simulate(stepped))
+
+
+def test_on_a_velocity_servo_its_velocity_command_drives_the_servo_as_the_compiled_bscs():
+    """The law's (v_c, ω_c) become the servo's setpoints; the torques recorded are the servo's, its own limit
+    binding for part of the turn."""
+    servo = Actuator("velocity_servo", servo_torque_limit=5.0)
+    compiled, stepped = pair(control=SampledControl(250.0, delay=1), sensors=Sensors(encoder_ticks=4096),
+                             actuator=servo)
     a, b = simulate(compiled), simulate(stepped)
-    assert b.channel_names == a.channel_names and b.series.shape == a.series.shape
-    np.testing.assert_allclose(b.series, a.series, rtol=1e-12, atol=1e-12)
-    for name, value in a.metrics.as_dict().items():
-        expected = value if value is None or isinstance(value, bool) else pytest.approx(value, rel=1e-9, abs=1e-12)
-        assert b.metrics.as_dict()[name] == expected, name
-    assert b.notes and "slower" in b.notes[0] and not a.notes
+    assert_same_run(a, b)
+    assert 0.0 < b.metrics.torque_limit_time < 1.0
+    np.testing.assert_array_equal(b["tau_c_r"], b["tau_r"])
+    assert np.abs(b["tau_r"]).max() == pytest.approx(servo.servo_torque_limit)
+
+
+def test_a_law_without_a_velocity_command_is_refused_a_velocity_servo(monkeypatch):
+    monkeypatch.setattr(python_bsc.SteppedBSC, "step", lambda self, *args: self.runtime.step(*args))  # torques only
+    common = dict(duration=0.1, control=SampledControl(50.0), trajectory=Linear(3.0, 4.0))  # v_r = 5, ω_r = 0
+    with pytest.raises(SpecError, match="actuator.type: got 'velocity_servo'; python_bsc .*no velocity command"):
+        simulate(SimulationSetup("python_bsc", actuator=Actuator("velocity_servo"), **common))
+    run = simulate(SimulationSetup("python_bsc", **common))  # on torques v_c, ω_c are the reference's
+    assert np.all(run["v_c"] == 5.0) and np.all(run["omega_c"] == 0.0)
 
 
 def test_continuous_setup_steps_it_every_dt():

@@ -1,10 +1,13 @@
 """The simulation of a controller whose law runs in Python (`wmrlab.core.controllers.python_law`).
 
-The same plant, sampling, sensors, drive, delay and hold as `realistic_kernel.run_realistic` — its compiled
-`_held_stage` (the rates under the held command) and `_drive` (torque → voltage) are called from here, once per
-RK4 stage — with the controller's `step` called from Python at each control instant (every dt for a
-continuous setup). The metrics are computed from the recorded series (`metrics.metrics_from_series`); every
-sample is recorded, so a run's cost is a Python call per step: such runs are slower, and their result says so.
+The same plant, sampling, sensors, drive, servo, delay and hold as `realistic_kernel.run_realistic` — its
+compiled `_measured_velocity` (encoders), `_drive` (torque → voltage), `_setpoints` (a velocity servo's wheel
+speeds) and `_held_stage` (the rates under the held command, once per RK4 stage) are called from here — with
+the controller's `step` called from Python at each control instant (every dt for a continuous setup). On a
+velocity servo the law's velocity command `law.command` = (v_c, ω_c) becomes the held wheel-speed setpoints,
+and the torques recorded are those the servo applies. The metrics are computed from the recorded series
+(`metrics.metrics_from_series`); every sample is recorded, so a run's cost is a Python call per step: such runs
+are slower, and their result says so.
 """
 
 from __future__ import annotations
@@ -32,13 +35,10 @@ def simulate_python(setup: SimulationSetup):
     from wmrlab.core.simulate import kernel_parameters
 
     controller = controllers.get(setup.controller)
-    if setup.actuator.is_servo:
-        raise SpecError("actuator.type", setup.actuator.type,
-                        f"{controller.name} runs in Python and commands torques: allowed: ideal, dc_motor")
     law = controller.python_law(setup)
     law.reset()
     loop = kernel_for(controller)
-    held, drive = loop._held_stage, loop._drive
+    held, drive, measured, setpoints = loop._held_stage, loop._drive, loop._measured_velocity, loop._setpoints
     n, dt = setup.steps, setup.dt
     ref = reference_table(setup.trajectory, dt, n)
     P, R = kernel_parameters(setup), realism_vector(setup)
@@ -46,10 +46,8 @@ def simulate_python(setup: SimulationSetup):
     per_sample = control.steps_per_sample(dt) if control.sampled else 1
     delay, period = control.delay, per_sample * dt
     noise = noise_table(setup) if sensors.pose_noise is not None else None
-    tick, motor = sensors.tick_angle, setup.actuator.is_motor
-    limit = float(P[kernel.P_TORQUE_LIMIT])
-    nominal_r, nominal_track = setup.robot.wheel_radius, setup.robot.half_track
-    plant_r, plant_track = setup.plant_params.wheel_radius, setup.plant_params.half_track
+    motor, servo = setup.actuator.is_motor, setup.actuator.is_servo
+    limit, servo_limit = float(P[kernel.P_TORQUE_LIMIT]), float(R[realistic_kernel.R_SERVO_TORQUE])
 
     s = np.zeros(realistic_kernel.N_REALISTIC_STATE)
     s[:3], s[3:5] = setup.initial_pose, setup.initial_velocity
@@ -70,22 +68,16 @@ def simulate_python(setup: SimulationSetup):
             x_m, y_m, th_m = x, y, th
             if noise is not None:
                 x_m, y_m, th_m = x + noise[sample, 0], y + noise[sample, 1], th + noise[sample, 2]
-            if tick > 0.0:  # as the realistic loop: φ̃ = Δ⌊φ/Δ⌋, backward difference over T_s
-                now_r, now_l = tick * math.floor(p_r / tick), tick * math.floor(p_l / tick)
-                speed_r = (now_r - read_r) / period if sample > 0 else 0.0
-                speed_l = (now_l - read_l) / period if sample > 0 else 0.0
-                read_r, read_l = now_r, now_l
-                v_m = nominal_r * (speed_r + speed_l) / 2.0
-                w_m = nominal_r * (speed_r - speed_l) / (2.0 * nominal_track)
-            else:
-                v_m, w_m = v, w
-                speed_r, speed_l = (v + plant_track * w) / plant_r, (v - plant_track * w) / plant_r
+            v_m, w_m, speed_r, speed_l, read_r, read_l = measured(v, w, p_r, p_l, read_r, read_l, sample, period,
+                                                                  P, R)
             row = ref[2 * k]
             tau_r, tau_l = law.step(t, (x_m, y_m, th_m), (v_m, w_m), tuple(float(value) for value in row))
             tau_r, tau_l = min(max(float(tau_r), -limit), limit), min(max(float(tau_l), -limit), limit)
-            vc, wc = getattr(law, "command", (float(row[3]), float(row[4])))
+            vc, wc = _velocity_command(law, setup, row)
             entry = (tau_r, tau_l, 1.0 if abs(tau_r) >= limit or abs(tau_l) >= limit else 0.0, 0.0, 0.0,
                      tau_r, tau_l)
+            if servo:  # wheel-speed setpoints; the torque limit is the servo's, seen at every step below
+                entry = (*setpoints(vc, wc, P, R), 0.0, 0.0, 0.0, tau_r, tau_l)
             if motor:
                 u_r, cur_r, volt_r = drive(tau_r, speed_r, R)
                 u_l, cur_l, volt_l = drive(tau_l, speed_l, R)
@@ -105,9 +97,13 @@ def simulate_python(setup: SimulationSetup):
             diverged_at = t
             break
         u_r, u_l = (cmd_r, cmd_l) if motor else (0.0, 0.0)
+        tau_cr, tau_cl, torque_limited = applied[5], applied[6], applied[2]
+        if servo:  # what the servo applies, against its own limit
+            tau_cr, tau_cl = wheel_r, wheel_l
+            torque_limited = 1.0 if max(abs(wheel_r), abs(wheel_l)) >= servo_limit else 0.0
         series[k] = (t, x, y, th, xr, yr, thr, v, w, vc, wc, ex, ey, eth, ev, ew, wheel_r, wheel_l, i_r, i_l,
-                     u_r, u_l, v_m, w_m, applied[5], applied[6])
-        flags[k] = applied[2:5]
+                     u_r, u_l, v_m, w_m, tau_cr, tau_cl)
+        flags[k] = (torque_limited, applied[3], applied[4])
         count += 1
         if k == n:
             break
@@ -115,6 +111,19 @@ def simulate_python(setup: SimulationSetup):
     return SimulationResult(setup=setup, series=_channels(setup, series[:count]),
                             metrics=_metrics(setup, series[:count], flags[:count], diverged_at),
                             channel_names=_channel_names(setup), notes=(f"{setup.controller} {SLOWER_NOTE}",))
+
+
+def _velocity_command(law, setup: SimulationSetup, row: np.ndarray) -> tuple[float, float]:
+    """The (v_c, ω_c) the law reports as `command`, else the reference's (v_r, ω_r); a velocity servo needs the
+    law's own."""
+    command = getattr(law, "command", None)
+    if command is not None:
+        return float(command[0]), float(command[1])
+    if setup.actuator.is_servo:
+        raise SpecError("actuator.type", setup.actuator.type,
+                        f"{setup.controller} runs in Python and reports no velocity command (its law sets no "
+                        "`command` = (v_c, ω_c)), which a velocity servo needs: allowed: ideal, dc_motor")
+    return float(row[3]), float(row[4])
 
 
 def _rk4_held(held, s: np.ndarray, k1, cmd_r: float, cmd_l: float, t: float, dt: float, P, R) -> np.ndarray:

@@ -87,6 +87,25 @@ def _drive(tau_c, wheel_speed, R):
 
 
 @njit(inline="always")
+def _measured_velocity(v, w, p_r, p_l, read_r, read_l, sample, period, P, R):
+    """(v_m, ω_m, φ̂_R, φ̂_L, φ̃_R, φ̃_L) at sample number `sample`: the velocity the controller measures, the
+    wheel speeds the drive sees and the encoder readings to keep for the next sample. With encoders
+    (interpretation 2.2) φ̃ = Δ⌊φ/Δ⌋, φ̂ their backward difference over T_s (0 at the first sample) and
+    (v_m, ω_m) from φ̂ with the nominal r, L; without, the true v, ω and wheel speeds (the readings kept)."""
+    tick = R[R_TICK]
+    if tick > 0.0:
+        now_r = tick * math.floor(p_r / tick)
+        now_l = tick * math.floor(p_l / tick)
+        speed_r = (now_r - read_r) / period if sample > 0 else 0.0
+        speed_l = (now_l - read_l) / period if sample > 0 else 0.0
+        r, half_track = P[P_NOMINAL + 2], P[P_NOMINAL + 3]
+        return (r * (speed_r + speed_l) / 2.0, r * (speed_r - speed_l) / (2.0 * half_track), speed_r, speed_l,
+                now_r, now_l)
+    r, half_track = P[P_PLANT + 2], P[P_PLANT + 3]
+    return v, w, (v + half_track * w) / r, (v - half_track * w) / r, read_r, read_l
+
+
+@njit(inline="always")
 def _setpoints(vc, wc, P, R):
     """A velocity servo's wheel-speed setpoints, (v_c ± L ω_c)/r with the nominal r, L, within ±its speed limit."""
     r, half_track, top = P[P_NOMINAL + 2], P[P_NOMINAL + 3], R[R_SERVO_SPEED]
@@ -208,9 +227,6 @@ def run_realistic(s0, ref, G, P, R, noise, series, record, epose, metrics):
     per_sample, delay = int(R[R_STEPS_PER_SAMPLE]), int(R[R_DELAY])
     sampled = per_sample > 0
     period = per_sample * dt
-    tick = R[R_TICK]
-    nominal_r, nominal_track = P[P_NOMINAL + 2], P[P_NOMINAL + 3]
-    plant_r, plant_track = P[P_PLANT + 2], P[P_PLANT + 3]
     x, y, th, v, w, z1, z2, f1, f2 = s0[0], s0[1], s0[2], s0[3], s0[4], s0[5], s0[6], s0[7], s0[8]
     i_r, i_l, p_r, p_l = s0[S_CURRENT], s0[S_CURRENT + 1], s0[S_ANGLE], s0[S_ANGLE + 1]
     queue = np.zeros((delay + 1, Q_SIZE))
@@ -238,19 +254,8 @@ def run_realistic(s0, ref, G, P, R, noise, series, record, epose, metrics):
                 x_m += noise[sample, 0]
                 y_m += noise[sample, 1]
                 th_m += noise[sample, 2]
-            if tick > 0.0:
-                # interpretation 2.2: φ̃ = Δ⌊φ/Δ⌋, backward difference over T_s, 0 at the first sample
-                now_r = tick * math.floor(p_r / tick)
-                now_l = tick * math.floor(p_l / tick)
-                speed_r = (now_r - read_r) / period if sample > 0 else 0.0
-                speed_l = (now_l - read_l) / period if sample > 0 else 0.0
-                read_r, read_l = now_r, now_l
-                v_m = nominal_r * (speed_r + speed_l) / 2.0
-                w_m = nominal_r * (speed_r - speed_l) / (2.0 * nominal_track)
-            else:
-                v_m, w_m = v, w
-                speed_r = (v + plant_track * w) / plant_r
-                speed_l = (v - plant_track * w) / plant_r
+            v_m, w_m, speed_r, speed_l, read_r, read_l = _measured_velocity(v, w, p_r, p_l, read_r, read_l,
+                                                                            sample, period, P, R)
             # interpretation 1.3: the controller's discrete form at the measurement, its states c_k → c_{k+1}
             j = 2 * k
             u1, u2, vc, wc, zd1, zd2, fd1, fd2 = sampled_law(
