@@ -43,6 +43,8 @@ export function showFieldErrors(form, errors, prefixes = [""]) {
       continue;
     }
     target.classList.add("invalid");
+    // a message in a closed section (the robot's <details>) opens it
+    for (let d = target.closest("details"); d; d = d.parentElement.closest("details")) d.open = true;
     const id = `field-error-${++errorCount}`;
     target.append(h("div", { class: "field-error", role: "alert", id, "data-error-for": error.field }, text));
     // The control itself says it is invalid and which message describes it.

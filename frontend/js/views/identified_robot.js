@@ -1,7 +1,8 @@
 // A stored identification as the new experiment's robot (/new?identification=5): its identified [robot] table
-// fills the scenario's robot (no preset: the table replaces the base robot), the entries the form has no field
-// for (wheel inertia, friction, smoothing) are carried as they are, and identified DC motors fill the actuator.
-// A line says what came from where, with a way to clear it; a scenario preset loaded afterwards keeps it.
+// fills the scenario's robot fields (no preset: the table replaces the base robot), its wheel inertia, friction
+// and smoothing included, and identified DC motors fill the actuator's. Each value can be changed in its field,
+// where a 422 on it lands. A line says what was identified, with a way to clear it; a scenario preset loaded
+// afterwards keeps it.
 
 import { ApiError, get } from "../api.js";
 import { h, notice, replace } from "../dom.js";
@@ -51,6 +52,7 @@ export async function identifiedRobot(id, scenario) {
     if (!active) return;
     scenario.useRobot(item.robot, motor);
     replace(node, `robot from identification ${item.id}`, item.name ? ` (${item.name})` : null, ": ", words(item.robot, motor),
+      motor ? "; in the robot and DC motor fields below, to change" : "; in the robot fields below, to change",
       " · ", h("button", { type: "button", class: "link", "data-action": "clear-identified-robot", onclick: clear }, "clear"));
     node.hidden = false;
   };

@@ -6,6 +6,7 @@ import { h } from "../dom.js";
 import { num } from "../format.js";
 import { RealismForm } from "./realism_form.js";
 import { field, filledTable } from "./form_fields.js";
+import { WHEEL_KEYS, WheelFields } from "./wheel_fields.js";
 
 const ROBOT_FIELDS = [
   ["mass", "m_t [kg]", 120.0], ["inertia", "I [kg·m²]", 15.0656], ["wheel_radius", "r [m]", 0.135],
@@ -41,6 +42,7 @@ export class ScenarioForm {
     this.trajectoryType.addEventListener("change", () => this.showTrajectory({}));
     this.inputs = {};
     this.carried = {};  // robot table entries the form has no field for (useRobot), sent as they are
+    this.wheels = new WheelFields("robot", (path, placeholder) => input(path, placeholder, ""), parseNumber);
     const add = (path, label, placeholder, hint, extra) => {
       this.inputs[path] = input(path, placeholder, "", extra);
       return field(path, label, this.inputs[path], hint);
@@ -62,7 +64,8 @@ export class ScenarioForm {
         h("div", { class: "field-row" }, add("disturbance.amplitude", "A [N·m]", 0, "the thesis uses 4"), add("disturbance.frequency", "f [rad/s]", 2))),
       this.realism.node,
       this.robotBox = h("details", {}, h("summary", {}, "Robot (nominal model, Table 3.1)"),
-        h("div", { class: "field-row" }, ROBOT_FIELDS.map(([k, label, p]) => add(`robot.${k}`, label, p, k === "torque_limit" ? "blank: no saturation; thesis lists 20.45" : null)))),
+        h("div", { class: "field-row" }, ROBOT_FIELDS.map(([k, label, p]) => add(`robot.${k}`, label, p, k === "torque_limit" ? "blank: no saturation; thesis lists 20.45" : null))),
+        this.wheels.node),
       h("details", {}, h("summary", {}, "Plant (the simulated robot, where it differs: model uncertainty)"),
         h("div", { class: "field-row" }, ROBOT_FIELDS.map(([k, label]) => add(`plant.${k}`, label, "= robot")))),
       h("details", {}, h("summary", {}, "Controller internals"),
@@ -78,6 +81,7 @@ export class ScenarioForm {
         el.disabled = Boolean(preset);
         el.placeholder = preset ? (preset.robot[k] === null || preset.robot[k] === undefined ? "off" : num(preset.robot[k], 4)) : (p === "" ? "off" : String(p));
       }
+      this.wheels.showPreset(preset);
     };
     this.realism.refresh();
   }
@@ -100,13 +104,14 @@ export class ScenarioForm {
     return path.startsWith("trajectory.") && parameters.some((p) => `trajectory.${p.name}` === path && p.kind === "expression");
   }
 
-  /** The robot table `robot` (with no preset): its figures in the robot fields, the entries the form has no
-   * field for (wheel_inertia, wheel_friction, friction_smoothing) carried as they are; `motor`, a DC motor's
-   * constants or null, in the actuator's fields. useRobot(null) blanks them all (a chosen preset stays). */
+  /** The robot table `robot` (with no preset): its figures in the robot and wheel fields, any entry the form
+   * has no field for carried as it is; `motor`, a DC motor's constants or null, in the actuator's fields.
+   * useRobot(null) blanks them all (a chosen preset stays). */
   useRobot(robot, motor = null) {
     const table = robot || {};
     for (const [k] of ROBOT_FIELDS) this.inputs[`robot.${k}`].value = table[k] === undefined || table[k] === null ? "" : String(table[k]);
-    this.carried = Object.fromEntries(Object.entries(table).filter(([k, v]) => !ROBOT_FIELDS.some(([f]) => f === k) && v !== null));
+    this.wheels.put(table);
+    this.carried = Object.fromEntries(Object.entries(table).filter(([k, v]) => !ROBOT_FIELDS.some(([f]) => f === k) && !WHEEL_KEYS.includes(k) && v !== null));
     if (robot) this.realism.preset.value = "";
     this.realism.useMotor(motor);
     this.robotBox.open = Boolean(robot);
@@ -128,6 +133,7 @@ export class ScenarioForm {
     for (const [k, v] of Object.entries(scenario.disturbance || {})) put(`disturbance.${k}`, v);
     const preset = scenario.robot_preset || typeof scenario.robot === "string";
     if (!preset) for (const [k, v] of Object.entries(scenario.robot || {})) put(`robot.${k}`, v);
+    this.wheels.put(preset ? {} : scenario.robot || {});
     for (const [k, v] of Object.entries(scenario.plant || {})) put(`plant.${k}`, v);
     this.dynamics.value = scenario.dynamics || "appendix";
     this.realism.load(scenario);
@@ -163,7 +169,7 @@ export class ScenarioForm {
     const table = (prefix, keys) => filledTable(read, prefix, keys);
     const disturbance = table("disturbance", ["amplitude", "frequency"]);
     if (disturbance) out.disturbance = disturbance;
-    const robot = { ...table("robot", ROBOT_FIELDS.map(([k]) => k)), ...this.carried };
+    const robot = { ...table("robot", ROBOT_FIELDS.map(([k]) => k)), ...this.wheels.value(), ...this.carried };
     if (Object.keys(robot).length) out.robot = robot;
     const plant = table("plant", ROBOT_FIELDS.map(([k]) => k));
     if (plant) out.plant = plant;
