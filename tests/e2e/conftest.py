@@ -91,10 +91,74 @@ class Server:
             time.sleep(0.2)
         raise AssertionError(f"job {job_id} did not finish within {timeout} s")
 
-    def simulate(self, scenario: dict, controllers: list[str], **extra) -> list[int]:
-        job = self.wait(self.submit({"kind": "simulate", "scenario": scenario, "controllers": controllers, **extra})["id"])
+    def succeeded(self, job_id: int, timeout: float = 120.0) -> dict:
+        """The job once it has finished, which it must have done successfully."""
+        job = self.wait(job_id, timeout)
         assert job["status"] == "succeeded", job
-        return list(job["run_ids"])
+        return job
+
+    def simulate_job(self, scenario: dict, controllers: list[str], *, timeout: float = 120.0,
+                     **extra) -> dict:
+        """A simulate job of `scenario` with `controllers` (and `extra` fields), submitted and succeeded."""
+        body = {"kind": "simulate", "scenario": scenario, "controllers": controllers, **extra}
+        return self.succeeded(self.submit(body)["id"], timeout)
+
+    def simulate(self, scenario: dict, controllers: list[str], *, timeout: float = 120.0,
+                 **extra) -> list[int]:
+        """The ids of the runs a succeeded simulate job stored."""
+        return list(self.simulate_job(scenario, controllers, timeout=timeout, **extra)["run_ids"])
+
+    def tune(self, spec: dict) -> dict:
+        """A tune job of `spec`, submitted and succeeded."""
+        return self.succeeded(self.submit({"kind": "tune", "spec": spec})["id"])
+
+    def submit_campaign(self, spec: dict) -> dict:
+        """POST /api/campaigns: the accepted campaign's id and its job."""
+        response = self.http.post("/api/campaigns", json={"spec": spec})
+        assert response.status_code == 202, response.text
+        return response.json()
+
+    def finished_campaign(self, spec: dict) -> dict:
+        """A campaign of `spec` once its job has succeeded, as stored (without its samples)."""
+        body = self.submit_campaign(spec)
+        self.succeeded(body["job"]["id"])
+        return self.campaign(body["campaign_id"])
+
+    def campaign(self, campaign_id: int, **params) -> dict:
+        """A campaign as stored, without its samples."""
+        return self.read(f"/api/campaigns/{campaign_id}", samples="false", **params)
+
+    def read(self, path: str, **params) -> dict:
+        """GET `path` of the API, which must answer 200: its JSON."""
+        response = self.http.get(path, params=params)
+        assert response.status_code == 200, response.text
+        return response.json()
+
+    def run(self, run_id: int | str) -> dict:
+        """A run as stored."""
+        return self.read(f"/api/runs/{run_id}")
+
+    def runs_of(self, job: dict) -> list[dict]:
+        """The runs a finished job stored, in its order."""
+        return [self.run(r) for r in job["run_ids"]]
+
+    def tuning(self, tuning_id: int) -> dict:
+        """A tuning as stored."""
+        return self.read(f"/api/tunings/{tuning_id}")
+
+    def open_job(self, page, job_id: int) -> None:
+        """The browser opens a job's page and waits until it shows the job's runs."""
+        page.goto(self.url(f"/jobs/{job_id}"))
+        page.wait_for_selector("[data-table=job-runs]", timeout=60_000)
+
+    def submit_from(self, page, button: str = "button[data-action=submit]",
+                    timeout: float = 60_000) -> tuple[int, dict]:
+        """Click the page's `button` that submits a job; once the job page it opens lists a run: the job's id
+        and its first run as stored."""
+        page.click(button)
+        page.wait_for_url(re.compile(r".*/jobs/\d+$"))
+        page.wait_for_selector(".run-links li", timeout=timeout)
+        return int(page.url.rsplit("/", 1)[1]), self.run(page.get_attribute(".run-links li", "data-run"))
 
 
 @contextmanager
@@ -147,9 +211,9 @@ def server(tmp_path_factory) -> Iterator[Server]:
 @pytest.fixture(scope="session")
 def monte_carlo(server) -> dict:
     """test_campaign.py's finished Monte Carlo campaign, run once for every test of the session that reads it."""
-    from tests.e2e.test_campaign import MONTE_CARLO, finished
+    from tests.e2e.test_campaign import MONTE_CARLO
 
-    return finished(server, MONTE_CARLO)
+    return server.finished_campaign(MONTE_CARLO)
 
 
 @pytest.fixture(scope="session")

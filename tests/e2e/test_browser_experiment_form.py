@@ -23,14 +23,9 @@ def test_a_scenario_submitted_from_the_form_appears_as_a_run(page, server, scree
     fill(page, "initial_pose.2", "pi/2")
     fill(page, "disturbance.amplitude", "2")
     screenshot(page, "new-experiment-filled")
-    page.click("button[data-action=submit]")
-    page.wait_for_url(re.compile(r".*/jobs/\d+$"))
-    job_id = int(page.url.rsplit("/", 1)[1])
-    page.wait_for_selector(".run-links li", timeout=60_000)
-    run_id = int(page.get_attribute(".run-links li", "data-run"))
+    job_id, run = server.submit_from(page)
     screenshot(page, "job-simulate-done")
-
-    run = server.http.get(f"/api/runs/{run_id}").json()
+    run_id = run["id"]
     assert run["controller"] == "bsc_npid" and run["job_id"] == job_id
     scenario = run["scenario"]
     assert scenario["trajectory"] == {"type": "circle", "radius": 3.0, "omega": 0.4}

@@ -24,4 +24,4 @@ def test_a_runs_controller_downloads_from_the_compare_page(page, server):
     with page.expect_download() as info:
         page.click(f"[data-download=controller-json-run-{run}]")
     assert json.load(open(info.value.path(), encoding="utf-8"))["gains"] == gains
-    assert gains == server.http.get(f"/api/runs/{run}").json()["gains"]
+    assert gains == server.run(run)["gains"]

@@ -54,10 +54,8 @@ def test_a_figure_exports_as_svg_and_png_of_the_chosen_width_with_the_time_windo
 
 
 def test_the_tuning_view_draws_and_exports_its_convergence(page, server):
-    job = server.wait(server.submit({"kind": "tune", "spec": {
-        "controller": "bsc", "population": 4, "generations": 2, "seed": 3,
-        "scenario": {"duration": 1.0, "trajectory": {"type": "linear"}}}})["id"])
-    assert job["status"] == "succeeded", job
+    job = server.tune({"controller": "bsc", "population": 4, "generations": 2, "seed": 3,
+                       "scenario": {"duration": 1.0, "trajectory": {"type": "linear"}}})
     page.goto(server.url(f"/tunings/{job['tuning_id']}"))
     page.wait_for_function("() => document.querySelector('[data-figure=convergence]')?.data?.length === 2")
     assert not [t for t in page.evaluate(MODEBAR_TITLES) if "Share" in t or "Chart Studio" in t]

@@ -8,8 +8,7 @@ TUNE = {"controller": "bsc", "objective": "rms_epose", "population": 4, "generat
 
 
 def test_the_tuning_page_shows_the_bound_and_the_ratio(page, server, screenshot):
-    job = server.wait(server.submit({"kind": "tune", "spec": TUNE})["id"])
-    tuning = server.http.get(f"/api/tunings/{job['tuning_id']}").json()
+    tuning = server.tuning(server.tune(TUNE)["tuning_id"])
     [entry] = tuning["result"]["metrics"]
     bound = entry["physical_bound"]["rms_epose"]
     assert 0.6 < bound < 0.75 and entry["physical_bound"]["torque_limit"] == 20.45  # 2 s of the chase

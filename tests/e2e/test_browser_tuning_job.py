@@ -44,11 +44,10 @@ def test_the_convergence_plot_gains_points_while_the_job_runs(page, server, scre
     page.wait_for_url(re.compile(r".*/compare\?runs=\d+,\d+$"), timeout=60_000)
     page.wait_for_selector("[data-ready=true]", timeout=60_000)
     tuned, thesis = (int(r) for r in page.url.split("runs=")[1].split(","))
-    finished = server.http.get(f"/api/jobs/{job['id']}").json()
+    finished = server.read(f"/api/jobs/{job['id']}")
     assert tuned in finished["run_ids"]
-    assert server.http.get(f"/api/runs/{tuned}").json()["gains"] == server.http.get(
-        f"/api/tunings/{finished['tuning_id']}").json()["best_gains"]
-    thesis_gains = server.http.get(f"/api/runs/{thesis}").json()["gains"]
+    assert server.run(tuned)["gains"] == server.tuning(finished["tuning_id"])["best_gains"]
+    thesis_gains = server.run(thesis)["gains"]
     assert thesis_gains["kx"] == 33.3095  # Table 5.1
     screenshot(page, "compare-tuned-vs-thesis")
 
