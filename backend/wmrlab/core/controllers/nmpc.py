@@ -5,8 +5,11 @@ The problem (`wmrlab.core.nmpc.solver`) is built once per run and solved with wa
 control rate, from the state the pending commands carry the plant to under `[control] delay`
 (`wmrlab.core.nmpc.delay`); without `[control] rate` it re-plans every CONTINUOUS_PERIOD (20 ms) and holds its torque between. Its settings are its gains, tunable like any
 others: `horizon` [s], `steps` (intervals, rounded), and the weights on pose, heading, velocity and torque.
-Needs CasADi. Defaults (0.6 s in 15 intervals): on the thesis robot under τ_max = 20.45 N·m at 50 Hz, linear
-reference from rest, 10 s, RMS e_pose 0.473 m (the physical bound is 0.304 m).
+Its velocity command (v_c, ω_c), recorded and, on a velocity servo, sent as the wheel-speed setpoints
+(v_c ± L ω_c)/r, is the velocity its plan reaches at the end of the first interval (horizon/steps later): the
+velocity it wants the robot to have next. Needs CasADi. Defaults (0.6 s in 15 intervals): on the thesis robot
+under τ_max = 20.45 N·m at 50 Hz, linear reference from rest, 10 s, RMS e_pose 0.473 m (the physical bound is
+0.304 m).
 """
 
 from __future__ import annotations
@@ -34,7 +37,8 @@ def recording_laws() -> Iterator[list]:
 
 
 class NmpcLaw:
-    """The NMPC of one run of `setup` (the PythonLaw protocol); `solver.solve_times`: each solve's time."""
+    """The NMPC of one run of `setup` (the PythonLaw protocol); `solver.solve_times`: each solve's time;
+    `command`: the (v_c, ω_c) of the last plan's first interval end."""
 
     compensates_delay = True  # predict over the commands still pending under [control] delay
 
@@ -61,12 +65,14 @@ class NmpcLaw:
         self.solver.reset()
         self.pending.reset()
         self._next, self._held = 0.0, (0.0, 0.0)
+        self.command = (0.0, 0.0)
 
     def step(self, t, pose, velocity, reference):
         if t + 1e-9 >= self._next:
             lead = self.pending.delay * self.pending.period
             self._held = self.solver.step(t + lead, self.pending.ahead((*pose, *velocity)), reference[2])
             self.pending.sent(self._held)
+            self.command = self.solver.next_velocity
             self._next = t + self.period
         return self._held
 

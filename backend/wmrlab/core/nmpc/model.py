@@ -5,7 +5,8 @@ State (x, y, θ, v, ω) of the tracked point p (d ahead of the axle), wheel torq
 `wmrlab.core.robot.accelerations_closed_form` (either dynamics variant, wheel inertia and gear friction
 included).
 Limits: |τ_j| ≤ τ_max (the torque limit, and N_g k_m I_max with DC motors) and, with DC motors, the drive's
-voltage |R_a τ_j/(N_g k_m) + k_b N_g φ̇_j| ≤ V_max at each interval's start.
+voltage |R_a τ_j/(N_g k_m) + k_b N_g φ̇_j| ≤ V_max at each interval's start; on a velocity servo its speed
+limit on the wheel speeds φ̇_j = (v ± L ω)/r.
 """
 
 from __future__ import annotations
@@ -60,10 +61,15 @@ def torque_limit(p: RobotParams, actuator: Actuator) -> float:
     return math.inf if limit is None else limit
 
 
+def wheel_speeds(p: RobotParams, state):
+    """(φ̇_r, φ̇_l) = ((v + L ω)/r, (v − L ω)/r) at a state (or along the columns of states)."""
+    v, w = state[3, :], state[4, :]
+    return (v + p.half_track * w) / p.wheel_radius, (v - p.half_track * w) / p.wheel_radius
+
+
 def drive_voltages(p: RobotParams, actuator: Actuator, state, torque):
     """The drive's voltages (u_r, u_l) for a torque at a state: R_a τ/(N_g k_m) + k_b N_g φ̇ per wheel."""
-    v, w = state[3], state[4]
-    speeds = ((v + p.half_track * w) / p.wheel_radius, (v - p.half_track * w) / p.wheel_radius)
+    speeds = wheel_speeds(p, state)
     current = 1.0 / (actuator.gear_ratio * actuator.torque_constant)
     return ca.vertcat(*(actuator.resistance * current * torque[j]
                         + actuator.back_emf_constant * actuator.gear_ratio * speeds[j] for j in range(2)))

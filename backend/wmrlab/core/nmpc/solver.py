@@ -2,7 +2,8 @@
 
 Multiple shooting over `steps` intervals of the horizon: decision variables the states X_0..X_N and the held
 torques U_0..U_{N−1}; constraints X_0 = the measured state, X_{j+1} = F(X_j, U_j) (RK4 on the nominal model,
-`wmrlab.core.nmpc.model`), |U_j| ≤ τ_max and, with DC motors, the drive's voltage limit; cost
+`wmrlab.core.nmpc.model`), |U_j| ≤ τ_max and, with DC motors, the drive's voltage limit (on a velocity servo,
+its speed limit on the wheel speeds of X_1..X_N); cost
 h Σ_j [w_pose |p_j − p_r,j|² + w_heading 2(1 − cos(θ_j − θ_r,j))
 + w_velocity ((v_j − v_r,j)² + (ω_j − ω_r,j)²) + w_torque |U_j|²/τ²], τ = τ_max (100 N·m without a limit). IPOPT solves it; each solve starts from the last
 solution shifted by one interval (the multipliers as they were). The bounds are converted once per run, and
@@ -18,7 +19,7 @@ import casadi as ca
 import numpy as np
 
 from wmrlab.core.motor import Actuator
-from wmrlab.core.nmpc.model import discrete_step, drive_voltages, torque_limit
+from wmrlab.core.nmpc.model import discrete_step, drive_voltages, torque_limit, wheel_speeds
 from wmrlab.core.nmpc.reference import reference_rows
 from wmrlab.core.nmpc.settings import NmpcSettings
 from wmrlab.core.robot import RobotParams
@@ -42,7 +43,8 @@ class NmpcSolver:
     robot : RobotParams
         The controller's nominal model (and its torque limit).
     actuator : Actuator
-        With DC motors, their current and voltage limits join the problem.
+        With DC motors, their current and voltage limits join the problem; with a velocity servo, its speed
+        limit.
     dynamics : str
         "appendix" or "text" (`wmrlab.core.robot.DYNAMICS_VARIANTS`).
     settings : NmpcSettings
@@ -66,6 +68,9 @@ class NmpcSolver:
         if self.motor:
             volts = [drive_voltages(robot, actuator, X[:, j], U[:, j]) for j in range(n)]
             g.append(ca.reshape(ca.horzcat(*volts), -1, 1))
+        servo = actuator.is_servo
+        if servo:
+            g.append(ca.reshape(ca.vertcat(*wheel_speeds(robot, X[:, 1:])), -1, 1))
         e = X[:, 1:] - ref[:, 1:]
         cost = (settings.w_pose * ca.sumsqr(e[0:2, :]) + settings.w_velocity * ca.sumsqr(e[3:5, :])
                 + settings.w_heading * 2.0 * ca.sum2(1.0 - ca.cos(e[2, :]))
@@ -82,7 +87,9 @@ class NmpcSolver:
         ubx[: 5 * (n + 1)] = math.inf
         # IPOPT may end on a bound relaxed by 1e-8 of it: plan just inside V_max so that the drive never clips
         voltage = actuator.voltage_limit * (1.0 - _INSIDE) if self.motor else 0.0
-        lbg = np.concatenate([np.zeros(5 * (n + 1)), np.full(2 * n if self.motor else 0, -voltage)])
+        speed = actuator.speed_limit if servo else 0.0
+        lbg = np.concatenate([np.zeros(5 * (n + 1)), np.full(2 * n if self.motor else 0, -voltage),
+                              np.full(2 * n if servo else 0, -speed)])
         # the arguments of every solve, converted once; each step replaces p and the warm start only
         self._args = {"lbx": ca.DM(lbx), "ubx": ca.DM(ubx), "lbg": ca.DM(lbg), "ubg": ca.DM(-lbg)}
         self._p = np.empty(5 * (n + 2))
@@ -96,7 +103,8 @@ class NmpcSolver:
 
     def step(self, t: float, state: tuple[float, ...], heading: float) -> tuple[float, float]:
         """(τ_r, τ_l) [N·m] to hold over the next interval from `state` = (x, y, θ, v, ω) at time t;
-        `heading` is the reference's θ_r at t (used where the reference stands still)."""
+        `heading` is the reference's θ_r at t (used where the reference stands still). `next_velocity` is
+        then the plan's (v, ω) at the end of that interval."""
         n, p = self._n, self._p
         ref = reference_rows(self.trajectory, t + self._offsets, heading)
         ref[:, 2] = state[2] + _wrapped(ref[:, 2] - state[2])  # θ_r next to θ (the cost reads cos only)
@@ -111,6 +119,7 @@ class NmpcSolver:
             self.failures += 1
         w = sol["x"].full().ravel()
         self._guess = (w, sol["lam_x"], sol["lam_g"])  # the multipliers go back as they came
+        self.next_velocity = (float(w[8]), float(w[9]))  # X_1's v, ω (the states are stored node by node)
         return float(w[5 * (n + 1)]), float(w[5 * (n + 1) + 1])
 
     def _initial_guess(self, state: np.ndarray, ref: np.ndarray):
