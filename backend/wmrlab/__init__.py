@@ -16,7 +16,7 @@ from __future__ import annotations
 __version__ = "0.1.0"
 
 # Bumped whenever a change alters simulation results; part of every run's provenance hash.
-MODEL_VERSION = "4"
+MODEL_VERSION = "5"
 
 _API = ("simulate", "tune", "campaign", "presets", "preset", "plot", "log", "connect", "open", "controller")
 __all__ = ["MODEL_VERSION", "__version__", *_API]
