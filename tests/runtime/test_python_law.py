@@ -122,3 +122,25 @@ def test_the_listings_say_it_runs_outside_the_compiled_loop():
     assert compiled["python_bsc"] is False and compiled["bsc"] is True
     assert "python_bsc: runs in Python outside the compiled loop" in cli_runner().invoke(app, ["controllers"]).stdout
     assert ControllerPublic.of(controllers.get("python_bsc")).compiled is False
+
+
+def test_the_stepping_runtime_reports_its_velocity_command_and_wheel_speeds_as_the_compiled_bscs(monkeypatch):
+    from wmrlab.core.runtime import SteppingController
+
+    compiled_setup, stepped_setup = pair(control=SampledControl(50.0))
+    row = (0.1, 0.2, 0.3, 0.5, 0.4, 0.05, -0.02)  # x_r, y_r, θ_r, v_r, ω_r, v̇_r, ω̇_r
+    measured = ((0.08, 0.21, 0.25), (0.45, 0.3))
+    for output in ("torque", "wheel_speed"):
+        compiled = SteppingController(compiled_setup, output=output)
+        stepped = SteppingController(stepped_setup, output=output)
+        for k in range(3):
+            expected = compiled.step(0.02 * k, *measured, row)
+            assert stepped.step(0.02 * k, *measured, row) == pytest.approx(expected, rel=1e-12)
+            assert stepped.command == pytest.approx(compiled.command, rel=1e-12)
+            assert stepped.command != (row[3], row[4])  # BSC's own (v_c, ω_c), not the reference's
+    monkeypatch.setattr(python_bsc.SteppedBSC, "step", lambda self, *args: self.runtime.step(*args))  # torques only
+    torques_only = SteppingController(stepped_setup)
+    torques_only.step(0.0, *measured, row)
+    assert torques_only.command == (row[3], row[4])
+    with pytest.raises(SpecError, match="output: got 'wheel_speed'; python_bsc .*no velocity command.*allowed: torque"):
+        SteppingController(stepped_setup, output="wheel_speed").step(0.0, *measured, row)

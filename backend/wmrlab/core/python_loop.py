@@ -19,11 +19,10 @@ import numpy as np
 from scipy.integrate import trapezoid  # np.trapezoid needs numpy 2; wmrlab allows 1.26
 
 from wmrlab.core import controllers, kernel, realistic_kernel
-from wmrlab.core.controllers.python_law import SLOWER_NOTE
+from wmrlab.core.controllers.python_law import SLOWER_NOTE, velocity_command
 from wmrlab.core.metrics import MachineMetrics, metrics_from_series
 from wmrlab.core.setup import SimulationSetup
 from wmrlab.core.specialise import kernel_for
-from wmrlab.errors import SpecError
 
 _TWO_PI = 2.0 * math.pi
 
@@ -47,6 +46,7 @@ def simulate_python(setup: SimulationSetup):
     delay, period = control.delay, per_sample * dt
     noise = noise_table(setup) if sensors.pose_noise is not None else None
     motor, servo = setup.actuator.is_motor, setup.actuator.is_servo
+    needs_command = ("actuator.type", setup.actuator.type, "ideal, dc_motor") if servo else None
     limit, servo_limit = float(P[kernel.P_TORQUE_LIMIT]), float(R[realistic_kernel.R_SERVO_TORQUE])
 
     s = np.zeros(realistic_kernel.N_REALISTIC_STATE)
@@ -73,7 +73,7 @@ def simulate_python(setup: SimulationSetup):
             row = ref[2 * k]
             tau_r, tau_l = law.step(t, (x_m, y_m, th_m), (v_m, w_m), tuple(float(value) for value in row))
             tau_r, tau_l = min(max(float(tau_r), -limit), limit), min(max(float(tau_l), -limit), limit)
-            vc, wc = _velocity_command(law, setup, row)
+            vc, wc = velocity_command(law, setup.controller, row, needs_command)
             entry = (tau_r, tau_l, 1.0 if abs(tau_r) >= limit or abs(tau_l) >= limit else 0.0, 0.0, 0.0,
                      tau_r, tau_l)
             if servo:  # wheel-speed setpoints; the torque limit is the servo's, seen at every step below
@@ -111,19 +111,6 @@ def simulate_python(setup: SimulationSetup):
     return SimulationResult(setup=setup, series=_channels(setup, series[:count]),
                             metrics=_metrics(setup, series[:count], flags[:count], diverged_at),
                             channel_names=_channel_names(setup), notes=(f"{setup.controller} {SLOWER_NOTE}",))
-
-
-def _velocity_command(law, setup: SimulationSetup, row: np.ndarray) -> tuple[float, float]:
-    """The (v_c, ω_c) the law reports as `command`, else the reference's (v_r, ω_r); a velocity servo needs the
-    law's own."""
-    command = getattr(law, "command", None)
-    if command is not None:
-        return float(command[0]), float(command[1])
-    if setup.actuator.is_servo:
-        raise SpecError("actuator.type", setup.actuator.type,
-                        f"{setup.controller} runs in Python and reports no velocity command (its law sets no "
-                        "`command` = (v_c, ω_c)), which a velocity servo needs: allowed: ideal, dc_motor")
-    return float(row[3]), float(row[4])
 
 
 def _rk4_held(held, s: np.ndarray, k1, cmd_r: float, cmd_l: float, t: float, dt: float, P, R) -> np.ndarray:

@@ -35,6 +35,7 @@ from collections.abc import Callable
 from typing import Protocol
 
 from wmrlab.core.controllers.base import Controller, Gain
+from wmrlab.errors import SpecError
 
 SLOWER_NOTE = "runs outside the compiled loop (its law is called from Python at the control rate): slower"
 
@@ -46,6 +47,21 @@ class PythonLaw(Protocol):
 
     def step(self, t: float, pose: tuple[float, float, float], velocity: tuple[float, float],
              reference: tuple[float, ...]) -> tuple[float, float]: ...
+
+
+def velocity_command(law: PythonLaw, name: str, reference,
+                     required_by: tuple[str, object, str] | None = None) -> tuple[float, float]:
+    """The (v_c, ω_c) the law of controller `name` reports as `command` after its step, else the reference's
+    (v_r, ω_r). What needs the law's own — a velocity servo, wheel-speed output — names itself in
+    `required_by` (field, value, what is allowed instead): without a command, a SpecError on that field."""
+    command = getattr(law, "command", None)
+    if command is not None:
+        return float(command[0]), float(command[1])
+    if required_by is not None:
+        field, value, allowed = required_by
+        raise SpecError(field, value, f"{name} runs in Python and reports no velocity command (its law sets no "
+                        f"`command` = (v_c, ω_c)), which {value} needs: allowed: {allowed}")
+    return float(reference[3]), float(reference[4])
 
 
 def outside_compiled_loop(t, x, y, th, v, w, c0, c1, c2, c3, xr, yr, thr, vr, wr, vrd, wrd, G, P):

@@ -14,6 +14,7 @@ import numpy as np
 from numba import njit
 
 from wmrlab.core import controllers, kernel
+from wmrlab.core.controllers.python_law import velocity_command
 from wmrlab.core.gains import gains_vector
 from wmrlab.core.setup import SimulationSetup
 from wmrlab.core.specialise import kernel_for
@@ -93,8 +94,13 @@ class SteppingController:
         v, w = velocity
         xr, yr, thr, vr, wr, vrd, wrd = reference
         if self._python is not None:
-            return self._python.step(float(t), (float(x), float(y), float(th)), (float(v), float(w)),
-                                     tuple(float(r) for r in reference))
+            torques = self._python.step(float(t), (float(x), float(y), float(th)), (float(v), float(w)),
+                                        tuple(float(r) for r in reference))
+            wanted = ("output", "wheel_speed", "torque") if self.output == "wheel_speed" else None
+            self.command = velocity_command(self._python, self.setup.controller, reference, wanted)
+            if self.output == "wheel_speed":
+                return wheel_speeds(*self.command, self._radius, self._half_track)
+            return float(torques[0]), float(torques[1])
         tau_r, tau_l, vc, wc = self._step(self._states, float(t), float(x), float(y), float(th), float(v), float(w),
                                           float(xr), float(yr), float(thr), float(vr), float(wr), float(vrd),
                                           float(wrd), self._G, self._P, self.period)
