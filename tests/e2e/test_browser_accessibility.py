@@ -31,7 +31,7 @@ def test_focus_moves_to_the_first_invalid_field(page, server):
 
 def test_a_skip_link_and_the_current_section(page, server):
     runs = server.simulate({**SHORT_LINEAR, "name": "a11y"}, ["bsc", "bsc_npid"])
-    job = server.http.get(f"/api/runs/{runs[0]}").json()["job_id"]
+    job = server.run(runs[0])["job_id"]
     page.goto(server.url("/runs"))
     page.keyboard.press("Tab")
     assert page.evaluate("() => document.activeElement.classList.contains('skip-link')")
@@ -43,7 +43,6 @@ def test_a_skip_link_and_the_current_section(page, server):
     assert page.evaluate(CURRENT) == ["runs"]
     tabbable = page.evaluate("() => [...document.querySelectorAll('.modebar-btn')].filter(b => b.tabIndex >= 0).length")
     assert tabbable == 0 and page.locator(".modebar-btn").count() > 0
-    page.goto(server.url(f"/jobs/{job}"))
-    page.wait_for_selector("[data-table=job-runs]", timeout=60_000)
+    server.open_job(page, job)
     assert page.evaluate(CURRENT) == ["jobs"]
     assert re.search(r"/jobs/\d+$", page.url)

@@ -71,13 +71,13 @@ def test_the_metric_table_marks_the_lowest_value_of_each_column(page, server, ei
             run: Number(tr.dataset.run), best: tr.children[i + 1].classList.contains('best'),
             text: tr.children[i + 1].textContent}))}));
     }""")
-    metrics = {rid: server.http.get(f"/api/runs/{rid}").json()["metrics"] for rid in eight_runs}
+    metrics = {rid: server.run(rid)["metrics"] for rid in eight_runs}
     head_of = {c["head"]: c for c in columns}
     epose = head_of["RMS e_pose [m]"]
     best = [c["run"] for c in epose["cells"] if c["best"]]
     assert best == [min(eight_runs, key=lambda r: metrics[r]["rms_epose"])]
     # Tables 5.11 and 5.14: on the eight from [0, 0, 0], BSC+NPID has the lowest RMS e_pose.
-    npid = next(r for r in eight_runs if server.http.get(f"/api/runs/{r}").json()["controller"] == "bsc_npid")
+    npid = next(r for r in eight_runs if server.run(r)["controller"] == "bsc_npid")
     assert best == [npid]
     unranked = {"t of peak [s]", "settling [s]"}  # they describe a run's shape; no best is marked
     for column in columns:

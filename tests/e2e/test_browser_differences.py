@@ -53,9 +53,8 @@ def test_tables_and_series_download_from_the_compare_and_job_pages(page, server)
     with page.expect_download() as info:
         page.click(f"[data-download=series-csv-{runs[1]}]")
     assert open(info.value.path(), encoding="utf-8").readline().startswith("t,")
-    job = server.http.get(f"/api/runs/{runs[0]}").json()["job_id"]
-    page.goto(server.url(f"/jobs/{job}"))
-    page.wait_for_selector("[data-table=job-runs]", timeout=60_000)
+    job = server.run(runs[0])["job_id"]
+    server.open_job(page, job)
     with page.expect_download() as info:
         page.click("[data-download=table-markdown]")
     assert "| Run |" in open(info.value.path(), encoding="utf-8").read()

@@ -12,7 +12,7 @@ LINEAR = {"duration": 4.0, "trajectory": {"type": "linear"}}
 def test_a_50_hz_diverging_run_is_shown_from_0_and_not_ranked_best(page, server, screenshot):
     diverged = server.simulate({**LINEAR, "control": {"rate": 50.0}}, ["bsc"])[0]
     tracked = server.simulate(LINEAR, ["bsc_npid"])[0]
-    run = server.http.get(f"/api/runs/{diverged}").json()
+    run = server.run(diverged)
     assert run["diverged"] and run["diverged_at"] < 0.4
 
     page.goto(server.url(f"/compare?runs={diverged},{tracked}"))

@@ -35,7 +35,7 @@ def test_the_first_screen_runs_the_thesis_comparison_in_one_click(page, empty_se
     query = parse_qs(urlparse(page.url).query)
     shown = [int(i) for i in query["runs"][0].split(",")]
     other = [int(i) for i in query["also"][0].split(",")]
-    runs = [empty_server.http.get(f"/api/runs/{i}").json() for i in shown + other]
+    runs = [empty_server.run(i) for i in shown + other]
     offered = {(c["reference"], controller) for c in home["comparison"] for controller in c["controllers"]}
     assert {(r["trajectory"], r["controller"]) for r in runs} == offered and len(runs) == 6
     assert len({r["trajectory"] for r in runs[:len(shown)]}) == 1  # one reference per comparison

@@ -55,11 +55,8 @@ def test_markup_in_campaign_labels_reaches_the_figures_as_text(page, server, scr
     spec = {"name": "hostile labels", "base": {"duration": 1.0, "trajectory": {"type": "linear"}},
             "vary": {"disturbance": {"amplitude": {"values": [0.0, 4.0]}}},
             "controllers": [{"controller": "bsc", "label": LINK_LABEL}, {"controller": "bsc_npid", "label": "<b>bold</b>"}]}
-    response = server.http.post("/api/campaigns", json={"spec": spec})
-    assert response.status_code == 202, response.text
-    body = response.json()
-    assert server.wait(body["job"]["id"])["status"] == "succeeded"
-    page.goto(server.url(f"/campaigns/{body['campaign_id']}"))
+    campaign = server.finished_campaign(spec)
+    page.goto(server.url(f"/campaigns/{campaign['id']}"))
     page.wait_for_selector("[data-figure=campaign-sweep] .legendtext")
     found = page.evaluate("""() => {
         const svg = [...document.querySelectorAll('[data-figure] svg')];

@@ -4,8 +4,8 @@ and links, is reached from the navigation (aria-current), and deletes after sayi
 from __future__ import annotations
 
 CURRENT = "() => [...document.querySelectorAll('.mainnav a[aria-current=page]')].map(a => a.dataset.section)"
-TUNE = {"kind": "tune", "spec": {"controller": "bsc_pid", "population": 4, "generations": 2, "seed": 11,
-                                 "scenario": {"duration": 0.5, "trajectory": {"type": "linear"}}}}
+TUNE = {"controller": "bsc_pid", "population": 4, "generations": 2, "seed": 11,
+        "scenario": {"duration": 0.5, "trajectory": {"type": "linear"}}}
 CAMPAIGN = {"name": "index campaign", "base": {"duration": 0.4}, "seed": 2,
             "vary": {"disturbance": {"amplitude": {"linspace": [0, 2, 2]}}}}
 
@@ -24,7 +24,7 @@ def confirm(page, expect_in_summary: str) -> str:
 def test_the_jobs_index_lists_and_deletes_a_job_keeping_its_runs(page, server, screenshot):
     runs = server.simulate({"name": "jobs index", "duration": 0.3, "trajectory": {"type": "linear"}},
                            ["bsc", "bsc_pid"], force=True)
-    job = server.http.get(f"/api/runs/{runs[0]}").json()["job_id"]
+    job = server.run(runs[0])["job_id"]
     page.goto(server.url("/runs"))
     page.click(".mainnav a[data-section=jobs]")
     page.wait_for_selector(f"[data-table=jobs] tr[data-job='{job}']")
@@ -41,10 +41,9 @@ def test_the_jobs_index_lists_and_deletes_a_job_keeping_its_runs(page, server, s
 
 
 def test_the_tunings_index_deletes_a_tuning_with_its_runs_when_asked(page, server):
-    job = server.wait(server.submit(TUNE)["id"])
-    assert job["status"] == "succeeded", job
+    job = server.tune(TUNE)
     tuning = job["tuning_id"]
-    tuned_runs = server.http.get("/api/runs", params={"tuning": tuning}).json()["items"]
+    tuned_runs = server.read("/api/runs", tuning=tuning)["items"]
     page.goto(server.url("/tunings"))
     row = page.locator(f"[data-table=tunings] tr[data-tuning='{tuning}']")
     row.wait_for()
@@ -89,10 +88,9 @@ def test_the_jobs_index_pages_newest_first(page, server):
 
 
 def test_the_campaigns_index_deletes_a_campaign_and_its_job(page, server):
-    submitted = server.http.post("/api/campaigns", json={"spec": CAMPAIGN})
-    assert submitted.status_code == 202, submitted.text
-    campaign, job = submitted.json()["campaign_id"], submitted.json()["job"]["id"]
-    assert server.wait(job)["status"] == "succeeded"
+    submitted = server.submit_campaign(CAMPAIGN)
+    campaign, job = submitted["campaign_id"], submitted["job"]["id"]
+    server.succeeded(job)
     page.goto(server.url("/campaigns"))
     row = page.locator(f"[data-table=campaigns] tr[data-campaign='{campaign}']")
     row.wait_for()

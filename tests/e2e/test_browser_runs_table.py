@@ -65,10 +65,10 @@ def test_search_and_a_metric_range_narrow_the_table(page, server, many):
     page.click("form.filters button[type=submit]")
     page.wait_for_url("**q=*")
     page.wait_for_function("() => document.querySelectorAll(\"[data-table=runs] tbody tr[data-run]\").length === 3")
-    named = server.http.get("/api/runs", params={"q": f"{WORD} 4"}).json()["items"]
+    named = server.read("/api/runs", q=f"{WORD} 4")["items"]
     assert sorted(row_ids(page)) == sorted(r["id"] for r in named)
 
-    listed = server.http.get("/api/runs", params={"q": WORD, "limit": 100}).json()["items"]
+    listed = server.read("/api/runs", q=WORD, limit=100)["items"]
     values = sorted(r["metrics"]["rms_epose"] for r in listed)
     low, high = values[5], values[15]
     expected = sorted(r["id"] for r in listed if low <= r["metrics"]["rms_epose"] <= high)
@@ -94,7 +94,7 @@ def test_bulk_tag_tags_every_ticked_run(page, server, many):
     page.wait_for_function("() => document.querySelectorAll(\"[data-table=runs] .tag\").length >= 3")
     for run in chosen:
         assert "figure-7" in page.inner_text(f"tr[data-run='{run}'] td.tags")
-    tagged = server.http.get("/api/runs", params={"tag": "figure-7"}).json()["items"]
+    tagged = server.read("/api/runs", tag="figure-7")["items"]
     assert sorted(r["id"] for r in tagged) == sorted(chosen)
 
 
@@ -143,7 +143,7 @@ def test_the_column_chooser_hides_a_column_and_remembers_it(page, server, many, 
 def test_a_deleted_run_is_gone_from_every_view(page, server, screenshot):
     runs = server.simulate({"name": "deleted everywhere", "duration": 0.4, "trajectory": {"type": "linear"}},
                            ["bsc", "bsc_npid"], force=True)
-    job = server.http.get(f"/api/runs/{runs[0]}").json()["job_id"]
+    job = server.run(runs[0])["job_id"]
     doomed, kept = runs
     page.goto(server.url("/runs?q=deleted%20everywhere"))
     page.wait_for_selector(f"tr[data-run='{doomed}']")
@@ -166,7 +166,6 @@ def test_a_deleted_run_is_gone_from_every_view(page, server, screenshot):
     page.wait_for_selector("[data-ready=true]", timeout=60_000)
     assert page.locator("main .notice-error").count() == 0
 
-    page.goto(server.url(f"/jobs/{job}"))
-    page.wait_for_selector("[data-table=job-runs]", timeout=60_000)
+    server.open_job(page, job)
     assert page.eval_on_selector_all("[data-table=job-runs] tbody tr", "rows => rows.map(r => Number(r.dataset.run))") == [kept]
     assert str(doomed) in page.inner_text("[data-role=deleted-runs]")

@@ -15,10 +15,8 @@ TABLES = Path(__file__).resolve().parents[2] / "experiments" / "thesis" / "table
 @pytest.fixture(scope="module")
 def stored(server):
     runs = server.simulate({**SHORT_LINEAR, "name": "views fixture"}, CONTROLLERS)
-    job = server.wait(server.submit({"kind": "tune", "spec": {
-        "controller": "bsc", "population": 6, "generations": 3, "seed": 3,
-        "scenario": {"duration": 1.0, "trajectory": {"type": "linear"}}}})["id"])
-    assert job["status"] == "succeeded", job
+    job = server.tune({"controller": "bsc", "population": 6, "generations": 3, "seed": 3,
+                       "scenario": {"duration": 1.0, "trajectory": {"type": "linear"}}})
     return {"runs": runs, "tune_job": job["id"], "tuning": job["tuning_id"]}
 
 
@@ -100,7 +98,7 @@ def test_a_run_is_renamed_tagged_and_deleted_from_the_table(page, server):
     form.locator("textarea[name=notes]").fill("a note")
     form.locator("button[type=submit]").click()
     page.wait_for_function(f"() => document.querySelector(\"tr[data-run='{run}'] .run-name\")?.textContent === 'renamed in the table'")
-    stored = server.http.get(f"/api/runs/{run}").json()
+    stored = server.run(run)
     assert (stored["name"], stored["tags"], stored["notes"]) == ("renamed in the table", ["alpha", "beta"], "a note")
 
     page.goto(server.url("/runs?tag=beta"))

@@ -11,9 +11,9 @@ LINEAR = {"duration": 2.0, "trajectory": {"type": "linear"}}
 @pytest.fixture(scope="module")
 def pair(server):
     """The thesis's BSC+NPID as it is (kN·m) and saturated at Table 3.1's 20.45 N·m (within it, lost)."""
-    free = server.wait(server.submit({"kind": "simulate", "scenario": {**LINEAR, "name": "free"}, "controllers": ["bsc_npid"]})["id"])
-    limited = server.wait(server.submit({"kind": "simulate", "scenario": {**LINEAR, "name": "limited", "robot": {"torque_limit": 20.45}},
-                                         "controllers": ["bsc_npid"]})["id"])
+    free = server.simulate_job({**LINEAR, "name": "free"}, ["bsc_npid"])
+    limited = server.simulate_job({**LINEAR, "name": "limited", "robot": {"torque_limit": 20.45}},
+                                  ["bsc_npid"])
     return {"free": free, "limited": limited, "runs": [free["run_ids"][0], limited["run_ids"][0]]}
 
 
@@ -48,11 +48,9 @@ def test_the_compare_header_and_the_torque_panel_say_it(page, server, pair, scre
 
 
 def test_the_job_page_flags_a_thesis_gains_run_and_not_a_run_within_limits(page, server, pair):
-    page.goto(server.url(f"/jobs/{pair['free']['id']}"))
-    page.wait_for_selector("[data-table=job-runs]", timeout=60_000)
+    server.open_job(page, pair["free"]["id"])
     assert page.locator(".notice [data-warning=torque]").count() == 1
-    page.goto(server.url(f"/jobs/{pair['limited']['id']}"))
-    page.wait_for_selector("[data-table=job-runs]", timeout=60_000)
+    server.open_job(page, pair["limited"]["id"])
     assert page.locator(".notice [data-warning=torque]").count() == 0
     assert page.locator("[data-table=job-runs] [data-state=lost]").count() == 1
 
