@@ -15,9 +15,8 @@ def benchmark(server):
     response = server.http.post("/api/benchmarks", json={"spec": SPEC})
     assert response.status_code == 202, response.text
     body = response.json()
-    job = server.wait(body["job"]["id"], timeout=240)
-    assert job["status"] == "succeeded", job
-    return server.http.get(f"/api/benchmarks/{body['benchmark_id']}").json()
+    server.succeeded(body["job"]["id"], timeout=240)
+    return server.read(f"/api/benchmarks/{body['benchmark_id']}")
 
 
 def test_the_leaderboard_shows_the_reported_medians_and_marks_significant_wins(page, server, benchmark, screenshot):
@@ -75,11 +74,9 @@ def test_an_nsga2_tuning_shows_its_stored_pareto_front(page, server):
     spec = {"controller": "bsc", "population": 12, "budget": 96, "seed": 3,
             "optimizer": {"type": "nsga2", "against": "control_energy"},
             "scenario": {"duration": 2.0, "trajectory": {"type": "linear"}}}
-    job = server.wait(server.submit({"kind": "tune", "spec": spec})["id"])
-    assert job["status"] == "succeeded", job
-    tuning = server.http.get(f"/api/tunings/{job['tuning_id']}").json()
+    tuning = server.tuning(server.tune(spec)["tuning_id"])
     front = tuning["result"]["front"]
-    page.goto(server.url(f"/tunings/{job['tuning_id']}"))
+    page.goto(server.url(f"/tunings/{tuning['id']}"))
     page.wait_for_selector("[data-figure=pareto] .main-svg")
     x = page.evaluate("() => document.querySelector('[data-figure=pareto]').data[0].x")
     assert x == pytest.approx([p["itae"] for p in front]) and len(x) >= 2

@@ -8,8 +8,6 @@ import re
 
 import pytest
 
-from tests.e2e.test_campaign import TRACES, finished, submit
-
 LONG = {"name": "browser long Monte Carlo", "base": {"duration": 10.0}, "samples": 3000, "seed": 4,
         "vary": {"plant": {"mass": {"within_percent": 10}}}}
 POSITIVE_SWEEP = {"name": "browser mass sweep", "base": {"duration": 1.0},
@@ -20,7 +18,7 @@ PROGRESS = re.compile(r"^(\d+) of 3000 samples \((\d+) of 9000 simulations\) · 
 
 def test_a_running_campaign_shows_samples_done_and_the_time_left_and_cancel_stops_it(page, server, screenshot):
     """One long campaign watched on its page and on its job's, then cancelled from its page."""
-    body = submit(server, LONG)
+    body = server.submit_campaign(LONG)
     try:
         page.goto(server.url(f"/campaigns/{body['campaign_id']}"))
         line = page.locator(".campaign-progress [data-progress=samples]")
@@ -71,7 +69,7 @@ def test_a_monte_carlo_draws_the_metric_against_each_drawn_parameter(page, serve
 
 
 def test_a_sweep_over_positive_values_offers_a_log_axis_and_one_through_zero_does_not(page, server, screenshot):
-    positive = finished(server, POSITIVE_SWEEP)
+    positive = server.finished_campaign(POSITIVE_SWEEP)
     page.goto(server.url(f"/campaigns/{positive['id']}"))
     page.wait_for_selector("[data-results=ready]")
     toggle = page.locator("[data-figure=campaign-sweep] ~ p [data-action=log-x]")
@@ -84,8 +82,8 @@ def test_a_sweep_over_positive_values_offers_a_log_axis_and_one_through_zero_doe
     assert page.evaluate("() => document.querySelector('[data-figure=campaign-sweep]').layout.xaxis.type") == "log"
     screenshot(page, "campaign-sweep-log-axis")
 
-    through_zero = finished(server, {"name": "browser zero sweep", "base": {"duration": 1.0},
-                                     "vary": {"disturbance": {"amplitude": {"values": [0.0, 4.0]}}}})
+    through_zero = server.finished_campaign({"name": "browser zero sweep", "base": {"duration": 1.0},
+                                             "vary": {"disturbance": {"amplitude": {"values": [0.0, 4.0]}}}})
     page.goto(server.url(f"/campaigns/{through_zero['id']}"))
     page.wait_for_selector("[data-results=ready]")
     assert page.locator("[data-action=log-x]").count() == 0
@@ -112,7 +110,7 @@ def test_a_preset_is_edited_before_it_runs_and_refused_values_are_named_by_their
     editor.locator("[data-field='spec.vary.initial_pose.x.uniform'] input").fill("0.5, 1.5")
     editor.locator("[data-action=run-edited]").click()
     page.wait_for_url(re.compile(r".*/campaigns/\d+$"))
-    campaign = server.http.get(f"/api/campaigns/{int(page.url.rsplit('/', 1)[1])}", params={"samples": "false"}).json()
+    campaign = server.campaign(int(page.url.rsplit("/", 1)[1]))
     try:
         assert (campaign["spec"]["samples"], campaign["seed"]) == (12, 5)
         assert campaign["spec"]["vary"]["initial_pose"]["x"] == {"uniform": [0.5, 1.5]}

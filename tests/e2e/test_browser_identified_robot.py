@@ -45,11 +45,7 @@ def test_a_run_from_an_identification_page_simulates_the_identified_robot(page, 
     page.get_by_role("button", name="only BSC", exact=True).click()
     page.fill("[data-field='duration'] input", "0.5")
     screenshot(page, "new-experiment-identified-robot")
-    page.click("button[data-action=submit]")
-    page.wait_for_url(re.compile(r".*/jobs/\d+$"))
-    page.wait_for_selector(".run-links li", timeout=60_000)
-
-    stored = server.http.get(f"/api/runs/{page.get_attribute('.run-links li', 'data-run')}").json()
+    _, stored = server.submit_from(page)
     scenario = stored["scenario"]
     assert scenario["robot"]["mass"] == robot["mass"] and scenario["robot"]["inertia"] == robot["inertia"]
     assert scenario["robot"]["wheel_friction"] == robot["wheel_friction"]

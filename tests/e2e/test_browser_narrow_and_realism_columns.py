@@ -24,8 +24,8 @@ def test_the_runs_table_on_a_phone(page, server, screenshot):
                              ["bsc"])[0]
     scenario = {"duration": 0.5, "robot": BURGER.name, "as_built": True, "name": "narrow burger",
                 "trajectory": {"type": "circle", "radius": 0.5, "omega": 0.2}}
-    job = server.submit({"kind": "simulate", "scenario": scenario, "controllers": ["bsc_npid"]})
-    built = server.wait(job["id"], timeout=600)["run_ids"][0]  # compiles the realistic loop on a cold cache
+    # compiles the realistic loop on a cold cache
+    built = server.simulate(scenario, ["bsc_npid"], timeout=600)[0]
     page.set_viewport_size(PHONE)
     page.goto(server.url("/runs?q=narrow"))
     page.wait_for_selector(f"tr[data-run='{built}']")

@@ -38,9 +38,7 @@ def test_a_scenario_preset_keeps_the_controllers_chosen_and_names_each_run_for_i
     screenshot(page, "new-preset-independent")
     page.click("button[data-action=submit]")
     page.wait_for_url(re.compile(r".*/jobs/\d+$"))
-    job = server.wait(int(page.url.rsplit("/", 1)[1]))
-    assert job["status"] == "succeeded", job
-    runs = [server.http.get(f"/api/runs/{i}").json() for i in job["run_ids"]]
+    runs = server.runs_of(server.succeeded(int(page.url.rsplit("/", 1)[1])))
     assert sorted(r["controller"] for r in runs) == ["bsc_npid", "sliding_mode"]
     for run in runs:
         assert run["name"] == f"{labels[run['controller']]}, eight, [1, 2, π/2]"
@@ -48,9 +46,8 @@ def test_a_scenario_preset_keeps_the_controllers_chosen_and_names_each_run_for_i
 
 
 def test_a_tuning_job_links_the_run_it_produced_and_the_run_its_tuning(page, server, screenshot):
-    job = server.wait(server.submit({"kind": "tune", "spec": {
-        "controller": "bsc", "population": 6, "generations": 2, "seed": 5, "scenario": {**SHORT_LINEAR, "duration": 1.0}}})["id"])
-    assert job["status"] == "succeeded", job
+    job = server.tune({"controller": "bsc", "population": 6, "generations": 2, "seed": 5,
+                       "scenario": {**SHORT_LINEAR, "duration": 1.0}})
     (run_id,) = job["run_ids"]
     page.goto(server.url(f"/jobs/{job['id']}"))
     tuned = page.locator(f"[data-tuned-run='{run_id}'] a")
@@ -106,7 +103,7 @@ def test_many_runs_draw_as_group_mean_and_band_on_request(page, server, many_run
     assert len(means) == 2 and all("mean ± σ of 3 runs" in t["name"] for t in means)
     bands = [t for t in traces if t["role"] == "band" and t["panel"] == "e_x [m]"]
     assert len(bands) == 4 and sorted(sorted(b["members"]) for b in bands[::2]) == sorted(
-        sorted(r for r in many_runs if server.http.get(f"/api/runs/{r}").json()["controller"] == c) for c in ("bsc", "bsc_npid"))
+        sorted(r for r in many_runs if server.run(r)["controller"] == c) for c in ("bsc", "bsc_npid"))
     served = server.http.get("/api/figures", params={"runs": ",".join(map(str, many_runs)), "kinds": "errors",
                                                      "group": "controller", "max_points": 3000}).json()
     assert [t["y"] for t in served["figures"]["errors"]["data"]] == [t["y"] for t in traces]  # as defined server-side
@@ -138,7 +135,6 @@ def test_tuning_several_controllers_from_new_names_each_tuned_run_for_its_own(pa
     page.wait_for_url(re.compile(r".*/jobs/\d+\?group=\d+,\d+$"))
     ids = [int(i) for i in page.url.split("group=")[1].split(",")]
     for job_id in ids:
-        job = server.wait(job_id)
-        assert job["status"] == "succeeded", job
-        (run,) = [server.http.get(f"/api/runs/{r}").json() for r in job["run_ids"]]
+        job = server.succeeded(job_id)
+        (run,) = server.runs_of(job)
         assert run["name"] == f"{labels[run['controller']]}, short tune" and run["tuning_id"] == job["tuning_id"]

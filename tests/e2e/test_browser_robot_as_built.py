@@ -3,8 +3,6 @@ its field first, then the run's layers in its job's header."""
 
 from __future__ import annotations
 
-import re
-
 from wmrlab.core.control_rate import step_for
 from wmrlab.scenario import robots
 
@@ -43,11 +41,8 @@ def test_a_30_hz_turtlebot3_run_from_the_form(page, server, screenshot):
     screenshot(page, "new-experiment-as-built-dt-refused")
 
     fill(page, "dt", "")
-    page.click("button[data-action=submit]")
-    page.wait_for_url(re.compile(r".*/jobs/\d+$"))
-    page.wait_for_selector(".run-links li", timeout=120_000)
-    run_id = int(page.get_attribute(".run-links li", "data-run"))
-    scenario = server.http.get(f"/api/runs/{run_id}").json()["scenario"]
+    _, run = server.submit_from(page, timeout=120_000)
+    run_id, scenario = run["id"], run["scenario"]
     assert scenario["robot_preset"] == BURGER.name and scenario["as_built"] is True
     assert scenario["control"]["rate"] == BURGER.control_rate
     assert scenario["dt"] == step_for(BURGER.control_rate)

@@ -3,8 +3,6 @@ the tuning it came from."""
 
 from __future__ import annotations
 
-import re
-
 from wmrlab.scenario import robots
 
 TUNE = {"controller": "bsc_npid", "population": 4, "generations": 1, "seed": 5,
@@ -12,16 +10,12 @@ TUNE = {"controller": "bsc_npid", "population": 4, "generations": 1, "seed": 5,
 
 
 def test_the_tuned_gains_run_on_the_turtlebot3_as_built(page, server, screenshot):
-    job = server.wait(server.submit({"kind": "tune", "spec": TUNE})["id"])
-    tuning = server.http.get(f"/api/tunings/{job['tuning_id']}").json()
+    tuning = server.tuning(server.tune(TUNE)["tuning_id"])
     page.goto(server.url(f"/tunings/{tuning['id']}"))
     page.wait_for_selector("[data-part=reuse] [data-action=reuse-gains]")
     page.select_option("select[name=reuse-robot]", "turtlebot3_burger")
     screenshot(page, "tuning-reuse-gains")
-    page.click("[data-action=reuse-gains]")
-    page.wait_for_url(re.compile(r".*/jobs/\d+$"))
-    page.wait_for_selector(".run-links li", timeout=120_000)
-    run = server.http.get(f"/api/runs/{page.get_attribute('.run-links li', 'data-run')}").json()
+    _, run = server.submit_from(page, "[data-action=reuse-gains]", timeout=120_000)
     assert run["tuning_id"] == tuning["id"] and run["gains"] == tuning["best_gains"]
     assert run["scenario"]["control"]["rate"] == robots.get("turtlebot3_burger").control_rate
     assert run["name"].endswith(f"gains of tuning {tuning['id']}")

@@ -9,15 +9,14 @@ TUNE = {"controller": "bsc", "population": 4, "generations": 2, "seed": 5, "obje
 
 
 def test_the_validate_button_fills_the_table_from_the_stored_validation(page, server, screenshot):
-    job = server.wait(server.submit({"kind": "tune", "spec": TUNE})["id"])
-    tuning_id = job["tuning_id"]
+    tuning_id = server.tune(TUNE)["tuning_id"]
     page.goto(server.url(f"/tunings/{tuning_id}"))
     page.wait_for_selector("[data-action=validate-mujoco]:not([disabled])")
     assert page.locator("[data-table=validation]").count() == 0
     page.click("[data-action=validate-mujoco]")
     page.wait_for_selector("[data-table=validation] tbody tr", timeout=120_000)
     screenshot(page, "tuning-validate-mujoco")
-    stored = server.http.get(f"/api/tunings/{tuning_id}").json()["result"]["validation"]
+    stored = server.tuning(tuning_id)["result"]["validation"]
     rows = page.locator("[data-table=validation] tbody tr")
     assert rows.count() == len(stored["sets"]) >= 2
     assert "Spearman" in page.inner_text("[data-validation=spearman]")

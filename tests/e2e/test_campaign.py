@@ -25,22 +25,9 @@ MONTE_CARLO = {
 TRACES = "name => { const d = document.querySelector(`[data-figure=${name}]`); return d && d.data ? d.data : null; }"
 
 
-def submit(server, spec: dict) -> dict:
-    response = server.http.post("/api/campaigns", json={"spec": spec})
-    assert response.status_code == 202, response.text
-    return response.json()
-
-
-def finished(server, spec: dict) -> dict:
-    body = submit(server, spec)
-    job = server.wait(body["job"]["id"])
-    assert job["status"] == "succeeded", job
-    return server.http.get(f"/api/campaigns/{body['campaign_id']}", params={"samples": "false"}).json()
-
-
 @pytest.fixture(scope="module")
 def sweep(server):
-    return finished(server, SWEEP)
+    return server.finished_campaign(SWEEP)
 
 
 def test_a_sweep_shows_lines_with_bands_and_where_each_controller_leaves_the_band(page, server, sweep, screenshot):
@@ -78,7 +65,7 @@ def test_another_metric_redraws_and_is_kept_in_the_address(page, server, sweep):
     page.wait_for_function("() => { const d = document.querySelector('[data-figure=campaign-sweep]');"
                            " return d && d.layout && d.layout.yaxis.title.text === 'ITAE'; }")
     assert page.url.endswith("?metric=itae")
-    summary = server.http.get(f"/api/campaigns/{sweep['id']}", params={"samples": "false", "metric": "itae"}).json()
+    summary = server.campaign(sweep["id"], metric="itae")
     line = [t for t in page.evaluate(TRACES, "campaign-sweep") if t.get("mode") == "lines+markers"][2]
     assert line["y"] == pytest.approx(summary["summary"]["points"][2]["p50"])
     href = page.get_attribute("[data-download=summary-latex]", "href")
@@ -87,7 +74,7 @@ def test_another_metric_redraws_and_is_kept_in_the_address(page, server, sweep):
 
 
 def test_a_grid_shows_one_heat_map_per_controller(page, server, screenshot):
-    grid = finished(server, GRID)
+    grid = server.finished_campaign(GRID)
     page.goto(server.url(f"/campaigns/{grid['id']}"))
     page.wait_for_selector("[data-results=ready]")
     maps = page.evaluate(TRACES, "campaign-heatmap")
@@ -116,13 +103,13 @@ def test_a_monte_carlo_worst_case_opens_as_its_full_run(page, server, monte_carl
     page.click("[data-table=campaign-worst] tr[data-slot='2'][data-rank='0'] [data-action=open-run]")
     page.wait_for_url(re.compile(r".*/compare\?runs=\d+$"), timeout=60_000)
     page.wait_for_selector("[data-ready=true]", timeout=60_000)
-    run = server.http.get(f"/api/runs/{int(page.url.split('runs=')[1])}").json()
+    run = server.run(int(page.url.split("runs=")[1]))
     assert run["controller"] == "bsc_npid" and run["metrics"]["rms_epose"] == pytest.approx(worst["value"], rel=1e-12)
     assert run["initial_pose"][0] == worst["parameters"]["initial_pose.x"]
 
 
 def test_progress_grows_while_the_campaign_runs_then_the_results_appear(page, server):
-    body = submit(server, {**MONTE_CARLO, "name": "watched", "samples": 3000, "seed": 12})
+    body = server.submit_campaign({**MONTE_CARLO, "name": "watched", "samples": 3000, "seed": 12})
     page.goto(server.url(f"/campaigns/{body['campaign_id']}"))
     seen: list[int] = []
     lines: list[str] = []
@@ -166,5 +153,5 @@ def test_the_campaigns_list_runs_a_preset_and_lists_the_stored_ones(page, server
     page.wait_for_selector("[data-results=ready]", timeout=120_000)
     rows = page.eval_on_selector_all("[data-table=campaign-band] tbody tr", "rows => rows.map(r => r.dataset.leavesAt)")
     campaign_id = int(page.url.rsplit("/", 1)[1])
-    band = server.http.get(f"/api/campaigns/{campaign_id}", params={"samples": "false"}).json()["summary"]["band"]
+    band = server.campaign(campaign_id)["summary"]["band"]
     assert rows == ["none" if c["leaves_at"] is None else f"{c['leaves_at']:g}" for c in band["controllers"]]
