@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -96,17 +97,22 @@ class RobustTuning:
 
 
 def run_robust_tuning(spec: CampaignSpec, on_generation: Callable[[GenerationReport], None] | None = None,
-                      should_stop: Callable[[], bool] | None = None) -> RobustTuning:
-    """Tune the `[tuning]` table's controller against the campaign (its seed drawn afresh when it has none)."""
+                      should_stop: Callable[[], bool] | None = None, resume: dict[str, Any] | None = None,
+                      seed: int | None = None) -> RobustTuning:
+    """Tune the `[tuning]` table's controller against the campaign, with `seed` (else the campaign's, else one
+    drawn afresh). `resume`, the `result.checkpoint` of a stopped run with the same seed, goes on where it
+    stopped (`run_tuning`), to the gains and history of a run never stopped."""
     if spec.tuning is None:
         raise ValueError("the campaign has no [tuning] table")
     robust = spec.tuning
-    seed = spec.seed if spec.seed is not None else fresh_seed()
+    if seed is None:
+        seed = spec.seed if spec.seed is not None else fresh_seed()
     samples = expand(spec, seed)
     subset = tuning_subset(len(samples), robust.samples, seed)
     target = next(c for c in spec.controllers if c.label == robust.target)
     objective = CampaignObjective(target, samples, subset, robust.spec.objective, robust.statistic)
-    result = run_tuning(robust.spec, on_generation=on_generation, should_stop=should_stop, objective=objective)
+    result = run_tuning(robust.spec, on_generation=on_generation, should_stop=should_stop, objective=objective,
+                        resume=resume)
     return RobustTuning(target=target.label, statistic=robust.statistic, seed=seed,
                         subset=[int(i) for i in subset], result=result, start_objective=objective.of(target.gains))
 

@@ -46,16 +46,20 @@ class TuningStore:
         self.db = db
 
     def start(self, session: Session, job_id: int, controller: str, spec: dict[str, Any],
-              seed: int | None) -> int:
-        """The job's tuning row, created on its first attempt and reset (history cleared) on a retry."""
+              seed: int | None, keep: int = 0) -> int:
+        """The job's tuning row, created on its first attempt and reset (history cleared) on a retry; an
+        attempt resuming a yielded one keeps the first `keep` generations (and their best) that one stored."""
         tuning = session.scalars(select(Tuning).where(Tuning.job_id == job_id)).one_or_none()
         if tuning is None:
             tuning = Tuning(job_id=job_id, controller=controller, spec=spec, seed=seed, created_at=utcnow())
             session.add(tuning)
             session.flush()
         else:
-            session.execute(delete(TuningGeneration).where(TuningGeneration.tuning_id == tuning.id))
-            tuning.best_gains = tuning.best_objective = tuning.stopped_by = tuning.result = None
+            session.execute(delete(TuningGeneration).where(TuningGeneration.tuning_id == tuning.id,
+                                                           TuningGeneration.generation >= keep))
+            if not keep:
+                tuning.best_gains = tuning.best_objective = None
+            tuning.stopped_by = tuning.result = None
             tuning.finished_at = None
         return tuning.id
 

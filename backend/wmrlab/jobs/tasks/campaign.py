@@ -6,9 +6,11 @@ retried job stores its samples once. The worst samples' full runs are written on
 simulated (a retry finds the ones stored already in their slots). Cancellation is polled between chunks (and between GA generations); a
 cancelled campaign keeps its row, marked cancelled, with no samples.
 
-A campaign whose client holds more than its share of the workers yields between chunks (`Turns`): its samples
-done are saved as the job's checkpoint (with the tuned spec, so a robust tuning is not run again) and the job is
-queued again; the next attempt goes on after them with the same draws.
+A campaign whose client holds more than its share of the workers yields (`Turns`) and the job is queued again,
+its progress saved as the job's checkpoint (`campaign_checkpoint`). In the robust tuning, between generations
+or chunks of one: the seed it drew and the tuning's evaluated batches; the next attempt replays them into the
+same stored tuning, its generations stored once. In the samples, between chunks: the samples done (with the
+tuned spec, so a robust tuning is not run again); the next attempt goes on after them with the same draws.
 """
 
 from __future__ import annotations
@@ -30,7 +32,7 @@ def campaign_task(payload: dict[str, Any], ctx: TaskContext) -> str:
     from wmrlab.campaigns import CampaignSpec, run_campaign
     from wmrlab.campaigns.expansion import layout
     from wmrlab.campaigns.runner import CampaignProgress
-    from wmrlab.jobs.tasks.campaign_checkpoint import campaign_checkpoint, resumed_progress
+    from wmrlab.jobs.tasks.campaign_checkpoint import campaign_checkpoint, in_tuning, resumed_progress
 
     spec = CampaignSpec.parse(payload["spec"])
     store = CampaignStore(ctx.db)
@@ -39,19 +41,19 @@ def campaign_task(payload: dict[str, Any], ctx: TaskContext) -> str:
         content_hash=spec.content_hash(), seed=spec.seed, total=spec.evaluations))
     checkpoint = ctx.jobs.checkpoint(ctx.job_id)
     tuning_phase, tuning_id, resume = 0.0, None, None
-    if checkpoint is not None:  # a yielded attempt's samples (its tuning, if any, is done and stored)
+    if checkpoint is not None and not in_tuning(checkpoint):  # a yielded attempt's samples (its tuning done)
         spec, tuning_id = CampaignSpec.parse(checkpoint["spec"]), checkpoint["tuning_id"]
         resume = resumed_progress(checkpoint)
         tuning_phase = 0.5 if tuning_id is not None else 0.0
     ctx.write(lambda s: store.start(s, campaign_id, layout(spec), spec.evaluations))
-    if checkpoint is None and payload.get("tune") and spec.tuning is not None:
+    turns = Turns(ctx)
+    if in_tuning(checkpoint) or (checkpoint is None and payload.get("tune") and spec.tuning is not None):
         tuning_phase = 0.5
-        tuned = _tune(spec, ctx, store, campaign_id)
-        if tuned is None:
-            return "cancelled"
+        tuned = _tune(spec, ctx, store, campaign_id, turns, checkpoint)
+        if isinstance(tuned, str):
+            return tuned
         spec, tuning_id = tuned
     progress = _Progress(ctx, store, campaign_id, start=tuning_phase, slots=len(spec.controllers))
-    turns = Turns(ctx)
     result = run_campaign(spec, on_progress=progress, should_stop=turns, resume=resume)
     if not result.complete and turns.yielded:
         return turns.hand_back(campaign_checkpoint(spec.normalised(), tuning_id, CampaignProgress.of(result)))
@@ -102,19 +104,28 @@ class _Progress:
         self.ctx.write(write)
 
 
-def _tune(spec, ctx: TaskContext, store: CampaignStore, campaign_id: int):
-    """The robust tuning, each generation stored and sent as a `generation` event; (the campaign with the tuned
-    controller added, the tuning's id), or None when cancelled."""
+def _tune(spec, ctx: TaskContext, store: CampaignStore, campaign_id: int, turns: Turns,
+          checkpoint: dict[str, Any] | None):
+    """The robust tuning, each generation stored and sent as a `generation` event, resumed from a checkpoint
+    saved in it (else None); (the campaign with the tuned controller added, the tuning's id), or the task's
+    outcome when it is cancelled or yields."""
     from wmrlab.campaigns.expansion import layout
     from wmrlab.campaigns.robust import run_robust_tuning, with_tuned
+    from wmrlab.jobs.tasks.campaign_checkpoint import tuning_checkpoint
 
     robust = spec.tuning
     total = robust.spec.total_generations + 1
+    checkpoint = checkpoint or {}
     recorder = TuningRecorder(ctx, controller=robust.spec.controller, spec=robust.normalised(),
                               seed=robust.spec.seed, event={"campaign_id": campaign_id},
-                              progress=lambda report: 0.5 * min(1.0, (report.generation + 1) / total))
-    tuned = run_robust_tuning(spec, on_generation=recorder, should_stop=ctx.should_stop)
+                              progress=lambda report: 0.5 * min(1.0, (report.generation + 1) / total),
+                              kept=checkpoint.get("generations", 0))
+    tuned = run_robust_tuning(spec, on_generation=recorder, should_stop=turns, resume=checkpoint.get("tuning"),
+                              seed=checkpoint.get("seed"))
     result = tuned.result
+    if result.stopped_by == "cancelled" and turns.yielded:
+        return turns.hand_back(tuning_checkpoint(tuned.seed, recorder.tuning_id, len(result.history),
+                                                 result.checkpoint))
     summary = {k: v for k, v in tuned.as_dict().items() if k != "history"}
 
     if result.stopped_by == "cancelled":
@@ -124,7 +135,7 @@ def _tune(spec, ctx: TaskContext, store: CampaignStore, campaign_id: int):
 
         ctx.complete([], {}, extra={"campaign_id": campaign_id, "tuning_id": recorder.tuning_id},
                      status=JobStatus.CANCELLED, before=cancel)
-        return None
+        return "cancelled"
     extended = with_tuned(spec, tuned)
     ctx.write(lambda s: (recorder.finish(s, result, summary),
                          store.set_tuning(s, campaign_id, recorder.tuning_id, extended.normalised(),

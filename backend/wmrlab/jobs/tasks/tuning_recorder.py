@@ -15,16 +15,22 @@ from wmrlab.tuning.result import GenerationReport, TuningResult
 
 class TuningRecorder:
     """`on_generation` of `run_tuning`. `progress(report)` is the job's progress after that generation;
-    `event` is added to every `generation` event's data (e.g. the campaign's id)."""
+    `event` is added to every `generation` event's data (e.g. the campaign's id). `kept`: the generations the
+    job's yielded attempt stored; a resumed run replays them, and they are neither stored nor sent again."""
 
     def __init__(self, ctx: TaskContext, *, controller: str, spec: dict[str, Any], seed: int | None,
-                 progress: Callable[[GenerationReport], float], event: dict[str, Any] | None = None):
+                 progress: Callable[[GenerationReport], float], event: dict[str, Any] | None = None,
+                 kept: int = 0):
         self.ctx = ctx
         self.progress = progress
         self.event = event or {}
-        self.tuning_id: int = ctx.write(lambda s: ctx.tunings.start(s, ctx.job_id, controller, spec, seed))
+        self.kept = kept
+        self.tuning_id: int = ctx.write(lambda s: ctx.tunings.start(s, ctx.job_id, controller, spec, seed,
+                                                                    keep=kept))
 
     def __call__(self, report: GenerationReport) -> None:
+        if report.generation < self.kept:
+            return
         def write(session: Session) -> None:
             self.ctx.tunings.add_generation(session, self.tuning_id, report)
             job = self.ctx.jobs.fenced(session, self.ctx.lease)
