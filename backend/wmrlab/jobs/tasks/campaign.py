@@ -106,9 +106,9 @@ class _Progress:
 
 def _tune(spec, ctx: TaskContext, store: CampaignStore, campaign_id: int, turns: Turns,
           checkpoint: dict[str, Any] | None):
-    """The robust tuning, each generation stored and sent as a `generation` event, resumed from a checkpoint
-    saved in it (else None); (the campaign with the tuned controller added, the tuning's id), or the task's
-    outcome when it is cancelled or yields."""
+    """The robust tuning, each generation stored and sent as a `generation` event, going on from `checkpoint`
+    when the job saved one in it; (the campaign with the tuned controller added, the tuning's id), or the
+    task's outcome when it is cancelled or yields."""
     from wmrlab.campaigns.expansion import layout
     from wmrlab.campaigns.robust import run_robust_tuning, with_tuned
     from wmrlab.jobs.tasks.campaign_checkpoint import tuning_checkpoint
