@@ -1,9 +1,10 @@
 """Fair by compute, against a real `wmrlab serve` with two workers: a client whose two long tunings hold both
 workers yields one to another client's short job, and the yielded tuning resumes to the gains of a run never
-interrupted; a cancel stops a tuning and a benchmark inside their batches."""
+interrupted, each generation stored and sent once; a cancel stops a tuning and a benchmark inside their batches."""
 
 from __future__ import annotations
 
+import json
 import time
 
 import httpx
@@ -59,6 +60,9 @@ def test_a_short_job_runs_while_another_client_holds_both_workers_and_the_yielde
                     assert tuning["best_gains"] == whole.best_gains
                     assert [g["generation"] for g in tuning["history"]] == list(range(len(whole.history)))
                     assert [g["best"] for g in tuning["history"]] == [r.best for r in whole.history]
+                    sent = [json.loads(e.removeprefix("data:")) for e in events(hog, job["id"])]
+                    generations = [d["generation"] for d in sent if "tuning_id" in d and "generation" in d]
+                    assert generations == list(range(len(whole.history)))  # each sent once, a yield or not
         finally:
             server.stop()
 

@@ -2,8 +2,9 @@
 simulated on each of the spec's scenarios and stored as runs of the tuning.
 
 A tuning whose client holds more than its share of the workers yields (`Turns`): its evaluated batches are
-saved as the job's checkpoint and the job is queued again; the next attempt replays them without simulating
-and goes on with the same gains and history."""
+saved as the job's checkpoint, with how many generations it stored, and the job is queued again; the next
+attempt replays them without simulating into the same stored tuning (the generations stored are neither stored
+nor sent again) and goes on with the same gains and history."""
 
 from __future__ import annotations
 
@@ -37,13 +38,14 @@ def tune_task(payload: dict[str, Any], ctx: TaskContext) -> str:
     def progress(report) -> float:
         return min(1.0, (report.generation + 1) / total if budget is None else report.evaluations / budget)
 
+    resume, kept = _resumed(ctx.jobs.checkpoint(ctx.job_id))
     recorder = TuningRecorder(ctx, controller=spec.controller, spec=spec.normalised(), seed=spec.seed,
-                              progress=progress)
+                              progress=progress, kept=kept)
     turns = Turns(ctx)
     result = run_tuning(spec, on_generation=recorder, should_stop=turns, objective=objective,
-                        resume=ctx.jobs.checkpoint(ctx.job_id), chunked=ctx.fan_out is None)
+                        resume=resume, chunked=ctx.fan_out is None)
     if result.stopped_by == "cancelled" and turns.yielded:
-        return turns.hand_back(result.checkpoint)
+        return turns.hand_back({"tuning": result.checkpoint, "generations": len(result.history)})
     summary = {k: v for k, v in result.as_dict().items() if k not in ("history", "spec")}
     summary["best_objective"] = finite_or_none(summary["best_objective"])  # inf: cancelled before any batch
     if leaders is not None:
@@ -67,3 +69,11 @@ def tune_task(payload: dict[str, Any], ctx: TaskContext) -> str:
                  tuning_id=recorder.tuning_id, seed=result.seed, tags=["tuned"])
     runs.complete(extra=extra, before=finish_tuning)
     return "succeeded"
+
+
+def _resumed(checkpoint: dict[str, Any] | None) -> tuple[dict[str, Any] | None, int]:
+    """The tuning run's checkpoint a yielded attempt saved, and how many generations it stored (kept, neither
+    stored nor sent again); a checkpoint of the run alone (an older attempt's) keeps none."""
+    if checkpoint is None or "tuning" not in checkpoint:
+        return checkpoint, 0
+    return checkpoint["tuning"], int(checkpoint["generations"])
