@@ -3,8 +3,8 @@
 A parent killed with SIGKILL runs no shutdown code, so the pools it started (the service's jobs, the benchmark's
 cells) must end by themselves: a pool process idle on its call queue, or the forkserver that forked it, would
 otherwise wait there for ever. `pool_context` gives the start method for such a pool: with forkserver, this
-module is the forkserver's first preload and arms the signal there (in a direct child of the process that named
-itself in PARENT_VARIABLE; imported anywhere else it does nothing), and each pool process calls
+module is the forkserver's first preload and arms the signal there (in the forkserver, a direct child of the
+process that named itself in PARENT_VARIABLE; imported anywhere else it does nothing), and each pool process calls
 `die_with_parent` as it starts, so the forkserver goes with its parent and every pool process with the
 forkserver; the resource tracker then reads the end of its pipe and exits.
 
@@ -20,6 +20,7 @@ import ctypes.util
 import multiprocessing
 import os
 import signal
+import sys
 import threading
 import time
 
@@ -64,5 +65,12 @@ def pool_context(preload: list[str]):
     return context
 
 
-if os.environ.get(PARENT_VARIABLE) == str(os.getppid()):  # the forkserver, started by the pool's parent
+def _is_forkserver() -> bool:
+    """Whether this process is a multiprocessing forkserver: its command line runs the forkserver's main. A
+    process the pool's parent spawned otherwise (a background worker, from a request's thread) is its direct
+    child too, with the same environment, but must not die with the thread that started it."""
+    return any("multiprocessing.forkserver import main" in arg for arg in sys.orig_argv)
+
+
+if os.environ.get(PARENT_VARIABLE) == str(os.getppid()) and _is_forkserver():  # started by the pool's parent
     die_with_parent()

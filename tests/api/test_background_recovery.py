@@ -1,14 +1,22 @@
-"""The background-results worker comes back after it was killed, and a stopping server does not wait for it."""
+"""The background-results worker comes back after it was killed, outlives the request thread that started it,
+and a stopping server does not wait for it."""
 
 from __future__ import annotations
 
 import os
 import signal
+import threading
 import time
 
 from tests.api.test_background import _settled, square_elsewhere
 from tests.processes import alive
 from wmrlab.api.background import BackgroundResults
+from wmrlab.parent_death import PARENT_VARIABLE
+
+
+def square_in_three_seconds(x: int) -> tuple[int, int]:
+    time.sleep(3.0)  # outlives the request thread that started its worker
+    return square_elsewhere(x)
 
 
 def sleep_then_square(x: int) -> tuple[int, int]:
@@ -67,3 +75,25 @@ def test_the_thesis_realistic_route_computes_again_after_its_worker_was_killed(t
         again = client.get("/api/thesis/realistic", params={"rate": 100})
         assert again.status_code == 202 and again.json()["status"] == "computing"  # a new worker took it
         assert _worker(results) != killed
+
+
+def test_a_worker_started_from_a_request_thread_outlives_that_thread_beside_a_job_pool(monkeypatch):
+    """The job pool names the server in PARENT_VARIABLE for its forkserver to die with it; a background worker
+    spawned from a request's thread is the server's child with that environment too, but is not the forkserver:
+    it must not die when that thread ends (the kernel's parent-death signal follows the starting thread)."""
+    monkeypatch.setenv(PARENT_VARIABLE, str(os.getpid()))  # as `pool_context` leaves it in the server
+    results = BackgroundResults()
+    try:
+        def request() -> None:  # a request's thread: starts the worker, then ends while it computes
+            assert results.get("slow", square_in_three_seconds, 5).state == "computing"
+            _worker(results)
+            time.sleep(1.0)  # the worker has imported its initializer's module by now
+
+        thread = threading.Thread(target=request)
+        thread.start()
+        thread.join()
+        outcome = _settled(results, "slow", square_in_three_seconds, 5)
+        assert outcome.state == "ready", outcome.error
+        assert outcome.value[0] == 25
+    finally:
+        results.close()
