@@ -41,6 +41,7 @@ export async function api(path, { method = "GET", body, signal, headers } = {}) 
   const response = await fetch(`/api${path}`, init);
   if (response.status === 401) {  // this service asks for a token: log in, then come back here
     location.assign(`/login?next=${encodeURIComponent(location.pathname + location.search)}`);
+    return new Promise(() => {});  // the page is leaving for the login page: no view shows this request's end
   }
   const text = await response.text();
   let data = null;
