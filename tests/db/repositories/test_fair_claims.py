@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import pytest
+from sqlalchemy import text
+
 from wmrlab.db.repositories import JobStore
 
 
@@ -25,3 +28,15 @@ def test_each_round_takes_one_job_per_client_oldest_first(db):
     claimed = [item.job.id for item in jobs.claim("w", 7, lease_seconds=60)]
     assert claimed[:3] == [a[0], b[0], c[0]] and claimed[3:5] == [a[1], b[1]] and claimed[5:] == [a[2], b[2]]
     assert jobs.queued_for("a") == 0 and jobs.claim("w", 1, lease_seconds=60) == []
+
+
+def test_a_job_held_by_another_transaction_keeps_its_clients_place_in_line(db):
+    if db.is_sqlite:
+        pytest.skip("SQLite has no row locks: a write transaction holds the whole database")
+    jobs = JobStore(db)
+    flood = submit(jobs, "a", 3)
+    (single,) = submit(jobs, "b")
+    with db.engine.connect() as other, other.begin():
+        other.execute(text("SELECT id FROM jobs WHERE id = :id FOR UPDATE"), {"id": flood[0]})
+        (taken,) = jobs.claim("w", 1, lease_seconds=60)
+    assert taken.job.id == single  # a's next job is still behind the held one, not first in line

@@ -4,6 +4,7 @@ import threading
 import time
 
 import pytest
+from sqlalchemy import text
 
 from wmrlab.db.errors import ConflictError, NotFoundError
 from wmrlab.db.job_states import JobStatus
@@ -43,6 +44,17 @@ def test_concurrent_claimers_never_share_a_job(jobs):
     for t in threads:
         t.join()
     assert sorted(taken) == sorted(set(taken)) and len(taken) == 60
+
+
+def test_a_claim_takes_the_next_jobs_when_the_oldest_are_locked_by_another_transaction(jobs, db):
+    if db.is_sqlite:
+        pytest.skip("SQLite has no row locks: a write transaction holds the whole database")
+    ids = [jobs.submit("simulate", {"n": i})[0].id for i in range(4)]
+    with db.engine.connect() as other, other.begin():  # e.g. a cancel or another claimer mid-transaction
+        other.execute(text("SELECT id FROM jobs WHERE id IN (:a, :b) FOR UPDATE"), {"a": ids[0], "b": ids[1]})
+        claimed = jobs.claim("w1", limit=2, lease_seconds=30)
+        assert [c.job.id for c in claimed] == ids[2:]
+    assert [c.job.id for c in jobs.claim("w2", limit=5, lease_seconds=30)] == ids[:2]
 
 
 def test_a_lost_lease_fences_out_the_old_attempt(jobs):

@@ -194,13 +194,9 @@ class JobStore:
         if limit <= 0:
             return []
         with self.db.write() as session:
-            ids = self._round_robin(session, limit)
-            jobs = session.scalars(select(Job).where(Job.id.in_(ids), Job.status == JobStatus.QUEUED.value)
-                                   .order_by(Job.id).with_for_update(skip_locked=True)).all() if ids else []
-            jobs.sort(key=lambda job: ids.index(job.id))
             now = utcnow()
-            claimed = []
-            for job in jobs:
+            claimed: list[ClaimedJob] = []
+            for job in self._lock_in_turn(session, limit):
                 job.status = JobStatus.RUNNING.value
                 job.attempts += 1
                 job.lease_owner = owner
@@ -212,20 +208,37 @@ class JobStore:
                 claimed.append(ClaimedJob(job_record(job), Lease(job.id, owner, job.attempts)))
             return claimed
 
+    def _lock_in_turn(self, session: Session, limit: int) -> list[Job]:
+        """Lock up to `limit` queued jobs in their fair turn. A job another transaction holds (a claimer beside
+        this one, a cancel) or has just claimed is passed over and the next in turn is tried, so a claim comes
+        back short only when no other queued job is free."""
+        locked: list[Job] = []
+        passed: set[int] = set()
+        while len(locked) < limit:
+            ids = self._round_robin(session, limit - len(locked), exclude=passed)
+            if not ids:
+                break
+            jobs = session.scalars(select(Job).where(Job.id.in_(ids), Job.status == JobStatus.QUEUED.value)
+                                   .order_by(Job.id).with_for_update(skip_locked=True)).all()
+            locked += sorted(jobs, key=lambda job: ids.index(job.id))
+            passed.update(ids)
+        return locked
+
     @staticmethod
-    def _round_robin(session: Session, limit: int) -> list[int]:
+    def _round_robin(session: Session, limit: int, exclude: set[int] = frozenset()) -> list[int]:
         """Up to `limit` queued ids in fair turns: a client's k-th oldest queued job takes its turn as if it were
         k + (the client's running jobs) in line, ties oldest first; a client flooding the queue waits its turn
-        behind another's single job."""
+        behind another's single job. The `exclude`d ids keep their places in line and are left out of the answer."""
         client = func.coalesce(Job.client, "")
         rank = func.row_number().over(partition_by=client, order_by=Job.id).label("rank")
         ranked = select(Job.id, client.label("client"), rank).where(Job.status == JobStatus.QUEUED.value).subquery()
         running = (select(client.label("client"), func.count(Job.id).label("n"))
                    .where(Job.status == JobStatus.RUNNING.value).group_by(client).subquery())
         turn = ranked.c.rank + func.coalesce(running.c.n, 0)
+        wanted = [ranked.c.rank <= limit + len(exclude)] + ([ranked.c.id.not_in(exclude)] if exclude else [])
         rows = session.execute(select(ranked.c.id).select_from(ranked.outerjoin(running, running.c.client ==
                                                                                 ranked.c.client))
-                               .where(ranked.c.rank <= limit).order_by(turn, ranked.c.id).limit(limit)).all()
+                               .where(*wanted).order_by(turn, ranked.c.id).limit(limit)).all()
         return [row[0] for row in rows]
 
     def renew(self, leases: list[Lease], lease_seconds: float) -> tuple[set[int], set[int]]:
