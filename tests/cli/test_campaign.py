@@ -5,10 +5,9 @@ from __future__ import annotations
 import csv
 import io
 import json
-import subprocess
-import sys
 
 import pytest
+from tests.cli_process import run_each
 from tests.cli_runner import cli_runner
 
 from tests.reports.latex_compile import compile_latex
@@ -131,23 +130,17 @@ def test_a_stored_campaign_exports_to_csv_and_latex_that_compiles(tmp_path):
     compile_latex(latex.read_text(), tmp_path)
 
 
-def _main(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-c", "from wmrlab.cli.main import main; main()", *args],
-                          capture_output=True, text=True, timeout=120)
-
-
 def test_errors_are_one_line_with_exit_2(spec_file, tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text(SPEC.replace("within_percent = 10", "within_percent = 150"))
-    done = _main("campaign", str(bad))
-    assert done.returncode == 2 and done.stderr.count("\n") == 1
-    assert done.stderr.startswith("error: vary.plant.mass.within_percent: got 150")
-    done = _main("campaign", str(spec_file), "--tune")
-    assert done.returncode == 2 and "no [tuning] table" in done.stderr
-    done = _main("export", "campaign", "--file", str(tmp_path / "missing.json"))
-    assert done.returncode == 2 and "no such file" in done.stderr
-    done = _main("export", "campaign")
-    assert done.returncode == 2 and "name a stored campaign" in done.stderr
+    too_wide, no_tuning, missing, unnamed = run_each(
+        ["campaign", str(bad)], ["campaign", str(spec_file), "--tune"],
+        ["export", "campaign", "--file", str(tmp_path / "missing.json")], ["export", "campaign"])
+    assert too_wide.returncode == 2 and too_wide.stderr.count("\n") == 1
+    assert too_wide.stderr.startswith("error: vary.plant.mass.within_percent: got 150")
+    assert no_tuning.returncode == 2 and "no [tuning] table" in no_tuning.stderr
+    assert missing.returncode == 2 and "no such file" in missing.stderr
+    assert unnamed.returncode == 2 and "name a stored campaign" in unnamed.stderr
 
 
 def test_tune_adds_the_robustly_tuned_controller(tmp_path):

@@ -5,13 +5,12 @@ from __future__ import annotations
 import csv
 import io
 import json
-import subprocess
-import sys
 from contextlib import contextmanager
 
 import numpy as np
 import pytest
 from scipy.io import loadmat
+from tests.cli_process import run, run_each
 from tests.cli_runner import cli_runner
 
 from tests.api.live import serve_in_thread
@@ -128,12 +127,6 @@ def test_timeseries_csv_is_the_stored_series_and_the_mat_loads_with_column_vecto
     assert mat["run"]["controller"][0, 0][0] == "bsc_npid"
 
 
-def _main(*args: str) -> subprocess.CompletedProcess:
-    code = "import sys; from wmrlab.cli.main import main; sys.argv = ['wmrlab', *sys.argv[1:]]; main()"
-    return subprocess.run([sys.executable, "-c", code, "export", *args], capture_output=True, text=True,
-                          timeout=120)
-
-
 def test_bad_selections_are_one_line_errors_with_a_non_zero_exit(stored, tmp_path):
     missing = tmp_path / "none.sqlite"
     cases = [
@@ -148,12 +141,12 @@ def test_bad_selections_are_one_line_errors_with_a_non_zero_exit(stored, tmp_pat
         (["history", "--db", stored.url, "--job", str(stored.linear_job)], "error: no tuning of job with id"),
         (["tables", "--db", stored.url, "--server", "http://127.0.0.1:9", "--runs", "1"], "not both"),
     ]
-    for args, message in cases:
-        done = _main(*args)
-        assert done.returncode == 2, (args, done.stdout, done.stderr)
-        assert done.stdout == "" and done.stderr.count("\n") == 1 and message in done.stderr, (args, done.stderr)
+    *answers, done = run_each(*(["export", *args] for args, _ in cases),
+                              ["export", "tables", "--db", f"sqlite:///{missing}", "--runs", "1"])
+    for (args, message), answer in zip(cases, answers, strict=True):
+        assert answer.returncode == 2, (args, answer)
+        assert answer.stdout == "" and answer.stderr.count("\n") == 1 and message in answer.stderr, (args, answer)
     # A database that is not there is a failure (1), not a usage error, and an export never creates one.
-    done = _main("tables", "--db", f"sqlite:///{missing}", "--runs", "1")
     assert done.returncode == 1 and done.stdout == ""
     assert done.stderr == (f"error: no database at sqlite:///{missing}; "
                            f"`wmrlab db upgrade --db sqlite:///{missing}` creates it\n")
@@ -183,7 +176,7 @@ def test_a_server_that_requires_tokens_is_asked_with_token_or_wmrlab_token(store
     ids = ",".join(map(str, stored.eight_runs))
     args = ["tables", "--runs", ids, "-m", "rms,itae", "-f", "csv"]
     with serving(stored.url, auth="required") as url:
-        refused = _main(*args, "--server", url)
+        refused = run("export", *args, "--server", url)
         assert refused.returncode == 2 and "API token is required" in refused.stderr
         assert export(*args, "--server", url, "--token", secret) == export(*args, "--db", stored.url)
         monkeypatch.setenv("WMRLAB_TOKEN", secret)
@@ -206,8 +199,8 @@ def test_the_server_gives_the_same_bytes_as_the_database(stored, server, tmp_pat
 
 
 def test_server_errors_come_back_as_the_error_line(server):
-    done = _main("tables", "--server", server, "--runs", "999")
+    done, unreachable = run_each(["export", "tables", "--server", server, "--runs", "999"],
+                                 ["export", "tables", "--server", "http://127.0.0.1:9", "--runs", "1"])
     # The service refused the request (404): a usage error; no service there: a failure.
     assert done.returncode == 2 and "error: server http://127.0.0.1" in done.stderr and "no run with id 999" in done.stderr
-    unreachable = _main("tables", "--server", "http://127.0.0.1:9", "--runs", "1")
     assert unreachable.returncode == 1 and unreachable.stderr.startswith("error: server http://127.0.0.1:9")
