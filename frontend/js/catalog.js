@@ -1,55 +1,43 @@
-// What the service says about each controller: label, colour, its gains with the thesis's values, units,
-// symbols and the default tuning bounds (GET /api/controllers), fetched once per page load.
+// What the service says about its registries and defaults, each fetched once per page load (a failed fetch is
+// tried again on the next call): the controllers with their labels, colours and gains (GET /api/controllers),
+// the reference trajectories (GET /api/trajectories), the robot presets (GET /api/robots) and what a scenario's
+// and a tuning's left-out fields are (GET /api/defaults).
 
 import { get } from "./api.js";
 import { setControllers } from "./controllers.js";
 
-let pending = null;
+function once(load) {
+  let pending = null;
+  return () => {
+    if (!pending) {
+      pending = load().catch((err) => {
+        pending = null;
+        throw err;
+      });
+    }
+    return pending;
+  };
+}
 
 /** {controller: {name, label, colour, gains: [{name, symbol, unit, thesis, bounds: [lo, hi]}], ...}} */
-export function controllerCatalog() {
-  if (!pending) {
-    pending = get("/controllers").then((data) => {
-      const list = Array.isArray(data) ? data : data.controllers;
-      setControllers(list);
-      const out = {};
-      for (const c of list) out[c.name] = c;
-      return out;
-    }).catch((err) => {
-      pending = null;
-      throw err;
-    });
-  }
-  return pending;
-}
+export const controllerCatalog = once(() => get("/controllers").then((data) => {
+  const list = Array.isArray(data) ? data : data.controllers;
+  setControllers(list);
+  const out = {};
+  for (const c of list) out[c.name] = c;
+  return out;
+}));
 
 /** The catalog's controllers in registry order (built-ins first). */
 export function orderedControllers(catalog) {
   return Object.keys(catalog);
 }
 
-let trajectoriesPending = null;
-
 /** [{type, description, adjective, parameters: [{name, label, unit, kind, default, example, ...}]}] */
-export function trajectoryCatalog() {
-  if (!trajectoriesPending) {
-    trajectoriesPending = get("/trajectories").catch((err) => {
-      trajectoriesPending = null;
-      throw err;
-    });
-  }
-  return trajectoriesPending;
-}
-
-let robotsPending = null;
+export const trajectoryCatalog = once(() => get("/trajectories"));
 
 /** [{name, label, robot, motor, control_rate, encoder_ticks, max_speed, as_built, as_built_words}] */
-export function robotCatalog() {
-  if (!robotsPending) {
-    robotsPending = get("/robots").catch((err) => {
-      robotsPending = null;
-      throw err;
-    });
-  }
-  return robotsPending;
-}
+export const robotCatalog = once(() => get("/robots"));
+
+/** {scenario: {duration, dt, robot: {mass, …}, …}, tuning: {population, generations, …}}; null: off. */
+export const serviceDefaults = once(() => get("/defaults"));

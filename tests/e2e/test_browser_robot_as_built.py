@@ -1,7 +1,10 @@
 """/new with the robot as built: a 30-Hz TurtleBot3 Burger run started from the form, the API's dt message by
-its field first, then the run's layers in its job's header."""
+its field first, then the run's layers in its job's header. Before a preset is chosen, the blank fields show the
+service's defaults as GET /api/defaults gives them."""
 
 from __future__ import annotations
+
+import json
 
 from wmrlab.core.control_rate import step_for
 from wmrlab.scenario import robots
@@ -17,9 +20,30 @@ def placeholder(page, field: str) -> str | None:
     return page.get_attribute(f"[data-field='{field}'] input", "placeholder")
 
 
+def served_defaults_with_figures_of_its_own(server, page) -> dict:
+    """/api/defaults as the service gives it, with a few figures changed on the way to the page: what the form
+    then shows can only have come from the answer."""
+    defaults = server.read("/api/defaults")
+    defaults["scenario"]["robot"].update(mass=99.5, friction_smoothing=0.02)
+    defaults["scenario"]["duration"] = 12.5
+    defaults["scenario"]["actuator"]["resistance"] = 6.5
+    defaults["tuning"]["population"] = 17
+    page.route("**/api/defaults", lambda route: route.fulfill(status=200, content_type="application/json",
+                                                               body=json.dumps(defaults)))
+    return defaults
+
+
 def test_a_30_hz_turtlebot3_run_from_the_form(page, server, screenshot):
+    defaults = served_defaults_with_figures_of_its_own(server, page)
     page.goto(server.url("/new"))
     page.wait_for_selector("form.experiment-form")
+    shown = {field: placeholder(page, field) for field in ("robot.mass", "robot.inertia", "robot.torque_limit",
+                                                            "robot.friction_smoothing", "robot.wheel_friction.0",
+                                                            "duration", "dt", "actuator.resistance", "population")}
+    robot = defaults["scenario"]["robot"]
+    assert shown == {"robot.mass": "99.5", "robot.inertia": f"{robot['inertia']:g}", "robot.torque_limit": "off",
+                     "robot.friction_smoothing": "0.02", "robot.wheel_friction.0": "0", "duration": "12.5",
+                     "dt": f"{defaults['scenario']['dt']:g}", "actuator.resistance": "6.5", "population": "17"}
     page.get_by_role("button", name="only BSC+NPID", exact=True).click()
     page.select_option("select[name=robot]", BURGER.name)
     page.check("input[name=as_built]")

@@ -23,7 +23,7 @@ from wmrlab.api.routes import (benchmarks, campaigns, compare, controllers, dele
                                guide, home, jobs, login, run_tags, runs, service, thesis_exports, thesis_realistic,
                                trajectories, tunings)
 from wmrlab.api.routes import identifications, robots, tuning_validation, usage
-from wmrlab.api.routes import controller_export
+from wmrlab.api.routes import controller_export, defaults
 from wmrlab.api.security_headers import SecurityHeadersMiddleware
 from wmrlab.api.services import Services
 from wmrlab.db.engine import connect
@@ -80,6 +80,7 @@ def create_app(settings: Settings | None = None, *, dispatch: bool = True) -> Fa
                    controllers, trajectories, exports, figures, home, thesis_exports):
         app.include_router(module.router)
     app.include_router(robots.router)
+    app.include_router(defaults.router)
     app.include_router(identifications.router)
     app.include_router(tuning_validation.router)
     app.include_router(controller_export.router)

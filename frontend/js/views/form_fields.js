@@ -2,6 +2,7 @@
 // field path>", so that a 422 message lands next to it (field_errors.js).
 
 import { h } from "../dom.js";
+import { num } from "../format.js";
 
 /** A labelled control (with an optional hint under it) in a container named by the API's field `path`. */
 export function field(path, label, control, hint) {
@@ -18,4 +19,16 @@ export function filledTable(read, prefix, keys) {
     if (value !== undefined) table[key] = value;
   }
   return Object.keys(table).length ? table : undefined;
+}
+
+/** The service's default at the dotted field `path` of `defaults` (GET /api/defaults) as a placeholder: "off"
+ * where it is null (that layer or limit is off), `otherwise` where the defaults have no such entry. */
+export function defaultShown(defaults, path, otherwise = "") {
+  let value = defaults;
+  for (const part of path.split(".")) {
+    if (value === null) return "off";
+    value = value === undefined ? undefined : value[part];
+  }
+  if (value === undefined) return otherwise;
+  return value === null ? "off" : num(value, 6);
 }

@@ -4,7 +4,7 @@
 // identification's robot (identified_robot.js), kept when a scenario preset is loaded.
 
 import { get, query } from "../api.js";
-import { controllerCatalog, orderedControllers, robotCatalog, trajectoryCatalog } from "../catalog.js";
+import { controllerCatalog, orderedControllers, robotCatalog, serviceDefaults, trajectoryCatalog } from "../catalog.js";
 import { controllerColour, controllerLabel } from "../controllers.js";
 import { h, notice, replace, section } from "../dom.js";
 import { isTerminal, jobLine } from "../jobs.js";
@@ -20,9 +20,10 @@ export async function render(root, { navigate, query: search }) {
   document.title = "wmrlab · new experiment";
   const catalog = await controllerCatalog();
   const controllers = orderedControllers(catalog);
-  const scenario = new ScenarioForm(await trajectoryCatalog(), await robotCatalog());
+  const [trajectories, robots, defaults] = await Promise.all([trajectoryCatalog(), robotCatalog(), serviceDefaults()]);
+  const scenario = new ScenarioForm(trajectories, robots, defaults.scenario);
   const gains = new GainsForm(catalog);
-  const tuning = new TuningForm();
+  const tuning = new TuningForm(defaults.tuning);
   const identified = search.get("identification") ? await identifiedRobot(search.get("identification"), scenario) : null;
 
   const boxes = Object.fromEntries(controllers.map((c) => [c, h("input", { type: "checkbox", name: "controllers", value: c, checked: true })]));

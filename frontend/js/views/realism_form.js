@@ -5,7 +5,7 @@
 
 import { h } from "../dom.js";
 import { num } from "../format.js";
-import { field, filledTable } from "./form_fields.js";
+import { defaultShown, field, filledTable } from "./form_fields.js";
 
 const MOTOR_FIELDS = [
   ["resistance", "R_a [Ω]"], ["inductance", "L_a [H]"], ["torque_constant", "k_m [N·m/A]"],
@@ -15,13 +15,15 @@ const MOTOR_FIELDS = [
 const INTEGER = new Set(["control.delay", "sensors.encoder_ticks", "seed"]);
 
 export class RealismForm {
-  /** `robots`: the presets (GET /api/robots); `input(path, placeholder)` makes a text input like the form's. */
-  constructor(robots, input, parse) {
+  /** `robots`: the presets (GET /api/robots); `input(path, placeholder)` makes a text input like the form's;
+   * `defaults`: a scenario's left-out fields (GET /api/defaults, its `scenario`). */
+  constructor(robots, input, parse, defaults = {}) {
     this.robots = Object.fromEntries(robots.map((r) => [r.name, r]));
+    this.defaults = defaults;
     this.parse = parse;
     this.onPreset = () => {};
     this.inputs = {};
-    const add = (path, label, placeholder, hint) => {
+    const add = (path, label, hint, placeholder = defaultShown(defaults, path)) => {
       this.inputs[path] = input(path, placeholder);
       return field(path, label, this.inputs[path], hint);
     };
@@ -32,7 +34,7 @@ export class RealismForm {
     this.builtNote = h("div", { class: "hint", "data-note": "as-built" });
     this.actuator = h("select", { name: "actuator.type" }, h("option", { value: "" }, "default"),
       h("option", { value: "ideal" }, "ideal torque sources (the thesis)"), h("option", { value: "dc_motor" }, "DC motor per wheel"));
-    this.motorBox = h("div", { class: "field-row", "data-part": "motor" }, MOTOR_FIELDS.map(([k, label]) => add(`actuator.${k}`, label, "default")));
+    this.motorBox = h("div", { class: "field-row", "data-part": "motor" }, MOTOR_FIELDS.map(([k, label]) => add(`actuator.${k}`, label)));
     this.engine = h("select", { name: "plant.engine" }, h("option", { value: "wmrlab" }, "wmrlab (its own equations)"),
       h("option", { value: "mujoco" }, "MuJoCo (a generated model)"));
     this.node = h("fieldset", { class: "realism-form", "data-field": "realism" }, h("legend", {}, "The robot as built"),
@@ -40,13 +42,13 @@ export class RealismForm {
         field("robot", "robot preset", this.preset),
         h("div", { class: "field", "data-field": "as_built" }, h("label", { class: "inline" }, this.asBuilt, " as built: its motors, controller rate and encoders"), this.builtNote)),
       h("div", { class: "field-row", "data-field": "control" },
-        add("control.rate", "control rate [Hz]", "continuous", "blank: continuous, as the thesis; dt then divides 1/rate"),
-        add("control.delay", "delay [samples]", 0)),
+        add("control.rate", "control rate [Hz]", "blank: continuous, as the thesis; dt then divides 1/rate", "continuous"),
+        add("control.delay", "delay [samples]")),
       h("div", { class: "field-row", "data-field": "sensors" },
-        add("sensors.encoder_ticks", "encoder ticks/rev", "exact", "needs a control rate"),
+        add("sensors.encoder_ticks", "encoder ticks/rev", "needs a control rate", "exact"),
         h("div", { class: "field-row", "data-field": "sensors.pose_noise" },
-          add("sensors.pose_noise.0", "σ_x [m]", 0), add("sensors.pose_noise.1", "σ_y [m]", 0), add("sensors.pose_noise.2", "σ_θ [rad]", 0)),
-        add("seed", "seed", 0, "draws the pose noise")),
+          add("sensors.pose_noise.0", "σ_x [m]"), add("sensors.pose_noise.1", "σ_y [m]"), add("sensors.pose_noise.2", "σ_θ [rad]")),
+        add("seed", "seed", "draws the pose noise")),
       h("div", { class: "field-row", "data-field": "actuator" }, field("actuator.type", "actuator", this.actuator)),
       this.motorBox,
       h("div", { class: "field-row" }, field("plant.engine", "plant engine", this.engine, "the physics that simulates the robot")));
@@ -66,7 +68,9 @@ export class RealismForm {
     this.inputs["control.rate"].placeholder = built.control ? num(built.control.rate) : "continuous";
     this.inputs["sensors.encoder_ticks"].placeholder = built.sensors ? String(built.sensors.encoder_ticks) : "exact";
     const motor = preset ? preset.motor : null;
-    for (const [k] of MOTOR_FIELDS) this.inputs[`actuator.${k}`].placeholder = motor ? num(motor[k], 4) : "Table 3.1";
+    for (const [k] of MOTOR_FIELDS) {
+      this.inputs[`actuator.${k}`].placeholder = motor ? num(motor[k], 4) : defaultShown(this.defaults, `actuator.${k}`);
+    }
     this.actuator.options[0].textContent = built.actuator ? "as built: DC motors" : "ideal (default)";
     const motors = this.actuator.value === "dc_motor" || (this.actuator.value === "" && Boolean(built.actuator));
     this.motorBox.hidden = !motors;

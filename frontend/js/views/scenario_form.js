@@ -5,12 +5,12 @@
 import { h } from "../dom.js";
 import { num } from "../format.js";
 import { RealismForm } from "./realism_form.js";
-import { field, filledTable } from "./form_fields.js";
+import { defaultShown, field, filledTable } from "./form_fields.js";
 import { WHEEL_KEYS, WheelFields } from "./wheel_fields.js";
 
 const ROBOT_FIELDS = [
-  ["mass", "m_t [kg]", 120.0], ["inertia", "I [kg·m²]", 15.0656], ["wheel_radius", "r [m]", 0.135],
-  ["half_track", "L [m]", 0.33], ["com_offset", "d [m]", 0.1], ["torque_limit", "τ_max [N·m]", ""],
+  ["mass", "m_t [kg]"], ["inertia", "I [kg·m²]"], ["wheel_radius", "r [m]"], ["half_track", "L [m]"],
+  ["com_offset", "d [m]"], ["torque_limit", "τ_max [N·m]"],
 ];
 
 /** "1.5", "pi/2", "2π/3", "-pi" → number; anything else comes back unchanged for the API to reject. */
@@ -33,8 +33,9 @@ function input(name, placeholder, value, extra = {}) {
 
 export class ScenarioForm {
   /** `trajectories`: the registry's reference types (GET /api/trajectories), their parameters and equations;
-   * `robots`: the robot presets (GET /api/robots). */
-  constructor(trajectories, robots = []) {
+   * `robots`: the robot presets (GET /api/robots); `defaults`: a scenario's left-out fields (GET /api/defaults,
+   * its `scenario`), the blank fields' placeholders. */
+  constructor(trajectories, robots = [], defaults = {}) {
     this.trajectories = Object.fromEntries(trajectories.map((t) => [t.type, t]));
     this.trajectoryType = h("select", { name: "trajectory.type" }, trajectories.map((t) => h("option", { value: t.type }, t.type)));
     this.trajectoryBox = h("div", { class: "field-row" });
@@ -42,44 +43,46 @@ export class ScenarioForm {
     this.trajectoryType.addEventListener("change", () => this.showTrajectory({}));
     this.inputs = {};
     this.carried = {};  // robot table entries the form has no field for (useRobot), sent as they are
-    this.wheels = new WheelFields("robot", (path, placeholder) => input(path, placeholder, ""), parseNumber);
-    const add = (path, label, placeholder, hint, extra) => {
-      this.inputs[path] = input(path, placeholder, "", extra);
+    const shown = (path) => defaultShown(defaults, path);
+    const blank = (path, placeholder) => input(path, placeholder, "");
+    this.wheels = new WheelFields("robot", blank, parseNumber, defaults.robot || {});
+    const add = (path, label, hint, extra) => {
+      this.inputs[path] = input(path, shown(path), "", extra);
       return field(path, label, this.inputs[path], hint);
     };
-    this.realism = new RealismForm(robots, (path, placeholder) => input(path, placeholder, ""), parseNumber);
+    this.realism = new RealismForm(robots, blank, parseNumber, defaults);
     this.dynamics = h("select", { name: "dynamics" }, h("option", { value: "appendix" }, "appendix (A1, default)"), h("option", { value: "text" }, "text (eq. 3.88)"));
     this.node = h("div", { class: "scenario-form" },
-      h("div", { class: "field-row" }, add("name", "Name", "optional", "each run's name starts with its controller's", { size: 36, inputmode: "text", maxlength: 200 })),
+      h("div", { class: "field-row" }, add("name", "Name", "each run's name starts with its controller's", { placeholder: "optional", size: 36, inputmode: "text", maxlength: 200 })),
       h("fieldset", {}, h("legend", {}, "Reference trajectory"),
         h("div", { class: "field-row" }, field("trajectory.type", "type", this.trajectoryType)), this.trajectoryBox, this.trajectoryNote),
       h("fieldset", {}, h("legend", {}, "Horizon and start"),
         h("div", { class: "field-row" },
-          add("duration", "duration [s]", 10, "20π ≈ 62.83 s is one eight"), add("dt", "dt [s]", 0.001, "fixed-step RK4")),
+          add("duration", "duration [s]", "20π ≈ 62.83 s is one eight"), add("dt", "dt [s]", "fixed-step RK4")),
         h("div", { class: "field-row", "data-field": "initial_pose" },
-          add("initial_pose.0", "x₀ [m]", 0), add("initial_pose.1", "y₀ [m]", 0), add("initial_pose.2", "θ₀ [rad]", 0, "accepts pi/2, 2pi/3")),
+          add("initial_pose.0", "x₀ [m]"), add("initial_pose.1", "y₀ [m]"), add("initial_pose.2", "θ₀ [rad]", "accepts pi/2, 2pi/3")),
         h("div", { class: "field-row", "data-field": "initial_velocity" },
-          add("initial_velocity.0", "v₀ [m/s]", 0), add("initial_velocity.1", "ω₀ [rad/s]", 0))),
+          add("initial_velocity.0", "v₀ [m/s]"), add("initial_velocity.1", "ω₀ [rad/s]"))),
       h("fieldset", {}, h("legend", {}, "Disturbance τ_d = A·sin(f t) on both wheels"),
-        h("div", { class: "field-row" }, add("disturbance.amplitude", "A [N·m]", 0, "the thesis uses 4"), add("disturbance.frequency", "f [rad/s]", 2))),
+        h("div", { class: "field-row" }, add("disturbance.amplitude", "A [N·m]", "the thesis uses 4"), add("disturbance.frequency", "f [rad/s]"))),
       this.realism.node,
       this.robotBox = h("details", {}, h("summary", {}, "Robot (nominal model, Table 3.1)"),
-        h("div", { class: "field-row" }, ROBOT_FIELDS.map(([k, label, p]) => add(`robot.${k}`, label, p, k === "torque_limit" ? "blank: no saturation; thesis lists 20.45" : null))),
+        h("div", { class: "field-row" }, ROBOT_FIELDS.map(([k, label]) => add(`robot.${k}`, label, k === "torque_limit" ? "blank: no saturation; thesis lists 20.45" : null))),
         this.wheels.node),
       h("details", {}, h("summary", {}, "Plant (the simulated robot, where it differs: model uncertainty)"),
-        h("div", { class: "field-row" }, ROBOT_FIELDS.map(([k, label]) => add(`plant.${k}`, label, "= robot")))),
+        h("div", { class: "field-row" }, ROBOT_FIELDS.map(([k, label]) => add(`plant.${k}`, label, null, { placeholder: "= robot" })))),
       h("details", {}, h("summary", {}, "Controller internals"),
         h("div", { class: "field-row" },
-          add("npid_delta", "Δ of NPID", 1, "eq. 4.68"), add("derivative_filter", "N [rad/s]", 100, "filtered derivative"),
+          add("npid_delta", "Δ of NPID", "eq. 4.68"), add("derivative_filter", "N [rad/s]", "filtered derivative"),
           field("dynamics", "dynamics", this.dynamics))),
     );
     this.showTrajectory({});
     // A preset gives the body: the robot table shows its figures and is not typed over.
     this.realism.onPreset = (preset) => {
-      for (const [k, , p] of ROBOT_FIELDS) {
+      for (const [k] of ROBOT_FIELDS) {
         const el = this.inputs[`robot.${k}`];
         el.disabled = Boolean(preset);
-        el.placeholder = preset ? (preset.robot[k] === null || preset.robot[k] === undefined ? "off" : num(preset.robot[k], 4)) : (p === "" ? "off" : String(p));
+        el.placeholder = preset ? (preset.robot[k] === null || preset.robot[k] === undefined ? "off" : num(preset.robot[k], 4)) : shown(`robot.${k}`);
       }
       this.wheels.showPreset(preset);
     };

@@ -2,19 +2,21 @@
 
 import { h } from "../dom.js";
 import { parseNumber } from "./scenario_form.js";
-import { field } from "./form_fields.js";
+import { defaultShown, field } from "./form_fields.js";
 
 const OBJECTIVES = [["itae", "ITAE (eq. 4.70)"], ["iae", "IAE"], ["ise", "ISE"], ["rms_epose", "RMS e_pose"]];
 
 export class TuningForm {
-  constructor() {
-    const text = (name, placeholder, size = 7) => h("input", { type: "text", name, placeholder: String(placeholder), size, inputmode: "decimal", autocomplete: "off" });
+  /** `defaults`: a tuning spec's left-out settings (GET /api/defaults, its `tuning`), the blank fields'
+   * placeholders. */
+  constructor(defaults = {}) {
+    const text = (name, placeholder = defaultShown(defaults, name)) => h("input", { type: "text", name, placeholder, size: 7, inputmode: "decimal", autocomplete: "off" });
     this.objective = h("select", { name: "objective" }, OBJECTIVES.map(([v, label]) => h("option", { value: v }, label)));
     this.mutation = h("select", { name: "mutation.type" },
       h("option", { value: "gaussian" }, "bounded Gaussian (default)"), h("option", { value: "pygad_random" }, "pygad random (thesis-like)"));
     this.inputs = {
-      population: text("population", 30), generations: text("generations", 30), seed: text("seed", "random"),
-      "stop.stall_generations": text("stop.stall_generations", "off"), "stop.time_budget": text("stop.time_budget", "off"),
+      population: text("population"), generations: text("generations"), seed: text("seed", "random"),  // null: drawn per tuning
+      "stop.stall_generations": text("stop.stall_generations"), "stop.time_budget": text("stop.time_budget"),
     };
     this.node = h("fieldset", { class: "tuning-form" }, h("legend", {}, "GA tuning (Table 4.1 defaults)"),
       h("div", { class: "field-row" },

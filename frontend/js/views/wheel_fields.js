@@ -11,14 +11,13 @@ import { field } from "./form_fields.js";
 /** The robot table's keys these fields hold. */
 export const WHEEL_KEYS = ["wheel_inertia", "wheel_friction", "friction_smoothing"];
 
-// Table 3.1's robot: the service's defaults (wmrlab.core.robot.RobotParams)
-const DEFAULTS = { wheel_inertia: 0, wheel_friction: [0, 0], friction_smoothing: 0.01 };
-
 export class WheelFields {
   /** `prefix`: the table's field path ("robot"); `input(path, placeholder)` makes a text input like the
-   * form's; `parse(text)` reads one (undefined when blank). */
-  constructor(prefix, input, parse) {
+   * form's; `parse(text)` reads one (undefined when blank); `defaults`: the robot table a scenario without one
+   * gets (GET /api/defaults, its `scenario.robot`: Table 3.1's robot). */
+  constructor(prefix, input, parse, defaults) {
     this.prefix = prefix;
+    this.defaults = defaults;
     this.parse = parse;
     this.inputs = {};
     const add = (path, label, hint) => {
@@ -41,9 +40,9 @@ export class WheelFields {
 
   /** A preset's body (`preset.robot`) as placeholders, its fields not typed over; with null, the defaults. */
   showPreset(preset) {
-    const figures = preset ? preset.robot : DEFAULTS;
+    const figures = preset ? preset.robot : this.defaults;
     for (const key of WHEEL_KEYS) {
-      const values = [figures[key] ?? DEFAULTS[key]].flat();
+      const values = [figures[key] ?? this.defaults[key]].flat();
       this.paths(key).forEach((path, i) => {
         this.inputs[path].placeholder = num(values[i], 4);
         this.inputs[path].disabled = Boolean(preset);
