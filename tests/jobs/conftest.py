@@ -35,7 +35,11 @@ def stores(db_url) -> Stores:
 
 @pytest.fixture
 def settings(db_url) -> Settings:
-    return Settings(database_url=db_url, workers=1, lease_seconds=5, heartbeat_seconds=0.2, poll_seconds=0.1)
+    """A quick heartbeat and poll, and a cancel grace a loaded machine cannot outlast: a cancelled tuning,
+    campaign or benchmark stops by itself, keeping what it finished, before the dispatcher would end it (that
+    path has tests of its own, tests/jobs/test_recovery.py)."""
+    return Settings(database_url=db_url, workers=1, lease_seconds=5, heartbeat_seconds=0.2, poll_seconds=0.1,
+                    cancel_grace_seconds=60)
 
 
 @pytest.fixture(params=["local", pytest.param("dask", marks=pytest.mark.dask)])

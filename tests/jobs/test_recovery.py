@@ -96,19 +96,19 @@ def test_a_cancelled_tuning_that_polls_nothing_is_ended_after_its_grace_and_stor
     clock = [1000.0]
     monkeypatch.setattr(dispatching.time, "monotonic", lambda: clock[0])
     executor = _Never()  # a pool process compiling its loops: it reports nothing and polls nothing
-    settings = settings.with_overrides(lease_seconds=30, heartbeat_seconds=5 * dispatching.CANCEL_GRACE_SECONDS)
+    grace = 1.0
+    settings = settings.with_overrides(lease_seconds=30, heartbeat_seconds=5 * grace, cancel_grace_seconds=grace)
     dispatcher = Dispatcher(stores.db, executor, settings)
     job = submit_tuning(stores, small_tuning())
     dispatcher._fill()
     stores.jobs.request_cancel(job.id)
     dispatcher.beat()  # seen: the tuning may still stop by itself, recording how far it got
     assert stores.jobs.get(job.id).status == "running"
-    grace = dispatching.CANCEL_GRACE_SECONDS
     assert dispatcher._until_next_beat() == pytest.approx(grace)  # sooner than the heartbeat's interval
-    clock[0] += dispatching.CANCEL_GRACE_SECONDS / 2
+    clock[0] += grace / 2
     dispatcher.beat()
     assert stores.jobs.get(job.id).status == "running"
-    clock[0] += dispatching.CANCEL_GRACE_SECONDS / 2
+    clock[0] += grace / 2
     dispatcher.beat()
     assert stores.jobs.get(job.id).status == "cancelled"
     # ended: the heartbeat goes back to its interval although the execution has not settled yet

@@ -2,7 +2,7 @@
 
 Three duties, two threads: the claim loop fills the executor's free slots (woken at once by a submission in
 the same process, else polling), and the heartbeat renews the leases of running jobs, ends cancelled
-non-cooperative jobs at once and cooperative ones that have not stopped `CANCEL_GRACE_SECONDS` after their cancel
+non-cooperative jobs at once and cooperative ones that have not stopped `cancel_grace_seconds` after their cancel
 was seen (a pool process still compiling or loading its loops polls nothing), has the executor stop their
 execution (freeing the slot), and reaps the expired leases of dispatchers that died. Execution is at least once;
 every result write is fenced by the lease, so a second execution never stores a second result.
@@ -29,10 +29,6 @@ from wmrlab.jobs.tasks import TASKS
 from wmrlab.settings import Settings
 
 log = logging.getLogger("wmrlab.jobs")
-
-# a cooperative job polls between chunks of steps (a fraction of a second each once its loops are loaded): one
-# that still runs this long after its cancel was seen is ended here and its execution stopped, storing nothing more
-CANCEL_GRACE_SECONDS = 1.0
 
 
 def owner_name() -> str:
@@ -201,14 +197,14 @@ class Dispatcher:
 
     # -- heartbeat, cancellation, reaping -----------------------------------------------------------------
     @staticmethod
-    def _cancel_due(entry: _Running) -> bool:
+    def _cancel_due(entry: _Running, grace: float) -> bool:
         """Whether a job whose cancel was requested is to be ended now: a non-cooperative one at once, a
-        cooperative one (which stops by itself, recording how far it got) once its grace has passed."""
+        cooperative one (which stops by itself, recording how far it got) once its `grace` [s] has passed."""
         if not TASKS[entry.kind].cooperative_cancel:
             return True
         now = time.monotonic()
         if entry.cancel_due is None:
-            entry.cancel_due = now + CANCEL_GRACE_SECONDS
+            entry.cancel_due = now + grace
         if now < entry.cancel_due:
             return False
         entry.cancel_due = None  # ended now: the heartbeat no longer hurries for it
@@ -249,13 +245,13 @@ class Dispatcher:
                     log.warning("job %s: wall-time limit of %g s exceeded; failed", entry.lease.job_id, limit)
                     self._abort(entry)
                 continue
-            if entry.lease.job_id in cancel and self._cancel_due(entry):
+            if entry.lease.job_id in cancel and self._cancel_due(entry, self.settings.cancel_grace_seconds):
                 # ending the job fences out whatever its execution writes later, and the executor stops the
                 # execution so that its slot takes the next job
                 if self.jobs.finish(entry.lease, JobStatus.CANCELLED):
                     if TASKS[entry.kind].cooperative_cancel:
                         log.info("job %s: not stopped %g s after its cancel; cancelled", entry.lease.job_id,
-                                 CANCEL_GRACE_SECONDS)
+                                 self.settings.cancel_grace_seconds)
                     self._abort(entry)
         requeued, failed = self.jobs.reap()
         if requeued or failed:

@@ -46,6 +46,9 @@ class Settings(BaseSettings):
     lease_seconds: float = Field(30.0, gt=1, le=3600)
     heartbeat_seconds: float = Field(1.0, gt=0, le=600)
     poll_seconds: float = Field(0.5, gt=0, le=60)
+    # a cancelled tuning, campaign or benchmark stops by itself between chunks of steps, recording how far it got;
+    # one still running this long after its cancel was seen is ended by the dispatcher, storing nothing more
+    cancel_grace_seconds: float = Field(1.0, gt=0, le=600)
     max_attempts: int = Field(3, ge=1, le=100)
     max_body_bytes: int = Field(1_048_576, ge=1024)
     # simulated steps one tuning job may cost, population × (generations + 1) × steps (wmrlab.tuning.spec)
