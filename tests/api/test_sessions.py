@@ -19,6 +19,7 @@ from tests.databases import backend_params, fresh_database
 from wmrlab.db import Database
 from wmrlab.db.repositories.login_codes import LoginCodes
 from wmrlab.db.repositories.sessions import SessionStore
+from wmrlab.db.repositories.tokens import TokenStore
 
 @pytest.fixture(scope="module", params=backend_params())
 def served(request, tmp_path_factory):
@@ -34,9 +35,12 @@ def served(request, tmp_path_factory):
 
 
 def token(url: str, name: str, scope: str) -> str:
-    made = wmrlab("token", "create", "--name", name, "--scope", scope, "--db", url)
-    assert made.returncode == 0, made.stderr
-    return made.stdout.split()[-1]
+    """A new token's secret, made in the database (`wmrlab token create` has tests of its own)."""
+    database = Database(url)
+    try:
+        return TokenStore(database).create(name, scope)[1]
+    finally:
+        database.dispose()
 
 
 def sessions(url: str) -> list[list[str]]:

@@ -12,6 +12,7 @@ import pytest
 from sqlalchemy import text
 
 from tests.api.live import LiveServer
+from tests.cli_process import run_each
 from tests.cli.test_db_backup import rows, wmrlab
 from tests.databases import fresh_database
 from wmrlab.db import Database
@@ -35,11 +36,11 @@ def planted(path: Path, *statements: str) -> Path:
 def backed_up(tmp_path):
     """A database with one write token, and a backup of it (its URL, the token's secret, the backup)."""
     url = f"sqlite:///{tmp_path / 'live.sqlite'}"
-    assert wmrlab("db", "upgrade", "--db", url).returncode == 0
-    made = wmrlab("token", "create", "--name", "intruder", "--scope", "write", "--db", url)
-    assert made.returncode == 0, made.stderr
     backup = tmp_path / "backup.sqlite"
-    assert wmrlab("db", "backup", str(backup), "--db", url).returncode == 0
+    upgraded, made, backed = run_each(["db", "upgrade", "--db", url],
+                                      ["token", "create", "--name", "intruder", "--scope", "write", "--db", url],
+                                      ["db", "backup", str(backup), "--db", url])
+    assert upgraded.returncode == made.returncode == backed.returncode == 0, (upgraded, made, backed)
     return url, made.stdout.strip().splitlines()[-1], backup
 
 
@@ -53,9 +54,9 @@ def test_a_backup_with_a_schema_of_its_own_is_refused_and_replaces_nothing(backe
     _, _, backup = backed_up
     planted(backup, statement)
     target = tmp_path / "target.sqlite"
-    assert wmrlab("db", "upgrade", "--db", f"sqlite:///{target}").returncode == 0
-    made = wmrlab("token", "create", "--name", "owner", "--db", f"sqlite:///{target}")
-    assert made.returncode == 0
+    made = run_each(["db", "upgrade", "--db", f"sqlite:///{target}"],
+                    ["token", "create", "--name", "owner", "--db", f"sqlite:///{target}"])
+    assert [done.returncode for done in made] == [0, 0], made
     before = rows(target, "SELECT type, name, sql FROM sqlite_master ORDER BY name")
     restored = wmrlab("db", "restore", str(backup), "--db", f"sqlite:///{target}", "--force")
     assert restored.returncode == 1, restored.stdout
@@ -89,8 +90,9 @@ def test_a_backup_of_a_newer_schema_is_reported_as_newer(backed_up, tmp_path):
 def test_after_a_restore_ids_stay_monotonic_revocation_works_and_a_running_server_blocks_restore(backed_up,
                                                                                                tmp_path):
     url, secret, backup = backed_up
-    for name in ("second", "third"):  # ids 2 and 3, given after the backup was made
-        assert wmrlab("token", "create", "--name", name, "--db", url).returncode == 0
+    # ids 2 and 3, given after the backup was made
+    made = run_each(*(["token", "create", "--name", name, "--db", url] for name in ("second", "third")))
+    assert [done.returncode for done in made] == [0, 0], made
     live = tmp_path / "live.sqlite"
     restored = wmrlab("db", "restore", str(backup), "--db", url, "--force")
     assert restored.returncode == 0, restored.stderr
