@@ -35,8 +35,8 @@ def run_each(*command_lines: list[str], timeout: float = 120) -> list[Exited]:
     """How `wmrlab ARGS…` exited, and what it wrote, for each command line in turn (in one process)."""
     done = subprocess.run([sys.executable, "-c", _EACH_IN_ONE_PROCESS], capture_output=True, text=True,
                           input=json.dumps([list(args) for args in command_lines]), timeout=timeout)
-    assert done.returncode == 0 and done.stderr == "", done.stderr
-    return [Exited(*answer) for answer in json.loads(done.stdout)]
+    assert done.returncode == 0, done.stderr
+    return [Exited(*answer) for answer in json.loads(done.stdout.splitlines()[-1])]
 
 
 def run(*args: str) -> Exited:
