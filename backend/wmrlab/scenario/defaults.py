@@ -14,7 +14,6 @@ _REQUIRED = {"controller"}
 
 def scenario_defaults() -> dict[str, Any]:
     data = ScenarioSpec.model_construct().model_dump(mode="json", exclude=_REQUIRED)
-    robot = RobotSpec()
-    data["robot"] = {name: getattr(robot, name) for name in RobotSpec.model_fields}
-    data["robot"]["wheel_friction"] = list(robot.wheel_friction)
+    robot = RobotSpec().build().as_dict()
+    data["robot"] = {**robot, "wheel_friction": list(robot["wheel_friction"])}
     return data
