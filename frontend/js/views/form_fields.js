@@ -22,13 +22,13 @@ export function filledTable(read, prefix, keys) {
 }
 
 /** The service's default at the dotted field `path` of `defaults` (GET /api/defaults) as a placeholder: "off"
- * where it is null (that layer or limit is off), `otherwise` where the defaults have no such entry. */
-export function defaultShown(defaults, path, otherwise = "") {
+ * where it is null (that layer or limit is off), blank where the defaults have no such entry. */
+export function defaultShown(defaults, path) {
   let value = defaults;
   for (const part of path.split(".")) {
     if (value === null) return "off";
     value = value === undefined ? undefined : value[part];
   }
-  if (value === undefined) return otherwise;
+  if (value === undefined) return "";
   return value === null ? "off" : num(value, 6);
 }
